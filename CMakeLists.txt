@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.20)
+project(pericontact VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Periodic contact of indenter arrays with an elastic half-space")
+
+option(PERICONTACT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PERICONTACT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.9 REQUIRED)
+
+configure_file(include/pericontact/version.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/include/pericontact/version.hpp @ONLY)
+
+add_library(pericontact_lib
+  src/error.cpp
+  src/geometry/lattice.cpp
+  src/geometry/indenter.cpp
+  src/geometry/material.cpp
+  src/localization/quadrature.cpp
+  src/localization/localization_solver.cpp
+  src/io/case_reader.cpp
+  src/io/writers.cpp
+)
+add_library(pericontact::pericontact ALIAS pericontact_lib)
+set_target_properties(pericontact_lib PROPERTIES OUTPUT_NAME pericontact)
+target_include_directories(pericontact_lib PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(pericontact_lib
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE Eigen3::Eigen tomlplusplus::tomlplusplus)
+target_compile_options(pericontact_lib PRIVATE -Wall -Wextra -Wpedantic)
+
+add_executable(pericontact apps/pericontact.cpp)
+target_link_libraries(pericontact PRIVATE pericontact::pericontact CLI11::CLI11)
+target_compile_options(pericontact PRIVATE -Wall -Wextra)
+# The executable lands at build/pericontact.
+set_target_properties(pericontact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(PERICONTACT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PERICONTACT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS pericontact pericontact_lib EXPORT pericontactTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/pericontact DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/pericontact/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pericontact)
+install(EXPORT pericontactTargets NAMESPACE pericontact::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pericontact)
+
+message(STATUS "pericontact ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, "
+               "tests ${PERICONTACT_BUILD_TESTS}, benchmarks ${PERICONTACT_BUILD_BENCHMARKS}")

@@ -1,0 +1,40 @@
+#pragma once
+/// Errors raised by pericontact for invalid input.
+#include <stdexcept>
+#include <string>
+
+namespace pericontact {
+
+/// Invalid or contradictory input. The message names the offending key, the value that was
+/// given and what is allowed, e.g. "lattice.pitch = -1: must be > 0".
+class InputError : public std::invalid_argument {
+ public:
+  InputError(const std::string& key, const std::string& value, const std::string& allowed)
+      : std::invalid_argument(key + " = " + value + ": " + allowed),
+        key_(key),
+        value_(value),
+        allowed_(allowed) {}
+  /// The dotted key, e.g. "lattice.pitch".
+  const std::string& key() const { return key_; }
+  /// The value as given, printed.
+  const std::string& value() const { return value_; }
+  /// What would have been accepted.
+  const std::string& allowed() const { return allowed_; }
+
+ private:
+  std::string key_;
+  std::string value_;
+  std::string allowed_;
+};
+
+/// A load the model cannot carry: the spots would touch (a reaching half the nearest-neighbour
+/// distance), where the circular-spot assumption of the localization method no longer holds.
+class ModelLimitError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Formats a double for error messages with enough digits to be recognisable.
+std::string format_value(double value);
+
+}  // namespace pericontact

@@ -1,0 +1,60 @@
+#pragma once
+/// Two-dimensional Bravais lattices of indenter positions and their neighbour shells.
+#include <array>
+#include <string>
+#include <vector>
+
+namespace pericontact {
+
+using Vec2 = std::array<double, 2>;
+
+/// One distance shell ("layer" in the seed): all lattice points at the same distance from the
+/// origin. Shell 1 of the hexagonal lattice is the 6 points at the pitch l, shell 2 the 6 at
+/// l*sqrt(3).
+struct Shell {
+  double distance = 0.0;     ///< [length]
+  std::vector<Vec2> points;  ///< positions of the points, relative to the central indenter
+};
+
+/// A point-group element of the lattice, acting on angles: theta -> sign * theta + shift.
+/// sign = +1 is a rotation by `shift`, sign = -1 a reflection about the axis at shift/2.
+struct LatticeSymmetry {
+  int sign = 1;
+  double shift = 0.0;  ///< [rad]
+};
+
+/// A Bravais lattice spanned by two primitive vectors.
+class Lattice {
+ public:
+  /// Hexagonal (triangular) lattice of pitch l: vectors (l, 0) and (l/2, l*sqrt(3)/2).
+  static Lattice hexagonal(double pitch);
+  /// Square lattice of pitch l.
+  static Lattice square(double pitch);
+  /// Any lattice from two primitive vectors. Throws InputError if they are (nearly) parallel.
+  static Lattice custom(Vec2 first, Vec2 second);
+
+  const Vec2& first() const { return first_; }
+  const Vec2& second() const { return second_; }
+  /// "hexagonal", "square" or "custom".
+  const std::string& kind() const { return kind_; }
+  /// Area of the primitive cell  [length^2].
+  double cell_area() const;
+  /// Indenters per unit area, N = 1 / cell_area  [1/length^2].
+  double density() const;
+  /// Distance to the nearest neighbour  [length].
+  double nearest_distance() const;
+  /// The first `count` distance shells around the origin (count >= 0).
+  std::vector<Shell> shells(int count) const;
+  /// The point group of the lattice (always contains the identity and the inversion).
+  std::vector<LatticeSymmetry> point_group() const;
+  /// Order of the largest rotation subgroup (2, 4 or 6).
+  int rotation_order() const;
+
+ private:
+  Lattice(Vec2 first, Vec2 second, std::string kind);
+  Vec2 first_;
+  Vec2 second_;
+  std::string kind_;
+};
+
+}  // namespace pericontact

@@ -1,0 +1,105 @@
+#pragma once
+/// The localization method (sections 1–2 of the seed): the pressure on one contact spot from its
+/// exact interaction with the spots of the nearest `rings` neighbour shells, the rest of the
+/// array replaced by the nominal pressure outside a circle of radius A_n.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pericontact/problem.hpp"
+
+namespace pericontact {
+
+/// Discretisation and iteration controls of the localization solver.
+struct LocalizationOptions {
+  int rings = 1;          ///< n, neighbour shells treated exactly (0 = nominal pressure only)
+  int radial_nodes = 0;   ///< Gauss–Legendre nodes in r on [0, a]; 0 = chosen from a / d
+  int angular_nodes = 0;  ///< trapezoid nodes in theta on [0, 2 pi); 0 = chosen from a / d.
+                          ///< Rounded up to a multiple of the lattice's rotation order.
+  double angular_clustering = -1.0;  ///< c in [0, 1): node density 1/(1-c) toward the nearest
+                                     ///< neighbours; negative = chosen from a / d
+  bool use_symmetry = true;          ///< solve for one node per orbit of the lattice's point group
+  double load_tolerance = 1e-10;     ///< relative tolerance on P when the load is prescribed
+  int max_iterations = 60;           ///< root-finding iterations on the contact radius
+};
+
+/// The isolated indenter under the same load: Hertz (sphere), Sneddon (cone), Boussinesq (flat
+/// punch) or the numerical axisymmetric solution (power law, table).
+struct IsolatedReference {
+  std::string name;             ///< "Hertz", "Sneddon", "Boussinesq" or "axisymmetric"
+  double contact_radius = 0.0;  ///< [length]
+  double max_pressure = 0.0;    ///< [pressure]; NaN where the pressure is unbounded
+  double mean_pressure = 0.0;   ///< P / (pi a^2)  [pressure]
+  double approach = 0.0;        ///< rigid approach of the isolated indenter  [length]
+};
+
+/// What the solver did.
+struct LocalizationReport {
+  int rings = 0;
+  int radial_nodes = 0;
+  int angular_nodes = 0;
+  int unknowns = 0;           ///< size of the linear system after the symmetry reduction
+  int symmetry_order = 1;     ///< number of point-group elements used
+  int neighbours = 0;         ///< spots treated exactly (sum of the shell counts m_i)
+  double outer_radius = 0.0;  ///< A_n, inside which the spots are exact  [length]
+  int iterations = 0;         ///< linear solves (one per trial contact radius)
+  double seconds = 0.0;
+};
+
+/// Pressure on the central contact spot, p(r, theta) for r <= a. Between nodes it is evaluated
+/// with the Nyström interpolant of the discretised integral equation, i.e. to quadrature accuracy.
+class SpotPressure {
+ public:
+  SpotPressure() = default;
+  /// p at polar coordinates (r, theta) around the spot centre; 0 for r >= a  [pressure].
+  double operator()(double r, double theta) const;
+  double contact_radius() const;
+  /// Node radii, angles and pressures of the discretisation (all nodes, not only one per orbit).
+  const std::vector<double>& node_radius() const;
+  const std::vector<double>& node_angle() const;
+  const std::vector<double>& node_pressure() const;
+  struct State;
+  explicit SpotPressure(std::shared_ptr<const State> state) : state_(std::move(state)) {}
+
+ private:
+  std::shared_ptr<const State> state_;
+};
+
+/// Solution of the single-level periodic problem.
+struct SingleLevelSolution {
+  double contact_radius = 0.0;         ///< a  [length]
+  double load_per_indenter = 0.0;      ///< P  [force]
+  double nominal_pressure = 0.0;       ///< p-bar = N P  [pressure]
+  double max_pressure = 0.0;           ///< [pressure]; NaN where unbounded (cone, flat punch)
+  double max_pressure_radius = 0.0;    ///< where p is largest  [length]
+  double max_pressure_angle = 0.0;     ///< [rad]
+  double centre_pressure = 0.0;        ///< p(0)  [pressure]; NaN where unbounded
+  double mean_pressure = 0.0;          ///< P / (pi a^2)  [pressure]
+  double contact_area_fraction = 0.0;  ///< N pi a^2  [-]
+  IsolatedReference isolated;
+  LocalizationReport report;
+  SpotPressure pressure;
+};
+
+/// Solver of eq. (2.1) for smooth indenters, and of its flat-punch counterpart.
+class LocalizationSolver {
+ public:
+  explicit LocalizationSolver(Problem problem, LocalizationOptions options = {});
+  /// Solves for the given load. `radius_guess` (> 0) starts the root search, e.g. from the
+  /// previous point of a sweep. Throws InputError for a load that is not allowed for the shape,
+  /// ModelLimitError where the spots would touch.
+  SingleLevelSolution solve(const LoadSpec& load, double radius_guess = 0.0) const;
+  /// The largest contact radius the model allows: half the nearest-neighbour distance.
+  double touching_radius() const;
+  const Problem& problem() const { return problem_; }
+  const LocalizationOptions& options() const { return options_; }
+
+ private:
+  Problem problem_;
+  LocalizationOptions options_;
+};
+
+/// Reference solution for the isolated indenter at the load P.
+IsolatedReference isolated_reference(const Problem& problem, double load_per_indenter);
+
+}  // namespace pericontact

@@ -1,0 +1,21 @@
+#pragma once
+/// Elastic materials of the indenters and the half-space.
+
+namespace pericontact {
+
+/// The two elastic bodies. Only the contact modulus E* enters the contact problem;
+/// the half-space's own Poisson ratio is kept for the subsurface stresses.
+struct Material {
+  double contact_modulus = 1.0;    ///< E* = ((1-nu1^2)/E1 + (1-nu2^2)/E2)^-1  [pressure]
+  double halfspace_poisson = 0.3;  ///< nu2 of the half-space  [-]; used for stresses only
+
+  /// E* from the Young moduli and Poisson ratios of indenter (1) and half-space (2).
+  /// A rigid indenter is indenter_E = infinity. Throws InputError for E <= 0 or nu outside (-1,
+  /// 0.5].
+  static Material from_young(double indenter_E, double indenter_nu, double halfspace_E,
+                             double halfspace_nu);
+  /// Material given directly by its contact modulus. Throws InputError for E* <= 0.
+  static Material from_contact_modulus(double contact_modulus, double halfspace_nu = 0.3);
+};
+
+}  // namespace pericontact

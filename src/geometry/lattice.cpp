@@ -1,0 +1,157 @@
+#include "pericontact/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "pericontact/error.hpp"
+
+namespace pericontact {
+
+namespace {
+constexpr double pi = std::numbers::pi;
+
+double norm(const Vec2& v) { return std::hypot(v[0], v[1]); }
+
+std::string vec_string(const Vec2& v) {
+  return "[" + format_value(v[0]) + ", " + format_value(v[1]) + "]";
+}
+
+// Image of v under theta -> sign * theta + shift.
+Vec2 apply(const LatticeSymmetry& g, const Vec2& v) {
+  const double c = std::cos(g.shift);
+  const double s = std::sin(g.shift);
+  if (g.sign > 0) return {c * v[0] - s * v[1], s * v[0] + c * v[1]};
+  // reflection: (r, theta) -> (r, shift - theta)
+  return {c * v[0] + s * v[1], s * v[0] - c * v[1]};
+}
+
+double wrap_angle(double angle) {
+  angle = std::fmod(angle, 2.0 * pi);
+  if (angle < 0.0) angle += 2.0 * pi;
+  if (angle > 2.0 * pi - 1e-9) angle = 0.0;
+  return angle;
+}
+}  // namespace
+
+Lattice::Lattice(Vec2 first, Vec2 second, std::string kind)
+    : first_(first), second_(second), kind_(std::move(kind)) {}
+
+Lattice Lattice::hexagonal(double pitch) {
+  if (!(pitch > 0.0) || std::isinf(pitch))
+    throw InputError("lattice.pitch", format_value(pitch), "must be finite and > 0");
+  return Lattice({pitch, 0.0}, {0.5 * pitch, 0.5 * std::sqrt(3.0) * pitch}, "hexagonal");
+}
+
+Lattice Lattice::square(double pitch) {
+  if (!(pitch > 0.0) || std::isinf(pitch))
+    throw InputError("lattice.pitch", format_value(pitch), "must be finite and > 0");
+  return Lattice({pitch, 0.0}, {0.0, pitch}, "square");
+}
+
+Lattice Lattice::custom(Vec2 first, Vec2 second) {
+  const std::string value = "[" + vec_string(first) + ", " + vec_string(second) + "]";
+  for (double x : {first[0], first[1], second[0], second[1]})
+    if (!std::isfinite(x)) throw InputError("lattice.vectors", value, "components must be finite");
+  const double n1 = norm(first);
+  const double n2 = norm(second);
+  if (!(n1 > 0.0) || !(n2 > 0.0))
+    throw InputError("lattice.vectors", value, "vectors must be non-zero");
+  const double det = first[0] * second[1] - first[1] * second[0];
+  if (std::abs(det) < 1e-6 * n1 * n2)
+    throw InputError("lattice.vectors", value, "the two vectors must not be parallel");
+  return Lattice(first, second, "custom");
+}
+
+double Lattice::cell_area() const {
+  return std::abs(first_[0] * second_[1] - first_[1] * second_[0]);
+}
+
+double Lattice::density() const { return 1.0 / cell_area(); }
+
+double Lattice::nearest_distance() const { return shells(1).front().distance; }
+
+std::vector<Shell> Lattice::shells(int count) const {
+  std::vector<Shell> result;
+  if (count <= 0) return result;
+  const double area = cell_area();
+  const double scale = std::min(norm(first_), norm(second_));
+  // Grow the search radius until it holds `count` complete shells. A point at distance <= R has
+  // |i| <= R |v2| / area and |j| <= R |v1| / area (Cramer's rule).
+  for (double radius = 2.0 * scale * std::sqrt(count + 1.0);; radius *= 1.5) {
+    const int imax = static_cast<int>(std::ceil(radius * norm(second_) / area)) + 1;
+    const int jmax = static_cast<int>(std::ceil(radius * norm(first_) / area)) + 1;
+    std::vector<std::pair<double, Vec2>> points;
+    for (int i = -imax; i <= imax; ++i) {
+      for (int j = -jmax; j <= jmax; ++j) {
+        if (i == 0 && j == 0) continue;
+        const Vec2 p{i * first_[0] + j * second_[0], i * first_[1] + j * second_[1]};
+        const double d = norm(p);
+        if (d <= radius) points.push_back({d, p});
+      }
+    }
+    std::sort(points.begin(), points.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    result.clear();
+    const double tolerance = 1e-9 * scale;
+    for (const auto& [d, p] : points) {
+      if (result.empty() || d > result.back().distance + tolerance) {
+        result.push_back(Shell{d, {}});
+      }
+      result.back().points.push_back(p);
+    }
+    // The last shell found may be incomplete only if it lies at the search radius.
+    if (static_cast<int>(result.size()) > count) {
+      result.resize(count);
+      for (auto& shell : result) {
+        std::sort(shell.points.begin(), shell.points.end(), [](const Vec2& x, const Vec2& y) {
+          return wrap_angle(std::atan2(x[1], x[0])) < wrap_angle(std::atan2(y[1], y[0]));
+        });
+      }
+      return result;
+    }
+  }
+}
+
+std::vector<LatticeSymmetry> Lattice::point_group() const {
+  // An orthogonal map belongs to the point group iff it maps both primitive vectors onto lattice
+  // vectors (then, being linear and area-preserving, it maps the lattice onto itself).
+  const double det = first_[0] * second_[1] - first_[1] * second_[0];
+  auto is_lattice_vector = [&](const Vec2& v) {
+    const double i = (v[0] * second_[1] - v[1] * second_[0]) / det;
+    const double j = (first_[0] * v[1] - first_[1] * v[0]) / det;
+    return std::abs(i - std::round(i)) < 1e-7 && std::abs(j - std::round(j)) < 1e-7;
+  };
+  auto belongs = [&](const LatticeSymmetry& g) {
+    return is_lattice_vector(apply(g, first_)) && is_lattice_vector(apply(g, second_));
+  };
+
+  std::vector<LatticeSymmetry> candidates;
+  for (int k = 0; k < 12; ++k) candidates.push_back({1, 2.0 * pi * k / 12.0});
+  // A reflection axis maps a nearest neighbour onto a nearest neighbour: its doubled angle is
+  // the sum of two neighbour angles.
+  const auto near = shells(2);
+  for (const auto& shell : near)
+    for (const auto& u : shell.points)
+      for (const auto& v : shell.points)
+        candidates.push_back({-1, wrap_angle(std::atan2(u[1], u[0]) + std::atan2(v[1], v[0]))});
+
+  std::vector<LatticeSymmetry> group;
+  for (const auto& g : candidates) {
+    if (!belongs(g)) continue;
+    const bool seen = std::any_of(group.begin(), group.end(), [&](const LatticeSymmetry& h) {
+      const double difference = std::abs(wrap_angle(h.shift) - wrap_angle(g.shift));
+      return h.sign == g.sign && (difference < 1e-9 || std::abs(difference - 2.0 * pi) < 1e-9);
+    });
+    if (!seen) group.push_back({g.sign, wrap_angle(g.shift)});
+  }
+  return group;
+}
+
+int Lattice::rotation_order() const {
+  const auto group = point_group();
+  return static_cast<int>(std::count_if(group.begin(), group.end(),
+                                        [](const LatticeSymmetry& g) { return g.sign > 0; }));
+}
+
+}  // namespace pericontact

@@ -1,0 +1,38 @@
+#include "pericontact/material.hpp"
+
+#include <cmath>
+
+#include "pericontact/error.hpp"
+
+namespace pericontact {
+
+namespace {
+void check_poisson(const char* key, double nu) {
+  if (!(nu > -1.0 && nu <= 0.5)) throw InputError(key, format_value(nu), "must be in (-1, 0.5]");
+}
+}  // namespace
+
+Material Material::from_young(double indenter_E, double indenter_nu, double halfspace_E,
+                              double halfspace_nu) {
+  if (!(indenter_E > 0.0))
+    throw InputError("material.indenter_E", format_value(indenter_E), "must be > 0 (inf = rigid)");
+  if (!(halfspace_E > 0.0) || std::isinf(halfspace_E))
+    throw InputError("material.halfspace_E", format_value(halfspace_E), "must be finite and > 0");
+  check_poisson("material.indenter_nu", indenter_nu);
+  check_poisson("material.halfspace_nu", halfspace_nu);
+  // E* = ((1 - nu1^2)/E1 + (1 - nu2^2)/E2)^-1; a rigid indenter (E1 = inf) drops its term.
+  const double compliance =
+      (std::isinf(indenter_E) ? 0.0 : (1.0 - indenter_nu * indenter_nu) / indenter_E) +
+      (1.0 - halfspace_nu * halfspace_nu) / halfspace_E;
+  return Material{1.0 / compliance, halfspace_nu};
+}
+
+Material Material::from_contact_modulus(double contact_modulus, double halfspace_nu) {
+  if (!(contact_modulus > 0.0) || std::isinf(contact_modulus))
+    throw InputError("material.contact_modulus", format_value(contact_modulus),
+                     "must be finite and > 0");
+  check_poisson("material.halfspace_poisson", halfspace_nu);
+  return Material{contact_modulus, halfspace_nu};
+}
+
+}  // namespace pericontact

@@ -1,0 +1,913 @@
+/// Reader of TOML case files (the format is documented key by key in docs/input.md).
+///
+/// Every check names the dotted key, the value as written and what is allowed, and happens
+/// before anything is solved or written, so a front end can reject a case without side effects.
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "pericontact/case.hpp"
+#include "pericontact/error.hpp"
+
+namespace pericontact {
+namespace {
+
+using Json = nlohmann::json;
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTables = {"material", "lattice", "indenter",
+                                          "load",     "solver",  "sweep"};
+const std::vector<std::string> kTopLevelKeys = {"title"};
+const std::vector<std::string> kMaterialKeys = {"contact_modulus", "halfspace_poisson",
+                                                "indenter_E",      "indenter_nu",
+                                                "halfspace_E",     "halfspace_nu"};
+const std::vector<std::string> kYoungKeys = {"indenter_E", "indenter_nu", "halfspace_E",
+                                             "halfspace_nu"};
+const std::vector<std::string> kLatticeKeys = {"kind", "pitch", "vectors"};
+const std::vector<std::string> kLatticeKinds = {"hexagonal", "square", "custom"};
+const std::vector<std::string> kIndenterKeys = {"shape",       "radius",   "slope",
+                                                "coefficient", "exponent", "file"};
+const std::vector<std::string> kShapes = {"sphere", "cone", "power", "table", "flat"};
+const std::vector<std::string> kLoadKeys = {"load_per_indenter", "nominal_pressure",
+                                            "contact_radius", "P_prime", "pbar_prime"};
+const std::vector<std::string> kSolverKeys = {"method",        "rings",        "radial_nodes",
+                                              "angular_nodes", "use_symmetry", "load_tolerance",
+                                              "max_iterations"};
+const std::vector<std::string> kSweepKeys = {"quantity", "from",    "to",
+                                             "points",   "spacing", "values"};
+constexpr std::int64_t kMaxSweepPoints = 100000;
+
+std::string join(const std::vector<std::string>& items, std::string_view separator = ", ") {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += separator;
+    out += items[i];
+  }
+  return out;
+}
+
+std::string in_quotes(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + 2);
+  out.push_back('"');
+  out.append(text);
+  out.push_back('"');
+  return out;
+}
+
+std::string lower(std::string_view text) {
+  std::string out(text);
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+/// Levenshtein distance, case-insensitive (so "p_prime" is one step from "P_prime").
+std::size_t edit_distance(std::string_view a_text, std::string_view b_text) {
+  const std::string a = lower(a_text);
+  const std::string b = lower(b_text);
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+/// "did you mean 'x'? " when a candidate is close enough to be a plausible typo, else "".
+std::string suggestion(std::string_view given, const std::vector<std::string>& candidates) {
+  std::size_t best = std::numeric_limits<std::size_t>::max();
+  std::string best_name;
+  for (const auto& candidate : candidates) {
+    const std::size_t distance = edit_distance(given, candidate);
+    if (distance < best) {
+      best = distance;
+      best_name = candidate;
+    }
+  }
+  const std::size_t tolerance = std::max<std::size_t>(2, given.size() / 3);
+  if (best_name.empty() || best > tolerance) return "";
+  return "did you mean '" + best_name + "'? ";
+}
+
+/// The value of a TOML node as the user wrote it, for error messages.
+std::string node_text(const toml::node& node) {
+  if (const auto* s = node.as_string()) return in_quotes(s->get());
+  if (const auto* i = node.as_integer()) return std::to_string(i->get());
+  if (const auto* f = node.as_floating_point()) return format_value(f->get());
+  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* array = node.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      if (i > 0) out += ", ";
+      out += node_text(*array->get(i));
+    }
+    return out + "]";
+  }
+  if (const auto* table = node.as_table()) {
+    std::vector<std::string> keys;
+    for (auto&& [key, value] : *table) keys.emplace_back(key.str());
+    return "{" + join(keys) + "}";
+  }
+  return "(date/time)";
+}
+
+std::string type_name(const toml::node& node) {
+  if (node.is_string()) return "a string";
+  if (node.is_integer()) return "an integer";
+  if (node.is_floating_point()) return "a floating-point number";
+  if (node.is_boolean()) return "a boolean";
+  if (node.is_array()) return "an array";
+  if (node.is_table()) return "a table";
+  return "a date/time";
+}
+
+/// One table of the case file with its name for messages ("lattice").
+class Section {
+ public:
+  Section(const toml::table* table, std::string name) : table_(table), name_(std::move(name)) {}
+
+  bool present() const { return table_ != nullptr; }
+  const std::string& name() const { return name_; }
+  std::string dotted(std::string_view key) const { return name_ + "." + std::string(key); }
+  const toml::node* node(std::string_view key) const {
+    return table_ == nullptr ? nullptr : table_->get(key);
+  }
+  bool has(std::string_view key) const { return node(key) != nullptr; }
+  std::string text(std::string_view key) const { return node_text(*node(key)); }
+
+  /// Rejects keys outside `allowed`, suggesting the nearest allowed one.
+  void check_keys(const std::vector<std::string>& allowed) const {
+    if (table_ == nullptr) return;
+    for (auto&& [key, value] : *table_) {
+      const std::string name(key.str());
+      if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
+      throw InputError(dotted(name), node_text(value),
+                       "unknown key in [" + name_ + "]; " + suggestion(name, allowed) +
+                           "allowed keys: " + join(allowed));
+    }
+  }
+
+  /// A real number (integers accepted). NaN is never accepted; infinity only if asked for.
+  std::optional<double> number(std::string_view key, bool allow_infinity = false) const {
+    const toml::node* n = node(key);
+    if (n == nullptr) return std::nullopt;
+    double value = 0.0;
+    if (const auto* i = n->as_integer()) {
+      value = static_cast<double>(i->get());
+    } else if (const auto* f = n->as_floating_point()) {
+      value = f->get();
+    } else {
+      throw InputError(dotted(key), node_text(*n), "must be a number, not " + type_name(*n));
+    }
+    if (std::isnan(value) || (std::isinf(value) && !allow_infinity)) {
+      throw InputError(dotted(key), node_text(*n), "must be a finite number");
+    }
+    return value;
+  }
+
+  std::optional<std::int64_t> integer(std::string_view key) const {
+    const toml::node* n = node(key);
+    if (n == nullptr) return std::nullopt;
+    if (const auto* i = n->as_integer()) return i->get();
+    throw InputError(dotted(key), node_text(*n),
+                     "must be an integer (written without a decimal point), not " + type_name(*n));
+  }
+
+  std::optional<std::string> string(std::string_view key) const {
+    const toml::node* n = node(key);
+    if (n == nullptr) return std::nullopt;
+    if (const auto* s = n->as_string()) return std::string(s->get());
+    throw InputError(dotted(key), node_text(*n),
+                     "must be a string in double quotes, not " + type_name(*n));
+  }
+
+  std::optional<bool> boolean(std::string_view key) const {
+    const toml::node* n = node(key);
+    if (n == nullptr) return std::nullopt;
+    if (const auto* b = n->as_boolean()) return b->get();
+    throw InputError(dotted(key), node_text(*n), "must be true or false, not " + type_name(*n));
+  }
+
+  /// A number that must be given and be > 0.
+  double positive(std::string_view key, const std::string& meaning) const {
+    const auto value = number(key);
+    if (!value) {
+      throw InputError(dotted(key), "(missing)", "required: " + meaning + ", a number > 0");
+    }
+    if (*value <= 0.0) throw InputError(dotted(key), text(key), "must be > 0 (" + meaning + ")");
+    return *value;
+  }
+
+  /// A string that must be one of `choices`.
+  std::string choice(std::string_view key, const std::vector<std::string>& choices,
+                     const std::optional<std::string>& fallback = std::nullopt) const {
+    auto value = string(key);
+    if (!value) {
+      if (fallback) return *fallback;
+      throw InputError(dotted(key), "(missing)", "required: one of " + join(choices));
+    }
+    if (std::find(choices.begin(), choices.end(), *value) == choices.end()) {
+      throw InputError(dotted(key), in_quotes(*value),
+                       suggestion(*value, choices) + "allowed: " + join(choices));
+    }
+    return *value;
+  }
+
+  /// Rejects any of `keys` that is present: they do not apply in this context.
+  void forbid(const std::vector<std::string>& keys, const std::string& reason) const {
+    for (const auto& key : keys) {
+      if (has(key)) throw InputError(dotted(key), text(key), reason);
+    }
+  }
+
+ private:
+  const toml::table* table_;
+  std::string name_;
+};
+
+/// The table `name` at the top level, or nullptr; a non-table under that name is an error.
+const toml::table* sub_table(const toml::table& root, const std::string& name) {
+  const toml::node* n = root.get(name);
+  if (n == nullptr) return nullptr;
+  if (const auto* table = n->as_table()) return table;
+  throw InputError(name, node_text(*n), "must be a table, written [" + name + "]");
+}
+
+void check_top_level(const toml::table& root) {
+  for (auto&& [key, value] : root) {
+    const std::string name(key.str());
+    if (std::find(kTables.begin(), kTables.end(), name) != kTables.end()) continue;
+    if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), name) != kTopLevelKeys.end()) {
+      continue;
+    }
+    std::vector<std::string> known = kTables;
+    known.insert(known.end(), kTopLevelKeys.begin(), kTopLevelKeys.end());
+    throw InputError(name, node_text(value),
+                     std::string("unknown ") + (value.is_table() ? "table" : "key") +
+                         " at the top level; " + suggestion(name, known) + "allowed tables: " +
+                         join(kTables) + "; allowed keys: " + join(kTopLevelKeys));
+  }
+}
+
+/// Calls a core factory; an InputError it raises is given the table's prefix if it lacks one.
+template <class Factory>
+auto with_prefix(const std::string& table, Factory&& factory) {
+  try {
+    return factory();
+  } catch (const InputError& error) {
+    if (error.key().rfind(table + ".", 0) == 0) throw;
+    throw InputError(table + "." + error.key(), error.value(), error.allowed());
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// [material]
+
+/// Poisson ratio in (-1, 0.5].
+double poisson(const Section& section, std::string_view key, std::optional<double> fallback) {
+  const auto value = section.number(key);
+  if (!value) {
+    if (fallback) return *fallback;
+    throw InputError(section.dotted(key), "(missing)", "required: a Poisson ratio in (-1, 0.5]");
+  }
+  if (!(*value > -1.0 && *value <= 0.5)) {
+    throw InputError(section.dotted(key), section.text(key),
+                     "a Poisson ratio must lie in (-1, 0.5]");
+  }
+  return *value;
+}
+
+/// indenter_E: a number > 0, inf (TOML float) or the strings "inf", "infinity", "rigid".
+/// Omitted means a rigid indenter.
+double indenter_modulus(const Section& section) {
+  const toml::node* n = section.node("indenter_E");
+  if (n == nullptr) return std::numeric_limits<double>::infinity();
+  const std::string allowed = "must be > 0, or inf / \"inf\" / \"rigid\" for a rigid indenter";
+  if (const auto* s = n->as_string()) {
+    const std::string word = lower(s->get());
+    if (word == "inf" || word == "infinity" || word == "rigid") {
+      return std::numeric_limits<double>::infinity();
+    }
+    throw InputError(section.dotted("indenter_E"), node_text(*n), allowed);
+  }
+  if (!n->is_number()) throw InputError(section.dotted("indenter_E"), node_text(*n), allowed);
+  const double value = *section.number("indenter_E", /*allow_infinity=*/true);
+  if (!(value > 0.0)) throw InputError(section.dotted("indenter_E"), node_text(*n), allowed);
+  return value;
+}
+
+Material read_material(const Section& section, Json& resolved) {
+  if (!section.present()) {
+    throw InputError("material", "(missing)",
+                     "required: a [material] table with contact_modulus, or with halfspace_E and "
+                     "halfspace_nu (and indenter_E, indenter_nu for an elastic indenter)");
+  }
+  section.check_keys(kMaterialKeys);
+  const bool young = std::any_of(kYoungKeys.begin(), kYoungKeys.end(),
+                                 [&](const std::string& key) { return section.has(key); });
+  if (section.has("contact_modulus")) {
+    section.forbid({"indenter_E", "indenter_nu", "halfspace_E"},
+                   "give either material.contact_modulus or the Young moduli and Poisson ratios "
+                   "(indenter_E, indenter_nu, halfspace_E, halfspace_nu), not both; "
+                   "contact_modulus is also given");
+    section.forbid({"halfspace_nu"},
+                   "with contact_modulus the half-space Poisson ratio (used for stresses) is "
+                   "material.halfspace_poisson; halfspace_nu goes with halfspace_E");
+    const double modulus = section.positive("contact_modulus", "the contact modulus E*");
+    const double nu = poisson(section, "halfspace_poisson", 0.3);
+    resolved = {{"contact_modulus", modulus}, {"halfspace_poisson", nu}};
+    return with_prefix("material", [&] { return Material::from_contact_modulus(modulus, nu); });
+  }
+  if (!young) {
+    throw InputError("material.contact_modulus", "(missing)",
+                     "required: contact_modulus, or halfspace_E and halfspace_nu (with indenter_E "
+                     "and indenter_nu for an elastic indenter)");
+  }
+  section.forbid({"halfspace_poisson"},
+                 "with the Young moduli the half-space Poisson ratio is material.halfspace_nu; "
+                 "halfspace_poisson goes only with contact_modulus");
+  const double indenter_E = indenter_modulus(section);
+  const bool rigid = std::isinf(indenter_E);
+  // A rigid indenter's Poisson ratio does not enter E*; it is checked if given, else 0.
+  const double indenter_nu =
+      poisson(section, "indenter_nu", rigid ? std::optional<double>(0.0) : std::nullopt);
+  const double halfspace_E = section.positive("halfspace_E", "Young's modulus of the half-space");
+  const double halfspace_nu = poisson(section, "halfspace_nu", std::nullopt);
+  Material material = with_prefix("material", [&] {
+    return Material::from_young(indenter_E, indenter_nu, halfspace_E, halfspace_nu);
+  });
+  resolved = {{"contact_modulus", material.contact_modulus},
+              {"halfspace_poisson", material.halfspace_poisson},
+              {"indenter_E", rigid ? Json("inf") : Json(indenter_E)},
+              {"indenter_nu", indenter_nu},
+              {"rigid_indenter", rigid},
+              {"halfspace_E", halfspace_E},
+              {"halfspace_nu", halfspace_nu}};
+  return material;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [lattice]
+
+Vec2 read_vector(const toml::array& vectors, std::size_t index) {
+  const toml::node& n = *vectors.get(index);
+  const std::string allowed =
+      "must be two vectors of two numbers, e.g. vectors = [[1.0, 0.0], [0.5, 0.866]]";
+  const auto* pair = n.as_array();
+  if (pair == nullptr || pair->size() != 2) {
+    throw InputError("lattice.vectors",
+                     node_text(*vectors.get(0)) + ", " + node_text(*vectors.get(1)),
+                     allowed + "; vector " + std::to_string(index + 1) + " is " + node_text(n));
+  }
+  Vec2 v{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const toml::node& component = *pair->get(k);
+    if (const auto* i = component.as_integer()) {
+      v[k] = static_cast<double>(i->get());
+    } else if (const auto* f = component.as_floating_point(); f && std::isfinite(f->get())) {
+      v[k] = f->get();
+    } else {
+      throw InputError("lattice.vectors", node_text(n),
+                       allowed + "; component " + node_text(component) + " is not a finite number");
+    }
+  }
+  return v;
+}
+
+Lattice read_lattice(const Section& section, Json& resolved) {
+  if (!section.present()) {
+    throw InputError("lattice", "(missing)",
+                     "required: a [lattice] table with kind and pitch (or kind = \"custom\" and "
+                     "vectors)");
+  }
+  section.check_keys(kLatticeKeys);
+  const std::string kind = section.choice("kind", kLatticeKinds);
+  std::optional<Lattice> lattice;
+  resolved = {{"kind", kind}};
+  if (kind == "custom") {
+    section.forbid({"pitch"},
+                   "a custom lattice is given by lattice.vectors alone; pitch is for "
+                   "\"hexagonal\" and \"square\"");
+    const toml::node* n = section.node("vectors");
+    if (n == nullptr) {
+      throw InputError("lattice.vectors", "(missing)",
+                       "required for kind = \"custom\": two primitive vectors, e.g. "
+                       "[[1.0, 0.0], [0.5, 0.866]]");
+    }
+    const auto* vectors = n->as_array();
+    if (vectors == nullptr || vectors->size() != 2) {
+      throw InputError("lattice.vectors", node_text(*n),
+                       "must be two vectors of two numbers, e.g. [[1.0, 0.0], [0.5, 0.866]]");
+    }
+    const Vec2 a = read_vector(*vectors, 0);
+    const Vec2 b = read_vector(*vectors, 1);
+    const double cross = a[0] * b[1] - a[1] * b[0];
+    const double scale = std::hypot(a[0], a[1]) * std::hypot(b[0], b[1]);
+    if (!(scale > 0.0) || std::abs(cross) <= 1e-9 * scale) {
+      throw InputError("lattice.vectors", node_text(*n),
+                       "the two vectors must be non-zero and not parallel");
+    }
+    lattice = with_prefix("lattice", [&] { return Lattice::custom(a, b); });
+  } else {
+    section.forbid({"vectors"}, "vectors are only for kind = \"custom\"; \"" + kind +
+                                    "\" is given by lattice.pitch");
+    const double pitch = section.positive("pitch", "the nearest-neighbour distance l");
+    lattice = with_prefix("lattice", [&] {
+      return kind == "hexagonal" ? Lattice::hexagonal(pitch) : Lattice::square(pitch);
+    });
+    resolved["pitch"] = pitch;
+  }
+  resolved["vectors"] = {{lattice->first()[0], lattice->first()[1]},
+                         {lattice->second()[0], lattice->second()[1]}};
+  resolved["nearest_distance"] = lattice->nearest_distance();
+  resolved["cell_area"] = lattice->cell_area();
+  resolved["density"] = lattice->density();
+  return *lattice;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [indenter]
+
+struct Profile {
+  std::vector<double> radius;
+  std::vector<double> height;
+};
+
+std::string trim(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos) return "";
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return std::string(text.substr(first, last - first + 1));
+}
+
+/// Cells of one CSV line; commas, semicolons, tabs or spaces separate them.
+std::vector<std::string> split_cells(const std::string& line) {
+  const bool delimited = line.find_first_of(",;") != std::string::npos;
+  std::vector<std::string> cells;
+  std::string cell;
+  for (const char c : line) {
+    const bool separator = delimited ? (c == ',' || c == ';') : (c == ' ' || c == '\t');
+    if (separator) {
+      if (delimited || !cell.empty()) cells.push_back(trim(cell));
+      cell.clear();
+    } else {
+      cell += c;
+    }
+  }
+  if (delimited || !trim(cell).empty()) cells.push_back(trim(cell));
+  return cells;
+}
+
+std::optional<double> parse_number(const std::string& cell) {
+  const char* begin = cell.data();
+  const char* end = cell.data() + cell.size();
+  if (begin != end && *begin == '+') ++begin;
+  double value = 0.0;
+  const auto [ptr, error] = std::from_chars(begin, end, value);
+  if (error != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+/// Reads a two-column profile r, f: an optional header line, then at least 4 numeric rows with
+/// radii strictly increasing from 0. Blank lines and lines starting with '#' are skipped.
+Profile read_profile(const fs::path& path, const std::string& given) {
+  const std::string key = "indenter.file";
+  std::ifstream in(path);
+  if (!in) throw InputError(key, in_quotes(given), "cannot open " + path.string());
+  Profile profile;
+  std::string line;
+  int line_number = 0;
+  bool first_content = true;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::string content = trim(line);
+    if (content.empty() || content[0] == '#') continue;
+    const std::vector<std::string> cells = split_cells(content);
+    std::vector<double> numbers;
+    std::optional<std::size_t> bad_cell;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (auto v = parse_number(cells[k])) {
+        numbers.push_back(*v);
+      } else if (!bad_cell) {
+        bad_cell = k;
+      }
+    }
+    const std::string where = "line " + std::to_string(line_number) + " of " + path.string();
+    if (bad_cell && first_content) {  // a header line such as "r,f"
+      first_content = false;
+      continue;
+    }
+    first_content = false;
+    if (bad_cell) {
+      throw InputError(key, in_quotes(given),
+                       where + ", column " + std::to_string(*bad_cell + 1) + ": '" +
+                           cells[*bad_cell] + "' is not a number");
+    }
+    if (numbers.size() != 2) {
+      throw InputError(
+          key, in_quotes(given),
+          where + ": expected two columns r, f, found " + std::to_string(numbers.size()));
+    }
+    const std::size_t row = profile.radius.size() + 1;
+    if (row == 1 && numbers[0] != 0.0) {
+      throw InputError(
+          key, in_quotes(given),
+          where + " (row 1): the radii must start at r = 0, found r = " + format_value(numbers[0]));
+    }
+    if (row > 1 && !(numbers[0] > profile.radius.back())) {
+      throw InputError(
+          key, in_quotes(given),
+          where + " (row " + std::to_string(row) +
+              "): the radii must increase strictly, found r = " + format_value(numbers[0]) +
+              " after " + format_value(profile.radius.back()));
+    }
+    profile.radius.push_back(numbers[0]);
+    profile.height.push_back(numbers[1]);
+  }
+  if (profile.radius.size() < 4) {
+    throw InputError(key, in_quotes(given),
+                     path.string() + " has " + std::to_string(profile.radius.size()) +
+                         " data rows; a profile needs at least 4 rows r, f");
+  }
+  return profile;
+}
+
+Indenter read_indenter(const Section& section, const std::string& base_dir, Json& resolved) {
+  if (!section.present()) {
+    throw InputError("indenter", "(missing)",
+                     "required: an [indenter] table with shape = one of " + join(kShapes));
+  }
+  section.check_keys(kIndenterKeys);
+  const std::string shape = section.choice("shape", kShapes);
+  std::vector<std::string> used;
+  if (shape == "sphere" || shape == "flat") used = {"radius"};
+  if (shape == "cone") used = {"slope"};
+  if (shape == "power") used = {"coefficient", "exponent"};
+  if (shape == "table") used = {"file"};
+  for (const auto& key : kIndenterKeys) {
+    if (key == "shape" || std::find(used.begin(), used.end(), key) != used.end()) continue;
+    section.forbid({key}, "not used by shape = \"" + shape + "\", which takes " + join(used));
+  }
+  resolved = {{"shape", shape}};
+  if (shape == "sphere") {
+    const double radius = section.positive("radius", "the radius of curvature R");
+    resolved["radius"] = radius;
+    return with_prefix("indenter", [&] { return Indenter::sphere(radius); });
+  }
+  if (shape == "flat") {
+    const double radius = section.positive("radius", "the punch radius");
+    resolved["radius"] = radius;
+    return with_prefix("indenter", [&] { return Indenter::flat(radius); });
+  }
+  if (shape == "cone") {
+    const double slope = section.positive("slope", "tan(alpha) of the cone's flank");
+    resolved["slope"] = slope;
+    return with_prefix("indenter", [&] { return Indenter::cone(slope); });
+  }
+  if (shape == "power") {
+    const double coefficient = section.positive("coefficient", "C in f = C r^k");
+    const auto exponent = section.number("exponent");
+    if (!exponent) {
+      throw InputError("indenter.exponent", "(missing)", "required: k >= 1 in f = C r^k");
+    }
+    if (*exponent < 1.0) {
+      throw InputError("indenter.exponent", section.text("exponent"),
+                       "must be >= 1 (k in f = C r^k)");
+    }
+    resolved["coefficient"] = coefficient;
+    resolved["exponent"] = *exponent;
+    return with_prefix("indenter", [&] { return Indenter::power(coefficient, *exponent); });
+  }
+  // shape == "table"
+  const auto file = section.string("file");
+  if (!file || file->empty()) {
+    throw InputError("indenter.file", file ? in_quotes(*file) : "(missing)",
+                     "required for shape = \"table\": a CSV file with columns r, f");
+  }
+  fs::path path(*file);
+  if (path.is_relative()) path = fs::path(base_dir) / path;
+  path = path.lexically_normal();
+  Profile profile = read_profile(path, *file);
+  resolved["file"] = *file;
+  resolved["path"] = path.string();
+  resolved["rows"] = profile.radius.size();
+  resolved["max_radius"] = profile.radius.back();
+  return with_prefix("indenter", [&] {
+    return Indenter::table(std::move(profile.radius), std::move(profile.height), path.string());
+  });
+}
+
+// ---------------------------------------------------------------------------------------------
+// [load] and load quantities
+
+bool is_sphere(const Problem& problem) { return problem.indenter.kind() == ShapeKind::sphere; }
+
+/// Checks that `quantity` names a load and suits the problem; errors carry `key` and `value`.
+void check_quantity(const Problem& problem, const std::string& quantity, const std::string& key,
+                    const std::string& value) {
+  if (std::find(kLoadKeys.begin(), kLoadKeys.end(), quantity) == kLoadKeys.end()) {
+    throw InputError(key, value,
+                     "unknown load quantity; " + suggestion(quantity, kLoadKeys) +
+                         "allowed: " + join(kLoadKeys));
+  }
+  if ((quantity == "P_prime" || quantity == "pbar_prime") && !is_sphere(problem)) {
+    throw InputError(key, value,
+                     quantity +
+                         " is one of the seed's groups for spheres (scaled with R); with "
+                         "indenter.shape = \"" +
+                         to_string(problem.indenter.kind()) +
+                         "\" give load_per_indenter, nominal_pressure or contact_radius");
+  }
+  if (quantity == "contact_radius" && !problem.indenter.smooth()) {
+    throw InputError(key, value,
+                     "the flat punch's contact radius is its own radius; give "
+                     "load_per_indenter or nominal_pressure");
+  }
+}
+
+/// The load of `quantity` = `value`, already checked.
+LoadSpec convert_load(const Problem& problem, const std::string& quantity, double value) {
+  const double modulus = problem.material.contact_modulus;
+  if (quantity == "load_per_indenter") return {LoadKind::load_per_indenter, value};
+  if (quantity == "nominal_pressure") return {LoadKind::nominal_pressure, value};
+  if (quantity == "contact_radius") return {LoadKind::contact_radius, value};
+  if (quantity == "P_prime") {  // P' = pi P / (2 E* R^2)
+    const double radius = problem.indenter.radius();
+    return {LoadKind::load_per_indenter,
+            2.0 * modulus * radius * radius * value / std::numbers::pi};
+  }
+  // pbar' = pi pbar / (2 E*)
+  return {LoadKind::nominal_pressure, 2.0 * modulus * value / std::numbers::pi};
+}
+
+void check_load_value(const std::string& key, const std::string& text, double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw InputError(key, text, "a load must be a finite number > 0");
+  }
+}
+
+std::optional<LoadSpec> read_load(const Section& section, const Problem& problem, Json& resolved) {
+  if (!section.present()) return std::nullopt;
+  section.check_keys(kLoadKeys);
+  std::optional<std::string> quantity;
+  for (const auto& key : kLoadKeys) {
+    if (!section.has(key)) continue;
+    if (quantity) {
+      throw InputError(section.dotted(key), section.text(key),
+                       "give only one load; load." + *quantity + " = " + section.text(*quantity) +
+                           " is also given");
+    }
+    quantity = key;
+  }
+  if (!quantity) {
+    throw InputError("load", "(empty)",
+                     "[load] must give one of " + join(kLoadKeys) + " (or leave out [load])");
+  }
+  const double value = *section.number(*quantity);
+  const std::string key = section.dotted(*quantity);
+  check_load_value(key, section.text(*quantity), value);
+  check_quantity(problem, *quantity, key, section.text(*quantity));
+  const LoadSpec spec = convert_load(problem, *quantity, value);
+  resolved = {
+      {"given", {{*quantity, value}}}, {"kind", to_string(spec.kind)}, {"value", spec.value}};
+  return spec;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [solver]
+
+LocalizationOptions read_solver(const Section& section, Json& resolved) {
+  section.check_keys(kSolverKeys);
+  LocalizationOptions options;
+  section.choice("method", {"localization"}, std::string("localization"));
+  if (auto rings = section.integer("rings")) {
+    if (*rings < 0 || *rings > 1000) {
+      throw InputError("solver.rings", section.text("rings"),
+                       "must be an integer in [0, 1000] (neighbour shells treated exactly)");
+    }
+    options.rings = static_cast<int>(*rings);
+  }
+  if (auto nodes = section.integer("radial_nodes")) {
+    if (*nodes != 0 && (*nodes < 2 || *nodes > 1000)) {
+      throw InputError("solver.radial_nodes", section.text("radial_nodes"),
+                       "must be 0 (automatic) or an integer in [2, 1000]");
+    }
+    options.radial_nodes = static_cast<int>(*nodes);
+  }
+  if (auto nodes = section.integer("angular_nodes")) {
+    if (*nodes != 0 && (*nodes < 4 || *nodes > 10000)) {
+      throw InputError("solver.angular_nodes", section.text("angular_nodes"),
+                       "must be 0 (automatic) or an integer in [4, 10000]");
+    }
+    options.angular_nodes = static_cast<int>(*nodes);
+  }
+  if (auto symmetry = section.boolean("use_symmetry")) options.use_symmetry = *symmetry;
+  if (auto tolerance = section.number("load_tolerance")) {
+    if (!(*tolerance > 0.0 && *tolerance < 1.0)) {
+      throw InputError("solver.load_tolerance", section.text("load_tolerance"),
+                       "must lie in (0, 1) (relative tolerance on the load)");
+    }
+    options.load_tolerance = *tolerance;
+  }
+  if (auto iterations = section.integer("max_iterations")) {
+    if (*iterations < 1 || *iterations > 10000) {
+      throw InputError("solver.max_iterations", section.text("max_iterations"),
+                       "must be an integer in [1, 10000]");
+    }
+    options.max_iterations = static_cast<int>(*iterations);
+  }
+  resolved = {{"method", "localization"},
+              {"rings", options.rings},
+              {"radial_nodes", options.radial_nodes},
+              {"angular_nodes", options.angular_nodes},
+              {"use_symmetry", options.use_symmetry},
+              {"load_tolerance", options.load_tolerance},
+              {"max_iterations", options.max_iterations}};
+  return options;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [sweep]
+
+std::optional<SweepSpec> read_sweep(const Section& section, const Problem& problem,
+                                    Json& resolved) {
+  if (!section.present()) return std::nullopt;
+  section.check_keys(kSweepKeys);
+  SweepSpec sweep;
+  const auto quantity = section.string("quantity");
+  if (!quantity) {
+    throw InputError("sweep.quantity", "(missing)", "required: one of " + join(kLoadKeys));
+  }
+  sweep.quantity = *quantity;
+  check_quantity(problem, sweep.quantity, "sweep.quantity", in_quotes(sweep.quantity));
+  resolved = {{"quantity", sweep.quantity}};
+
+  if (section.has("values")) {
+    for (const auto& key : {"from", "to", "points", "spacing"}) {
+      section.forbid({key},
+                     "give either sweep.values or sweep.from, to, points (and spacing), "
+                     "not both; values is also given");
+    }
+    const toml::node* n = section.node("values");
+    const auto* array = n->as_array();
+    if (array == nullptr || array->empty()) {
+      throw InputError("sweep.values", node_text(*n),
+                       "must be a non-empty array of numbers > 0, e.g. [0.01, 0.02, 0.05]");
+    }
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& item = *array->get(i);
+      std::optional<double> value;
+      if (const auto* integer = item.as_integer()) value = static_cast<double>(integer->get());
+      if (const auto* real = item.as_floating_point()) value = real->get();
+      if (!value || !(*value > 0.0) || !std::isfinite(*value)) {
+        throw InputError("sweep.values", node_text(*n),
+                         "every value must be a finite number > 0; value " + std::to_string(i + 1) +
+                             " is " + node_text(item));
+      }
+      sweep.values.push_back(*value);
+    }
+    resolved["values"] = sweep.values;
+    resolved["points"] = sweep.values.size();
+    return sweep;
+  }
+
+  const auto from = section.number("from");
+  const auto to = section.number("to");
+  if (!from || !to) {
+    throw InputError(section.dotted(from ? "to" : "from"), "(missing)",
+                     "required: sweep.from and sweep.to (with points), or sweep.values");
+  }
+  const auto points = section.integer("points");
+  if (!points) {
+    throw InputError("sweep.points", "(missing)", "required with from and to: an integer >= 2");
+  }
+  if (*points < 2 || *points > kMaxSweepPoints) {
+    throw InputError("sweep.points", section.text("points"),
+                     "must be an integer in [2, " + std::to_string(kMaxSweepPoints) + "]");
+  }
+  const std::string spacing = section.choice("spacing", {"linear", "log"}, std::string("linear"));
+  for (const auto& key : {"from", "to"}) {
+    const double value = *section.number(key);
+    if (!(value > 0.0)) {
+      throw InputError(
+          section.dotted(key), section.text(key),
+          spacing == "log" ? "log spacing needs bounds > 0 (loads are > 0)" : "a load must be > 0");
+    }
+  }
+  const auto n = static_cast<std::size_t>(*points);
+  sweep.values.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / static_cast<double>(n - 1);
+    sweep.values[i] = spacing == "log" ? std::exp(std::log(*from) + t * std::log(*to / *from))
+                                       : *from + t * (*to - *from);
+  }
+  sweep.values.front() = *from;  // exact end points, free of rounding
+  sweep.values.back() = *to;
+  resolved["from"] = *from;
+  resolved["to"] = *to;
+  resolved["points"] = n;
+  resolved["spacing"] = spacing;
+  resolved["values"] = sweep.values;
+  return sweep;
+}
+
+Case read_case_table(const toml::table& root, const std::string& base_dir, std::string source) {
+  check_top_level(root);
+  Json resolved = Json::object();
+  if (const toml::node* title = root.get("title")) {
+    if (!title->is_string()) {
+      throw InputError("title", node_text(*title), "must be a string in double quotes");
+    }
+    resolved["title"] = title->as_string()->get();
+  }
+  Json material_json;
+  Json lattice_json;
+  Json indenter_json;
+  Json load_json = nullptr;
+  Json solver_json;
+  Json sweep_json = nullptr;
+  Material material =
+      read_material(Section(sub_table(root, "material"), "material"), material_json);
+  Lattice lattice = read_lattice(Section(sub_table(root, "lattice"), "lattice"), lattice_json);
+  Indenter indenter =
+      read_indenter(Section(sub_table(root, "indenter"), "indenter"), base_dir, indenter_json);
+  Problem problem{material, lattice, indenter};
+  indenter_json["description"] = problem.indenter.describe();
+  auto load = read_load(Section(sub_table(root, "load"), "load"), problem, load_json);
+  LocalizationOptions options =
+      read_solver(Section(sub_table(root, "solver"), "solver"), solver_json);
+  auto sweep = read_sweep(Section(sub_table(root, "sweep"), "sweep"), problem, sweep_json);
+
+  resolved["material"] = material_json;
+  resolved["lattice"] = lattice_json;
+  resolved["indenter"] = indenter_json;
+  resolved["load"] = load_json;
+  resolved["solver"] = solver_json;
+  resolved["sweep"] = sweep_json;
+  resolved["source"] = source;
+  return Case{std::move(problem), load, options, std::move(sweep), std::move(resolved),
+              std::move(source)};
+}
+
+/// Parses TOML, turning a syntax error into an InputError keyed by the source name.
+toml::table parse_toml(const std::string& text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& error) {
+    const auto& where = error.source().begin;
+    throw InputError(source,
+                     "line " + std::to_string(where.line) + ", column " +
+                         std::to_string(where.column) + ": " + std::string(error.description()),
+                     "the file must be valid TOML (https://toml.io); keys are listed in "
+                     "docs/input.md");
+  }
+}
+
+}  // namespace
+
+LoadSpec load_from_key(const Problem& problem, const std::string& key, double value) {
+  const std::string dotted = "load." + key;
+  check_quantity(problem, key, dotted, format_value(value));
+  check_load_value(dotted, format_value(value), value);
+  return convert_load(problem, key, value);
+}
+
+Case read_case_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || fs::is_directory(path)) {
+    throw InputError(path, "(cannot read)", "the case file must exist and be a readable file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  fs::path folder = fs::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  return read_case_table(parse_toml(text.str(), path), folder.string(), path);
+}
+
+Case read_case_string(const std::string& text, const std::string& base_dir) {
+  const std::string source = "<string>";
+  return read_case_table(parse_toml(text, source), base_dir, source);
+}
+
+}  // namespace pericontact

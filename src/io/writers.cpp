@@ -1,0 +1,345 @@
+/// Output files of pericontact: summary.json, the pressure CSV files and the sweep curve.
+///
+/// Conventions (also in docs/input.md):
+///  - JSON: a number that is NaN or infinite (an unbounded pressure) is written as null.
+///  - CSV: numbers with %.10g; NaN as "nan", infinities as "inf" / "-inf"; a header line, no
+///    comment lines.
+///  - Relative differences compare the isolated indenter with the periodic array at the same
+///    load per indenter: (isolated - periodic) / periodic. Positive means the isolated model
+///    (Hertz for spheres) overestimates.
+#include "pericontact/writers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "pericontact/version.hpp"
+
+namespace pericontact {
+namespace {
+
+using Json = nlohmann::json;
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// A JSON number, or null where the value is not finite.
+Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+/// (isolated - periodic) / periodic; NaN where either is not finite or periodic is 0.
+double relative(double isolated, double periodic) {
+  if (!std::isfinite(isolated) || !std::isfinite(periodic) || periodic == 0.0) return kNaN;
+  return (isolated - periodic) / periodic;
+}
+
+bool is_sphere(const Problem& problem) {
+  return problem.indenter.kind() == ShapeKind::sphere && std::isfinite(problem.indenter.radius());
+}
+
+/// The seed's dimensionless groups (section 4): a' = a/R, l' = l/R, P' = pi P/(2 E* R^2),
+/// pbar' = pi pbar/(2 E*), p' = pi p/(2 E*). R only exists for the sphere (NaN otherwise).
+struct Groups {
+  double a_over_R = kNaN;
+  double l_over_R = kNaN;
+  double P_prime = kNaN;
+  double hertz_a_over_R = kNaN;
+  double a_over_l = kNaN;
+  double pbar_prime = kNaN;
+  double p_max_prime = kNaN;
+};
+
+Groups groups(const Problem& problem, const SingleLevelSolution& solution) {
+  Groups g;
+  const double modulus = problem.material.contact_modulus;
+  const double pitch = problem.lattice.nearest_distance();
+  g.a_over_l = solution.contact_radius / pitch;
+  g.pbar_prime = std::numbers::pi * solution.nominal_pressure / (2.0 * modulus);
+  g.p_max_prime = std::numbers::pi * solution.max_pressure / (2.0 * modulus);
+  if (is_sphere(problem)) {
+    const double radius = problem.indenter.radius();
+    g.a_over_R = solution.contact_radius / radius;
+    g.l_over_R = pitch / radius;
+    g.P_prime = std::numbers::pi * solution.load_per_indenter / (2.0 * modulus * radius * radius);
+    g.hertz_a_over_R = solution.isolated.contact_radius / radius;
+  }
+  return g;
+}
+
+struct Differences {
+  double contact_radius = kNaN;
+  double contact_area = kNaN;
+  double max_pressure = kNaN;
+  double mean_pressure = kNaN;
+};
+
+Differences differences(const SingleLevelSolution& solution) {
+  const double a = solution.contact_radius;
+  const double a_iso = solution.isolated.contact_radius;
+  return {relative(a_iso, a), relative(a_iso * a_iso, a * a),
+          relative(solution.isolated.max_pressure, solution.max_pressure),
+          relative(solution.isolated.mean_pressure, solution.mean_pressure)};
+}
+
+std::string csv_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", value);
+  return buffer;
+}
+
+std::string csv_line(const std::vector<double>& values) {
+  std::string line;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) line += ',';
+    line += csv_number(values[i]);
+  }
+  return line + '\n';
+}
+
+/// Angle of a vector in [0, 2 pi).
+double polar_angle(const Vec2& v) {
+  double angle = std::atan2(v[1], v[0]);
+  if (angle < 0.0) angle += 2.0 * std::numbers::pi;
+  return angle;
+}
+
+std::string random_suffix() {
+  static std::mt19937_64 engine{std::random_device{}()};
+  static const char* digits = "0123456789abcdef";
+  std::string suffix;
+  std::uint64_t bits = engine();
+  for (int i = 0; i < 8; ++i, bits >>= 4) suffix += digits[bits & 0xF];
+  return suffix;
+}
+
+}  // namespace
+
+Json summary_json(const Case& input, const SingleLevelSolution& solution) {
+  const Problem& problem = input.problem;
+  const Groups g = groups(problem, solution);
+  const Differences d = differences(solution);
+  const IsolatedReference& iso = solution.isolated;
+  const LocalizationReport& report = solution.report;
+
+  Json dimensionless = {{"a_over_l", number(g.a_over_l)},
+                        {"pbar_prime", number(g.pbar_prime)},
+                        {"p_max_prime", number(g.p_max_prime)}};
+  if (is_sphere(problem)) {
+    dimensionless["a_over_R"] = number(g.a_over_R);
+    dimensionless["l_over_R"] = number(g.l_over_R);
+    dimensionless["P_prime"] = number(g.P_prime);
+    dimensionless["hertz_a_over_R"] = number(g.hertz_a_over_R);
+  }
+
+  return {
+      {"version", version},
+      {"source", input.source},
+      {"contact_radius", number(solution.contact_radius)},
+      {"load_per_indenter", number(solution.load_per_indenter)},
+      {"nominal_pressure", number(solution.nominal_pressure)},
+      {"max_pressure", number(solution.max_pressure)},
+      {"centre_pressure", number(solution.centre_pressure)},
+      {"mean_pressure", number(solution.mean_pressure)},
+      {"max_pressure_location",
+       {{"r", number(solution.max_pressure_radius)},
+        {"theta", number(solution.max_pressure_angle)}}},
+      {"contact_area_fraction", number(solution.contact_area_fraction)},
+      {"touching_radius", number(0.5 * problem.lattice.nearest_distance())},
+      {"isolated_reference_name", iso.name},
+      {"hertz",
+       {{"name", iso.name},
+        {"contact_radius", number(iso.contact_radius)},
+        {"max_pressure", number(iso.max_pressure)},
+        {"mean_pressure", number(iso.mean_pressure)},
+        {"approach", number(iso.approach)}}},
+      {"relative_difference",
+       {{"convention",
+         "(isolated - periodic) / periodic at the same load per indenter; > 0 means the "
+         "isolated indenter (" +
+             iso.name + ") gives the larger value"},
+        {"contact_radius", number(d.contact_radius)},
+        {"contact_area", number(d.contact_area)},
+        {"max_pressure", number(d.max_pressure)},
+        {"mean_pressure", number(d.mean_pressure)}}},
+      {"solver",
+       {{"method", "localization"},
+        {"rings", report.rings},
+        {"radial_nodes", report.radial_nodes},
+        {"angular_nodes", report.angular_nodes},
+        {"unknowns", report.unknowns},
+        {"symmetry_order", report.symmetry_order},
+        {"neighbours", report.neighbours},
+        {"outer_radius", number(report.outer_radius)},
+        {"iterations", report.iterations},
+        {"solve_seconds", number(report.seconds)}}},
+      {"dimensionless", dimensionless},
+      {"input", input.resolved},
+  };
+}
+
+std::vector<std::string> curve_columns() {
+  return {"contact_radius",
+          "load_per_indenter",
+          "nominal_pressure",
+          "max_pressure",
+          "centre_pressure",
+          "mean_pressure",
+          "contact_area_fraction",
+          "hertz_contact_radius",
+          "hertz_max_pressure",
+          "hertz_mean_pressure",
+          "relative_difference_contact_radius",
+          "relative_difference_contact_area",
+          "relative_difference_max_pressure",
+          "a_over_l",
+          "pbar_prime",
+          "p_max_prime",
+          "a_over_R",
+          "P_prime",
+          "hertz_a_over_R",
+          "iterations"};
+}
+
+std::vector<double> curve_row(const Problem& problem, const SingleLevelSolution& solution) {
+  const Groups g = groups(problem, solution);
+  const Differences d = differences(solution);
+  return {solution.contact_radius,
+          solution.load_per_indenter,
+          solution.nominal_pressure,
+          solution.max_pressure,
+          solution.centre_pressure,
+          solution.mean_pressure,
+          solution.contact_area_fraction,
+          solution.isolated.contact_radius,
+          solution.isolated.max_pressure,
+          solution.isolated.mean_pressure,
+          d.contact_radius,
+          d.contact_area,
+          d.max_pressure,
+          g.a_over_l,
+          g.pbar_prime,
+          g.p_max_prime,
+          g.a_over_R,
+          g.P_prime,
+          g.hertz_a_over_R,
+          static_cast<double>(solution.report.iterations)};
+}
+
+std::string curve_csv(const std::vector<std::vector<double>>& rows) {
+  const std::vector<std::string> columns = curve_columns();
+  std::string out;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i > 0) out += ',';
+    out += columns[i];
+  }
+  out += '\n';
+  for (const auto& row : rows) out += csv_line(row);
+  return out;
+}
+
+void write_files_atomically(const std::string& dir,
+                            const std::vector<std::pair<std::string, std::string>>& files) {
+  const fs::path folder(dir);
+  std::error_code error;
+  const bool existed = fs::exists(folder, error);
+  fs::create_directories(folder, error);
+  if (error || !fs::is_directory(folder)) {
+    throw std::runtime_error("cannot create the output folder " + folder.string() +
+                             (error ? ": " + error.message() : ""));
+  }
+  std::vector<fs::path> temporaries;
+  const auto fail = [&](const fs::path& path, const std::string& why) {
+    std::error_code ignored;
+    for (const auto& temporary : temporaries) fs::remove(temporary, ignored);
+    if (!existed) fs::remove(folder, ignored);  // only removes it if still empty
+    throw std::runtime_error("cannot write " + path.string() + ": " + why);
+  };
+  // Write everything under temporary names first, then rename: a failure part-way leaves
+  // neither half-written files nor a mixture of old and new results.
+  for (const auto& [name, content] : files) {
+    const fs::path target = folder / name;
+    const fs::path temporary = folder / (name + ".tmp-" + random_suffix());
+    temporaries.push_back(temporary);
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) fail(target, "cannot open " + temporary.string());
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.close();
+    if (!out) fail(target, "write error");
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const fs::path target = folder / files[i].first;
+    fs::rename(temporaries[i], target, error);
+    if (error) {
+      std::vector<fs::path> remaining(temporaries.begin() + static_cast<std::ptrdiff_t>(i),
+                                      temporaries.end());
+      temporaries = std::move(remaining);
+      fail(target, error.message());
+    }
+  }
+}
+
+std::string pressure_grid_csv(const SingleLevelSolution& solution, int radii, int angles) {
+  radii = std::max(radii, 2);
+  angles = std::max(angles, 1);
+  const double a = solution.contact_radius;
+  std::string out = "r,theta,x,y,pressure\n";
+  for (int i = 0; i < radii; ++i) {
+    const double r = a * static_cast<double>(i) / static_cast<double>(radii - 1);
+    for (int j = 0; j < angles; ++j) {
+      const double theta = 2.0 * std::numbers::pi * static_cast<double>(j) / angles;
+      out += csv_line(
+          {r, theta, r * std::cos(theta), r * std::sin(theta), solution.pressure(r, theta)});
+    }
+  }
+  return out;
+}
+
+std::string pressure_profile_csv(const Problem& problem, const SingleLevelSolution& solution,
+                                 int points) {
+  points = std::max(points, 2);
+  // Direction of a nearest neighbour, and halfway to the next one: the gap between spots.
+  const std::vector<Shell> shells = problem.lattice.shells(1);
+  double neighbour = 0.0;
+  double gap = 0.0;
+  if (!shells.empty() && !shells[0].points.empty()) {
+    neighbour = polar_angle(shells[0].points[0]);
+    std::vector<double> angles;
+    for (const auto& p : shells[0].points) angles.push_back(polar_angle(p));
+    std::sort(angles.begin(), angles.end());
+    double next = neighbour + 2.0 * std::numbers::pi;  // wraps round if it is the largest
+    for (const double angle : angles) {
+      if (angle > neighbour + 1e-12) {
+        next = angle;
+        break;
+      }
+    }
+    gap = 0.5 * (neighbour + next);
+  }
+  const double a = solution.contact_radius;
+  const double a_iso = solution.isolated.contact_radius;
+  const double extent = std::isfinite(a_iso) ? std::max(a, a_iso) : a;
+  // isolated_pressure is per unit E* for smooth shapes, per unit load for the flat punch.
+  const double scale =
+      problem.indenter.smooth() ? problem.material.contact_modulus : solution.load_per_indenter;
+  std::string out = "r,r_over_a,pressure_neighbour,pressure_gap,pressure_isolated\n";
+  for (int k = 0; k < points; ++k) {
+    const double r = extent * static_cast<double>(k) / static_cast<double>(points - 1);
+    const double isolated =
+        std::isfinite(a_iso) ? scale * problem.indenter.isolated_pressure(r, a_iso) : kNaN;
+    out +=
+        csv_line({r, r / a, solution.pressure(r, neighbour), solution.pressure(r, gap), isolated});
+  }
+  return out;
+}
+
+}  // namespace pericontact

@@ -1,0 +1,622 @@
+// The localization method, eq. (2.1) of the seed, discretised by the Nyström method.
+//
+// Unknown: the pressure p(r, theta) on the central spot r <= a. Nodes: r = a sin(t) with t at
+// Gauss–Legendre points of [0, pi/2] (so that the square-root edge behaviour of p, and the
+// inverse square root of the flat punch, become smooth integrands), theta on an equispaced
+// (trapezoid) grid. The equation at every node reads
+//   p(x) - sum_l w_l K(x, x_l) p_l - N Q(r, A_n) sum_l w_l p_l = E* G(r)            (smooth)
+//   p(x) - sum_l w_l K_f(x, x_l) p_l - C / sqrt(a^2 - r^2)     = N P Q(r, A_n)      (flat)
+// with, for the neighbour spot j at x_j and the source point y = x_j + x_l (eq. (1.6)),
+//   K   =  sqrt(|y|^2 - a^2) / (pi^2 sqrt(a^2 - r^2)) [ 1/|x_a - y|^2 - 1/|x - y|^2 ],
+//   K_f = -sqrt(|y|^2 - a^2) / (pi^2 sqrt(a^2 - r^2)) [ 1/|x - y|^2   - 1/|y|^2 ],
+// x_a = a (cos theta, sin theta) the edge point at the receiver's angle. The lattice's point
+// group maps the node set onto itself, and so the solution is constant on node orbits: one
+// unknown per orbit.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "pericontact/error.hpp"
+#include "pericontact/localization.hpp"
+#include "pericontact/quadrature.hpp"
+
+namespace pericontact {
+
+namespace {
+constexpr double pi = std::numbers::pi;
+const double nan = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+struct SpotPressure::State {
+  double a = 0.0;
+  bool smooth = true;
+  double modulus = 1.0;
+  Indenter indenter_copy = Indenter::sphere(1.0);
+  std::vector<Vec2> neighbours;
+  double outer_radius = 0.0;  // A_n
+  double density = 0.0;       // N
+  double load = 0.0;          // P
+  double flat_coefficient = 0.0;
+  std::vector<double> r, theta, w, p;
+  std::vector<double> source_x, source_y,
+      source_L;  // y = x_j + x_l and sqrt(|y|^2 - a^2), per (l, j)
+
+  // Q(r, A) = (2/pi) arctan( sqrt(a^2 - r^2) / sqrt(A^2 - a^2) ), eq. (2.1)
+  double nominal_shape(double radius) const {
+    return 2.0 / pi *
+           std::atan(std::sqrt(a * a - radius * radius) /
+                     std::sqrt(outer_radius * outer_radius - a * a));
+  }
+
+  // sum_j K(x, x_l) for a receiver at (radius, angle) and every source node l, into `out`.
+  // The pairs (l, j) are stored contiguously so that the loop vectorises; the bracket of K is
+  // formed as one quotient, 1/d_a^2 - 1/d^2 = (d^2 - d_a^2) / (d_a^2 d^2).
+  void kernel_row(double radius, double angle, std::vector<double>& out,
+                  std::vector<double>& scratch) const {
+    const double c = std::cos(angle);
+    const double s = std::sin(angle);
+    const double x = radius * c, y = radius * s;
+    const double xa = a * c, ya = a * s;
+    const double scale = 1.0 / (pi * pi * std::sqrt(a * a - radius * radius));
+    const std::size_t m = neighbours.size();
+    const std::size_t n = r.size();
+    const std::size_t pairs = n * m;
+    scratch.resize(pairs);
+    const double* sx = source_x.data();
+    const double* sy = source_y.data();
+    const double* sL = source_L.data();
+    double* v = scratch.data();
+    if (smooth) {
+      for (std::size_t q = 0; q < pairs; ++q) {
+        const double dxa = xa - sx[q], dya = ya - sy[q];
+        const double dx = x - sx[q], dy = y - sy[q];
+        const double da2 = dxa * dxa + dya * dya;
+        const double d2 = dx * dx + dy * dy;
+        v[q] = sL[q] * (d2 - da2) / (da2 * d2);
+      }
+    } else {
+      for (std::size_t q = 0; q < pairs; ++q) {
+        const double dx = x - sx[q], dy = y - sy[q];
+        const double d2 = dx * dx + dy * dy;
+        const double y2 = sx[q] * sx[q] + sy[q] * sy[q];
+        v[q] = sL[q] * (d2 - y2) / (d2 * y2);
+      }
+    }
+    out.resize(n);
+    for (std::size_t l = 0; l < n; ++l) {
+      double sum = 0.0;
+      for (std::size_t j = 0; j < m; ++j) sum += v[l * m + j];
+      out[l] = scale * sum;
+    }
+  }
+
+  // Nyström interpolant: the discretised equation evaluated at any point of the spot.
+  double evaluate(double radius, double angle) const {
+    if (radius >= a) return 0.0;
+    std::vector<double> k, scratch;
+    kernel_row(radius, angle, k, scratch);
+    double value = 0.0;
+    for (std::size_t l = 0; l < r.size(); ++l) value += w[l] * k[l] * p[l];
+    const double pbar = density * load;
+    if (smooth)
+      return value + modulus * indenter_copy.isolated_pressure(radius, a) +
+             pbar * nominal_shape(radius);
+    return value + flat_coefficient / std::sqrt(a * a - radius * radius) +
+           pbar * nominal_shape(radius);
+  }
+};
+
+double SpotPressure::operator()(double r, double theta) const { return state_->evaluate(r, theta); }
+double SpotPressure::contact_radius() const { return state_->a; }
+const std::vector<double>& SpotPressure::node_radius() const { return state_->r; }
+const std::vector<double>& SpotPressure::node_angle() const { return state_->theta; }
+const std::vector<double>& SpotPressure::node_pressure() const { return state_->p; }
+
+namespace {
+
+struct Resolution {
+  int radial = 0;
+  int angular = 0;
+  double clustering = 0.0;  // c in [0, 1): angular node clustering toward the neighbours
+};
+
+// Default node counts from the gap between neighbouring spots, g = 1 - 2a/d. The kernel of a
+// neighbour is peaked toward it over an angle of order sqrt(g), so the angular node count grows
+// as 1/sqrt(g) and, for dense arrays, the nodes are clustered toward the neighbours. The rule
+// keeps the relative error of a below about 1e-6 (docs/validation.md, self-convergence).
+Resolution default_resolution(double a_over_d) {
+  const double gap = std::max(1.0 - 2.0 * a_over_d, 1e-4);
+  Resolution res;
+  res.radial = gap > 0.05 ? 8 : 12;
+  res.angular = std::max(24, 12 * static_cast<int>(std::ceil(14.0 / std::sqrt(gap) / 12.0)));
+  if (gap > 0.4) res.angular = 24;
+  res.clustering = gap < 0.15 ? 0.7 : 0.0;
+  return res;
+}
+
+// Discretisation of one spot for a fixed contact radius.
+class SpotSystem {
+ public:
+  SpotSystem(const Problem& problem, const LocalizationOptions& options, Resolution res)
+      : problem_(problem), options_(options), res_(res) {
+    const auto shells = problem.lattice.shells(options.rings);
+    int count = 0;
+    for (const auto& shell : shells) {
+      count += static_cast<int>(shell.points.size());
+      for (const auto& point : shell.points) neighbours_.push_back(point);
+    }
+    // A_n^2 = (sum m_i + 1) / (pi N): the circle holding the central spot and its neighbours.
+    outer_radius_ = std::sqrt((count + 1.0) / (pi * problem.lattice.density()));
+
+    // Angular nodes: a multiple of the rotation order, starting on a reflection axis if any.
+    const auto group = problem.lattice.point_group();
+    const int order = problem.lattice.rotation_order();
+    int nt = std::max(res.angular, 4);
+    if (options.use_symmetry) nt = (nt + order - 1) / order * order;
+    res_.angular = nt;
+    double theta0 = 0.0;
+    for (const auto& g : group)
+      if (g.sign < 0) {
+        theta0 = 0.5 * g.shift;
+        break;
+      }
+    // theta(phi) = phi - (c/s) sin(s (phi - theta_n)) clusters the nodes toward the s nearest
+    // neighbours at theta_n + 2 pi k / s (density 1/(1-c) there). It commutes with the point
+    // group, so the node set keeps the lattice's symmetry.
+    const auto nearest = problem.lattice.shells(1).front().points;
+    const double theta_n = std::atan2(nearest.front()[1], nearest.front()[0]);
+    const int s = static_cast<int>(nearest.size());
+    const double c = res.clustering;
+    std::vector<double> phi(nt);
+    theta_.resize(nt);
+    theta_weight_.resize(nt);
+    for (int m = 0; m < nt; ++m) {
+      phi[m] = theta0 + 2.0 * pi * m / nt;
+      theta_[m] = phi[m] - c / s * std::sin(s * (phi[m] - theta_n));
+      theta_weight_[m] = 2.0 * pi / nt * (1.0 - c * std::cos(s * (phi[m] - theta_n)));
+    }
+
+    // Orbit of each angular node under the point group (acting on phi, as on theta).
+    orbit_of_angle_.assign(nt, -1);
+    std::vector<int> representative;
+    for (int m = 0; m < nt; ++m) {
+      if (orbit_of_angle_[m] >= 0) continue;
+      const int id = static_cast<int>(representative.size());
+      representative.push_back(m);
+      orbit_of_angle_[m] = id;
+      if (!options.use_symmetry) continue;
+      for (const auto& g : group) {
+        const double image = g.sign * phi[m] + g.shift;
+        const double index = (image - theta0) * nt / (2.0 * pi);
+        int k = static_cast<int>(std::lround(index));
+        if (std::abs(index - k) > 1e-6) continue;  // not a node (cannot happen for a valid group)
+        k = ((k % nt) + nt) % nt;
+        orbit_of_angle_[k] = id;
+      }
+    }
+    representative_angle_ = representative;
+    symmetry_order_ = options.use_symmetry ? static_cast<int>(group.size()) : 1;
+
+    const GaussLegendre radial(res.radial, 0.0, 0.5 * pi);
+    t_ = radial.nodes;
+    t_weight_ = radial.weights;
+  }
+
+  int unknowns() const {
+    return res_.radial * static_cast<int>(representative_angle_.size()) + (smooth() ? 0 : 1);
+  }
+  bool smooth() const { return problem_.indenter.smooth(); }
+  const Problem& problem() const { return problem_; }
+  const LocalizationOptions& options() const { return options_; }
+  const Resolution& resolution() const { return res_; }
+  int symmetry_order() const { return symmetry_order_; }
+  int neighbour_count() const { return static_cast<int>(neighbours_.size()); }
+  double outer_radius() const { return outer_radius_; }
+
+  // Solves at contact radius a. For the flat punch `load` is the prescribed P (the system is
+  // linear in it); for smooth indenters the load follows from the solution.
+  std::shared_ptr<SpotPressure::State> solve(double a, double load) const {
+    auto state = std::make_shared<SpotPressure::State>();
+    state->a = a;
+    state->smooth = smooth();
+    state->modulus = problem_.material.contact_modulus;
+    state->indenter_copy = problem_.indenter;
+    state->neighbours = neighbours_;
+    state->outer_radius = outer_radius_;
+    state->density = problem_.lattice.density();
+
+    const int nr = res_.radial;
+    const int nt = res_.angular;
+    const int norbit = static_cast<int>(representative_angle_.size());
+    const int n = nr * nt;
+    state->r.resize(n);
+    state->theta.resize(n);
+    state->w.resize(n);
+    for (int i = 0; i < nr; ++i) {
+      // int_0^a g r dr = int_0^{pi/2} g(a sin t) a^2 sin t cos t dt
+      const double radius = a * std::sin(t_[i]);
+      const double weight = t_weight_[i] * a * a * std::sin(t_[i]) * std::cos(t_[i]);
+      for (int m = 0; m < nt; ++m) {
+        state->r[i * nt + m] = radius;
+        state->theta[i * nt + m] = theta_[m];
+        state->w[i * nt + m] = weight * theta_weight_[m];
+      }
+    }
+    const std::size_t mj = neighbours_.size();
+    state->source_x.resize(n * mj);
+    state->source_y.resize(n * mj);
+    state->source_L.resize(n * mj);
+    for (int l = 0; l < n; ++l) {
+      const double x = state->r[l] * std::cos(state->theta[l]);
+      const double y = state->r[l] * std::sin(state->theta[l]);
+      for (std::size_t j = 0; j < mj; ++j) {
+        const double sx = neighbours_[j][0] + x;
+        const double sy = neighbours_[j][1] + y;
+        state->source_x[l * mj + j] = sx;
+        state->source_y[l * mj + j] = sy;
+        state->source_L[l * mj + j] = std::sqrt(std::max(sx * sx + sy * sy - a * a, 0.0));
+      }
+    }
+
+    // Reduced system: row = (radial i, orbit representative), column = (radial i', orbit o).
+    const int size = unknowns();
+    const int flat_column = nr * norbit;
+    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(size, size);
+    Eigen::VectorXd b(size);
+    std::vector<double> k, scratch;
+    std::vector<int> column_of(n);
+    for (int l = 0; l < n; ++l) column_of[l] = (l / nt) * norbit + orbit_of_angle_[l % nt];
+    const double density = state->density;
+    for (int i = 0; i < nr; ++i) {
+      const double radius = state->r[i * nt];
+      const double q = state->nominal_shape(radius);
+      for (int o = 0; o < norbit; ++o) {
+        const int row = i * norbit + o;
+        state->kernel_row(radius, theta_[representative_angle_[o]], k, scratch);
+        const double nominal = smooth() ? density * q : 0.0;
+        for (int l = 0; l < n; ++l) A(row, column_of[l]) -= state->w[l] * (k[l] + nominal);
+        if (smooth()) {
+          b(row) = state->modulus * problem_.indenter.isolated_pressure(radius, a);
+        } else {
+          A(row, flat_column) = -1.0 / std::sqrt(a * a - radius * radius);
+          b(row) = density * load * q;
+        }
+      }
+    }
+    if (!smooth()) {  // equilibrium row: sum_l w_l p_l = P
+      A.row(flat_column).setZero();
+      for (int l = 0; l < n; ++l)
+        A(flat_column, (l / nt) * norbit + orbit_of_angle_[l % nt]) += state->w[l];
+      b(flat_column) = load;
+    }
+    const Eigen::VectorXd solution = A.partialPivLu().solve(b);
+    state->p.resize(n);
+    double total = 0.0;
+    for (int l = 0; l < n; ++l) {
+      state->p[l] = solution((l / nt) * norbit + orbit_of_angle_[l % nt]);
+      total += state->w[l] * state->p[l];
+    }
+    state->load = smooth() ? total : load;
+    state->flat_coefficient = smooth() ? 0.0 : solution(flat_column);
+    return state;
+  }
+
+ private:
+  const Problem& problem_;
+  LocalizationOptions options_;
+  Resolution res_;
+  std::vector<Vec2> neighbours_;
+  double outer_radius_ = 0.0;
+  std::vector<double> theta_, theta_weight_;
+  std::vector<int> orbit_of_angle_;
+  std::vector<int> representative_angle_;
+  int symmetry_order_ = 1;
+  std::vector<double> t_, t_weight_;
+};
+
+Resolution choose_resolution(const LocalizationOptions& options, double a_over_d) {
+  Resolution res = default_resolution(a_over_d);
+  if (options.radial_nodes > 0) res.radial = options.radial_nodes;
+  if (options.angular_nodes > 0) res.angular = options.angular_nodes;
+  if (options.angular_clustering >= 0.0) res.clustering = options.angular_clustering;
+  return res;
+}
+
+}  // namespace
+
+LocalizationSolver::LocalizationSolver(Problem problem, LocalizationOptions options)
+    : problem_(std::move(problem)), options_(options) {
+  if (options_.rings < 0)
+    throw InputError("solver.rings", std::to_string(options_.rings), "must be >= 0");
+  if (options_.radial_nodes < 0 || options_.radial_nodes == 1)
+    throw InputError("solver.radial_nodes", std::to_string(options_.radial_nodes),
+                     "must be 0 (automatic) or >= 2");
+  if (options_.angular_nodes < 0 || (options_.angular_nodes > 0 && options_.angular_nodes < 4))
+    throw InputError("solver.angular_nodes", std::to_string(options_.angular_nodes),
+                     "must be 0 (automatic) or >= 4");
+}
+
+double LocalizationSolver::touching_radius() const {
+  return 0.5 * problem_.lattice.nearest_distance();
+}
+
+IsolatedReference isolated_reference(const Problem& problem, double load) {
+  const Indenter& indenter = problem.indenter;
+  const double E = problem.material.contact_modulus;
+  IsolatedReference ref;
+  switch (indenter.kind()) {
+    case ShapeKind::sphere:
+      ref.name = "Hertz";
+      break;
+    case ShapeKind::cone:
+      ref.name = "Sneddon";
+      break;
+    case ShapeKind::flat:
+      ref.name = "Boussinesq";
+      break;
+    default:
+      ref.name = "axisymmetric";
+      break;
+  }
+  const double a = indenter.isolated_contact_radius(load / E);
+  ref.contact_radius = a;
+  ref.mean_pressure = load / (pi * a * a);
+  if (indenter.kind() == ShapeKind::flat) {
+    ref.max_pressure = nan;
+    ref.approach = load / (2.0 * E * a);  // Boussinesq: P = 2 E* a delta
+  } else {
+    ref.approach = indenter.isolated_approach(a);
+    ref.max_pressure = indenter.bounded_pressure() ? E * indenter.isolated_pressure(0.0, a) : nan;
+  }
+  return ref;
+}
+
+namespace {
+
+// Ratio of the gap to the spot diameter below which the localization method refuses a load:
+// a / d <= (1 - minimum_gap) / 2.
+constexpr double minimum_gap = 1e-3;
+
+// The pure nominal-pressure model (n = 0) in closed form: p = E* G + N P Q(r, A_0) integrates to
+// P = E* P_iso(a) + N P I(a), with I(a) = int Q dA = 2 A^2 arctan(a/b) - 2 a b, b^2 = A^2 - a^2.
+double nominal_model_load(const Problem& problem, double a) {
+  const double density = problem.lattice.density();
+  const double A2 = 1.0 / (pi * density);
+  const double b = std::sqrt(std::max(A2 - a * a, 0.0));
+  const double integral = 2.0 * A2 * std::atan2(a, b) - 2.0 * a * b;
+  return problem.material.contact_modulus * problem.indenter.isolated_load(a) /
+         (1.0 - density * integral);
+}
+
+// Contact radius of the nominal-pressure model under the load P, by bisection in ln a; used to
+// start the search of the full model. At most `upper`.
+double nominal_model_radius(const Problem& problem, double load, double upper) {
+  double lo = 1e-9 * upper, hi = upper;
+  if (nominal_model_load(problem, hi) <= load) return hi;
+  for (int i = 0; i < 80 && hi - lo > 1e-13 * hi; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (nominal_model_load(problem, mid) < load ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
+}
+
+// Root of ln P(a) = ln P* on (0, a_limit] for a smooth indenter: secant iteration in
+// (ln a, ln P), safeguarded by a bracket [lo, hi] with h(lo) < 0 <= h(hi).
+std::shared_ptr<SpotPressure::State> find_radius(const SpotSystem& system, double target,
+                                                 double guess, double a_limit, int& iterations,
+                                                 const LoadSpec& load, double a_touch) {
+  const Problem& problem = system.problem();
+  const Indenter& indenter = problem.indenter;
+  const double tolerance = system.options().load_tolerance;
+  const std::string key = "load." + to_string(load.kind);
+  auto residual = [&](double a, std::shared_ptr<SpotPressure::State>& s) {
+    s = system.solve(a, 0.0);
+    ++iterations;
+    return std::log(s->load / target);
+  };
+  double lo = 0.0, hi = a_limit;
+  bool bracketed = false;
+  auto update_bracket = [&](double a, double h) {
+    if (h < 0.0 && a > lo) lo = a;
+    if (h >= 0.0 && a <= hi) hi = a, bracketed = true;
+  };
+  double a0 = std::min(guess, 0.98 * a_limit);
+  std::shared_ptr<SpotPressure::State> s0, s1;
+  double h0 = residual(a0, s0);
+  update_bracket(a0, h0);
+  if (std::abs(h0) <= tolerance) return s0;
+  // Second point: P(a) = rho P_0(a), P_0 the nominal-pressure model, with rho frozen at a0.
+  const double rho = s0->load / nominal_model_load(problem, a0);
+  double a1 = nominal_model_radius(problem, target / rho, 0.999 * a_limit);
+  if (std::abs(a1 - a0) < 1e-14 * a0) a1 = a0 * (1.0 + 1e-9);
+  double h1 = residual(a1, s1);
+  update_bracket(a1, h1);
+  while (std::abs(h1) > tolerance) {
+    if (iterations >= system.options().max_iterations)
+      throw std::runtime_error("localization: the contact radius did not converge in " +
+                               std::to_string(iterations) + " linear solves");
+    double a2 = std::exp(std::log(a1) - h1 * (std::log(a1) - std::log(a0)) / (h1 - h0));
+    if (!std::isfinite(a2) || a2 <= lo || a2 >= hi) {
+      if (!bracketed) {
+        // Nothing above the target yet: try the limit. If even that carries too little, the
+        // spots would have to touch (or the table would have to be longer).
+        // Checked at the resolution the limit itself needs.
+        const SpotSystem limit_system(
+            problem, system.options(),
+            choose_resolution(system.options(), a_limit / problem.lattice.nearest_distance()));
+        const auto s_limit = limit_system.solve(a_limit, 0.0);
+        ++iterations;
+        const double h_limit = std::log(s_limit->load / target);
+        if (h_limit < 0.0) {
+          if (a_limit < a_touch * (1.0 - minimum_gap))
+            throw ModelLimitError("the load " + key + " = " + format_value(load.value) +
+                                  " needs a contact radius beyond the tabulated profile's last "
+                                  "radius, " +
+                                  format_value(indenter.max_radius()));
+          throw ModelLimitError(
+              "the load " + key + " = " + format_value(load.value) +
+              " is too high for the localization method: the contact spots would touch (a "
+              "reaching half the nearest-neighbour distance, " +
+              format_value(a_touch) +
+              "), where the circular-spot model does not hold. The largest load it carries is "
+              "about load_per_indenter = " +
+              format_value(s_limit->load) + " (nominal_pressure = " +
+              format_value(s_limit->load * problem.lattice.density()) + ")");
+        }
+        update_bracket(a_limit, h_limit);
+      }
+      a2 = lo > 0.0 ? std::sqrt(lo * hi) : 0.5 * hi;
+    }
+    a0 = a1, h0 = h1, s0 = s1;
+    a1 = a2;
+    h1 = residual(a1, s1);
+    update_bracket(a1, h1);
+    if (std::abs(a1 - a0) < 1e-15 * a1) break;
+  }
+  return s1;
+}
+
+}  // namespace
+
+SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radius_guess) const {
+  const auto start = std::chrono::steady_clock::now();
+  const Indenter& indenter = problem_.indenter;
+  const double density = problem_.lattice.density();
+  const double d = problem_.lattice.nearest_distance();
+  const double a_touch = 0.5 * d;
+  const std::string key = "load." + to_string(load.kind);
+  if (!(load.value > 0.0) || std::isinf(load.value))
+    throw InputError(key, format_value(load.value), "must be finite and > 0");
+
+  std::shared_ptr<SpotPressure::State> state;
+  int iterations = 0;
+  std::unique_ptr<SpotSystem> system;
+
+  if (!indenter.smooth()) {
+    if (load.kind == LoadKind::contact_radius)
+      throw InputError(key, format_value(load.value),
+                       "not allowed for the flat punch: its contact radius is indenter.radius; "
+                       "give load_per_indenter or nominal_pressure");
+    const double a = indenter.radius();
+    if (a >= a_touch)
+      throw InputError("indenter.radius", format_value(a),
+                       "the flat punches would touch: must be < half the nearest-neighbour "
+                       "distance, " +
+                           format_value(a_touch));
+    const double P = load.kind == LoadKind::load_per_indenter ? load.value : load.value / density;
+    system = std::make_unique<SpotSystem>(problem_, options_, choose_resolution(options_, a / d));
+    state = system->solve(a, P);
+    iterations = 1;
+  } else if (load.kind == LoadKind::contact_radius) {
+    const double a = load.value;
+    if (a > a_touch * (1.0 - minimum_gap))
+      throw ModelLimitError(key + " = " + format_value(a) +
+                            " is too large for the localization "
+                            "method: it allows at most " +
+                            format_value(a_touch * (1.0 - minimum_gap)) +
+                            ", just under half the nearest-neighbour distance; larger spots would "
+                            "touch and the circular-spot model does not hold");
+    if (a > indenter.max_radius())
+      throw InputError(
+          key, format_value(a),
+          "exceeds the tabulated profile's last radius " + format_value(indenter.max_radius()));
+    system = std::make_unique<SpotSystem>(problem_, options_, choose_resolution(options_, a / d));
+    state = system->solve(a, 0.0);
+    iterations = 1;
+  } else {
+    const double target =
+        load.kind == LoadKind::load_per_indenter ? load.value : load.value / density;
+    const double a_limit = std::min(a_touch * (1.0 - minimum_gap), indenter.max_radius());
+    // The search starts from the nominal-pressure model's radius. The resolution follows the
+    // contact radius: search with the resolution of the current estimate, and search again
+    // (warm) if the converged radius asks for another one.
+    double a = radius_guess > 0.0 ? radius_guess : nominal_model_radius(problem_, target, a_limit);
+    for (int pass = 0; pass < 4; ++pass) {
+      // The first pass runs at a moderate resolution; the final one at that of the result.
+      const Resolution res = choose_resolution(options_, pass == 0 ? std::min(a / d, 0.45) : a / d);
+      if (system && res.radial == system->resolution().radial &&
+          res.angular == system->resolution().angular && state)
+        break;
+      system = std::make_unique<SpotSystem>(problem_, options_, res);
+      state = find_radius(*system, target, a, a_limit, iterations, load, a_touch);
+      a = state->a;
+    }
+  }
+
+  SingleLevelSolution out;
+  const double a = state->a;
+  out.contact_radius = a;
+  out.load_per_indenter = state->load;
+  out.nominal_pressure = state->load * density;
+  out.mean_pressure = state->load / (pi * a * a);
+  out.contact_area_fraction = density * pi * a * a;
+  out.pressure = SpotPressure(state);
+
+  // Peak pressure: the best of the centre and all nodes, refined by golden-section search in r
+  // along the best node's angle.
+  if (indenter.bounded_pressure()) {
+    double best_r = 0.0, best_theta = 0.0, best = state->evaluate(0.0, 0.0);
+    for (std::size_t l = 0; l < state->r.size(); ++l)
+      if (state->p[l] > best)
+        best = state->p[l], best_r = state->r[l], best_theta = state->theta[l];
+    if (best_r > 0.0) {
+      const double step = a / system->resolution().radial;
+      double lo = std::max(0.0, best_r - step), hi = std::min(a, best_r + step);
+      const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+      double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+      double f1 = state->evaluate(x1, best_theta), f2 = state->evaluate(x2, best_theta);
+      for (int it = 0; it < 30; ++it) {
+        if (f1 > f2) {
+          hi = x2, x2 = x1, f2 = f1;
+          x1 = hi - golden * (hi - lo), f1 = state->evaluate(x1, best_theta);
+        } else {
+          lo = x1, x1 = x2, f1 = f2;
+          x2 = lo + golden * (hi - lo), f2 = state->evaluate(x2, best_theta);
+        }
+      }
+      const double r_opt = 0.5 * (lo + hi);
+      const double v = state->evaluate(r_opt, best_theta);
+      if (v > best) best = v, best_r = r_opt;
+    }
+    out.max_pressure = best;
+    out.max_pressure_radius = best_r;
+    out.max_pressure_angle = best_theta;
+    out.centre_pressure = state->evaluate(0.0, 0.0);
+  } else {
+    out.max_pressure = nan;
+    out.max_pressure_radius = indenter.kind() == ShapeKind::flat ? a : 0.0;
+    out.centre_pressure = indenter.kind() == ShapeKind::cone ? nan : state->evaluate(0.0, 0.0);
+    if (indenter.kind() == ShapeKind::power && indenter.exponent() <= 1.0)
+      out.centre_pressure = nan;
+  }
+  out.isolated = isolated_reference(problem_, state->load);
+
+  auto& report = out.report;
+  report.rings = options_.rings;
+  report.radial_nodes = system->resolution().radial;
+  report.angular_nodes = system->resolution().angular;
+  report.unknowns = system->unknowns();
+  report.symmetry_order = system->symmetry_order();
+  report.neighbours = system->neighbour_count();
+  report.outer_radius = system->outer_radius();
+  report.iterations = iterations;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+std::string to_string(LoadKind kind) {
+  switch (kind) {
+    case LoadKind::load_per_indenter:
+      return "load_per_indenter";
+    case LoadKind::nominal_pressure:
+      return "nominal_pressure";
+    case LoadKind::contact_radius:
+      return "contact_radius";
+  }
+  return "unknown";
+}
+
+}  // namespace pericontact

@@ -1,0 +1,232 @@
+/// The command line's contract: exit codes (0 ok, 2 bad input, 3 model limit), no output
+/// folder on bad input, the keys of summary.json and the columns of curve.csv. The physics
+/// behind the numbers is tested in the other suites.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pericontact/version.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string example(const std::string& name) {
+  return std::string(PERICONTACT_SOURCE_DIR) + "/examples/" + name;
+}
+
+/// Each test runs the executable inside its own empty folder.
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    folder_ = fs::temp_directory_path() / ("pericontact_cli_" + std::string(test->name()));
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  /// Runs `pericontact <arguments>` in the test folder; arguments are passed to the shell.
+  Outcome run(const std::string& arguments) const {
+    const fs::path out = folder_ / "stdout.txt";
+    const fs::path err = folder_ / "stderr.txt";
+    const std::string command = "cd '" + folder_.string() + "' && '" + PERICONTACT_EXE + "' " +
+                                arguments + " > '" + out.string() + "' 2> '" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    Outcome result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = read_text(out);
+    result.err = read_text(err);
+    return result;
+  }
+
+  void write(const std::string& name, const std::string& content) const {
+    std::ofstream(folder_ / name) << content;
+  }
+  const fs::path& folder() const { return folder_; }
+
+ private:
+  fs::path folder_;
+};
+
+const char* const kSphereCase =
+    "[material]\ncontact_modulus = 1.0\n"
+    "[lattice]\nkind = \"hexagonal\"\npitch = 0.5\n"
+    "[indenter]\nshape = \"sphere\"\nradius = 1.0\n";
+
+TEST_F(CliTest, VersionPrintsTheLibraryVersion) {
+  const Outcome r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find(pericontact::version), std::string::npos) << r.out;
+}
+
+TEST_F(CliTest, BadInputExitsTwoNamesTheKeyAndWritesNothing) {
+  write("bad.toml", std::string(kSphereCase) + "[load]\nload_per_indenter = -0.5\n");
+  const Outcome r = run("solve bad.toml --output results");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("load.load_per_indenter"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("-0.5"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder() / "results"));
+  EXPECT_FALSE(fs::exists(folder() / "out"));
+}
+
+TEST_F(CliTest, UnknownKeyExitsTwoWithASuggestion) {
+  write("typo.toml",
+        "[material]\ncontact_modulus = 1.0\n"
+        "[lattice]\nkind = \"hexagonal\"\npich = 0.5\n"
+        "[indenter]\nshape = \"sphere\"\nradius = 1.0\n");
+  const Outcome r = run("sweep typo.toml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lattice.pich"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pitch"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder() / "out"));
+}
+
+TEST_F(CliTest, SolveWithoutLoadExitsTwo) {
+  write("noload.toml", kSphereCase);
+  const Outcome r = run("solve noload.toml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("load"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder() / "out"));
+}
+
+TEST_F(CliTest, UsageErrorsExitTwo) {
+  EXPECT_EQ(run("").exit_code, 2);                               // no subcommand
+  EXPECT_EQ(run("solve").exit_code, 2);                          // no case file
+  EXPECT_EQ(run("solve x.toml --no-such-option").exit_code, 2);  // unknown option
+  EXPECT_EQ(run("solve " + example("seed_fig4.toml") + " --rings -1").exit_code, 2);
+  EXPECT_EQ(run("solve missing.toml").exit_code, 2);  // unreadable case
+}
+
+TEST_F(CliTest, HelpTeachesFilesExitCodesAndDocs) {
+  for (const std::string command : {"solve", "sweep"}) {
+    const Outcome r = run(command + " --help");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.out.find("Exit codes"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("docs/input.md"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(command == "solve" ? "summary.json" : "curve.csv"), std::string::npos);
+  }
+}
+
+TEST_F(CliTest, SolveWritesTheSummaryContract) {
+  const Outcome r = run("solve '" + example("seed_fig4.toml") + "' --output results");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("contact radius"), std::string::npos) << r.out;
+  const nlohmann::json summary =
+      nlohmann::json::parse(read_text(folder() / "results/summary.json"));
+  for (const char* key : {"contact_radius", "load_per_indenter", "nominal_pressure", "max_pressure",
+                          "centre_pressure", "mean_pressure", "max_pressure_location",
+                          "contact_area_fraction", "hertz", "isolated_reference_name",
+                          "relative_difference", "solver", "input", "dimensionless", "version"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  for (const char* key : {"name", "contact_radius", "max_pressure", "mean_pressure", "approach"}) {
+    EXPECT_TRUE(summary["hertz"].contains(key)) << "hertz." << key;
+  }
+  for (const char* key : {"contact_radius", "contact_area", "max_pressure"}) {
+    EXPECT_TRUE(summary["relative_difference"].contains(key)) << "relative_difference." << key;
+  }
+  for (const char* key :
+       {"method", "rings", "radial_nodes", "angular_nodes", "unknowns", "symmetry_order",
+        "neighbours", "outer_radius", "iterations", "solve_seconds"}) {
+    EXPECT_TRUE(summary["solver"].contains(key)) << "solver." << key;
+  }
+  for (const char* key :
+       {"a_over_R", "a_over_l", "l_over_R", "P_prime", "pbar_prime", "p_max_prime"}) {
+    EXPECT_TRUE(summary["dimensionless"].contains(key)) << "dimensionless." << key;
+  }
+  EXPECT_GT(summary["contact_radius"].get<double>(), 0.0);
+  EXPECT_EQ(summary["hertz"]["name"], "Hertz");
+  EXPECT_EQ(summary["version"], pericontact::version);
+  EXPECT_EQ(summary["input"]["lattice"]["kind"], "hexagonal");
+  const std::string grid = read_text(folder() / "results/pressure.csv");
+  EXPECT_EQ(grid.substr(0, grid.find('\n')), "r,theta,x,y,pressure");
+  const std::string profile = read_text(folder() / "results/pressure_profile.csv");
+  EXPECT_EQ(profile.substr(0, profile.find('\n')),
+            "r,r_over_a,pressure_neighbour,pressure_gap,pressure_isolated");
+}
+
+TEST_F(CliTest, SolveDefaultsToOutSlashStemAndQuietPrintsNothing) {
+  const Outcome r = run("solve '" + example("hertz_isolated.toml") + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(fs::exists(folder() / "out/hertz_isolated/summary.json"));
+  EXPECT_TRUE(fs::exists(folder() / "out/hertz_isolated/pressure.csv"));
+  EXPECT_TRUE(fs::exists(folder() / "out/hertz_isolated/pressure_profile.csv"));
+}
+
+TEST_F(CliTest, UnboundedPressureIsNullInJson) {
+  // Sneddon's cone pressure has a logarithmic peak at the centre.
+  const Outcome r = run("solve '" + example("cone_square.toml") + "' --quiet --output cone");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(read_text(folder() / "cone/summary.json"));
+  EXPECT_TRUE(summary["max_pressure"].is_null());
+  EXPECT_FALSE(summary["dimensionless"].contains("P_prime"));  // sphere-only group
+  EXPECT_GT(summary["contact_radius"].get<double>(), 0.0);
+}
+
+TEST_F(CliTest, SweepWritesOneRowPerValue) {
+  write("sweep.toml", std::string(kSphereCase) +
+                          "[sweep]\nquantity = \"pbar_prime\"\nfrom = 0.01\nto = 0.1\n"
+                          "points = 7\n");
+  const Outcome r = run("sweep sweep.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string curve = read_text(folder() / "out/sweep/curve.csv");
+  std::istringstream lines(curve);
+  std::string header;
+  std::getline(lines, header);
+  for (const char* column : {"contact_radius", "load_per_indenter", "nominal_pressure",
+                             "hertz_contact_radius", "pbar_prime", "a_over_l"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
+  }
+  EXPECT_EQ(header.substr(0, header.find(',')), "contact_radius");
+  const auto columns = std::count(header.begin(), header.end(), ',') + 1;
+  int rows = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ',') + 1, columns) << line;
+  }
+  EXPECT_EQ(rows, 7);
+}
+
+TEST_F(CliTest, SweepBeyondTouchingExitsThreeAndWritesNothing) {
+  // A load per indenter of 1 would need a contact radius far beyond l/2 = 0.25.
+  write("touching.toml", std::string(kSphereCase) +
+                             "[sweep]\nquantity = \"load_per_indenter\"\n"
+                             "values = [0.001, 0.002, 1.0]\n");
+  const Outcome r = run("sweep touching.toml --output results");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("point 3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("load_per_indenter"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder() / "results"));
+}
+
+TEST_F(CliTest, SolveBeyondTouchingExitsThree) {
+  write("heavy.toml", std::string(kSphereCase) + "[load]\nP_prime = 1.0\n");
+  const Outcome r = run("solve heavy.toml");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_FALSE(fs::exists(folder() / "out"));
+}
+
+}  // namespace
