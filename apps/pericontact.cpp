@@ -142,8 +142,9 @@ void print_solution(const pc::Case& input, const nlohmann::json& summary) {
               unbounded(summary["max_pressure"]).c_str(),
               show(number(summary["max_pressure_location"]["r"])).c_str(),
               show(number(summary["max_pressure_location"]["theta"])).c_str());
-  std::printf("  centre pressure          p(0)  = %s\n",
-              unbounded(summary["centre_pressure"]).c_str());
+  std::printf("  centre pressure          p(0)  = %s   (spread over directions %s)\n",
+              unbounded(summary["centre_pressure"]).c_str(),
+              show(number(summary["centre_pressure_spread"])).c_str());
   std::printf("  mean pressure      P/(pi a^2)  = %s\n", value("mean_pressure").c_str());
   std::printf("  contact area fraction N pi a^2 = %s\n", value("contact_area_fraction").c_str());
 

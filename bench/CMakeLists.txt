@@ -1,3 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_localization bench_localization.cpp)
 target_link_libraries(bench_localization PRIVATE pericontact::pericontact benchmark::benchmark)
+
+# Prints the self-convergence table of docs/validation.md.
+add_executable(convergence_table convergence_table.cpp)
+target_link_libraries(convergence_table PRIVATE pericontact::pericontact)

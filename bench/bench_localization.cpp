@@ -23,7 +23,6 @@ void BM_SolveLoad(benchmark::State& state) {
     s = solver.solve(load);
     benchmark::DoNotOptimize(s.contact_radius);
   }
-  state.counters["a_over_l"] = s.contact_radius / l_prime;
   state.counters["linear_solves"] = s.report.iterations;
   state.counters["unknowns"] = s.report.unknowns;
 }

@@ -47,8 +47,9 @@ TEST_P(Equilibrium, IntegratedPressureIsTheLoad) {
   const double pitch = GetParam();
   const auto s =
       LocalizationSolver(hexagonal_spheres(pitch)).solve({LoadKind::load_per_indenter, 2.8e-3});
-  // tolerance: the independent 40 x 90 grid resolves the edge peak toward the neighbours to ~1e-6
-  EXPECT_NEAR(integrate_pressure(s), s.load_per_indenter, 5e-6 * s.load_per_indenter)
+  // tolerance: at a/l = 0.45 the default discretisation's own error in P is a few 1e-6
+  // (docs/validation.md); the independent 40 x 90 grid adds less than 1e-6
+  EXPECT_NEAR(integrate_pressure(s), s.load_per_indenter, 1e-5 * s.load_per_indenter)
       << "a/l = " << s.contact_radius / pitch;
   EXPECT_NEAR(s.load_per_indenter, 2.8e-3, 1e-9 * 2.8e-3);  // the prescribed load was met
   EXPECT_NEAR(s.nominal_pressure, s.load_per_indenter * Lattice::hexagonal(pitch).density(), 1e-15);

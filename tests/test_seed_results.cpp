@@ -124,3 +124,12 @@ TEST(SeedFig5, FifteenPercentRemarkUnderHertzsReading) {
   EXPECT_NEAR(ratio * ratio - 1.0, 0.24, 0.01);
   EXPECT_GT(1.0 - 1.0 / (ratio * ratio), 0.15);
 }
+
+TEST(SeedFig7, ContactRadiiAtNominalPressure012) {
+  // Fig. 7 caption: pbar' = 0.12 gives a' = 0.35 for l' = 1 and a' = 0.21 for l' = 0.5
+  // (SEED-NOTES' exact periodic solution: a' = 0.352 at l' = 1).
+  EXPECT_NEAR(LocalizationSolver(seed_problem(1.0)).solve(from_pbar_prime(0.12)).contact_radius,
+              0.352, 1e-3);
+  EXPECT_NEAR(LocalizationSolver(seed_problem(0.5)).solve(from_pbar_prime(0.12)).contact_radius,
+              0.21, 5e-3);
+}

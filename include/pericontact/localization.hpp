@@ -67,13 +67,18 @@ class SpotPressure {
 
 /// Solution of the single-level periodic problem.
 struct SingleLevelSolution {
-  double contact_radius = 0.0;         ///< a  [length]
-  double load_per_indenter = 0.0;      ///< P  [force]
-  double nominal_pressure = 0.0;       ///< p-bar = N P  [pressure]
-  double max_pressure = 0.0;           ///< [pressure]; NaN where unbounded (cone, flat punch)
-  double max_pressure_radius = 0.0;    ///< where p is largest  [length]
-  double max_pressure_angle = 0.0;     ///< [rad]
-  double centre_pressure = 0.0;        ///< p(0)  [pressure]; NaN where unbounded
+  double contact_radius = 0.0;       ///< a  [length]
+  double load_per_indenter = 0.0;    ///< P  [force]
+  double nominal_pressure = 0.0;     ///< p-bar = N P  [pressure]
+  double max_pressure = 0.0;         ///< [pressure]; NaN where unbounded (cone, flat punch)
+  double max_pressure_radius = 0.0;  ///< where p is largest  [length]
+  double max_pressure_angle = 0.0;   ///< [rad]
+  double centre_pressure = 0.0;      ///< p at r -> 0, averaged over the direction  [pressure];
+                                     ///< NaN where unbounded
+  /// (max - min) / mean of p at r -> 0 over the direction of approach. The edge condition of
+  /// eq. (1.6) makes the model's pressure at the centre depend on the direction; the exact
+  /// solution has one value, so this spread is a measure of the model's own error.
+  double centre_pressure_spread = 0.0;
   double mean_pressure = 0.0;          ///< P / (pi a^2)  [pressure]
   double contact_area_fraction = 0.0;  ///< N pi a^2  [-]
   IsolatedReference isolated;

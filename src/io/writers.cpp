@@ -149,6 +149,7 @@ Json summary_json(const Case& input, const SingleLevelSolution& solution) {
       {"nominal_pressure", number(solution.nominal_pressure)},
       {"max_pressure", number(solution.max_pressure)},
       {"centre_pressure", number(solution.centre_pressure)},
+      {"centre_pressure_spread", number(solution.centre_pressure_spread)},
       {"mean_pressure", number(solution.mean_pressure)},
       {"max_pressure_location",
        {{"r", number(solution.max_pressure_radius)},

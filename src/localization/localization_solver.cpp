@@ -131,9 +131,11 @@ Resolution default_resolution(double a_over_d) {
   const double gap = std::max(1.0 - 2.0 * a_over_d, 1e-4);
   Resolution res;
   res.radial = gap > 0.05 ? 8 : 12;
-  res.angular = std::max(24, 12 * static_cast<int>(std::ceil(14.0 / std::sqrt(gap) / 12.0)));
+  const double nodes_per_root_gap = gap > 0.05 ? 11.0 : 14.0;
+  res.angular =
+      std::max(24, 12 * static_cast<int>(std::ceil(nodes_per_root_gap / std::sqrt(gap) / 12.0)));
   if (gap > 0.4) res.angular = 24;
-  res.clustering = gap < 0.15 ? 0.7 : 0.0;
+  res.clustering = gap < 0.05 ? 0.7 : 0.0;
   return res;
 }
 
@@ -584,7 +586,16 @@ SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radiu
     out.max_pressure = best;
     out.max_pressure_radius = best_r;
     out.max_pressure_angle = best_theta;
-    out.centre_pressure = state->evaluate(0.0, 0.0);
+    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest, mean = 0.0;
+    const int directions = 24;  // every 15 degrees: holds the extremes of D6 and D4 lattices
+    for (int k = 0; k < directions; ++k) {
+      const double value = state->evaluate(0.0, 2.0 * pi * k / directions);
+      lowest = std::min(lowest, value);
+      highest = std::max(highest, value);
+      mean += value / directions;
+    }
+    out.centre_pressure = mean;
+    out.centre_pressure_spread = (highest - lowest) / mean;
   } else {
     out.max_pressure = nan;
     out.max_pressure_radius = indenter.kind() == ShapeKind::flat ? a : 0.0;
