@@ -84,6 +84,7 @@ struct Indenter::Spline {
                                                 const std::vector<double>& y, bool clamp_start) {
     // Tridiagonal system for the knot second derivatives M_i (Thomas algorithm).
     const std::size_t n = x.size();
+    if (n < 3) return std::vector<double>(n, 0.0);  // callers pass >= 4 knots
     std::vector<double> sub(n, 0.0), diag(n, 1.0), sup(n, 0.0), rhs(n, 0.0);
     if (clamp_start) {  // f'(x0) = 0: (2 M0 + M1) h0 / 6 = (y1 - y0) / h0
       const double h = x[1] - x[0];
