@@ -51,7 +51,7 @@ TEST_P(Equilibrium, IntegratedPressureIsTheLoad) {
   // (docs/validation.md); the independent 40 x 90 grid adds less than 1e-6
   EXPECT_NEAR(integrate_pressure(s), s.load_per_indenter, 1e-5 * s.load_per_indenter)
       << "a/l = " << s.contact_radius / pitch;
-  EXPECT_NEAR(s.load_per_indenter, 2.8e-3, 1e-9 * 2.8e-3);  // the prescribed load was met
+  EXPECT_NEAR(s.load_per_indenter, 2.8e-3, 1e-9 * 2.8e-3);  // met to the solver's 1e-10
   EXPECT_NEAR(s.nominal_pressure, s.load_per_indenter * Lattice::hexagonal(pitch).density(), 1e-15);
 }
 INSTANTIATE_TEST_SUITE_P(Pitches, Equilibrium, ::testing::Values(1.0, 0.5, 0.3, 0.25));
@@ -59,6 +59,7 @@ INSTANTIATE_TEST_SUITE_P(Pitches, Equilibrium, ::testing::Values(1.0, 0.5, 0.3, 
 TEST(Localization, PressureHasTheLatticeSymmetry) {
   // Solved on all nodes without the symmetry reduction, p(r, theta) must still be invariant
   // under the hexagonal group: rotation by 60 degrees and reflection about the neighbour axis.
+  // Tolerance 1e-9: the node set is itself symmetric, so only round-off of the solve remains.
   LocalizationOptions full;
   full.use_symmetry = false;
   const auto s =
@@ -73,7 +74,8 @@ TEST(Localization, PressureHasTheLatticeSymmetry) {
   // ... and the reduced solve gives the same answer
   const auto reduced =
       LocalizationSolver(hexagonal_spheres(0.25)).solve({LoadKind::contact_radius, 0.11});
-  EXPECT_NEAR(reduced.load_per_indenter, s.load_per_indenter, 1e-12 * s.load_per_indenter);
+  EXPECT_NEAR(reduced.load_per_indenter, s.load_per_indenter,
+              1e-12 * s.load_per_indenter);  // same equations
   EXPECT_LT(reduced.report.unknowns * 6, s.report.unknowns);
 }
 
@@ -82,7 +84,7 @@ TEST(Localization, SquareLatticeHasFourfoldSymmetry) {
   LocalizationOptions full;
   full.use_symmetry = false;
   const auto s = LocalizationSolver(problem, full).solve({LoadKind::contact_radius, 0.12});
-  const double p = s.pressure(0.09, 0.2);
+  const double p = s.pressure(0.09, 0.2);  // tolerances below: round-off, as for D6
   EXPECT_NEAR(s.pressure(0.09, 0.2 + M_PI / 2.0), p, 1e-9 * p);
   EXPECT_NEAR(s.pressure(0.09, M_PI / 2.0 - 0.2), p, 1e-9 * p);  // reflection about the diagonal
   // not sixfold: the pressure toward a neighbour differs from that 60 degrees away
