@@ -34,11 +34,11 @@ struct SpotPressure::State {
   double a = 0.0;
   bool smooth = true;
   double modulus = 1.0;
-  Indenter indenter_copy = Indenter::sphere(1.0);
-  std::vector<Vec2> neighbours;
-  double outer_radius = 0.0;  // A_n
-  double density = 0.0;       // N
-  double load = 0.0;          // P
+  Indenter indenter = Indenter::sphere(1.0);
+  std::size_t neighbour_count = 0;  // m, spots treated exactly
+  double outer_radius = 0.0;        // A_n
+  double density = 0.0;             // N
+  double load = 0.0;                // P
   double flat_coefficient = 0.0;
   std::vector<double> r, theta, w, p;
   std::vector<double> source_x, source_y,
@@ -61,7 +61,7 @@ struct SpotPressure::State {
     const double x = radius * c, y = radius * s;
     const double xa = a * c, ya = a * s;
     const double scale = 1.0 / (pi * pi * std::sqrt(a * a - radius * radius));
-    const std::size_t m = neighbours.size();
+    const std::size_t m = neighbour_count;
     const std::size_t n = r.size();
     const std::size_t pairs = n * m;
     scratch.resize(pairs);
@@ -102,8 +102,7 @@ struct SpotPressure::State {
     for (std::size_t l = 0; l < r.size(); ++l) value += w[l] * k[l] * p[l];
     const double pbar = density * load;
     if (smooth)
-      return value + modulus * indenter_copy.isolated_pressure(radius, a) +
-             pbar * nominal_shape(radius);
+      return value + modulus * indenter.isolated_pressure(radius, a) + pbar * nominal_shape(radius);
     return value + flat_coefficient / std::sqrt(a * a - radius * radius) +
            pbar * nominal_shape(radius);
   }
@@ -121,6 +120,7 @@ struct Resolution {
   int radial = 0;
   int angular = 0;
   double clustering = 0.0;  // c in [0, 1): angular node clustering toward the neighbours
+  bool operator==(const Resolution&) const = default;
 };
 
 // Default node counts from the gap between neighbouring spots, g = 1 - 2a/d. The kernel of a
@@ -155,7 +155,8 @@ class SpotSystem {
 
     // Angular nodes: a multiple of the rotation order, starting on a reflection axis if any.
     const auto group = problem.lattice.point_group();
-    const int order = problem.lattice.rotation_order();
+    const int order = static_cast<int>(std::count_if(
+        group.begin(), group.end(), [](const LatticeSymmetry& g) { return g.sign > 0; }));
     int nt = std::max(res.angular, 4);
     if (options.use_symmetry) nt = (nt + order - 1) / order * order;
     res_.angular = nt;
@@ -205,6 +206,12 @@ class SpotSystem {
     const GaussLegendre radial(res.radial, 0.0, 0.5 * pi);
     t_ = radial.nodes;
     t_weight_ = radial.weights;
+
+    // Unknown of node l = i * nt + m (radial i, angular m): (i, orbit of m).
+    const int norbit = static_cast<int>(representative_angle_.size());
+    column_of_.resize(res_.radial * nt);
+    for (int l = 0; l < res_.radial * nt; ++l)
+      column_of_[l] = (l / nt) * norbit + orbit_of_angle_[l % nt];
   }
 
   int unknowns() const {
@@ -225,8 +232,8 @@ class SpotSystem {
     state->a = a;
     state->smooth = smooth();
     state->modulus = problem_.material.contact_modulus;
-    state->indenter_copy = problem_.indenter;
-    state->neighbours = neighbours_;
+    state->indenter = problem_.indenter;
+    state->neighbour_count = neighbours_.size();
     state->outer_radius = outer_radius_;
     state->density = problem_.lattice.density();
 
@@ -269,8 +276,6 @@ class SpotSystem {
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(size, size);
     Eigen::VectorXd b(size);
     std::vector<double> k, scratch;
-    std::vector<int> column_of(n);
-    for (int l = 0; l < n; ++l) column_of[l] = (l / nt) * norbit + orbit_of_angle_[l % nt];
     const double density = state->density;
     for (int i = 0; i < nr; ++i) {
       const double radius = state->r[i * nt];
@@ -279,7 +284,7 @@ class SpotSystem {
         const int row = i * norbit + o;
         state->kernel_row(radius, theta_[representative_angle_[o]], k, scratch);
         const double nominal = smooth() ? density * q : 0.0;
-        for (int l = 0; l < n; ++l) A(row, column_of[l]) -= state->w[l] * (k[l] + nominal);
+        for (int l = 0; l < n; ++l) A(row, column_of_[l]) -= state->w[l] * (k[l] + nominal);
         if (smooth()) {
           b(row) = state->modulus * problem_.indenter.isolated_pressure(radius, a);
         } else {
@@ -290,15 +295,14 @@ class SpotSystem {
     }
     if (!smooth()) {  // equilibrium row: sum_l w_l p_l = P
       A.row(flat_column).setZero();
-      for (int l = 0; l < n; ++l)
-        A(flat_column, (l / nt) * norbit + orbit_of_angle_[l % nt]) += state->w[l];
+      for (int l = 0; l < n; ++l) A(flat_column, column_of_[l]) += state->w[l];
       b(flat_column) = load;
     }
     const Eigen::VectorXd solution = A.partialPivLu().solve(b);
     state->p.resize(n);
     double total = 0.0;
     for (int l = 0; l < n; ++l) {
-      state->p[l] = solution((l / nt) * norbit + orbit_of_angle_[l % nt]);
+      state->p[l] = solution(column_of_[l]);
       total += state->w[l] * state->p[l];
     }
     state->load = smooth() ? total : load;
@@ -315,6 +319,7 @@ class SpotSystem {
   std::vector<double> theta_, theta_weight_;
   std::vector<int> orbit_of_angle_;
   std::vector<int> representative_angle_;
+  std::vector<int> column_of_;
   int symmetry_order_ = 1;
   std::vector<double> t_, t_weight_;
 };
@@ -536,12 +541,12 @@ SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radiu
     // contact radius: search with the resolution of the current estimate, and search again
     // (warm) if the converged radius asks for another one.
     double a = radius_guess > 0.0 ? radius_guess : nominal_model_radius(problem_, target, a_limit);
+    Resolution used;
     for (int pass = 0; pass < 4; ++pass) {
       // The first pass runs at a moderate resolution; the final one at that of the result.
       const Resolution res = choose_resolution(options_, pass == 0 ? std::min(a / d, 0.45) : a / d);
-      if (system && res.radial == system->resolution().radial &&
-          res.angular == system->resolution().angular && state)
-        break;
+      if (system && res == used) break;
+      used = res;
       system = std::make_unique<SpotSystem>(problem_, options_, res);
       state = find_radius(*system, target, a, a_limit, iterations, load, a_touch);
       a = state->a;
