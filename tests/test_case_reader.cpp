@@ -30,36 +30,18 @@ struct CaseText {
   std::string text() const { return top + material + lattice + indenter + load + rest; }
 };
 
-CaseText with_material(std::string s) {
+/// The default case with one part replaced by `header` + `body`.
+CaseText with(std::string CaseText::*part, const char* header, std::string body) {
   CaseText c;
-  c.material = "[material]\n" + s;
+  c.*part = header + body;
   return c;
 }
-CaseText with_lattice(std::string s) {
-  CaseText c;
-  c.lattice = "[lattice]\n" + s;
-  return c;
-}
-CaseText with_indenter(std::string s) {
-  CaseText c;
-  c.indenter = "[indenter]\n" + s;
-  return c;
-}
-CaseText with_load(std::string s) {
-  CaseText c;
-  c.load = "[load]\n" + s;
-  return c;
-}
-CaseText with_rest(std::string s) {
-  CaseText c;
-  c.rest = s;
-  return c;
-}
-CaseText with_top(std::string s) {
-  CaseText c;
-  c.top = s;
-  return c;
-}
+CaseText with_material(std::string s) { return with(&CaseText::material, "[material]\n", s); }
+CaseText with_lattice(std::string s) { return with(&CaseText::lattice, "[lattice]\n", s); }
+CaseText with_indenter(std::string s) { return with(&CaseText::indenter, "[indenter]\n", s); }
+CaseText with_load(std::string s) { return with(&CaseText::load, "[load]\n", s); }
+CaseText with_rest(std::string s) { return with(&CaseText::rest, "", s); }
+CaseText with_top(std::string s) { return with(&CaseText::top, "", s); }
 CaseText with_cone_load(std::string s) {
   CaseText c = with_load(std::move(s));
   c.indenter = "[indenter]\nshape = \"cone\"\nslope = 0.1\n";
