@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "pericontact/case.hpp"
+#include "pericontact/localization.hpp"
 #include "pericontact/version.hpp"
 
 namespace {
@@ -165,6 +167,21 @@ TEST_F(CliTest, SolveWritesTheSummaryContract) {
   const std::string profile = read_text(folder() / "results/pressure_profile.csv");
   EXPECT_EQ(profile.substr(0, profile.find('\n')),
             "r,r_over_a,pressure_neighbour,pressure_gap,pressure_isolated");
+}
+
+TEST_F(CliTest, SolveWritesWhatTheLibraryComputes) {
+  // The command line is a thin front end: its summary holds the library's numbers for the case
+  // (JSON numbers keep 17 significant digits, so they must agree to round-off).
+  const Outcome r = run("solve '" + example("seed_fig4.toml") + "' --output results --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(read_text(folder() / "results/summary.json"));
+  const pericontact::Case input = pericontact::read_case_file(example("seed_fig4.toml"));
+  const auto s =
+      pericontact::LocalizationSolver(input.problem, input.localization).solve(*input.load);
+  EXPECT_NEAR(summary["contact_radius"].get<double>(), s.contact_radius, 1e-15);
+  EXPECT_NEAR(summary["load_per_indenter"].get<double>(), s.load_per_indenter, 1e-15);
+  EXPECT_NEAR(summary["max_pressure"].get<double>(), s.max_pressure, 1e-15);
+  EXPECT_NEAR(summary["hertz"]["contact_radius"].get<double>(), s.isolated.contact_radius, 1e-15);
 }
 
 TEST_F(CliTest, SolveDefaultsToOutSlashStemAndQuietPrintsNothing) {
