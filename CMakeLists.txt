@@ -17,6 +17,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+# FFTW3 (Debian's libfftw3-dev ships no CMake package): the double-precision library and its
+# OpenMP threads, which share the OpenMP runtime of the solver's own loops.
+find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
+find_library(FFTW3_LIBRARY fftw3 REQUIRED)
+find_library(FFTW3_OMP_LIBRARY fftw3_omp REQUIRED)
 
 configure_file(include/pericontact/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/pericontact/version.hpp @ONLY)
@@ -28,8 +34,12 @@ add_library(pericontact_lib
   src/geometry/material.cpp
   src/localization/quadrature.cpp
   src/localization/localization_solver.cpp
+  src/fft/periodic_surface.cpp
+  src/fft/fft_solver.cpp
+  src/fft/spots.cpp
   src/io/case_reader.cpp
   src/io/writers.cpp
+  src/io/field_io.cpp
 )
 add_library(pericontact::pericontact ALIAS pericontact_lib)
 set_target_properties(pericontact_lib PROPERTIES OUTPUT_NAME pericontact)
@@ -39,7 +49,9 @@ target_include_directories(pericontact_lib PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(pericontact_lib
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE Eigen3::Eigen tomlplusplus::tomlplusplus)
+  PRIVATE Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
+          ${FFTW3_OMP_LIBRARY} ${FFTW3_LIBRARY})
+target_include_directories(pericontact_lib PRIVATE ${FFTW3_INCLUDE_DIR})
 target_compile_options(pericontact_lib PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(pericontact apps/pericontact.cpp)

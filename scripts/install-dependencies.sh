@@ -7,6 +7,8 @@ packages=(
   build-essential cmake
   libeigen3-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
+  libfftw3-dev
+  python3-numpy python3-vtk9
 )
 
 missing=()

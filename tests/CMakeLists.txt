@@ -1,6 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Debian's interpreter, which has python3-numpy and python3-vtk9 (tests that read files back).
+set(PERICONTACT_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with numpy and vtk for tests")
+
 # One executable per area; each file states the physics it checks.
 set(PERICONTACT_TESTS
   test_lattice
@@ -10,13 +13,18 @@ set(PERICONTACT_TESTS
   test_seed_results
   test_case_reader
   test_cli
+  test_fft_solver
+  test_field_io
+  test_fft_cli
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE pericontact::pericontact GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     PERICONTACT_EXE="$<TARGET_FILE:pericontact>"
-    PERICONTACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    PERICONTACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PERICONTACT_PYTHON="${PERICONTACT_PYTHON}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 add_dependencies(test_cli pericontact)
+add_dependencies(test_fft_cli pericontact)

@@ -1,0 +1,99 @@
+#pragma once
+/// The exact periodic contact solver: frictionless contact of a rigid periodic surface with an
+/// elastic half-space, discretised on the pixels of a rectangular cell (boundary elements),
+/// the elastic response applied by FFT, the constrained problem solved by the conjugate-gradient
+/// method of Polonsky & Keer (1999).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pericontact/periodic.hpp"
+
+namespace pericontact {
+
+/// The discrete elastic response, as the Fourier multiplier from pressure to displacement.
+enum class FftKernel {
+  /// 2 / (E* |q|) at the grid's wave vectors: exact for band-limited pressure.
+  spectral,
+  /// Uniform pressure on each pixel, displacement at pixel centres (the periodised Love
+  /// solution): the aliasing sum of 2 / (E* |k|) times the pixel's transform over all k = q + Q.
+  pixel
+};
+std::string to_string(FftKernel kernel);
+
+/// Controls of the FFT solver.
+struct FftOptions {
+  FftKernel kernel = FftKernel::spectral;
+  double tolerance = 1e-8;   ///< on the relative residual (see FftReport::residual)
+  int max_iterations = 20000;
+  int threads = 0;           ///< FFTW threads; 0 = all cores
+};
+
+/// What the solver did.
+struct FftReport {
+  int iterations = 0;        ///< conjugate-gradient iterations
+  int convolutions = 0;      ///< FFT convolutions (pairs of r2c + c2r transforms)
+  int direct_corrections = 0;  ///< iterations whose set change was applied by direct summation
+  double residual = 0.0;     ///< final relative residual
+  bool converged = false;
+  double seconds = 0.0;      ///< solve time (plans and kernel excluded)
+  double setup_seconds = 0.0;
+  int threads = 1;
+};
+
+/// Solution on the grid.
+struct FftSolution {
+  PeriodicGrid grid;
+  std::vector<double> pressure;      ///< p >= 0  [pressure]
+  std::vector<double> gap;           ///< g >= 0, p g = 0  [length]
+  std::vector<double> displacement;  ///< w = K p, surface displacement into the body, zero
+                                     ///< mean  [length]
+  double nominal_pressure = 0.0;     ///< mean of p over the cell  [pressure]
+  /// Rigid approach delta: the indenters' lowest point lies delta below the mean plane of the
+  /// deformed surface; the gap is g = h + w - delta  [length].
+  double approach = 0.0;
+  double contact_fraction = 0.0;     ///< pixels in contact / all pixels
+  double max_pressure = 0.0;
+  FftReport report;
+};
+
+/// The FFT solver for one height map: plans, kernel and work arrays are made once and reused by
+/// every solve. Not thread-safe (one solve at a time per object).
+class PeriodicContactSolver {
+ public:
+  PeriodicContactSolver(HeightMap surface, double contact_modulus, FftOptions options = {});
+  ~PeriodicContactSolver();
+  PeriodicContactSolver(const PeriodicContactSolver&) = delete;
+  PeriodicContactSolver& operator=(const PeriodicContactSolver&) = delete;
+
+  /// Solves with the nominal pressure (mean pressure over the cell) prescribed (> 0).
+  /// `start`, if given (grid.size() values), is the first pressure iterate: its contact set is
+  /// what matters (it is rescaled to the load), e.g. a solution on a coarser grid or of the
+  /// localization method. By default the iteration starts from the uniform pressure.
+  FftSolution solve_nominal_pressure(double nominal_pressure, const std::vector<double>& start = {});
+  /// Solves with the rigid approach delta prescribed (see FftSolution::approach).
+  FftSolution solve_approach(double approach, const std::vector<double>& start = {});
+
+  /// w = K p for a pressure field on the grid (one convolution).
+  std::vector<double> displacement(const std::vector<double>& pressure);
+  /// The Fourier multiplier of the kernel at mode (i, j) of the r2c layout, times E*.
+  double kernel_multiplier(int i, int j) const;
+
+  const HeightMap& surface() const { return surface_; }
+  const FftOptions& options() const { return options_; }
+  /// Bytes held by the solver's arrays (height map, work arrays, spectrum, kernel, plans excluded).
+  std::size_t memory_bytes() const;
+  /// Runs one r2c and one c2r transform of the solver's plans (for benchmarks).
+  void transform_pair();
+
+ private:
+  FftSolution solve(bool load_controlled, double target, const std::vector<double>& start);
+  struct Impl;
+  HeightMap surface_;
+  double modulus_;
+  FftOptions options_;
+  std::unique_ptr<Impl> impl_;
+  double setup_seconds_ = 0.0;
+};
+
+}  // namespace pericontact

@@ -1,0 +1,35 @@
+#pragma once
+/// Contact spots of a solution on a periodic grid: connected regions of the contact set with
+/// wrap-around at the cell's edges.
+#include <vector>
+
+#include "pericontact/fft_solver.hpp"
+#include "pericontact/lattice.hpp"
+
+namespace pericontact {
+
+/// One connected contact region (4-connected pixels with p > 0, periodic).
+struct Spot {
+  int pixels = 0;
+  double area = 0.0;               ///< pixels x pixel area  [length^2]
+  double equivalent_radius = 0.0;  ///< sqrt(area / pi)  [length]
+  /// Sub-pixel estimate of the radius of a round spot (NaN for spots that are not round or that
+  /// wrap around the cell): the edge is located between each boundary pixel and its outer
+  /// neighbour from the local edge law p = C s^(1/2) inside, g = (4 C / 3 E*) s^(3/2) outside,
+  /// and the radius is the mean distance of these edge points from the centroid  [length].
+  double subpixel_radius = 0.0;
+  double load = 0.0;               ///< integral of p over the spot  [force]
+  double max_pressure = 0.0;       ///< [pressure]
+  Vec2 max_pressure_at{0.0, 0.0};  ///< pixel centre of the maximum  [length]
+  Vec2 centroid{0.0, 0.0};         ///< area centroid, in [0, lx) x [0, ly)  [length]
+  /// r_eq / (r_far + half a pixel), r_far the largest distance of a pixel centre from the
+  /// centroid: 1 for a well-resolved disc, 0.909 for a regular hexagon, smaller for elongated
+  /// or merged spots. 0 for a spot that wraps around the cell.
+  double roundness = 0.0;
+  bool wraps = false;  ///< the spot connects to its own periodic image (percolates)
+};
+
+/// All spots of a grid solution, largest first. `contact_modulus` enters the sub-pixel edge law.
+std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus);
+
+}  // namespace pericontact

@@ -1,0 +1,444 @@
+/// The periodic FFT solver: Polonsky & Keer's constrained conjugate gradients with one
+/// convolution per iteration.
+///
+/// State kept between iterations (all on the grid): p (pressure), v = w + h (displacement plus
+/// height; the gap is v - delta), t (search direction), r = K t (its displacement). An iteration
+/// is two fused passes around one convolution:
+///   pass 1: t = (v - vbar) + beta t  on the contact set I (p > 0), t = 0 elsewhere;
+///   convolution r = K t (r2c, multiply, c2r), with t.Kt from Parseval in the spectrum;
+///   pass 2: p -= tau t, v -= tau r, and the sums the next pass 1 needs.
+/// v is updated through r, so it stays K p + h exactly as long as p changes only along t. When
+/// the step makes pressures negative (set to 0) or finds overlap outside I (pressure added), p
+/// changes off t: then p is rescaled to the load and v recomputed from p (one extra convolution).
+/// These refreshes happen while the contact set is still moving; once it has settled every
+/// iteration costs exactly one convolution.
+#include "pericontact/fft_solver.hpp"
+
+#include <fftw3.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
+
+#include "pericontact/error.hpp"
+
+namespace pericontact {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// FFTW's planner is not thread-safe; threads are initialised once.
+std::mutex& planner_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+void init_fftw_threads() {
+  static std::once_flag once;
+  std::call_once(once, [] { fftw_init_threads(); });
+}
+
+template <class T>
+struct FftwBuffer {
+  T* data = nullptr;
+  std::size_t count = 0;
+  explicit FftwBuffer(std::size_t n) : count(n) {
+    data = static_cast<T*>(fftw_malloc(sizeof(T) * std::max<std::size_t>(n, 1)));
+    if (data == nullptr) throw std::bad_alloc();
+  }
+  ~FftwBuffer() { fftw_free(data); }
+  FftwBuffer(const FftwBuffer&) = delete;
+  FftwBuffer& operator=(const FftwBuffer&) = delete;
+  T& operator[](std::size_t i) { return data[i]; }
+  const T& operator[](std::size_t i) const { return data[i]; }
+};
+
+/// sin(x)/x.
+double sinc(double x) { return std::abs(x) < 1e-8 ? 1.0 - x * x / 6.0 : std::sin(x) / x; }
+
+/// Multiplier of the pixel kernel times E*: the aliasing sum over k = q + Q, |m|, |n| <= M, of
+/// 2/|k| times the pixel's transform sinc(kx dx/2) sinc(ky dy/2). The terms alternate in sign,
+/// so weighting the outermost images by 1/2 leaves an O(M^-4) truncation error, which Richardson
+/// extrapolation from M = 8 and M = 16 removes (measured: below 1e-7 of the value at the Nyquist
+/// corner, against M = 200).
+double pixel_multiplier(double qx, double qy, double dx, double dy) {
+  if (qx == 0.0 && qy == 0.0) return 0.0;
+  constexpr int kImages = 16;
+  constexpr int kHalf = kImages / 2;
+  double kx[2 * kImages + 1], ky[2 * kImages + 1], sx[2 * kImages + 1], sy[2 * kImages + 1];
+  for (int m = -kImages; m <= kImages; ++m) {
+    kx[m + kImages] = qx + 2.0 * kPi * m / dx;
+    ky[m + kImages] = qy + 2.0 * kPi * m / dy;
+    sx[m + kImages] = sinc(0.5 * kx[m + kImages] * dx);
+    sy[m + kImages] = sinc(0.5 * ky[m + kImages] * dy);
+  }
+  const auto weight = [](int m, int limit) {
+    const int a = std::abs(m);
+    return a < limit ? 1.0 : (a == limit ? 0.5 : 0.0);
+  };
+  double fine = 0.0, coarse = 0.0;
+  for (int m = -kImages; m <= kImages; ++m) {
+    const double kx2 = kx[m + kImages] * kx[m + kImages];
+    const double fx = weight(m, kImages) * sx[m + kImages];
+    const double cx = weight(m, kHalf) * sx[m + kImages];
+    for (int n = -kImages; n <= kImages; ++n) {
+      const double k2 = kx2 + ky[n + kImages] * ky[n + kImages];
+      if (k2 == 0.0) continue;
+      const double term = 2.0 * sy[n + kImages] / std::sqrt(k2);
+      fine += fx * weight(n, kImages) * term;
+      coarse += cx * weight(n, kHalf) * term;
+    }
+  }
+  return fine + (fine - coarse) / 15.0;
+}
+
+}  // namespace
+
+std::string to_string(FftKernel kernel) {
+  return kernel == FftKernel::spectral ? "spectral" : "pixel";
+}
+
+struct PeriodicContactSolver::Impl {
+  int nx, ny, nyh;
+  std::size_t n, nh;
+  FftwBuffer<double> p, v, t, r;
+  FftwBuffer<fftw_complex> spectrum;
+  FftwBuffer<double> kernel;  ///< multiplier / (E* N) on the half spectrum
+  std::vector<double> weight_j;  ///< Parseval weights of the half-spectrum columns
+  fftw_plan forward = nullptr;   ///< t -> spectrum
+  fftw_plan backward = nullptr;  ///< spectrum -> r
+  int threads = 1;
+
+  Impl(int nx_, int ny_)
+      : nx(nx_),
+        ny(ny_),
+        nyh(ny_ / 2 + 1),
+        n(static_cast<std::size_t>(nx_) * ny_),
+        nh(static_cast<std::size_t>(nx_) * (ny_ / 2 + 1)),
+        p(n),
+        v(n),
+        t(n),
+        r(n),
+        spectrum(nh),
+        kernel(nh) {}
+  ~Impl() {
+    std::lock_guard<std::mutex> lock(planner_mutex());
+    if (forward) fftw_destroy_plan(forward);
+    if (backward) fftw_destroy_plan(backward);
+  }
+
+  /// out = K in (one convolution); returns in.K in (Parseval) when `energy` is set.
+  double convolve(double* in, double* out) {
+    fftw_execute_dft_r2c(forward, in, spectrum.data);
+    double energy = 0.0;
+    const std::ptrdiff_t rows = nx;
+#pragma omp parallel for reduction(+ : energy) num_threads(threads) schedule(static)
+    for (std::ptrdiff_t i = 0; i < rows; ++i) {
+      const std::size_t row = static_cast<std::size_t>(i) * nyh;
+      for (int j = 0; j < nyh; ++j) {
+        fftw_complex& c = spectrum.data[row + j];
+        const double k = kernel.data[row + j];
+        energy += weight_j[j] * k * (c[0] * c[0] + c[1] * c[1]);
+        c[0] *= k;
+        c[1] *= k;
+      }
+    }
+    fftw_execute_dft_c2r(backward, spectrum.data, out);
+    return energy;  // kernel holds 1/N: this is sum_x in * (K in)
+  }
+};
+
+PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_modulus,
+                                             FftOptions options)
+    : surface_(std::move(surface)), modulus_(contact_modulus), options_(options) {
+  const PeriodicGrid& g = surface_.grid;
+  if (g.nx < 2 || g.ny < 1) {
+    throw InputError("solver.grid", format_value(g.nx) + " x " + format_value(g.ny),
+                     "at least 2 x 1 pixels");
+  }
+  if (surface_.height.size() != g.size()) {
+    throw std::invalid_argument("PeriodicContactSolver: height map size does not match its grid");
+  }
+  if (!(contact_modulus > 0.0) || !std::isfinite(contact_modulus)) {
+    throw InputError("material.contact_modulus", format_value(contact_modulus), "> 0");
+  }
+  const auto setup_start = std::chrono::steady_clock::now();
+  impl_ = std::make_unique<Impl>(g.nx, g.ny);
+  Impl& m = *impl_;
+  m.threads = options_.threads > 0
+                  ? options_.threads
+                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  {
+    std::lock_guard<std::mutex> lock(planner_mutex());
+    init_fftw_threads();
+    fftw_plan_with_nthreads(m.threads);
+    fftw_set_timelimit(5.0);
+    const unsigned flags = g.size() <= (1u << 14) ? FFTW_ESTIMATE : FFTW_MEASURE;
+    m.forward = fftw_plan_dft_r2c_2d(g.nx, g.ny, m.t.data, m.spectrum.data, flags);
+    m.backward = fftw_plan_dft_c2r_2d(g.nx, g.ny, m.spectrum.data, m.r.data, flags);
+    if (!m.forward || !m.backward) throw std::runtime_error("FFTW could not make a plan");
+  }
+  m.weight_j.assign(m.nyh, 2.0);
+  m.weight_j[0] = 1.0;
+  if (g.ny % 2 == 0) m.weight_j[m.nyh - 1] = 1.0;
+  const double scale = 1.0 / (modulus_ * static_cast<double>(m.n));
+  // The multiplier depends on |qx| and |qy| only: the pixel kernel is summed once per pair.
+  const int half_x = g.nx / 2;
+  std::vector<double> quarter(static_cast<std::size_t>(half_x + 1) * m.nyh);
+#pragma omp parallel for num_threads(m.threads) schedule(dynamic, 4)
+  for (int i = 0; i <= half_x; ++i) {
+    for (int j = 0; j < m.nyh; ++j) {
+      const double qx = 2.0 * kPi * i / g.lx;
+      const double qy = 2.0 * kPi * j / g.ly;
+      double value = 0.0;
+      if (i != 0 || j != 0) {
+        value = options_.kernel == FftKernel::spectral ? 2.0 / std::hypot(qx, qy)
+                                                       : pixel_multiplier(qx, qy, g.dx(), g.dy());
+      }
+      quarter[static_cast<std::size_t>(i) * m.nyh + j] = value;
+    }
+  }
+  for (int i = 0; i < g.nx; ++i) {
+    const int ia = i <= half_x ? i : g.nx - i;
+    for (int j = 0; j < m.nyh; ++j) {
+      m.kernel[static_cast<std::size_t>(i) * m.nyh + j] =
+          scale * quarter[static_cast<std::size_t>(ia) * m.nyh + j];
+    }
+  }
+  setup_seconds_ =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
+}
+
+PeriodicContactSolver::~PeriodicContactSolver() = default;
+
+double PeriodicContactSolver::kernel_multiplier(int i, int j) const {
+  return impl_->kernel[static_cast<std::size_t>(i) * impl_->nyh + j] * modulus_ *
+         static_cast<double>(impl_->n);
+}
+
+std::size_t PeriodicContactSolver::memory_bytes() const {
+  const Impl& m = *impl_;
+  return sizeof(double) * (surface_.height.size() + 4 * m.n + m.nh) + sizeof(fftw_complex) * m.nh;
+}
+
+void PeriodicContactSolver::transform_pair() {
+  Impl& m = *impl_;
+  fftw_execute_dft_r2c(m.forward, m.t.data, m.spectrum.data);
+  fftw_execute_dft_c2r(m.backward, m.spectrum.data, m.r.data);
+}
+
+std::vector<double> PeriodicContactSolver::displacement(const std::vector<double>& pressure) {
+  Impl& m = *impl_;
+  if (pressure.size() != m.n) throw std::invalid_argument("displacement: wrong field size");
+  std::copy(pressure.begin(), pressure.end(), m.t.data);
+  m.convolve(m.t.data, m.r.data);
+  return std::vector<double>(m.r.data, m.r.data + m.n);
+}
+
+FftSolution PeriodicContactSolver::solve_nominal_pressure(double nominal_pressure,
+                                                          const std::vector<double>& start) {
+  if (!(nominal_pressure > 0.0) || !std::isfinite(nominal_pressure)) {
+    throw InputError("load.nominal_pressure", format_value(nominal_pressure), "> 0");
+  }
+  return solve(true, nominal_pressure, start);
+}
+
+FftSolution PeriodicContactSolver::solve_approach(double approach,
+                                                  const std::vector<double>& start) {
+  if (!std::isfinite(approach)) throw InputError("load.approach", format_value(approach), "finite");
+  return solve(false, approach, start);
+}
+
+FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
+                                         const std::vector<double>& start_pressure) {
+  Impl& m = *impl_;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<double>& h = surface_.height;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(m.n);
+  double* p = m.p.data;
+  double* v = m.v.data;
+  double* t = m.t.data;
+  double* r = m.r.data;
+  const int threads = m.threads;
+  FftReport report;
+  report.threads = threads;
+
+  // Scale of the residual: the height variation over the part of the surface that can touch.
+  double h_min = std::numeric_limits<double>::infinity(), h_max = -h_min;
+  for (const double value : h) {
+    h_min = std::min(h_min, value);
+    if (value < 0.5 * unreachable_height(surface_.grid)) h_max = std::max(h_max, value);
+  }
+  const double h_scale = std::max(h_max - h_min, std::numeric_limits<double>::min());
+
+  const double total_load = load_controlled ? target * static_cast<double>(m.n) : 0.0;
+  // Start: uniform pressure (load control; its displacement is zero) or the overlap of the
+  // undeformed surfaces, pressed with the stiffness of the cell's longest wave (approach).
+  if (!start_pressure.empty()) {
+    if (start_pressure.size() != m.n) throw std::invalid_argument("start pressure: wrong size");
+    for (std::ptrdiff_t i = 0; i < n; ++i) p[i] = std::max(0.0, start_pressure[i]);
+  } else if (load_controlled) {
+    std::fill(p, p + n, target);
+  } else {
+    const double stiffness = modulus_ * kPi / std::max(surface_.grid.lx, surface_.grid.ly);
+    for (std::ptrdiff_t i = 0; i < n; ++i) p[i] = std::max(0.0, target - h[i]) * stiffness;
+  }
+
+  // Sums over the contact set I = {p > 0} that the next pass 1 needs; `shift` is a value near
+  // the mean of v on I, so that the sum of squares loses no digits near convergence.
+  struct SetSums {
+    double count = 0, v_sum = 0, v_shifted_sq = 0, t_sum = 0, p_sum = 0;
+  };
+  // Recomputes v = K p + h after p moved off the search direction (two passes and one
+  // convolution): p is rescaled to the load first; the sums over I are gathered on the way.
+  const auto refresh = [&](double p_sum, double shift) {
+    const double c = load_controlled && p_sum > 0.0 ? total_load / p_sum : 1.0;
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      p[i] *= c;
+      r[i] = p[i];  // r is free here; t must survive (the direction is kept when points leave)
+    }
+    m.convolve(r, v);
+    ++report.convolutions;
+    double count = 0, v_sum = 0, v_sq = 0, t_sum = 0, new_sum = 0;
+#pragma omp parallel for reduction(+ : count, v_sum, v_sq, t_sum, new_sum) num_threads(threads) \
+    schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const double vi = v[i] + h[i];
+      v[i] = vi;
+      if (p[i] > 0.0) {
+        count += 1.0;
+        v_sum += vi;
+        v_sq += (vi - shift) * (vi - shift);
+        t_sum += t[i];
+        new_sum += p[i];
+      }
+    }
+    return SetSums{count, v_sum, v_sq, t_sum, new_sum};
+  };
+
+  double initial_sum = 0.0;
+  for (std::ptrdiff_t i = 0; i < n; ++i) initial_sum += p[i];
+  std::fill(t, t + n, 0.0);
+  double shift = h_min;
+  SetSums sums = refresh(initial_sum, shift);
+  bool restart = true;  // beta = 0: steepest descent (at the start and after points joined)
+  bool clean = false;   // the last step changed no point of the set
+  double g_old = 1.0;
+  double residual = std::numeric_limits<double>::infinity();
+  double vbar = load_controlled ? 0.0 : target;
+
+  while (report.iterations < options_.max_iterations) {
+    if (sums.count == 0.0) break;  // no contact (approach control below first touch)
+    // The level the set's v is driven to: its mean (load control) or delta (approach control).
+    vbar = load_controlled ? sums.v_sum / sums.count : target;
+    // sum over I of (v - vbar)^2 from the shifted sums
+    const double d = vbar - shift;
+    const double g_norm =
+        std::max(0.0, sums.v_shifted_sq - 2.0 * d * (sums.v_sum - sums.count * shift) +
+                          sums.count * d * d);
+    residual = std::sqrt(g_norm / sums.count) / h_scale;
+    if (residual < options_.tolerance && clean) {
+      report.converged = true;
+      break;
+    }
+    const double beta = restart ? 0.0 : g_norm / g_old;
+    g_old = g_norm;
+    restart = false;
+
+    // Pass 1: the new direction on the set, with zero mean there under load control.
+    const double t_shift = load_controlled ? beta * sums.t_sum / sums.count : 0.0;
+    double et = 0.0;
+#pragma omp parallel for reduction(+ : et) num_threads(threads) schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if (p[i] > 0.0) {
+        const double e = v[i] - vbar;
+        const double ti = e + beta * t[i] - t_shift;
+        t[i] = ti;
+        et += e * ti;
+      } else {
+        t[i] = 0.0;
+      }
+    }
+    const double tkt = m.convolve(t, r);
+    ++report.convolutions;
+    ++report.iterations;
+    if (!(tkt > 0.0)) break;
+    const double tau = et / tkt;
+
+    // Pass 2: the step; pressures that turn negative leave the set, overlapping points join.
+    double count = 0, v_sum = 0, v_sq = 0, t_sum = 0, p_sum = 0;
+    long changed = 0, joined = 0;
+    shift = vbar;
+#pragma omp parallel for reduction(+ : count, v_sum, v_sq, t_sum, p_sum, changed, joined) \
+    num_threads(threads) schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const double e_old = v[i] - vbar;
+      const double vi = v[i] - tau * r[i];
+      v[i] = vi;
+      double pi = p[i];
+      if (pi > 0.0) {
+        pi -= tau * t[i];
+        if (pi <= 0.0) {
+          pi = 0.0;
+          ++changed;
+        }
+      } else if (e_old < 0.0) {
+        pi = -tau * e_old;  // overlap: the point joins the set
+        ++changed;
+        ++joined;
+      }
+      p[i] = pi;
+      if (pi > 0.0) {
+        count += 1.0;
+        v_sum += vi;
+        v_sq += (vi - vbar) * (vi - vbar);
+        t_sum += t[i];
+        p_sum += pi;
+      }
+    }
+    clean = changed == 0;
+    if (changed > 0) {
+      sums = refresh(p_sum, shift);
+      // Keep the conjugate direction when points only left (their t entries are masked out by
+      // pass 1); start again from steepest descent when points joined (Polonsky & Keer).
+      restart = joined > 0;
+    } else {
+      sums = SetSums{count, v_sum, v_sq, t_sum, p_sum};
+    }
+  }
+
+  // The result, from a final exact v = K p + h.
+  sums = refresh(sums.p_sum, 0.0);
+  FftSolution out;
+  out.grid = surface_.grid;
+  out.pressure.assign(p, p + n);
+  out.displacement.resize(m.n);
+  out.gap.resize(m.n);
+  const double delta = load_controlled ? (sums.count > 0 ? sums.v_sum / sums.count : h_min)
+                                       : target;
+  double p_sum = 0.0, p_max = 0.0;
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    out.displacement[i] = v[i] - h[i];
+    out.gap[i] = p[i] > 0.0 ? 0.0 : std::max(0.0, v[i] - delta);
+    p_sum += p[i];
+    p_max = std::max(p_max, p[i]);
+  }
+  out.nominal_pressure = p_sum / static_cast<double>(m.n);
+  out.approach = delta;
+  out.contact_fraction = sums.count / static_cast<double>(m.n);
+  out.max_pressure = p_max;
+  report.residual = residual;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.setup_seconds = setup_seconds_;
+  out.report = report;
+  return out;
+}
+
+}  // namespace pericontact

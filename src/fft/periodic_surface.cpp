@@ -1,0 +1,315 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pericontact/error.hpp"
+#include "pericontact/periodic.hpp"
+
+namespace pericontact {
+namespace {
+
+/// The shortest lattice vector i a + j b along the axis (0 = x, 1 = y), or 0 if none with
+/// |i|, |j| <= reach.
+double axis_period(const Lattice& lattice, int axis, int reach) {
+  const Vec2& a = lattice.first();
+  const Vec2& b = lattice.second();
+  const double scale = std::max(std::hypot(a[0], a[1]), std::hypot(b[0], b[1]));
+  double best = 0.0;
+  for (int i = -reach; i <= reach; ++i) {
+    for (int j = -reach; j <= reach; ++j) {
+      if (i == 0 && j == 0) continue;
+      const double along = i * a[axis] + j * b[axis];
+      const double across = i * a[1 - axis] + j * b[1 - axis];
+      if (std::abs(across) > 1e-9 * scale || along <= 0.0) continue;
+      if (best == 0.0 || along < best) best = along;
+    }
+  }
+  return best;
+}
+
+[[noreturn]] void bad_file(const std::string& key, const std::string& path,
+                           const std::string& why) {
+  throw InputError(key, "\"" + path + "\"", why);
+}
+
+/// Parses the header dictionary of a .npy file.
+struct NpyHeader {
+  std::string descr;
+  bool fortran = false;
+  std::vector<long> shape;
+};
+
+NpyHeader parse_npy_header(const std::string& text, const std::string& key,
+                           const std::string& path) {
+  NpyHeader header;
+  const auto value_of = [&](const std::string& name) -> std::string {
+    const std::size_t at = text.find("'" + name + "'");
+    if (at == std::string::npos) bad_file(key, path, "the .npy header has no '" + name + "'");
+    const std::size_t colon = text.find(':', at);
+    return text.substr(colon + 1);
+  };
+  {
+    std::string rest = value_of("descr");
+    const std::size_t q1 = rest.find('\'');
+    const std::size_t q2 = rest.find('\'', q1 + 1);
+    header.descr = rest.substr(q1 + 1, q2 - q1 - 1);
+  }
+  {
+    std::string rest = value_of("fortran_order");
+    const std::size_t first = rest.find_first_not_of(' ');
+    header.fortran = rest.compare(first, 4, "True") == 0;
+  }
+  {
+    std::string rest = value_of("shape");
+    const std::size_t open = rest.find('(');
+    const std::size_t close = rest.find(')');
+    std::stringstream dims(rest.substr(open + 1, close - open - 1));
+    std::string item;
+    while (std::getline(dims, item, ',')) {
+      if (item.find_first_not_of(" ") == std::string::npos) continue;
+      header.shape.push_back(std::stol(item));
+    }
+  }
+  return header;
+}
+
+template <class T>
+void convert(const std::vector<char>& raw, std::vector<double>& out) {
+  const std::size_t count = raw.size() / sizeof(T);
+  out.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    T value;
+    std::memcpy(&value, raw.data() + i * sizeof(T), sizeof(T));
+    out[i] = static_cast<double>(value);
+  }
+}
+
+void read_npy(const std::string& path, const std::string& key, int& nx, int& ny,
+              std::vector<double>& values) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) bad_file(key, path, "cannot be opened");
+  char magic[8];
+  in.read(magic, 8);
+  if (!in || std::memcmp(magic, "\x93NUMPY", 6) != 0) {
+    bad_file(key, path, "is not a .npy file (no \\x93NUMPY signature)");
+  }
+  const int major = static_cast<unsigned char>(magic[6]);
+  std::uint32_t header_length = 0;
+  if (major == 1) {
+    unsigned char bytes[2];
+    in.read(reinterpret_cast<char*>(bytes), 2);
+    header_length = bytes[0] | (bytes[1] << 8);
+  } else {
+    unsigned char bytes[4];
+    in.read(reinterpret_cast<char*>(bytes), 4);
+    header_length = bytes[0] | (bytes[1] << 8) | (bytes[2] << 16) | (std::uint32_t(bytes[3]) << 24);
+  }
+  std::string header_text(header_length, ' ');
+  in.read(header_text.data(), header_length);
+  if (!in) bad_file(key, path, "ends inside its .npy header");
+  const NpyHeader header = parse_npy_header(header_text, key, path);
+  if (header.shape.size() != 2) {
+    bad_file(key, path, "must hold a 2-D array (nx, ny); its shape has " +
+                            std::to_string(header.shape.size()) + " dimensions");
+  }
+  if (header.shape[0] < 2 || header.shape[1] < 1 || header.shape[0] > 65536 ||
+      header.shape[1] > 65536) {
+    bad_file(key, path, "shape (" + std::to_string(header.shape[0]) + ", " +
+                            std::to_string(header.shape[1]) +
+                            ") is outside 2 ... 65536 by 1 ... 65536");
+  }
+  const std::string& d = header.descr;
+  if (d.size() < 3 || d[0] == '>') {
+    bad_file(key, path, "dtype '" + d + "' is not supported (little-endian float64, float32, "
+                                        "int64 or int32)");
+  }
+  const std::string kind = d.substr(1);
+  const std::size_t count = static_cast<std::size_t>(header.shape[0] * header.shape[1]);
+  std::size_t item = 0;
+  if (kind == "f8" || kind == "i8") item = 8;
+  if (kind == "f4" || kind == "i4") item = 4;
+  if (item == 0) {
+    bad_file(key, path, "dtype '" + d + "' is not supported (float64, float32, int64, int32)");
+  }
+  std::vector<char> raw(count * item);
+  in.read(raw.data(), static_cast<std::streamsize>(raw.size()));
+  if (!in) bad_file(key, path, "holds fewer values than its shape says");
+  std::vector<double> flat;
+  if (kind == "f8") convert<double>(raw, flat);
+  if (kind == "f4") convert<float>(raw, flat);
+  if (kind == "i8") convert<std::int64_t>(raw, flat);
+  if (kind == "i4") convert<std::int32_t>(raw, flat);
+  nx = static_cast<int>(header.shape[0]);
+  ny = static_cast<int>(header.shape[1]);
+  values.resize(count);
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      const std::size_t from = header.fortran ? static_cast<std::size_t>(j) * nx + i
+                                              : static_cast<std::size_t>(i) * ny + j;
+      values[static_cast<std::size_t>(i) * ny + j] = flat[from];
+    }
+  }
+}
+
+void read_csv(const std::string& path, const std::string& key, int& nx, int& ny,
+              std::vector<double>& values) {
+  std::ifstream in(path);
+  if (!in) bad_file(key, path, "cannot be opened");
+  std::string line;
+  int line_number = 0;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::replace(line.begin(), line.end(), ';', ' ');
+    std::stringstream fields(line);
+    std::vector<double> row;
+    std::string field;
+    int column = 0;
+    while (fields >> field) {
+      ++column;
+      char* end = nullptr;
+      const double value = std::strtod(field.c_str(), &end);
+      if (end == field.c_str() || *end != '\0' || !std::isfinite(value)) {
+        bad_file(key, path,
+                 "line " + std::to_string(line_number) + ", column " + std::to_string(column) +
+                     ": '" + field + "' is not a finite number");
+      }
+      row.push_back(value);
+    }
+    if (!rows.empty() && row.size() != rows.front().size()) {
+      bad_file(key, path,
+               "line " + std::to_string(line_number) + " has " + std::to_string(row.size()) +
+                   " values, the first row " + std::to_string(rows.front().size()) +
+                   " (every row is one x index and holds ny values)");
+    }
+    rows.push_back(std::move(row));
+  }
+  if (rows.size() < 2 || rows.front().empty()) {
+    bad_file(key, path, "needs at least 2 rows (x) of at least 1 value (y)");
+  }
+  nx = static_cast<int>(rows.size());
+  ny = static_cast<int>(rows.front().size());
+  values.clear();
+  for (const auto& row : rows) values.insert(values.end(), row.begin(), row.end());
+}
+
+}  // namespace
+
+double unreachable_height(const PeriodicGrid& grid) { return 10.0 * std::hypot(grid.lx, grid.ly); }
+
+int smooth_size(int n) {
+  for (int m = std::max(n, 1);; ++m) {
+    int k = m;
+    for (const int f : {2, 3, 5, 7}) {
+      while (k % f == 0) k /= f;
+    }
+    if (k == 1) return m;
+  }
+}
+
+RectangularCell rectangular_cell(const Lattice& lattice) {
+  constexpr int kReach = 24;
+  const double lx = axis_period(lattice, 0, kReach);
+  const double ly = axis_period(lattice, 1, kReach);
+  if (lx == 0.0 || ly == 0.0) {
+    const Vec2& a = lattice.first();
+    const Vec2& b = lattice.second();
+    throw InputError(
+        "lattice.vectors",
+        "[[" + format_value(a[0]) + ", " + format_value(a[1]) + "], [" + format_value(b[0]) +
+            ", " + format_value(b[1]) + "]]",
+        std::string("the FFT method needs a rectangular periodic cell with sides along x and y, "
+                    "but no lattice vector within 24 steps lies along ") +
+            (lx == 0.0 ? "x" : "y") +
+            "; rotate the lattice so that one vector lies along x and a combination along y, "
+            "or use solver.method = \"localization\"");
+  }
+  RectangularCell cell{lx, ly, {}};
+  const Vec2& a = lattice.first();
+  const Vec2& b = lattice.second();
+  const double eps = 1e-9 * std::max(lx, ly);
+  const int reach = 2 * kReach + 2;
+  for (int i = -reach; i <= reach; ++i) {
+    for (int j = -reach; j <= reach; ++j) {
+      const double x = i * a[0] + j * b[0];
+      const double y = i * a[1] + j * b[1];
+      if (x > -eps && x < lx - eps && y > -eps && y < ly - eps) {
+        cell.centres.push_back({std::max(x, 0.0), std::max(y, 0.0)});
+      }
+    }
+  }
+  return cell;
+}
+
+HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
+  const RectangularCell cell = rectangular_cell(problem.lattice);
+  HeightMap map;
+  map.grid = {cell.lx, cell.ly, nx, ny};
+  const double cap = unreachable_height(map.grid);
+  const Indenter& indenter = problem.indenter;
+  // The farthest a pixel can be from its nearest indenter: the profile must be known that far.
+  std::vector<Vec2> centres;
+  for (const Vec2& c : cell.centres) {
+    for (int sx = -1; sx <= 1; ++sx) {
+      for (int sy = -1; sy <= 1; ++sy) {
+        const double x = std::fmod(c[0] + origin[0], cell.lx);
+        const double y = std::fmod(c[1] + origin[1], cell.ly);
+        centres.push_back({(x < 0 ? x + cell.lx : x) + sx * cell.lx,
+                           (y < 0 ? y + cell.ly : y) + sy * cell.ly});
+      }
+    }
+  }
+  map.height.resize(map.grid.size());
+  double farthest = 0.0;
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      const double x = map.grid.x(i), y = map.grid.y(j);
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Vec2& c : centres) nearest = std::min(nearest, std::hypot(x - c[0], y - c[1]));
+      farthest = std::max(farthest, nearest);
+      double h = nearest <= indenter.max_radius() ? indenter.height(nearest) : cap;
+      if (!std::isfinite(h) || h > cap) h = cap;
+      map.height[static_cast<std::size_t>(i) * ny + j] = h;
+    }
+  }
+  if (indenter.kind() == ShapeKind::table && farthest > indenter.max_radius()) {
+    throw InputError("indenter.file", format_value(indenter.max_radius()),
+                     "the profile table ends at r = " + format_value(indenter.max_radius()) +
+                         ", but the FFT method needs the height up to r = " +
+                         format_value(farthest) +
+                         " (the point of the cell farthest from an indenter); extend the table");
+  }
+  return map;
+}
+
+HeightMap read_height_map(const std::string& path, double lx, double ly, const std::string& key) {
+  HeightMap map;
+  std::vector<double> values;
+  int nx = 0, ny = 0;
+  const bool npy = path.size() >= 4 && path.substr(path.size() - 4) == ".npy";
+  if (npy) {
+    read_npy(path, key, nx, ny, values);
+  } else {
+    read_csv(path, key, nx, ny, values);
+  }
+  double top = -std::numeric_limits<double>::infinity();
+  for (const double v : values) {
+    if (!std::isfinite(v)) bad_file(key, path, "holds a value that is not finite");
+    top = std::max(top, v);
+  }
+  map.grid = {lx, ly, nx, ny};
+  map.height.resize(values.size());
+  for (std::size_t k = 0; k < values.size(); ++k) map.height[k] = top - values[k];
+  return map;
+}
+
+}  // namespace pericontact

@@ -1,0 +1,135 @@
+#include "pericontact/spots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+
+namespace pericontact {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Distance s in (0, spacing) of the edge from the inside pixel centre along a grid line, from
+/// (spacing - s)^(3/2) / s^(1/2) = ratio (the left side falls monotonically from +inf to 0).
+double edge_offset(double ratio, double spacing) {
+  double lo = 0.0, hi = spacing;
+  for (int k = 0; k < 60; ++k) {
+    const double s = 0.5 * (lo + hi);
+    const double f = std::pow(spacing - s, 1.5) / std::sqrt(s);
+    (f > ratio ? lo : hi) = s;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus) {
+  const PeriodicGrid& grid = solution.grid;
+  const int nx = grid.nx, ny = grid.ny;
+  const double dx = grid.dx(), dy = grid.dy();
+  const std::vector<double>& p = solution.pressure;
+  const std::vector<double>& g = solution.gap;
+  const auto index = [ny](int i, int j) { return static_cast<std::size_t>(i) * ny + j; };
+
+  std::vector<std::int32_t> label(grid.size(), -1);
+  // Unwrapped cell offsets of each pixel relative to its spot's seed, to detect wrap-around and
+  // to average positions across the cell edge.
+  std::vector<std::int16_t> shift_x(grid.size(), 0), shift_y(grid.size(), 0);
+  std::vector<Spot> spots;
+  std::vector<std::size_t> queue;
+  std::vector<std::size_t> members;
+  const int di[4] = {1, -1, 0, 0};
+  const int dj[4] = {0, 0, 1, -1};
+
+  for (int i0 = 0; i0 < nx; ++i0) {
+    for (int j0 = 0; j0 < ny; ++j0) {
+      const std::size_t seed = index(i0, j0);
+      if (p[seed] <= 0.0 || label[seed] >= 0) continue;
+      const auto id = static_cast<std::int32_t>(spots.size());
+      Spot spot;
+      label[seed] = id;
+      queue.assign(1, seed);
+      members.clear();
+      double sx = 0.0, sy = 0.0;
+      while (!queue.empty()) {
+        const std::size_t k = queue.back();
+        queue.pop_back();
+        members.push_back(k);
+        const int i = static_cast<int>(k / ny), j = static_cast<int>(k % ny);
+        const double x = grid.x(i) + shift_x[k] * grid.lx;
+        const double y = grid.y(j) + shift_y[k] * grid.ly;
+        sx += x;
+        sy += y;
+        spot.load += p[k];
+        if (p[k] > spot.max_pressure) {
+          spot.max_pressure = p[k];
+          spot.max_pressure_at = {grid.x(i), grid.y(j)};
+        }
+        for (int d = 0; d < 4; ++d) {
+          int ni = i + di[d], nj = j + dj[d];
+          int wx = shift_x[k], wy = shift_y[k];
+          if (ni < 0) { ni += nx; --wx; }
+          if (ni >= nx) { ni -= nx; ++wx; }
+          if (nj < 0) { nj += ny; --wy; }
+          if (nj >= ny) { nj -= ny; ++wy; }
+          const std::size_t q = index(ni, nj);
+          if (p[q] <= 0.0) continue;
+          if (label[q] < 0) {
+            label[q] = id;
+            shift_x[q] = static_cast<std::int16_t>(wx);
+            shift_y[q] = static_cast<std::int16_t>(wy);
+            queue.push_back(q);
+          } else if (shift_x[q] != wx || shift_y[q] != wy) {
+            spot.wraps = true;  // reached again as another periodic image
+          }
+        }
+      }
+      spot.pixels = static_cast<int>(members.size());
+      spot.area = spot.pixels * dx * dy;
+      spot.equivalent_radius = std::sqrt(spot.area / std::numbers::pi);
+      spot.load *= dx * dy;
+      const double cx = sx / spot.pixels, cy = sy / spot.pixels;
+      spot.centroid = {std::fmod(cx + 4.0 * grid.lx, grid.lx), std::fmod(cy + 4.0 * grid.ly, grid.ly)};
+      spot.subpixel_radius = kNaN;
+      if (spot.wraps) {
+        spot.roundness = 0.0;
+        spots.push_back(spot);
+        continue;
+      }
+      double far = 0.0;
+      double edge_sum = 0.0;
+      int edge_count = 0;
+      for (const std::size_t k : members) {
+        const int i = static_cast<int>(k / ny), j = static_cast<int>(k % ny);
+        const double x = grid.x(i) + shift_x[k] * grid.lx - cx;
+        const double y = grid.y(j) + shift_y[k] * grid.ly - cy;
+        const double dist = std::hypot(x, y);
+        far = std::max(far, dist);
+        if (dist == 0.0) continue;
+        for (int d = 0; d < 4; ++d) {
+          const int ni = (i + di[d] + nx) % nx, nj = (j + dj[d] + ny) % ny;
+          const std::size_t q = index(ni, nj);
+          if (p[q] > 0.0) continue;
+          // cosine between the grid line and the outward normal, taken as the radial direction
+          const double cosine = std::abs(di[d] * x + dj[d] * y) / dist;
+          if (cosine < 0.5) continue;
+          const double spacing = di[d] != 0 ? dx : dy;
+          const double ratio = 3.0 * contact_modulus * g[q] / (4.0 * p[k] * cosine);
+          const double s = edge_offset(ratio, spacing);
+          edge_sum += std::hypot(x + di[d] * s, y + dj[d] * s);
+          ++edge_count;
+        }
+      }
+      spot.roundness = spot.equivalent_radius / (far + 0.5 * std::min(dx, dy));
+      if (spot.roundness > 0.95 && edge_count > 0) spot.subpixel_radius = edge_sum / edge_count;
+      spots.push_back(spot);
+    }
+  }
+  std::sort(spots.begin(), spots.end(),
+            [](const Spot& a, const Spot& b) { return a.pixels > b.pixels; });
+  return spots;
+}
+
+}  // namespace pericontact

@@ -1,0 +1,1 @@
+#include "pericontact/field_io.hpp"
