@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -21,7 +22,9 @@
 
 #include "pericontact/case.hpp"
 #include "pericontact/error.hpp"
+#include "pericontact/field_io.hpp"
 #include "pericontact/localization.hpp"
+#include "pericontact/periodic_method.hpp"
 #include "pericontact/version.hpp"
 #include "pericontact/writers.hpp"
 
@@ -178,13 +181,139 @@ void print_solution(const pc::Case& input, const nlohmann::json& summary) {
       solver["iterations"].get<int>(), show(number(solver["solve_seconds"]), "n/a", 3).c_str());
 }
 
+/// Progress of the FFT method on a terminal (stderr), one line rewritten in place.
+std::function<void(const std::string&)> fft_progress(const Arguments& args) {
+  if (args.quiet || isatty(fileno(stderr)) == 0) return {};
+  return [](const std::string& message) {
+    std::fprintf(stderr, "\r%-70s", ("fft: solving on the " + message + " ...").c_str());
+    std::fflush(stderr);
+  };
+}
+
+void clear_progress(const Arguments& args) {
+  if (!args.quiet && isatty(fileno(stderr)) != 0) std::fprintf(stderr, "\r%72s\r", "");
+}
+
+/// The grid fields of an FFT solution as .npy files and one .vti file.
+std::vector<std::pair<std::string, std::string>> field_files(const pc::PeriodicResult& result) {
+  const pc::FftSolution& f = result.field;
+  std::vector<double> height = result.surface.height;
+  const double cap = 0.5 * pc::unreachable_height(f.grid);
+  for (double& h : height) {
+    if (h > cap) h = std::numeric_limits<double>::quiet_NaN();  // outside a flat punch
+  }
+  return {{"pressure.npy", pc::npy_bytes(f.grid, f.pressure)},
+          {"gap.npy", pc::npy_bytes(f.grid, f.gap)},
+          {"displacement.npy", pc::npy_bytes(f.grid, f.displacement)},
+          {"height.npy", pc::npy_bytes(f.grid, height)},
+          {"fields.vti", pc::vti_text(f.grid, {{"pressure", &f.pressure},
+                                               {"gap", &f.gap},
+                                               {"displacement", &f.displacement},
+                                               {"height", &height}})}};
+}
+
+void print_fft_solution(const pc::Case& input, const nlohmann::json& summary) {
+  const auto value = [&](const char* key) { return show(number(summary[key])); };
+  const auto& solver = summary["solver"];
+  const auto& error = summary["discretisation_error"];
+  std::printf("pericontact %s: %s\n", pc::version, input.source.c_str());
+  if (input.surface) {
+    std::printf("  surface   height map %s, cell %s x %s\n", input.surface->path.c_str(),
+                show(input.surface->lx).c_str(), show(input.surface->ly).c_str());
+    std::printf("  material  E* = %s\n", show(input.problem.material.contact_modulus).c_str());
+  } else {
+    const pc::Problem& problem = input.problem;
+    std::printf("  indenter  %s\n", problem.indenter.describe().c_str());
+    std::printf("  lattice   %s, l = %s; periodic cell %s x %s with %d indenters\n",
+                problem.lattice.kind().c_str(), show(problem.lattice.nearest_distance()).c_str(),
+                show(number(summary["cell"]["lx"])).c_str(),
+                show(number(summary["cell"]["ly"])).c_str(),
+                summary["cell"]["indenters"].get<int>());
+    std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
+  }
+  const auto err = [&](const char* key) {
+    return error.contains(key) && error[key].is_number()
+               ? "(+- " + show(100.0 * error[key].get<double>(), "n/a", 2) + " %)"
+               : std::string();
+  };
+  std::printf("\nperiodic contact (FFT method, %s kernel, grid %d x %d)\n",
+              solver["kernel"].get<std::string>().c_str(), solver["grid"][0].get<int>(),
+              solver["grid"][1].get<int>());
+  std::printf("  contact spots per cell          %zu%s\n", summary["spots"].size(),
+              summary.contains("spots_joined") && summary["spots_joined"].get<bool>()
+                  ? "  (neighbouring spots have joined on this grid)"
+                  : "");
+  std::printf("  contact radius (mean)    a     = %-12s %s\n", value("contact_radius").c_str(),
+              err("contact_radius").c_str());
+  if (!input.surface) {
+    std::printf("  load per indenter        P     = %s\n", value("load_per_indenter").c_str());
+  }
+  std::printf("  nominal pressure         pbar  = %s\n", value("nominal_pressure").c_str());
+  std::printf("  rigid approach           delta = %s\n", value("approach").c_str());
+  std::printf("  max pressure             p_max = %-12s %s\n",
+              show(number(summary["max_pressure"]), "unbounded").c_str(),
+              err("max_pressure").c_str());
+  std::printf("  real contact area fraction     = %-12s %s\n",
+              value("contact_area_fraction").c_str(), err("contact_area_fraction").c_str());
+  if (!input.surface) {
+    const auto& iso = summary["hertz"];
+    std::printf("  isolated (%s) radius at the same P = %s  (%s)\n",
+                iso["name"].get<std::string>().c_str(), show(number(iso["contact_radius"])).c_str(),
+                percent(number(summary["relative_difference"]["contact_radius"])).c_str());
+  }
+  std::printf("  (+-: difference from a grid of half the resolution, the discretisation error "
+              "estimate)\n");
+  std::printf("\nsolver: %d iterations, %d convolutions, residual %s%s, %s s (setup %s s), %d "
+              "threads\n",
+              solver["iterations"].get<int>(), solver["convolutions"].get<int>(),
+              show(number(solver["residual"]), "n/a", 2).c_str(),
+              solver["converged"].get<bool>() ? "" : " (NOT CONVERGED)",
+              show(number(solver["solve_seconds"]), "n/a", 3).c_str(),
+              show(number(solver["setup_seconds"]), "n/a", 3).c_str(),
+              solver["threads"].get<int>());
+}
+
+void warn_unconverged(const pc::PeriodicResult& result, const pc::Case& input) {
+  if (result.field.report.converged) return;
+  std::fprintf(stderr,
+               "pericontact: warning: the FFT solver stopped after %d iterations with the "
+               "residual %.3g above solver.tolerance = %.3g; raise solver.fft_max_iterations\n",
+               result.field.report.iterations, result.field.report.residual,
+               input.fft.solver.tolerance);
+}
+
+int run_solve_fft(const Arguments& args, const pc::Case& input) {
+  const std::string dir = output_folder(args);
+  const pc::PeriodicResult result = pc::solve_periodic(input, *input.load, fft_progress(args));
+  clear_progress(args);
+  const nlohmann::json summary = pc::periodic_summary_json(input, result);
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"summary.json", summary.dump(2) + "\n"}};
+  for (auto& file : field_files(result)) files.push_back(std::move(file));
+  pc::write_files_atomically(dir, files);
+  warn_unconverged(result, input);
+  if (!args.quiet) {
+    print_fft_solution(input, summary);
+    std::printf("wrote %s: summary.json, pressure.npy, gap.npy, displacement.npy, height.npy, "
+                "fields.vti\n",
+                dir.c_str());
+  }
+  return kExitOk;
+}
+
 int run_solve(const Arguments& args) {
   pc::Case input = load_case(args);
   if (!input.load) {
     throw pc::InputError("load", "(missing)",
                          "`pericontact solve` needs a [load] table with one of load_per_indenter, "
-                         "nominal_pressure, contact_radius, P_prime, pbar_prime");
+                         "nominal_pressure, contact_radius, P_prime, pbar_prime, approach");
   }
+  if (input.method == "both") {
+    throw pc::InputError("solver.method", "\"both\"",
+                         "`solve` runs one method: \"localization\" or \"fft\"; to run both on "
+                         "one case use `pericontact compare`");
+  }
+  if (input.method == "fft") return run_solve_fft(args, input);
   const std::string dir = output_folder(args);
   const pc::LocalizationSolver solver(input.problem, input.localization);
   pc::SingleLevelSolution solution;
@@ -211,6 +340,258 @@ int run_solve(const Arguments& args) {
     std::printf("wrote %s: summary.json, pressure.csv, pressure_profile.csv\n", dir.c_str());
   }
   return kExitOk;
+}
+
+/// (localization - fft) / fft, or NaN.
+double relative_to(double localization, double fft) {
+  if (!std::isfinite(localization) || !std::isfinite(fft) || fft == 0.0) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return (localization - fft) / fft;
+}
+
+/// Bilinear interpolation of a periodic grid field at (x, y).
+double grid_value(const pc::PeriodicGrid& g, const std::vector<double>& f, double x, double y) {
+  const double u = x / g.dx() - 0.5, v = y / g.dy() - 0.5;
+  const double fu = std::floor(u), fv = std::floor(v);
+  const double wu = u - fu, wv = v - fv;
+  const auto at = [&](long i, long j) {
+    i = ((i % g.nx) + g.nx) % g.nx;
+    j = ((j % g.ny) + g.ny) % g.ny;
+    return f[static_cast<std::size_t>(i) * g.ny + static_cast<std::size_t>(j)];
+  };
+  const long i = static_cast<long>(fu), j = static_cast<long>(fv);
+  return (1 - wu) * (1 - wv) * at(i, j) + wu * (1 - wv) * at(i + 1, j) +
+         (1 - wu) * wv * at(i, j + 1) + wu * wv * at(i + 1, j + 1);
+}
+
+/// Checks that the case suits both methods (a lattice, a load both take).
+void check_both_methods(const pc::Case& input, const std::string& command) {
+  if (input.surface) {
+    throw pc::InputError("surface", "(given)",
+                         command + " needs a lattice of axisymmetric indenters ([lattice] and "
+                                   "[indenter]): the localization method does not apply to a "
+                                   "height map");
+  }
+}
+
+int run_compare(const Arguments& args) {
+  pc::Case input = load_case(args);
+  check_both_methods(input, "`compare`");
+  if (!input.load) {
+    throw pc::InputError("load", "(missing)",
+                         "`pericontact compare` needs a [load] table with load_per_indenter, "
+                         "nominal_pressure, P_prime or pbar_prime");
+  }
+  const std::string given = input.resolved["load"]["given"].begin().key();
+  if (given == "contact_radius" || given == "approach") {
+    throw pc::InputError("load." + given, pc::format_value(input.load->value),
+                         "`compare` needs a load both methods take: load_per_indenter, "
+                         "nominal_pressure, P_prime or pbar_prime");
+  }
+  const std::string dir = output_folder(args);
+  const pc::LocalizationSolver solver(input.problem, input.localization);
+  std::optional<pc::SingleLevelSolution> local;
+  std::string local_note;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    local = solver.solve(*input.load);
+  } catch (const pc::ModelLimitError& error) {
+    local_note = error.what();
+  }
+  const double local_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const pc::PeriodicResult exact = pc::solve_periodic(input, *input.load, fft_progress(args));
+  clear_progress(args);
+  warn_unconverged(exact, input);
+  const nlohmann::json fft_summary = pc::periodic_summary_json(input, exact);
+  const pc::SingleLevelSolution fft = pc::as_single_level(input, exact);
+  const nlohmann::json& error = fft_summary["discretisation_error"];
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto quantity = [&](double l, double f, const char* err_key) {
+    const auto json_number = [](double v) {
+      return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+    };
+    return nlohmann::json{
+        {"localization", json_number(local ? l : nan)},
+        {"fft", json_number(f)},
+        {"relative_difference", json_number(local ? relative_to(l, f) : nan)},
+        {"fft_discretisation_error",
+         error.contains(err_key) ? error[err_key] : nlohmann::json(nullptr)}};
+  };
+  nlohmann::json comparison = {
+      {"version", pc::version},
+      {"source", input.source},
+      {"convention",
+       "relative_difference = (localization - fft) / fft: the error of the localization method "
+       "for this case, the FFT solution taken as exact"},
+      {"contact_radius",
+       quantity(local ? local->contact_radius : nan, fft.contact_radius, "contact_radius")},
+      {"contact_area_fraction",
+       quantity(local ? local->contact_area_fraction : nan, fft.contact_area_fraction,
+                "contact_area_fraction")},
+      {"max_pressure",
+       quantity(local ? local->max_pressure : nan, fft.max_pressure, "max_pressure")},
+      {"load_per_indenter",
+       quantity(local ? local->load_per_indenter : nan, fft.load_per_indenter, "")},
+  };
+
+  // The pressure on the spot of the first indenter of the cell: both solutions at the FFT
+  // grid's pixel centres within the larger of the two radii.
+  std::string profile = "r,theta,pressure_localization,pressure_fft\n";
+  double l2_diff = 0.0, l2_ref = 0.0, max_diff = 0.0;
+  const pc::PeriodicGrid& g = exact.field.grid;
+  const pc::RectangularCell cell = pc::rectangular_cell(input.problem.lattice);
+  const pc::Vec2 centre = cell.centres.front();
+  if (local) {
+    const double reach = std::max(local->contact_radius, fft.contact_radius);
+    for (int i = 0; i < g.nx; ++i) {
+      for (int j = 0; j < g.ny; ++j) {
+        double dx = g.x(i) - centre[0], dy = g.y(j) - centre[1];
+        dx -= g.lx * std::round(dx / g.lx);
+        dy -= g.ly * std::round(dy / g.ly);
+        const double r = std::hypot(dx, dy);
+        if (r >= reach) continue;
+        double theta = std::atan2(dy, dx);
+        if (theta < 0) theta += 2 * std::numbers::pi;
+        const double pl = local->pressure(r, theta);
+        const double pf = exact.field.pressure[static_cast<std::size_t>(i) * g.ny + j];
+        if (!std::isfinite(pl)) continue;
+        l2_diff += (pl - pf) * (pl - pf);
+        l2_ref += pf * pf;
+        max_diff = std::max(max_diff, std::abs(pl - pf));
+      }
+    }
+    // Two radial lines: toward the nearest neighbour and toward the gap between neighbours.
+    const std::vector<pc::Shell> shells = input.problem.lattice.shells(1);
+    const pc::Vec2 n0 = shells.front().points.front();
+    const double toward = std::atan2(n0[1], n0[0]);
+    const double step = 2.0 * std::numbers::pi / input.problem.lattice.rotation_order();
+    for (const double theta : {toward, toward + 0.5 * step}) {
+      const double th = std::fmod(theta + 4 * std::numbers::pi, 2 * std::numbers::pi);
+      for (int k = 0; k <= 100; ++k) {
+        const double r = 1.1 * reach * k / 100.0;
+        const double pl = local->pressure(r, th);
+        const double pf = grid_value(g, exact.field.pressure, centre[0] + r * std::cos(th),
+                                     centre[1] + r * std::sin(th));
+        char line[160];
+        std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g\n", r, th, pl, pf);
+        profile += line;
+      }
+    }
+  }
+  const double peak = exact.field.max_pressure;
+  comparison["pressure_profile"] = {
+      {"relative_l2_difference",
+       local && l2_ref > 0 ? nlohmann::json(std::sqrt(l2_diff / l2_ref)) : nlohmann::json()},
+      {"max_difference_over_fft_peak",
+       local && peak > 0 ? nlohmann::json(max_diff / peak) : nlohmann::json()},
+      {"note",
+       "both pressures at the FFT pixel centres on the first indenter's spot; "
+       "profile_comparison.csv holds two radial lines (toward a neighbour, toward the gap)"}};
+
+  // Which method to trust: the localization method where it applies and its radius and peak
+  // pressure agree with the exact solution to 0.5 % and 2 %; the FFT solution otherwise.
+  std::string trust = "fft";
+  std::string reason;
+  if (!local) {
+    reason = "the localization method does not apply at this load (" + local_note + ")";
+  } else {
+    const double dr = std::abs(relative_to(local->contact_radius, fft.contact_radius));
+    const double dp = std::abs(relative_to(local->max_pressure, fft.max_pressure));
+    if (dr <= 0.005 && (!std::isfinite(dp) || dp <= 0.02)) {
+      trust = "localization";
+      reason =
+          "it agrees with the exact solution within 0.5 % in contact radius and 2 % in peak "
+          "pressure, and took " +
+          show(local_seconds, "n/a", 2) + " s against " + show(exact.total_seconds, "n/a", 2) +
+          " s";
+    } else {
+      reason = "the localization method differs from the exact solution by " +
+               show(100 * dr, "n/a", 2) + " % in contact radius and " + show(100 * dp, "n/a", 2) +
+               " % in peak pressure";
+    }
+  }
+  comparison["recommendation"] = {{"method", trust}, {"reason", reason}};
+  comparison["seconds"] = {{"localization", local_seconds}, {"fft", exact.total_seconds}};
+  comparison["fft_grid"] = {g.nx, g.ny};
+  comparison["input"] = input.resolved;
+
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"comparison.json", comparison.dump(2) + "\n"},
+      {"summary_fft.json", fft_summary.dump(2) + "\n"},
+      {"profile_comparison.csv", profile}};
+  if (local) {
+    files.push_back({"summary_localization.json", pc::summary_json(input, *local).dump(2) + "\n"});
+  }
+  pc::write_files_atomically(dir, files);
+  if (!args.quiet) {
+    print_problem(input);
+    std::printf("\n%-24s %14s %14s %12s %12s\n", "", "localization", "fft (exact)",
+                "difference", "fft error");
+    for (const char* key :
+         {"contact_radius", "contact_area_fraction", "max_pressure", "load_per_indenter"}) {
+      const auto& q = comparison[key];
+      const std::string err =
+          q["fft_discretisation_error"].is_number()
+              ? "+-" + show(100 * q["fft_discretisation_error"].get<double>(), "n/a", 2) + " %"
+              : "";
+      std::printf("%-24s %14s %14s %12s %12s\n", key, show(number(q["localization"])).c_str(),
+                  show(number(q["fft"])).c_str(),
+                  percent(number(q["relative_difference"])).c_str(), err.c_str());
+    }
+    if (local) {
+      std::printf(
+          "pressure on the spot: relative L2 difference %s, largest difference %s of the peak\n",
+          show(number(comparison["pressure_profile"]["relative_l2_difference"]), "n/a", 3)
+              .c_str(),
+          show(number(comparison["pressure_profile"]["max_difference_over_fft_peak"]), "n/a", 3)
+              .c_str());
+    }
+    std::printf("\ntrust: %s - %s\n", trust.c_str(), reason.c_str());
+    std::printf("time: localization %s s, fft %s s (grid %d x %d)\n",
+                show(local_seconds, "n/a", 3).c_str(), show(exact.total_seconds, "n/a", 3).c_str(),
+                g.nx, g.ny);
+    std::printf("wrote %s: comparison.json, summary_fft.json, %sprofile_comparison.csv\n",
+                dir.c_str(), local ? "summary_localization.json, " : "");
+  }
+  return kExitOk;
+}
+
+/// The columns the FFT method adds to a sweep with method = "both".
+const std::vector<std::string> kFftColumns = {
+    "fft_contact_radius",      "fft_contact_area_fraction", "fft_max_pressure",
+    "fft_load_per_indenter",   "fft_nominal_pressure",      "fft_approach",
+    "fft_spots_per_cell",      "fft_error_contact_radius",  "fft_error_max_pressure",
+    "fft_iterations",          "relative_difference_localization_fft_contact_radius"};
+
+/// A sweep point of the FFT method: the curve row (same columns as the localization method)
+/// and the extra columns of kFftColumns.
+std::pair<std::vector<double>, std::vector<double>> fft_point(const pc::Case& input,
+                                                              const pc::LoadSpec& load,
+                                                              double localization_radius) {
+  const pc::PeriodicResult result = pc::solve_periodic(input, load);
+  warn_unconverged(result, input);
+  const pc::SingleLevelSolution single = pc::as_single_level(input, result);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto error = [&](double fine, double coarse) {
+    return result.coarse && fine != 0.0 ? std::abs(coarse - fine) / std::abs(fine) : nan;
+  };
+  const pc::PeriodicFigures& f = result.figures;
+  std::vector<double> extra = {
+      f.contact_radius,
+      f.contact_area_fraction,
+      f.max_pressure,
+      result.load_per_indenter,
+      f.nominal_pressure,
+      f.approach,
+      static_cast<double>(f.spots),
+      result.coarse ? error(f.contact_radius, result.coarse->contact_radius) : nan,
+      result.coarse ? error(f.max_pressure, result.coarse->max_pressure) : nan,
+      static_cast<double>(result.field.report.iterations),
+      relative_to(localization_radius, f.contact_radius)};
+  return {pc::curve_row(input.problem, single), extra};
 }
 
 /// Up to `count` row indices spread evenly over `size` rows, first and last included.
@@ -258,12 +639,15 @@ int run_sweep(const Arguments& args) {
   for (const double value : sweep.values) {
     loads.push_back(pc::load_from_key(input.problem, sweep.quantity, value));
   }
+  if (input.method == "both") check_both_methods(input, "a sweep with solver.method = \"both\"");
   const std::string dir = output_folder(args);
   const pc::LocalizationSolver solver(input.problem, input.localization);
   const bool progress = !args.quiet && isatty(fileno(stderr)) != 0;
   const auto start = std::chrono::steady_clock::now();
-  std::string isolated_name = "isolated";
+  std::string isolated_name = input.surface ? "none" : "isolated";
   std::vector<std::vector<double>> rows;
+  std::vector<std::string> columns = pc::curve_columns();
+  if (input.method == "both") columns.insert(columns.end(), kFftColumns.begin(), kFftColumns.end());
   double guess = 0.0;  // each point starts from the previous point's contact radius
   for (std::size_t i = 0; i < loads.size(); ++i) {
     if (progress) {
@@ -272,6 +656,27 @@ int run_sweep(const Arguments& args) {
       std::fflush(stderr);
     }
     try {
+      if (input.method == "fft") {
+        rows.push_back(fft_point(input, loads[i], std::numeric_limits<double>::quiet_NaN()).first);
+        continue;
+      }
+      std::vector<double> row;
+      double local_radius = std::numeric_limits<double>::quiet_NaN();
+      if (input.method == "both") {
+        // Beyond the localization method's limit its columns are NaN; the FFT columns go on.
+        try {
+          const pc::SingleLevelSolution solution = solver.solve(loads[i], guess);
+          guess = solution.contact_radius;
+          local_radius = solution.contact_radius;
+          row = pc::curve_row(input.problem, solution);
+        } catch (const pc::ModelLimitError&) {
+          row.assign(pc::curve_columns().size(), std::numeric_limits<double>::quiet_NaN());
+        }
+        const auto fft = fft_point(input, loads[i], local_radius);
+        row.insert(row.end(), fft.second.begin(), fft.second.end());
+        rows.push_back(row);
+        continue;
+      }
       const pc::SingleLevelSolution solution = solver.solve(loads[i], guess);
       guess = solution.contact_radius;
       isolated_name = solution.isolated.name;
@@ -308,12 +713,12 @@ int run_sweep(const Arguments& args) {
   if (progress) std::fprintf(stderr, "\r%*s\r", 60, "");
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::json summary = {{"version", pc::version},         {"source", input.source},
-                                  {"quantity", sweep.quantity},     {"points", rows.size()},
-                                  {"columns", pc::curve_columns()}, {"solve_seconds", seconds},
-                                  {"input", input.resolved}};
-  pc::write_files_atomically(
-      dir, {{"curve.csv", pc::curve_csv(rows)}, {"sweep.json", summary.dump(2) + "\n"}});
+  const nlohmann::json summary = {{"version", pc::version},     {"source", input.source},
+                                  {"method", input.method},     {"quantity", sweep.quantity},
+                                  {"points", rows.size()},      {"columns", columns},
+                                  {"solve_seconds", seconds},   {"input", input.resolved}};
+  pc::write_files_atomically(dir, {{"curve.csv", pc::curve_csv(rows, columns)},
+                                   {"sweep.json", summary.dump(2) + "\n"}});
   if (!args.quiet) {
     print_sweep(input, rows, isolated_name, seconds, dir);
   }
@@ -340,10 +745,12 @@ void add_common_options(CLI::App& command, Arguments& args) {
 /// Parses the command line and runs the subcommand; returns the exit code.
 int run_cli(int argc, char** argv) {
   CLI::App app{
-      "pericontact: periodic contact of a regular array of axisymmetric indenters with an\n"
-      "elastic half-space, by the localization method (Goryacheva). The case file describes\n"
-      "the material, the lattice, the indenter shape, the load and the solver; see\n"
-      "docs/input.md. Run `pericontact solve --help` or `pericontact sweep --help` for more.",
+      "pericontact: periodic contact of a regular array of axisymmetric indenters (or of any\n"
+      "periodic height map) with an elastic half-space, by Goryacheva's localization method\n"
+      "(fast) or by an exact periodic FFT boundary-element solver. The case file describes the\n"
+      "material, the lattice and the indenter shape (or a [surface] height map), the load and\n"
+      "the solver (solver.method = \"localization\" or \"fft\"); see docs/input.md.\n"
+      "Run `pericontact <command> --help` for each command.",
       "pericontact"};
   app.set_version_flag("--version", std::string("pericontact ") + pc::version,
                        "Print the version and exit");
@@ -395,6 +802,32 @@ int run_cli(int argc, char** argv) {
                   "Example: pericontact sweep examples/seed_fig5_sweep.toml\n\n") +
       kExitCodes);
 
+  Arguments compare_args;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Solve one case by both methods and report the localization method's error");
+  add_common_options(*compare, compare_args);
+  compare->footer(
+      std::string(
+          "Solves the case's [load] by the localization method and by the exact periodic FFT\n"
+          "solver, and reports for the contact radius, the real contact area fraction, the\n"
+          "peak pressure and the load per indenter the two values and their relative\n"
+          "difference (localization - fft) / fft, with the FFT result's own discretisation\n"
+          "error; then the difference of the pressure on a spot, and which method to trust for\n"
+          "this case. The FFT settings come from [solver] (grid or points_per_radius, kernel,\n"
+          "tolerance); solver.method is ignored.\n"
+          "\n"
+          "Files written in DIR (default out/<case file name>):\n"
+          "  comparison.json            for contact_radius, contact_area_fraction, max_pressure,\n"
+          "                             load_per_indenter: localization, fft,\n"
+          "                             relative_difference; pressure_profile; recommendation\n"
+          "  summary_fft.json           the FFT solution (the keys of `solve`)\n"
+          "  summary_localization.json  the localization solution (if the load is within it)\n"
+          "  profile_comparison.csv     r,theta,pressure_localization,pressure_fft along two\n"
+          "                             radial lines (toward a neighbour, toward the gap)\n"
+          "\n"
+          "Example: pericontact compare examples/compare_hexagonal.toml\n\n") +
+      kExitCodes);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -404,6 +837,7 @@ int run_cli(int argc, char** argv) {
 
   try {
     if (solve->parsed()) return run_solve(solve_args);
+    if (compare->parsed()) return run_compare(compare_args);
     return run_sweep(sweep_args);
   } catch (const pc::InputError& error) {
     std::fprintf(stderr,

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "pericontact/fft_solver.hpp"
 #include "pericontact/localization.hpp"
 #include "pericontact/problem.hpp"
 
@@ -17,11 +18,32 @@ struct SweepSpec {
   std::vector<double> values;  ///< the values of `quantity`, in input units, in order
 };
 
+/// Settings of the FFT method read from [solver].
+struct FftCaseOptions {
+  int nx = 0;  ///< grid; 0 = chosen from points_per_radius
+  int ny = 0;
+  double points_per_radius = 32.0;  ///< pixels per estimated contact radius (lattice input)
+  FftOptions solver;
+  bool error_estimate = true;  ///< also solve on a grid of half the resolution
+};
+
+/// A periodic height map given in [surface] instead of a lattice of indenters.
+struct SurfaceInput {
+  std::string path;  ///< resolved path of the .npy or CSV file
+  double lx = 0.0;   ///< cell size  [length]
+  double ly = 0.0;
+};
+
 /// Everything a case file describes.
 struct Case {
+  /// The material, and the lattice and indenter. For a [surface] case the lattice is the cell's
+  /// own (vectors (lx, 0), (0, ly)) and the indenter is not used.
   Problem problem;
   std::optional<LoadSpec> load;      ///< from [load]; required by `solve`
   LocalizationOptions localization;  ///< from [solver]
+  std::string method = "localization";  ///< solver.method: "localization", "fft" or "both"
+  FftCaseOptions fft;                   ///< from [solver]
+  std::optional<SurfaceInput> surface;  ///< from [surface]
   std::optional<SweepSpec> sweep;    ///< from [sweep]; required by `sweep`
   nlohmann::json resolved;           ///< the input with defaults filled in, for the output
   std::string source;                ///< file name, or "<string>"

@@ -12,7 +12,9 @@ namespace pericontact {
 enum class LoadKind {
   load_per_indenter,  ///< P, force on each indenter  [force]
   nominal_pressure,   ///< p-bar = N * P  [pressure]
-  contact_radius      ///< a, radius of each contact spot  [length]
+  contact_radius,     ///< a, radius of each contact spot  [length]
+  approach            ///< delta, rigid approach of the indenters below the mean plane of the
+                      ///< deformed surface (FFT method only)  [length]
 };
 
 /// Key used in input and output for a load kind ("load_per_indenter", ...).

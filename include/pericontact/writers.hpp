@@ -21,6 +21,9 @@ std::vector<double> curve_row(const Problem& problem, const SingleLevelSolution&
 /// The sweep curve as CSV text: a header of curve_columns(), then one line per row (%.10g;
 /// NaN written "nan", e.g. the sphere-only columns for other shapes).
 std::string curve_csv(const std::vector<std::vector<double>>& rows);
+/// The same with the given header (rows as long as `columns`).
+std::string curve_csv(const std::vector<std::vector<double>>& rows,
+                      const std::vector<std::string>& columns);
 
 /// Writes `files` (name -> content) into `dir`, creating it. Every file is first written to a
 /// temporary name and renamed, so a failure leaves no half-written file behind.

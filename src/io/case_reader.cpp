@@ -29,7 +29,7 @@ namespace {
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTables = {"material", "lattice", "indenter",
+const std::vector<std::string> kTables = {"material", "lattice", "indenter", "surface",
                                           "load",     "solver",  "sweep"};
 const std::vector<std::string> kTopLevelKeys = {"title"};
 const std::vector<std::string> kMaterialKeys = {"contact_modulus", "halfspace_poisson",
@@ -43,10 +43,17 @@ const std::vector<std::string> kIndenterKeys = {"shape",       "radius",   "slop
                                                 "coefficient", "exponent", "file"};
 const std::vector<std::string> kShapes = {"sphere", "cone", "power", "table", "flat"};
 const std::vector<std::string> kLoadKeys = {"load_per_indenter", "nominal_pressure",
-                                            "contact_radius", "P_prime", "pbar_prime"};
-const std::vector<std::string> kSolverKeys = {"method",        "rings",        "radial_nodes",
-                                              "angular_nodes", "use_symmetry", "load_tolerance",
-                                              "max_iterations"};
+                                            "contact_radius", "P_prime", "pbar_prime",
+                                            "approach"};
+const std::vector<std::string> kSurfaceKeys = {"file", "size"};
+const std::vector<std::string> kMethods = {"localization", "fft", "both"};
+const std::vector<std::string> kFftKeys = {"grid",      "points_per_radius", "kernel",
+                                           "tolerance", "fft_max_iterations", "threads",
+                                           "error_estimate"};
+const std::vector<std::string> kSolverKeys = {
+    "method",         "rings",          "radial_nodes", "angular_nodes",      "use_symmetry",
+    "load_tolerance", "max_iterations", "grid",         "points_per_radius",  "kernel",
+    "tolerance",      "fft_max_iterations", "threads",  "error_estimate"};
 const std::vector<std::string> kSweepKeys = {"quantity", "from",    "to",
                                              "points",   "spacing", "values"};
 constexpr std::int64_t kMaxSweepPoints = 100000;
@@ -652,6 +659,7 @@ LoadSpec convert_load(const Problem& problem, const std::string& quantity, doubl
   if (quantity == "load_per_indenter") return {LoadKind::load_per_indenter, value};
   if (quantity == "nominal_pressure") return {LoadKind::nominal_pressure, value};
   if (quantity == "contact_radius") return {LoadKind::contact_radius, value};
+  if (quantity == "approach") return {LoadKind::approach, value};
   if (quantity == "P_prime") {  // P' = pi P / (2 E* R^2)
     const double radius = problem.indenter.radius();
     return {LoadKind::load_per_indenter,
@@ -662,6 +670,10 @@ LoadSpec convert_load(const Problem& problem, const std::string& quantity, doubl
 }
 
 void check_load_value(const std::string& key, const std::string& text, double value) {
+  if (key.size() >= 8 && key.substr(key.size() - 8) == "approach") {
+    if (!std::isfinite(value)) throw InputError(key, text, "the approach must be finite");
+    return;
+  }
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw InputError(key, text, "a load must be a finite number > 0");
   }
@@ -697,10 +709,76 @@ std::optional<LoadSpec> read_load(const Section& section, const Problem& problem
 // ---------------------------------------------------------------------------------------------
 // [solver]
 
-LocalizationOptions read_solver(const Section& section, Json& resolved) {
+LocalizationOptions read_solver(const Section& section, Json& resolved, std::string& method,
+                                FftCaseOptions& fft, bool surface) {
   section.check_keys(kSolverKeys);
   LocalizationOptions options;
-  section.choice("method", {"localization"}, std::string("localization"));
+  method = section.choice("method", kMethods,
+                          std::string(surface ? "fft" : "localization"));
+  if (surface && method != "fft") {
+    throw InputError("solver.method", in_quotes(method),
+                     "a [surface] height map is solved by the FFT method only: method = \"fft\"");
+  }
+  if (section.has("grid")) {
+    const toml::node* n = section.node("grid");
+    const auto* array = n->as_array();
+    const std::string allowed =
+        "must be [nx, ny], two integers in [2, 16384] (pixels along x and y)";
+    if (array == nullptr || array->size() != 2 || !(*array)[0].is_integer() ||
+        !(*array)[1].is_integer()) {
+      throw InputError("solver.grid", node_text(*n), allowed);
+    }
+    const auto nx = (*array)[0].as_integer()->get(), ny = (*array)[1].as_integer()->get();
+    if (nx < 2 || ny < 2 || nx > 16384 || ny > 16384) {
+      throw InputError("solver.grid", node_text(*n), allowed);
+    }
+    if (section.has("points_per_radius")) {
+      throw InputError("solver.points_per_radius", section.text("points_per_radius"),
+                       "give either solver.grid or solver.points_per_radius, not both");
+    }
+    if (surface) {
+      throw InputError("solver.grid", node_text(*n),
+                       "a [surface] height map defines its own grid (the array's shape)");
+    }
+    fft.nx = static_cast<int>(nx);
+    fft.ny = static_cast<int>(ny);
+  }
+  if (auto ppr = section.number("points_per_radius")) {
+    if (!(*ppr >= 2.0 && *ppr <= 1024.0)) {
+      throw InputError("solver.points_per_radius", section.text("points_per_radius"),
+                       "must lie in [2, 1024] (pixels per contact radius)");
+    }
+    if (surface) {
+      throw InputError("solver.points_per_radius", section.text("points_per_radius"),
+                       "a [surface] height map defines its own grid (the array's shape)");
+    }
+    fft.points_per_radius = *ppr;
+  }
+  const std::string kernel =
+      section.choice("kernel", {"spectral", "pixel"}, std::string("spectral"));
+  fft.solver.kernel = kernel == "pixel" ? FftKernel::pixel : FftKernel::spectral;
+  if (auto tolerance = section.number("tolerance")) {
+    if (!(*tolerance >= 1e-14 && *tolerance < 1.0)) {
+      throw InputError("solver.tolerance", section.text("tolerance"),
+                       "must lie in [1e-14, 1) (relative residual of the FFT solver)");
+    }
+    fft.solver.tolerance = *tolerance;
+  }
+  if (auto iterations = section.integer("fft_max_iterations")) {
+    if (*iterations < 1 || *iterations > 1000000) {
+      throw InputError("solver.fft_max_iterations", section.text("fft_max_iterations"),
+                       "must be an integer in [1, 1000000]");
+    }
+    fft.solver.max_iterations = static_cast<int>(*iterations);
+  }
+  if (auto threads = section.integer("threads")) {
+    if (*threads < 0 || *threads > 1024) {
+      throw InputError("solver.threads", section.text("threads"),
+                       "must be an integer in [0, 1024] (0 = all cores)");
+    }
+    fft.solver.threads = static_cast<int>(*threads);
+  }
+  if (auto estimate = section.boolean("error_estimate")) fft.error_estimate = *estimate;
   if (auto rings = section.integer("rings")) {
     if (*rings < 0 || *rings > 1000) {
       throw InputError("solver.rings", section.text("rings"),
@@ -737,13 +815,21 @@ LocalizationOptions read_solver(const Section& section, Json& resolved) {
     }
     options.max_iterations = static_cast<int>(*iterations);
   }
-  resolved = {{"method", "localization"},
+  resolved = {{"method", method},
               {"rings", options.rings},
               {"radial_nodes", options.radial_nodes},
               {"angular_nodes", options.angular_nodes},
               {"use_symmetry", options.use_symmetry},
               {"load_tolerance", options.load_tolerance},
-              {"max_iterations", options.max_iterations}};
+              {"max_iterations", options.max_iterations},
+              {"grid", fft.nx > 0 ? Json::array({fft.nx, fft.ny}) : Json(nullptr)},
+              {"points_per_radius", fft.nx > 0 || surface ? Json(nullptr)
+                                                          : Json(fft.points_per_radius)},
+              {"kernel", kernel},
+              {"tolerance", fft.solver.tolerance},
+              {"fft_max_iterations", fft.solver.max_iterations},
+              {"threads", fft.solver.threads},
+              {"error_estimate", fft.error_estimate}};
   return options;
 }
 
@@ -832,6 +918,62 @@ std::optional<SweepSpec> read_sweep(const Section& section, const Problem& probl
   return sweep;
 }
 
+/// [surface]: a periodic height map file and the cell size.
+SurfaceInput read_surface(const Section& section, const std::string& base_dir, Json& resolved) {
+  section.check_keys(kSurfaceKeys);
+  SurfaceInput surface;
+  const auto file = section.string("file");
+  if (!file || file->empty()) {
+    throw InputError("surface.file", file ? "\"\"" : "(missing)",
+                     "required: the height map, a .npy file or a CSV file (one row per x index)");
+  }
+  fs::path path(*file);
+  if (path.is_relative()) path = fs::path(base_dir) / path;
+  surface.path = path.string();
+  const toml::node* n = section.node("size");
+  const std::string allowed = "required: [lx, ly], the cell's size along x and y, two numbers > 0";
+  if (n == nullptr) throw InputError("surface.size", "(missing)", allowed);
+  const auto* array = n->as_array();
+  if (array == nullptr || array->size() != 2 || !(*array)[0].is_number() ||
+      !(*array)[1].is_number()) {
+    throw InputError("surface.size", node_text(*n), allowed);
+  }
+  const auto value = [&](std::size_t k) {
+    const toml::node& item = (*array)[k];
+    return item.is_integer() ? static_cast<double>(item.as_integer()->get())
+                             : item.as_floating_point()->get();
+  };
+  surface.lx = value(0);
+  surface.ly = value(1);
+  if (!(surface.lx > 0.0) || !(surface.ly > 0.0) || !std::isfinite(surface.lx) ||
+      !std::isfinite(surface.ly)) {
+    throw InputError("surface.size", node_text(*n), allowed);
+  }
+  resolved = {{"file", *file}, {"path", surface.path}, {"size", {surface.lx, surface.ly}}};
+  return surface;
+}
+
+/// The loads each method takes; `where` names the key for the message.
+void check_method_load(const std::string& method, bool surface, const std::string& quantity,
+                       const std::string& where, const std::string& value) {
+  if (surface && quantity != "nominal_pressure" && quantity != "approach") {
+    throw InputError(where, value,
+                     "a [surface] height map takes nominal_pressure or approach (there are no "
+                     "indenters to count or scale by)");
+  }
+  if (quantity == "approach" && method != "fft") {
+    throw InputError(where, value,
+                     "the rigid approach is a load of the FFT method only: set solver.method = "
+                     "\"fft\"");
+  }
+  if (quantity == "contact_radius" && method != "localization") {
+    throw InputError(where, value,
+                     "a prescribed contact radius is a load of the localization method only; "
+                     "with solver.method = \"" +
+                         method + "\" give load_per_indenter, nominal_pressure or a primed load");
+  }
+}
+
 Case read_case_table(const toml::table& root, const std::string& base_dir, std::string source) {
   check_top_level(root);
   Json resolved = Json::object();
@@ -847,27 +989,62 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   Json load_json = nullptr;
   Json solver_json;
   Json sweep_json = nullptr;
+  Json surface_json = nullptr;
   Material material =
       read_material(Section(sub_table(root, "material"), "material"), material_json);
-  Lattice lattice = read_lattice(Section(sub_table(root, "lattice"), "lattice"), lattice_json);
-  Indenter indenter =
-      read_indenter(Section(sub_table(root, "indenter"), "indenter"), base_dir, indenter_json);
-  Problem problem{material, lattice, indenter};
-  indenter_json["description"] = problem.indenter.describe();
+  std::optional<SurfaceInput> surface;
+  const Section surface_section(sub_table(root, "surface"), "surface");
+  std::optional<Problem> built;
+  if (surface_section.present()) {
+    for (const char* table : {"lattice", "indenter"}) {
+      if (sub_table(root, table) != nullptr) {
+        throw InputError(table, "(given)",
+                         std::string("a case has either [surface] (a height map) or [lattice] "
+                                     "and [indenter], not both; remove [") +
+                             table + "] or [surface]");
+      }
+    }
+    surface = read_surface(surface_section, base_dir, surface_json);
+    // The height map is periodic on its cell: the cell is its lattice. No indenter is used.
+    built = Problem{material, Lattice::custom({surface->lx, 0.0}, {0.0, surface->ly}),
+                    Indenter::sphere(1.0)};
+    lattice_json = nullptr;
+    indenter_json = nullptr;
+  } else {
+    Lattice lattice = read_lattice(Section(sub_table(root, "lattice"), "lattice"), lattice_json);
+    Indenter indenter =
+        read_indenter(Section(sub_table(root, "indenter"), "indenter"), base_dir, indenter_json);
+    built = Problem{material, lattice, indenter};
+    indenter_json["description"] = built->indenter.describe();
+  }
+  Problem problem = *built;
+  std::string method;
+  FftCaseOptions fft;
+  LocalizationOptions options = read_solver(Section(sub_table(root, "solver"), "solver"),
+                                            solver_json, method, fft, surface.has_value());
   auto load = read_load(Section(sub_table(root, "load"), "load"), problem, load_json);
-  LocalizationOptions options =
-      read_solver(Section(sub_table(root, "solver"), "solver"), solver_json);
+  if (load) {
+    const std::string quantity = load_json["given"].begin().key();
+    check_method_load(method, surface.has_value(), quantity, "load." + quantity,
+                      format_value(load_json["given"].begin().value().get<double>()));
+  }
   auto sweep = read_sweep(Section(sub_table(root, "sweep"), "sweep"), problem, sweep_json);
+  if (sweep) {
+    check_method_load(method, surface.has_value(), sweep->quantity, "sweep.quantity",
+                      in_quotes(sweep->quantity));
+  }
 
   resolved["material"] = material_json;
   resolved["lattice"] = lattice_json;
   resolved["indenter"] = indenter_json;
+  if (surface) resolved["surface"] = surface_json;
   resolved["load"] = load_json;
   resolved["solver"] = solver_json;
   resolved["sweep"] = sweep_json;
   resolved["source"] = source;
-  return Case{std::move(problem), load, options, std::move(sweep), std::move(resolved),
-              std::move(source)};
+  Case result{std::move(problem), load, options, method, fft, surface, std::move(sweep),
+              std::move(resolved), std::move(source)};
+  return result;
 }
 
 /// Parses TOML, turning a syntax error into an InputError keyed by the source name.

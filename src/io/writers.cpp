@@ -237,7 +237,11 @@ std::vector<double> curve_row(const Problem& problem, const SingleLevelSolution&
 }
 
 std::string curve_csv(const std::vector<std::vector<double>>& rows) {
-  const std::vector<std::string> columns = curve_columns();
+  return curve_csv(rows, curve_columns());
+}
+
+std::string curve_csv(const std::vector<std::vector<double>>& rows,
+                      const std::vector<std::string>& columns) {
   std::string out;
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (i > 0) out += ',';

@@ -498,6 +498,11 @@ SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radiu
   if (!(load.value > 0.0) || std::isinf(load.value))
     throw InputError(key, format_value(load.value), "must be finite and > 0");
 
+  if (load.kind == LoadKind::approach)
+    throw InputError(key, format_value(load.value),
+                     "the rigid approach is a load of the FFT method (solver.method = \"fft\"); "
+                     "the localization method takes load_per_indenter, nominal_pressure or "
+                     "contact_radius");
   std::shared_ptr<SpotPressure::State> state;
   int iterations = 0;
   std::unique_ptr<SpotSystem> system;
@@ -631,6 +636,8 @@ std::string to_string(LoadKind kind) {
       return "nominal_pressure";
     case LoadKind::contact_radius:
       return "contact_radius";
+    case LoadKind::approach:
+      return "approach";
   }
   return "unknown";
 }

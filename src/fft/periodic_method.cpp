@@ -1,0 +1,352 @@
+#include "pericontact/periodic_method.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "pericontact/error.hpp"
+#include "pericontact/writers.hpp"
+
+namespace pericontact {
+namespace {
+
+using Json = nlohmann::json;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = std::numbers::pi;
+constexpr std::size_t kMaxPixels = std::size_t{1} << 25;
+
+Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+/// The radius of a spot as reported: the sub-pixel radius where the spot is round, else the
+/// radius of the disc of the spot's pixel area.
+double best_radius(const Spot& spot) {
+  return std::isfinite(spot.subpixel_radius) ? spot.subpixel_radius : spot.equivalent_radius;
+}
+
+PeriodicFigures figures_of(const FftSolution& field, const std::vector<Spot>& spots) {
+  PeriodicFigures f;
+  const double cell = field.grid.lx * field.grid.ly;
+  double radius_sum = 0.0, area = 0.0;
+  for (const Spot& spot : spots) {
+    const double r = best_radius(spot);
+    radius_sum += r;
+    area += std::isfinite(spot.subpixel_radius) ? kPi * r * r : spot.area;
+  }
+  f.spots = static_cast<int>(spots.size());
+  f.contact_radius = spots.empty() ? 0.0 : radius_sum / static_cast<double>(spots.size());
+  f.contact_area_fraction = area / cell;
+  f.pixel_area_fraction = field.contact_fraction;
+  f.max_pressure = field.max_pressure;
+  f.nominal_pressure = field.nominal_pressure;
+  f.approach = field.approach;
+  return f;
+}
+
+/// 2 x 2 block means of a height map with even sizes (the coarse grid of a height map).
+HeightMap coarsen(const HeightMap& map) {
+  HeightMap out;
+  out.grid = {map.grid.lx, map.grid.ly, map.grid.nx / 2, map.grid.ny / 2};
+  out.height.resize(out.grid.size());
+  const int ny = map.grid.ny, cy = out.grid.ny;
+  for (int i = 0; i < out.grid.nx; ++i) {
+    for (int j = 0; j < cy; ++j) {
+      const auto at = [&](int a, int b) { return map.height[static_cast<std::size_t>(a) * ny + b]; };
+      out.height[static_cast<std::size_t>(i) * cy + j] =
+          0.25 * (at(2 * i, 2 * j) + at(2 * i + 1, 2 * j) + at(2 * i, 2 * j + 1) +
+                  at(2 * i + 1, 2 * j + 1));
+    }
+  }
+  return out;
+}
+
+/// A field of one grid sampled at the pixel centres of another (nearest pixel).
+std::vector<double> resample(const FftSolution& from, const PeriodicGrid& to) {
+  std::vector<double> out(to.size());
+  const PeriodicGrid& g = from.grid;
+  for (int i = 0; i < to.nx; ++i) {
+    const int si = std::min(g.nx - 1, static_cast<int>(to.x(i) / g.dx()));
+    for (int j = 0; j < to.ny; ++j) {
+      const int sj = std::min(g.ny - 1, static_cast<int>(to.y(j) / g.dy()));
+      out[static_cast<std::size_t>(i) * to.ny + j] =
+          from.pressure[static_cast<std::size_t>(si) * g.ny + sj];
+    }
+  }
+  return out;
+}
+
+/// Bilinear interpolation of a periodic grid field at (x, y).
+double interpolate(const PeriodicGrid& g, const std::vector<double>& f, double x, double y) {
+  const double u = x / g.dx() - 0.5, v = y / g.dy() - 0.5;
+  const double fu = std::floor(u), fv = std::floor(v);
+  const double wu = u - fu, wv = v - fv;
+  const auto at = [&](long i, long j) {
+    i = ((i % g.nx) + g.nx) % g.nx;
+    j = ((j % g.ny) + g.ny) % g.ny;
+    return f[static_cast<std::size_t>(i) * g.ny + static_cast<std::size_t>(j)];
+  };
+  const long i = static_cast<long>(fu), j = static_cast<long>(fv);
+  return (1 - wu) * (1 - wv) * at(i, j) + wu * (1 - wv) * at(i + 1, j) +
+         (1 - wu) * wv * at(i, j + 1) + wu * wv * at(i + 1, j + 1);
+}
+
+/// The radius the grid is built for: the localization method's, else (beyond touching, or a
+/// load it does not take) a fraction of the pitch.
+double radius_estimate(const Case& input, const LoadSpec& load,
+                       std::optional<SingleLevelSolution>& estimate) {
+  const Problem& problem = input.problem;
+  const double half_pitch = 0.5 * problem.lattice.nearest_distance();
+  if (!problem.indenter.smooth()) return problem.indenter.radius();
+  if (load.kind == LoadKind::approach) {
+    // The spots at the approach delta are no larger than the geometric overlap f(r) = delta.
+    double lo = 0.0, hi = half_pitch;
+    if (problem.indenter.height(hi) <= load.value) return half_pitch;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (problem.indenter.height(mid) < load.value ? lo : hi) = mid;
+    }
+    return std::max(0.7 * lo, 0.02 * half_pitch);
+  }
+  try {
+    LocalizationSolver solver(problem, input.localization);
+    estimate = solver.solve(load);
+    return estimate->contact_radius;
+  } catch (const ModelLimitError&) {
+    return half_pitch;
+  }
+}
+
+}  // namespace
+
+PeriodicGrid choose_grid(const Case& input, double radius) {
+  const RectangularCell cell = rectangular_cell(input.problem.lattice);
+  PeriodicGrid grid{cell.lx, cell.ly, input.fft.nx, input.fft.ny};
+  if (grid.nx > 0) return grid;
+  const double ppr = input.fft.points_per_radius;
+  const double dx = radius / ppr;
+  const double nx = std::ceil(cell.lx / dx), ny = std::ceil(cell.ly / dx);
+  if (nx * ny > static_cast<double>(kMaxPixels) || nx > 16384 || ny > 16384) {
+    throw InputError("solver.points_per_radius", format_value(ppr),
+                     "the grid would be " + format_value(nx) + " x " + format_value(ny) +
+                         " pixels for the estimated contact radius " + format_value(radius) +
+                         " (at most 16384 per side and 2^25 in all); lower points_per_radius or "
+                         "give solver.grid = [nx, ny]");
+  }
+  grid.nx = smooth_size(std::max(8, static_cast<int>(nx)));
+  grid.ny = smooth_size(std::max(8, static_cast<int>(ny)));
+  return grid;
+}
+
+PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
+                              const std::function<void(const std::string&)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const Problem& problem = input.problem;
+  PeriodicResult result;
+  const double modulus = problem.material.contact_modulus;
+  const bool lattice = !input.surface.has_value();
+
+  double nominal = kNaN;
+  if (lattice) {
+    const RectangularCell cell = rectangular_cell(problem.lattice);
+    result.indenters_per_cell = static_cast<int>(cell.centres.size());
+    const double radius = radius_estimate(input, load, result.estimate);
+    const PeriodicGrid grid = choose_grid(input, radius);
+    result.surface = lattice_surface(problem, grid.nx, grid.ny);
+  } else {
+    result.surface = read_height_map(input.surface->path, input.surface->lx, input.surface->ly);
+  }
+  switch (load.kind) {
+    case LoadKind::nominal_pressure:
+      nominal = load.value;
+      break;
+    case LoadKind::load_per_indenter:
+      nominal = load.value * problem.lattice.density();
+      break;
+    case LoadKind::approach:
+      break;
+    case LoadKind::contact_radius:
+      throw InputError("load.contact_radius", format_value(load.value),
+                       "a prescribed contact radius is a load of the localization method only");
+  }
+  const auto run = [&](const HeightMap& surface, const std::vector<double>& first) {
+    PeriodicContactSolver solver(surface, modulus, input.fft.solver);
+    return load.kind == LoadKind::approach ? solver.solve_approach(load.value, first)
+                                           : solver.solve_nominal_pressure(nominal, first);
+  };
+  const PeriodicGrid& fine = result.surface.grid;
+  std::vector<double> first;
+  if (input.fft.error_estimate) {
+    HeightMap coarse;
+    if (lattice) {
+      const int cx = smooth_size((fine.nx + 1) / 2), cy = smooth_size((fine.ny + 1) / 2);
+      coarse = lattice_surface(problem, cx, cy);
+    } else if (fine.nx % 2 == 0 && fine.ny % 2 == 0 && fine.nx >= 4 && fine.ny >= 4) {
+      coarse = coarsen(result.surface);
+    }
+    if (!coarse.height.empty()) {
+      if (progress) {
+        progress("coarse grid " + std::to_string(coarse.grid.nx) + " x " +
+                 std::to_string(coarse.grid.ny) + " (error estimate)");
+      }
+      const FftSolution field = run(coarse, {});
+      result.coarse = figures_of(field, find_spots(field, modulus));
+      result.coarse_grid = coarse.grid;
+      first = resample(field, fine);  // the coarse contact set starts the fine solve
+    }
+  }
+  if (progress) {
+    progress("grid " + std::to_string(fine.nx) + " x " + std::to_string(fine.ny));
+  }
+  result.field = run(result.surface, first);
+  result.spots = find_spots(result.field, modulus);
+  result.figures = figures_of(result.field, result.spots);
+  if (lattice) result.load_per_indenter = result.field.nominal_pressure / problem.lattice.density();
+  result.total_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& result) {
+  const Problem& problem = input.problem;
+  SingleLevelSolution s;
+  const PeriodicFigures& f = result.figures;
+  s.contact_radius = f.contact_radius;
+  s.nominal_pressure = f.nominal_pressure;
+  s.load_per_indenter = result.load_per_indenter;
+  s.max_pressure = problem.indenter.smooth() ? f.max_pressure : kNaN;
+  s.contact_area_fraction = f.contact_area_fraction;
+  s.centre_pressure = kNaN;
+  s.centre_pressure_spread = kNaN;
+  s.max_pressure_radius = kNaN;
+  s.max_pressure_angle = kNaN;
+  s.mean_pressure = kNaN;
+  s.isolated = IsolatedReference{"none", kNaN, kNaN, kNaN, kNaN};
+  if (input.surface) return s;
+  const PeriodicGrid& g = result.field.grid;
+  const RectangularCell cell = rectangular_cell(problem.lattice);
+  s.mean_pressure = s.load_per_indenter / (kPi * s.contact_radius * s.contact_radius);
+  if (problem.indenter.bounded_pressure()) {
+    s.centre_pressure = interpolate(g, result.field.pressure, cell.centres[0][0], cell.centres[0][1]);
+  }
+  // Where the pressure is largest, relative to the nearest indenter centre.
+  if (!result.spots.empty()) {
+    const Vec2 at = result.spots.front().max_pressure_at;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec2& c : cell.centres) {
+      for (int sx = -1; sx <= 1; ++sx) {
+        for (int sy = -1; sy <= 1; ++sy) {
+          const double dx = at[0] - (c[0] + sx * g.lx), dy = at[1] - (c[1] + sy * g.ly);
+          const double r = std::hypot(dx, dy);
+          if (r < best) {
+            best = r;
+            double theta = std::atan2(dy, dx);
+            if (theta < 0) theta += 2.0 * kPi;
+            s.max_pressure_radius = r;
+            s.max_pressure_angle = theta;
+          }
+        }
+      }
+    }
+  }
+  s.isolated = isolated_reference(problem, s.load_per_indenter);
+  s.report.iterations = result.field.report.iterations;
+  s.report.seconds = result.field.report.seconds;
+  return s;
+}
+
+Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
+  const SingleLevelSolution single = as_single_level(input, result);
+  Json j = summary_json(input, single);
+  const FftSolution& field = result.field;
+  const FftReport& report = field.report;
+  const PeriodicGrid& g = field.grid;
+  if (input.surface) {
+    for (const char* key : {"load_per_indenter", "touching_radius", "centre_pressure",
+                            "centre_pressure_spread", "mean_pressure"}) {
+      j[key] = nullptr;
+    }
+    j["isolated_reference_name"] = "none";
+    j["hertz"] = {{"name", "none"}, {"contact_radius", nullptr}, {"max_pressure", nullptr},
+                  {"mean_pressure", nullptr}, {"approach", nullptr}};
+    for (auto& [key, value] : j["relative_difference"].items()) {
+      if (key != "convention") value = nullptr;
+    }
+    j["relative_difference"]["convention"] = "no isolated reference for a height map";
+    j["dimensionless"] = {{"a_over_l", nullptr},
+                          {"pbar_prime", number(kPi * field.nominal_pressure /
+                                                (2.0 * input.problem.material.contact_modulus))},
+                          {"p_max_prime", number(kPi * field.max_pressure /
+                                                 (2.0 * input.problem.material.contact_modulus))}};
+  }
+  j["approach"] = number(field.approach);
+  j["pixel_area_fraction"] = number(result.figures.pixel_area_fraction);
+  j["cell"] = {{"lx", g.lx}, {"ly", g.ly}, {"indenters", result.indenters_per_cell}};
+  j["solver"] = {{"method", "fft"},
+                 {"kernel", to_string(input.fft.solver.kernel)},
+                 {"grid", {g.nx, g.ny}},
+                 {"pixel_size", {g.dx(), g.dy()}},
+                 {"points_per_radius", number(result.figures.contact_radius / std::max(g.dx(), g.dy()))},
+                 {"iterations", report.iterations},
+                 {"convolutions", report.convolutions},
+                 {"residual", number(report.residual)},
+                 {"tolerance", input.fft.solver.tolerance},
+                 {"converged", report.converged},
+                 {"solve_seconds", number(report.seconds)},
+                 {"setup_seconds", number(report.setup_seconds)},
+                 {"total_seconds", number(result.total_seconds)},
+                 {"threads", report.threads}};
+  Json spots = Json::array();
+  for (const Spot& spot : result.spots) {
+    const double r = best_radius(spot);
+    spots.push_back({{"area", std::isfinite(spot.subpixel_radius) ? kPi * r * r : spot.area},
+                     {"equivalent_radius", r},
+                     {"pixel_area", spot.area},
+                     {"pixel_radius", spot.equivalent_radius},
+                     {"subpixel_radius", number(spot.subpixel_radius)},
+                     {"pixels", spot.pixels},
+                     {"load", spot.load},
+                     {"max_pressure", spot.max_pressure},
+                     {"max_pressure_at", {spot.max_pressure_at[0], spot.max_pressure_at[1]}},
+                     {"centroid", spot.wraps ? Json(nullptr)
+                                             : Json({spot.centroid[0], spot.centroid[1]})},
+                     {"roundness", spot.roundness},
+                     {"wraps", spot.wraps}});
+  }
+  j["spots"] = spots;
+  j["spots_per_cell"] = result.spots.size();
+  if (!input.surface) {
+    j["spots_joined"] = static_cast<int>(result.spots.size()) < result.indenters_per_cell;
+  }
+  Json error = {{"method",
+                 "relative difference from the same solve on a grid of half the resolution; "
+                 "for pixel-counted areas (first order) the fine grid's error is about this "
+                 "large, for sub-pixel radii and the peak pressure it is an upper bound"}};
+  if (result.coarse) {
+    const PeriodicFigures& c = *result.coarse;
+    const PeriodicFigures& f = result.figures;
+    const auto rel = [](double fine, double coarse) {
+      return std::isfinite(fine) && std::isfinite(coarse) && fine != 0.0
+                 ? Json(std::abs(coarse - fine) / std::abs(fine))
+                 : Json(nullptr);
+    };
+    error["coarse_grid"] = {result.coarse_grid.nx, result.coarse_grid.ny};
+    error["contact_radius"] = rel(f.contact_radius, c.contact_radius);
+    error["contact_area_fraction"] = rel(f.contact_area_fraction, c.contact_area_fraction);
+    error["max_pressure"] = rel(f.max_pressure, c.max_pressure);
+    error["nominal_pressure"] = rel(f.nominal_pressure, c.nominal_pressure);
+    error["coarse_spots_per_cell"] = c.spots;
+    if (!input.surface) {
+      error["coarse_spots_joined"] = c.spots < result.indenters_per_cell;
+    }
+  } else {
+    error["coarse_grid"] = nullptr;
+    error["note"] = input.fft.error_estimate
+                        ? "a height map needs even nx and ny for the coarse grid"
+                        : "solver.error_estimate = false";
+  }
+  j["discretisation_error"] = error;
+  return j;
+}
+
+}  // namespace pericontact
