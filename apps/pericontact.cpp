@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <functional>
@@ -261,16 +262,17 @@ void print_fft_solution(const pc::Case& input, const nlohmann::json& summary) {
                 iso["name"].get<std::string>().c_str(), show(number(iso["contact_radius"])).c_str(),
                 percent(number(summary["relative_difference"]["contact_radius"])).c_str());
   }
-  std::printf("  (+-: difference from a grid of half the resolution, the discretisation error "
-              "estimate)\n");
-  std::printf("\nsolver: %d iterations, %d convolutions, residual %s%s, %s s (setup %s s), %d "
-              "threads\n",
-              solver["iterations"].get<int>(), solver["convolutions"].get<int>(),
-              show(number(solver["residual"]), "n/a", 2).c_str(),
-              solver["converged"].get<bool>() ? "" : " (NOT CONVERGED)",
-              show(number(solver["solve_seconds"]), "n/a", 3).c_str(),
-              show(number(solver["setup_seconds"]), "n/a", 3).c_str(),
-              solver["threads"].get<int>());
+  std::printf(
+      "  (+-: difference from a grid of half the resolution, the discretisation error "
+      "estimate)\n");
+  std::printf(
+      "\nsolver: %d iterations, %d convolutions, residual %s%s, %s s (setup %s s), %d "
+      "threads\n",
+      solver["iterations"].get<int>(), solver["convolutions"].get<int>(),
+      show(number(solver["residual"]), "n/a", 2).c_str(),
+      solver["converged"].get<bool>() ? "" : " (NOT CONVERGED)",
+      show(number(solver["solve_seconds"]), "n/a", 3).c_str(),
+      show(number(solver["setup_seconds"]), "n/a", 3).c_str(), solver["threads"].get<int>());
 }
 
 void warn_unconverged(const pc::PeriodicResult& result, const pc::Case& input) {
@@ -294,9 +296,10 @@ int run_solve_fft(const Arguments& args, const pc::Case& input) {
   warn_unconverged(result, input);
   if (!args.quiet) {
     print_fft_solution(input, summary);
-    std::printf("wrote %s: summary.json, pressure.npy, gap.npy, displacement.npy, height.npy, "
-                "fields.vti\n",
-                dir.c_str());
+    std::printf(
+        "wrote %s: summary.json, pressure.npy, gap.npy, displacement.npy, height.npy, "
+        "fields.vti\n",
+        dir.c_str());
   }
   return kExitOk;
 }
@@ -369,9 +372,10 @@ double grid_value(const pc::PeriodicGrid& g, const std::vector<double>& f, doubl
 void check_both_methods(const pc::Case& input, const std::string& command) {
   if (input.surface) {
     throw pc::InputError("surface", "(given)",
-                         command + " needs a lattice of axisymmetric indenters ([lattice] and "
-                                   "[indenter]): the localization method does not apply to a "
-                                   "height map");
+                         command +
+                             " needs a lattice of axisymmetric indenters ([lattice] and "
+                             "[indenter]): the localization method does not apply to a "
+                             "height map");
   }
 }
 
@@ -413,12 +417,11 @@ int run_compare(const Arguments& args) {
     const auto json_number = [](double v) {
       return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
     };
-    return nlohmann::json{
-        {"localization", json_number(local ? l : nan)},
-        {"fft", json_number(f)},
-        {"relative_difference", json_number(local ? relative_to(l, f) : nan)},
-        {"fft_discretisation_error",
-         error.contains(err_key) ? error[err_key] : nlohmann::json(nullptr)}};
+    return nlohmann::json{{"localization", json_number(local ? l : nan)},
+                          {"fft", json_number(f)},
+                          {"relative_difference", json_number(local ? relative_to(l, f) : nan)},
+                          {"fft_discretisation_error",
+                           error.contains(err_key) ? error[err_key] : nlohmann::json(nullptr)}};
   };
   nlohmann::json comparison = {
       {"version", pc::version},
@@ -428,9 +431,8 @@ int run_compare(const Arguments& args) {
        "for this case, the FFT solution taken as exact"},
       {"contact_radius",
        quantity(local ? local->contact_radius : nan, fft.contact_radius, "contact_radius")},
-      {"contact_area_fraction",
-       quantity(local ? local->contact_area_fraction : nan, fft.contact_area_fraction,
-                "contact_area_fraction")},
+      {"contact_area_fraction", quantity(local ? local->contact_area_fraction : nan,
+                                         fft.contact_area_fraction, "contact_area_fraction")},
       {"max_pressure",
        quantity(local ? local->max_pressure : nan, fft.max_pressure, "max_pressure")},
       {"load_per_indenter",
@@ -528,8 +530,8 @@ int run_compare(const Arguments& args) {
   pc::write_files_atomically(dir, files);
   if (!args.quiet) {
     print_problem(input);
-    std::printf("\n%-24s %14s %14s %12s %12s\n", "", "localization", "fft (exact)",
-                "difference", "fft error");
+    std::printf("\n%-24s %14s %14s %12s %12s\n", "", "localization", "fft (exact)", "difference",
+                "fft error");
     for (const char* key :
          {"contact_radius", "contact_area_fraction", "max_pressure", "load_per_indenter"}) {
       const auto& q = comparison[key];
@@ -538,14 +540,13 @@ int run_compare(const Arguments& args) {
               ? "+-" + show(100 * q["fft_discretisation_error"].get<double>(), "n/a", 2) + " %"
               : "";
       std::printf("%-24s %14s %14s %12s %12s\n", key, show(number(q["localization"])).c_str(),
-                  show(number(q["fft"])).c_str(),
-                  percent(number(q["relative_difference"])).c_str(), err.c_str());
+                  show(number(q["fft"])).c_str(), percent(number(q["relative_difference"])).c_str(),
+                  err.c_str());
     }
     if (local) {
       std::printf(
           "pressure on the spot: relative L2 difference %s, largest difference %s of the peak\n",
-          show(number(comparison["pressure_profile"]["relative_l2_difference"]), "n/a", 3)
-              .c_str(),
+          show(number(comparison["pressure_profile"]["relative_l2_difference"]), "n/a", 3).c_str(),
           show(number(comparison["pressure_profile"]["max_difference_over_fft_peak"]), "n/a", 3)
               .c_str());
     }
@@ -561,10 +562,17 @@ int run_compare(const Arguments& args) {
 
 /// The columns the FFT method adds to a sweep with method = "both".
 const std::vector<std::string> kFftColumns = {
-    "fft_contact_radius",      "fft_contact_area_fraction", "fft_max_pressure",
-    "fft_load_per_indenter",   "fft_nominal_pressure",      "fft_approach",
-    "fft_spots_per_cell",      "fft_error_contact_radius",  "fft_error_max_pressure",
-    "fft_iterations",          "relative_difference_localization_fft_contact_radius"};
+    "fft_contact_radius",
+    "fft_contact_area_fraction",
+    "fft_max_pressure",
+    "fft_load_per_indenter",
+    "fft_nominal_pressure",
+    "fft_approach",
+    "fft_spots_per_cell",
+    "fft_error_contact_radius",
+    "fft_error_max_pressure",
+    "fft_iterations",
+    "relative_difference_localization_fft_contact_radius"};
 
 /// A sweep point of the FFT method: the curve row (same columns as the localization method)
 /// and the extra columns of kFftColumns.
@@ -713,12 +721,12 @@ int run_sweep(const Arguments& args) {
   if (progress) std::fprintf(stderr, "\r%*s\r", 60, "");
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::json summary = {{"version", pc::version},     {"source", input.source},
-                                  {"method", input.method},     {"quantity", sweep.quantity},
-                                  {"points", rows.size()},      {"columns", columns},
-                                  {"solve_seconds", seconds},   {"input", input.resolved}};
-  pc::write_files_atomically(dir, {{"curve.csv", pc::curve_csv(rows, columns)},
-                                   {"sweep.json", summary.dump(2) + "\n"}});
+  const nlohmann::json summary = {{"version", pc::version},   {"source", input.source},
+                                  {"method", input.method},   {"quantity", sweep.quantity},
+                                  {"points", rows.size()},    {"columns", columns},
+                                  {"solve_seconds", seconds}, {"input", input.resolved}};
+  pc::write_files_atomically(
+      dir, {{"curve.csv", pc::curve_csv(rows, columns)}, {"sweep.json", summary.dump(2) + "\n"}});
   if (!args.quiet) {
     print_sweep(input, rows, isolated_name, seconds, dir);
   }
@@ -856,6 +864,13 @@ int run_cli(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The OpenMP runtime reads its wait policy when it is loaded, before main: run again with
+  // passive waiting unless the user chose a policy. Spinning threads waste the cores that a
+  // second process (or the other solver threads) on a busy machine would use.
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
+  }
   try {
     return run_cli(argc, argv);
   } catch (const std::exception& error) {

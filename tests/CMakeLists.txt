@@ -16,6 +16,7 @@ set(PERICONTACT_TESTS
   test_fft_solver
   test_field_io
   test_fft_cli
+  test_method_agreement
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)
@@ -24,7 +25,10 @@ foreach(name IN LISTS PERICONTACT_TESTS)
     PERICONTACT_EXE="$<TARGET_FILE:pericontact>"
     PERICONTACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PERICONTACT_PYTHON="${PERICONTACT_PYTHON}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # ctest -j runs suites side by side on few cores: OpenMP threads must sleep, not spin, while
+  # they wait, or two processes' spinning threads slow each other down many times over.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endforeach()
 add_dependencies(test_cli pericontact)
 add_dependencies(test_fft_cli pericontact)

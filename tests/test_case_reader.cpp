@@ -160,7 +160,7 @@ const BadInput kBadInputs[] = {
      }(),
      "load.contact_radius", "0.05", "flat punch"},
     // solver
-    {"UnknownMethod", with_rest("[solver]\nmethod = \"fft\"\n"), "solver.method", "\"fft\""},
+    {"UnknownMethod", with_rest("[solver]\nmethod = \"fem\"\n"), "solver.method", "\"fem\""},
     {"NegativeRings", with_rest("[solver]\nrings = -1\n"), "solver.rings", "-1"},
     {"OneRadialNode", with_rest("[solver]\nradial_nodes = 1\n"), "solver.radial_nodes", "1"},
     {"ThreeAngularNodes", with_rest("[solver]\nangular_nodes = 3\n"), "solver.angular_nodes", "3"},

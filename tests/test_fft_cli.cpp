@@ -1,0 +1,246 @@
+/// The FFT method through the command line: the summary carries the localization method's keys
+/// plus the solver report and the spots; the field files hold the load the case prescribes (read
+/// back with NumPy and VTK's own reader); `compare` reports the two methods consistently;
+/// sweeps with method = "both" add the exact columns; height maps in CSV form; bad input stops
+/// with exit code 2 and writes nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_fixture.hpp"
+
+namespace {
+
+using namespace cli_fixture;
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+/// Hexagonal array of spheres, l = 0.5 R, P' = 0.0044 (a/l about 0.3): quick on a 32-pixel grid.
+const char* const kHexagonalCase =
+    "[material]\ncontact_modulus = 1.0\n"
+    "[lattice]\nkind = \"hexagonal\"\npitch = 0.5\n"
+    "[indenter]\nshape = \"sphere\"\nradius = 1.0\n"
+    "[load]\nP_prime = 0.0044\n";
+
+Json read_json(const fs::path& path) { return Json::parse(read_text(path)); }
+
+/// Output of a Python snippet run by the interpreter that has numpy and vtk.
+std::string python(const std::string& code) {
+  const std::string command = std::string(PERICONTACT_PYTHON) + " -c '" + code + "' 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string out;
+  char buffer[512];
+  while (pipe && fgets(buffer, sizeof buffer, pipe.get()) != nullptr) out += buffer;
+  return out;
+}
+
+std::vector<std::string> csv_header(const std::string& text) {
+  std::vector<std::string> names;
+  std::stringstream line(text.substr(0, text.find('\n')));
+  std::string name;
+  while (std::getline(line, name, ',')) names.push_back(name);
+  return names;
+}
+
+TEST_F(CliTest, FftSummaryHasTheLocalizationKeysAndTheSolverReport) {
+  write("loc.toml", kHexagonalCase);
+  write("fft.toml", std::string(kHexagonalCase) + "[solver]\nmethod = \"fft\"\n");
+  ASSERT_EQ(run("solve loc.toml -o loc -q").exit_code, 0);
+  const Outcome fft = run("solve fft.toml -o fft");
+  ASSERT_EQ(fft.exit_code, 0) << fft.err;
+  const Json loc_summary = read_json(folder() / "loc" / "summary.json");
+  const Json summary = read_json(folder() / "fft" / "summary.json");
+  for (const auto& [key, value] : loc_summary.items()) {
+    EXPECT_TRUE(summary.contains(key)) << "summary.json of the fft method lacks " << key;
+  }
+  for (const char* key : {"iterations", "residual", "solve_seconds", "grid"}) {
+    EXPECT_TRUE(summary["solver"].contains(key)) << key;
+  }
+  EXPECT_EQ(summary["solver"]["method"], "fft");
+  EXPECT_TRUE(summary["solver"]["converged"].get<bool>());
+  ASSERT_EQ(summary["spots"].size(), 2u);  // two indenters in the l x l sqrt(3) cell
+  double radius_sum = 0.0;
+  for (const Json& spot : summary["spots"]) {
+    for (const char* key :
+         {"area", "equivalent_radius", "load", "max_pressure", "centroid", "roundness"}) {
+      EXPECT_TRUE(spot.contains(key)) << key;
+    }
+    radius_sum += spot["equivalent_radius"].get<double>();
+    // each spot carries the load of one indenter
+    EXPECT_NEAR(spot["load"].get<double>(), summary["load_per_indenter"].get<double>(),
+                1e-6 * summary["load_per_indenter"].get<double>());
+  }
+  EXPECT_DOUBLE_EQ(summary["contact_radius"].get<double>(), radius_sum / 2.0);
+  // The two methods agree on this case (a/l = 0.3) within the bar of 0.5 %.
+  EXPECT_NEAR(summary["contact_radius"].get<double>(), loc_summary["contact_radius"].get<double>(),
+              0.005 * loc_summary["contact_radius"].get<double>());
+  EXPECT_NE(fft.out.find("FFT method"), std::string::npos);
+}
+
+TEST_F(CliTest, FieldFilesHoldThePrescribedLoadInNumpyAndVtk) {
+  write("fft.toml", std::string(kHexagonalCase) + "[solver]\nmethod = \"fft\"\n");
+  ASSERT_EQ(run("solve fft.toml -o out -q").exit_code, 0);
+  const Json summary = read_json(folder() / "out" / "summary.json");
+  const int nx = summary["solver"]["grid"][0], ny = summary["solver"]["grid"][1];
+  const double lx = summary["cell"]["lx"], ly = summary["cell"]["ly"];
+  const double load = 2.0 * summary["load_per_indenter"].get<double>();  // two per cell
+  const std::string dir = (folder() / "out").string();
+  // Equilibrium: the pressure integrated over the cell is the load of its two indenters.
+  const std::string npy = python("import numpy; p = numpy.load(\"" + dir +
+                                 "/pressure.npy\"); print(p.shape[0], p.shape[1], repr(p.sum()))");
+  int rows = 0, cols = 0;
+  double sum = 0.0;
+  ASSERT_EQ(std::sscanf(npy.c_str(), "%d %d %lf", &rows, &cols, &sum), 3) << npy;
+  EXPECT_EQ(rows, nx);
+  EXPECT_EQ(cols, ny);
+  EXPECT_NEAR(sum * (lx / nx) * (ly / ny), load, 1e-9 * load);
+  // The same field through VTK's XML reader, on the grid of the summary.
+  const std::string vtk = python(
+      "from vtkmodules.vtkIOXML import vtkXMLImageDataReader\n"
+      "from vtkmodules.util.numpy_support import vtk_to_numpy\n"
+      "r = vtkXMLImageDataReader(); r.SetFileName(\"" +
+      dir +
+      "/fields.vti\"); r.Update(); d = r.GetOutput()\n"
+      "p = vtk_to_numpy(d.GetPointData().GetArray(\"pressure\"))\n"
+      "g = vtk_to_numpy(d.GetPointData().GetArray(\"gap\"))\n"
+      "print(*d.GetDimensions(), repr(p.sum()), repr((p * g).max()), repr(g.min()))");
+  int dims[3] = {0, 0, 0};
+  double vtk_sum = 0.0, complementarity = 1.0, gap_min = -1.0;
+  ASSERT_EQ(std::sscanf(vtk.c_str(), "%d %d %d %lf %lf %lf", &dims[0], &dims[1], &dims[2], &vtk_sum,
+                        &complementarity, &gap_min),
+            6)
+      << vtk;
+  EXPECT_EQ(dims[0], nx);
+  EXPECT_EQ(dims[1], ny);
+  EXPECT_EQ(dims[2], 1);
+  EXPECT_NEAR(vtk_sum, sum, 1e-12 * sum);
+  EXPECT_EQ(complementarity, 0.0);  // p g = 0 pixel by pixel
+  EXPECT_GE(gap_min, 0.0);
+}
+
+TEST_F(CliTest, CompareReportsBothMethodsAndTheirDifference) {
+  write("case.toml", kHexagonalCase);
+  const Outcome outcome = run("compare case.toml -o cmp");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  const Json c = read_json(folder() / "cmp" / "comparison.json");
+  for (const char* key : {"contact_radius", "contact_area_fraction", "max_pressure"}) {
+    const Json& q = c[key];
+    ASSERT_TRUE(q["localization"].is_number() && q["fft"].is_number()) << key;
+    const double l = q["localization"], f = q["fft"];
+    EXPECT_NEAR(q["relative_difference"].get<double>(), (l - f) / f, 1e-12) << key;
+  }
+  EXPECT_LT(std::abs(c["contact_radius"]["relative_difference"].get<double>()), 0.005);
+  // The localization value is the one `solve` gives for the same case.
+  ASSERT_EQ(run("solve case.toml -o loc -q").exit_code, 0);
+  EXPECT_DOUBLE_EQ(c["contact_radius"]["localization"].get<double>(),
+                   read_json(folder() / "loc" / "summary.json")["contact_radius"].get<double>());
+  EXPECT_TRUE(c["recommendation"]["method"] == "localization" ||
+              c["recommendation"]["method"] == "fft");
+  EXPECT_TRUE(fs::exists(folder() / "cmp" / "profile_comparison.csv"));
+}
+
+TEST_F(CliTest, SweepWithBothMethodsAddsExactColumnsAndGoesBeyondTouching) {
+  // l' = 0.2, P' up to 0.006: the last point is beyond the localization method (a = l/2).
+  write("sweep.toml",
+        "[material]\ncontact_modulus = 1.0\n"
+        "[lattice]\nkind = \"hexagonal\"\npitch = 0.2\n"
+        "[indenter]\nshape = \"sphere\"\nradius = 1.0\n"
+        "[solver]\nmethod = \"both\"\npoints_per_radius = 16\n"
+        "[sweep]\nquantity = \"P_prime\"\nvalues = [0.001, 0.006]\n");
+  const Outcome outcome = run("sweep sweep.toml -o sw -q");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  const std::string text = read_text(folder() / "sw" / "curve.csv");
+  const std::vector<std::string> header = csv_header(text);
+  const auto column = [&](const std::string& name) {
+    return std::find(header.begin(), header.end(), name) - header.begin();
+  };
+  ASSERT_LT(static_cast<std::size_t>(column("fft_contact_radius")), header.size());
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::stringstream fields(line);
+    std::string cell;
+    while (std::getline(fields, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 2u);
+  // First point: both methods, agreeing; second: only the exact solution.
+  const double a_loc = std::stod(rows[0][column("contact_radius")]);
+  const double a_fft = std::stod(rows[0][column("fft_contact_radius")]);
+  EXPECT_NEAR(a_loc, a_fft, 0.005 * a_fft);
+  EXPECT_EQ(rows[1][column("contact_radius")], "nan");
+  EXPECT_GT(std::stod(rows[1][column("fft_contact_area_fraction")]), 0.85);
+}
+
+TEST_F(CliTest, HeightMapFromCsvAboveFullContactGivesTheBisinusoidPressure) {
+  // h = Delta cos(2 pi x / lambda) cos(2 pi y / lambda) on one wavelength, 32 x 32 samples.
+  const int n = 32;
+  const double lambda = 1.0, delta = 0.01;
+  std::string csv = "# bisinusoid\n";
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double x = (i + 0.5) / n, y = (j + 0.5) / n;
+      char value[40];
+      std::snprintf(value, sizeof value, "%s%.17g", j ? "," : "",
+                    delta * std::cos(2 * std::numbers::pi * x / lambda) *
+                        std::cos(2 * std::numbers::pi * y / lambda));
+      csv += value;
+    }
+    csv += "\n";
+  }
+  write("map.csv", csv);
+  const double p_star = std::sqrt(2.0) * std::numbers::pi * delta / lambda;  // E* = 1
+  write("map.toml",
+        "[material]\ncontact_modulus = 1.0\n"
+        "[surface]\nfile = \"map.csv\"\nsize = [1.0, 1.0]\n"
+        "[load]\nnominal_pressure = " +
+            std::to_string(1.05 * p_star) + "\n");
+  const double pbar = std::stod(std::to_string(1.05 * p_star));  // as written in the file
+  const Outcome outcome = run("solve map.toml -o map -q");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  const Json summary = read_json(folder() / "map" / "summary.json");
+  EXPECT_DOUBLE_EQ(summary["pixel_area_fraction"].get<double>(), 1.0);
+  // full contact: p = pbar + p* cos cos, the largest value pbar + p* (up to the sampling of the
+  // peak, which the pixel centres miss by cos^2(pi/32))
+  const double peak = pbar + p_star * std::pow(std::cos(std::numbers::pi / n), 2);
+  EXPECT_NEAR(summary["max_pressure"].get<double>(), peak, 1e-5 * peak);
+  EXPECT_TRUE(summary["load_per_indenter"].is_null());
+  EXPECT_EQ(summary["hertz"]["name"], "none");
+}
+
+TEST_F(CliTest, LoadsAndMethodsThatDoNotFitStopWithExitTwoAndWriteNothing) {
+  const std::string hex =
+      "[material]\ncontact_modulus = 1.0\n"
+      "[lattice]\nkind = \"hexagonal\"\npitch = 0.5\n"
+      "[indenter]\nshape = \"sphere\"\nradius = 1.0\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"solve", hex + "[load]\nP_prime = 0.004\n[solver]\nmethod = \"both\"\n"},
+      {"solve", hex + "[load]\ncontact_radius = 0.1\n[solver]\nmethod = \"fft\"\n"},
+      {"solve", hex + "[load]\napproach = 0.001\n"},
+      {"solve", hex + "[load]\nP_prime = 0.004\n[solver]\nmethod = \"fft\"\ngrid = [1, 8]\n"},
+      {"solve", hex + "[load]\nP_prime = 0.004\n[solver]\nkernel = \"love\"\n"},
+      {"solve", hex + "[surface]\nfile = \"m.csv\"\nsize = [1, 1]\n[load]\nnominal_pressure = 1\n"},
+      {"compare", hex + "[load]\ncontact_radius = 0.1\n"},
+  };
+  int k = 0;
+  for (const auto& [command, text] : cases) {
+    const std::string name = "bad" + std::to_string(k++) + ".toml";
+    write(name, text);
+    const Outcome outcome = run(command + " " + name + " -o out");
+    EXPECT_EQ(outcome.exit_code, 2) << text << outcome.err;
+    EXPECT_NE(outcome.err.find("input error"), std::string::npos) << outcome.err;
+    EXPECT_FALSE(fs::exists(folder() / "out")) << text;
+  }
+}
+
+}  // namespace

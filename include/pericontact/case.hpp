@@ -39,14 +39,14 @@ struct Case {
   /// The material, and the lattice and indenter. For a [surface] case the lattice is the cell's
   /// own (vectors (lx, 0), (0, ly)) and the indenter is not used.
   Problem problem;
-  std::optional<LoadSpec> load;      ///< from [load]; required by `solve`
-  LocalizationOptions localization;  ///< from [solver]
+  std::optional<LoadSpec> load;         ///< from [load]; required by `solve`
+  LocalizationOptions localization;     ///< from [solver]
   std::string method = "localization";  ///< solver.method: "localization", "fft" or "both"
   FftCaseOptions fft;                   ///< from [solver]
   std::optional<SurfaceInput> surface;  ///< from [surface]
-  std::optional<SweepSpec> sweep;    ///< from [sweep]; required by `sweep`
-  nlohmann::json resolved;           ///< the input with defaults filled in, for the output
-  std::string source;                ///< file name, or "<string>"
+  std::optional<SweepSpec> sweep;       ///< from [sweep]; required by `sweep`
+  nlohmann::json resolved;              ///< the input with defaults filled in, for the output
+  std::string source;                   ///< file name, or "<string>"
 };
 
 /// Converts a value of one of the [load] keys ("load_per_indenter", "nominal_pressure",

@@ -24,19 +24,19 @@ std::string to_string(FftKernel kernel);
 /// Controls of the FFT solver.
 struct FftOptions {
   FftKernel kernel = FftKernel::spectral;
-  double tolerance = 1e-8;   ///< on the relative residual (see FftReport::residual)
+  double tolerance = 1e-8;  ///< on the relative residual (see FftReport::residual)
   int max_iterations = 20000;
-  int threads = 0;           ///< FFTW threads; 0 = all cores
+  int threads = 0;  ///< FFTW threads; 0 = all cores
 };
 
 /// What the solver did.
 struct FftReport {
-  int iterations = 0;        ///< conjugate-gradient iterations
-  int convolutions = 0;      ///< FFT convolutions (pairs of r2c + c2r transforms)
+  int iterations = 0;          ///< conjugate-gradient iterations
+  int convolutions = 0;        ///< FFT convolutions (pairs of r2c + c2r transforms)
   int direct_corrections = 0;  ///< iterations whose set change was applied by direct summation
-  double residual = 0.0;     ///< final relative residual
+  double residual = 0.0;       ///< final relative residual
   bool converged = false;
-  double seconds = 0.0;      ///< solve time (plans and kernel excluded)
+  double seconds = 0.0;  ///< solve time (plans and kernel excluded)
   double setup_seconds = 0.0;
   int threads = 1;
 };
@@ -52,7 +52,7 @@ struct FftSolution {
   /// Rigid approach delta: the indenters' lowest point lies delta below the mean plane of the
   /// deformed surface; the gap is g = h + w - delta  [length].
   double approach = 0.0;
-  double contact_fraction = 0.0;     ///< pixels in contact / all pixels
+  double contact_fraction = 0.0;  ///< pixels in contact / all pixels
   double max_pressure = 0.0;
   FftReport report;
 };
@@ -70,7 +70,8 @@ class PeriodicContactSolver {
   /// `start`, if given (grid.size() values), is the first pressure iterate: its contact set is
   /// what matters (it is rescaled to the load), e.g. a solution on a coarser grid or of the
   /// localization method. By default the iteration starts from the uniform pressure.
-  FftSolution solve_nominal_pressure(double nominal_pressure, const std::vector<double>& start = {});
+  FftSolution solve_nominal_pressure(double nominal_pressure,
+                                     const std::vector<double>& start = {});
   /// Solves with the rigid approach delta prescribed (see FftSolution::approach).
   FftSolution solve_approach(double approach, const std::vector<double>& start = {});
 

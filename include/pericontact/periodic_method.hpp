@@ -1,9 +1,9 @@
 #pragma once
 /// The FFT method applied to a case: grid choice, the solve (with a coarser grid for the error
 /// estimate), spots, and the same summary as the localization method.
-#include <nlohmann/json.hpp>
 #include <functional>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>

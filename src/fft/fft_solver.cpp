@@ -32,6 +32,8 @@ namespace pericontact {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+constexpr std::size_t kThreadedPixels = std::size_t{1} << 16;
+constexpr std::size_t kMeasuredPixels = std::size_t{1} << 18;
 
 /// FFTW's planner is not thread-safe; threads are initialised once.
 std::mutex& planner_mutex() {
@@ -109,7 +111,7 @@ struct PeriodicContactSolver::Impl {
   std::size_t n, nh;
   FftwBuffer<double> p, v, t, r;
   FftwBuffer<fftw_complex> spectrum;
-  FftwBuffer<double> kernel;  ///< multiplier / (E* N) on the half spectrum
+  FftwBuffer<double> kernel;     ///< multiplier / (E* N) on the half spectrum
   std::vector<double> weight_j;  ///< Parseval weights of the half-spectrum columns
   fftw_plan forward = nullptr;   ///< t -> spectrum
   fftw_plan backward = nullptr;  ///< spectrum -> r
@@ -171,15 +173,20 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
   const auto setup_start = std::chrono::steady_clock::now();
   impl_ = std::make_unique<Impl>(g.nx, g.ny);
   Impl& m = *impl_;
+  // Threads pay off from about 256 x 256 pixels; below, one thread is faster.
   m.threads = options_.threads > 0
                   ? options_.threads
-                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+                  : (g.size() < kThreadedPixels
+                         ? 1
+                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   {
     std::lock_guard<std::mutex> lock(planner_mutex());
     init_fftw_threads();
     fftw_plan_with_nthreads(m.threads);
-    fftw_set_timelimit(5.0);
-    const unsigned flags = g.size() <= (1u << 14) ? FFTW_ESTIMATE : FFTW_MEASURE;
+    // Measured plans are up to 1.8 times faster from 512 x 512 on, and cost about a second
+    // (FFTW keeps them as wisdom for the rest of the process); small grids use estimated plans.
+    fftw_set_timelimit(2.0);
+    const unsigned flags = g.size() < kMeasuredPixels ? FFTW_ESTIMATE : FFTW_MEASURE;
     m.forward = fftw_plan_dft_r2c_2d(g.nx, g.ny, m.t.data, m.spectrum.data, flags);
     m.backward = fftw_plan_dft_c2r_2d(g.nx, g.ny, m.spectrum.data, m.r.data, flags);
     if (!m.forward || !m.backward) throw std::runtime_error("FFTW could not make a plan");
@@ -340,9 +347,8 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     vbar = load_controlled ? sums.v_sum / sums.count : target;
     // sum over I of (v - vbar)^2 from the shifted sums
     const double d = vbar - shift;
-    const double g_norm =
-        std::max(0.0, sums.v_shifted_sq - 2.0 * d * (sums.v_sum - sums.count * shift) +
-                          sums.count * d * d);
+    const double g_norm = std::max(
+        0.0, sums.v_shifted_sq - 2.0 * d * (sums.v_sum - sums.count * shift) + sums.count * d * d);
     residual = std::sqrt(g_norm / sums.count) / h_scale;
     if (residual < options_.tolerance && clean) {
       report.converged = true;
@@ -421,8 +427,8 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   out.pressure.assign(p, p + n);
   out.displacement.resize(m.n);
   out.gap.resize(m.n);
-  const double delta = load_controlled ? (sums.count > 0 ? sums.v_sum / sums.count : h_min)
-                                       : target;
+  const double delta =
+      load_controlled ? (sums.count > 0 ? sums.v_sum / sums.count : h_min) : target;
   double p_sum = 0.0, p_max = 0.0;
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     out.displacement[i] = v[i] - h[i];

@@ -52,7 +52,9 @@ HeightMap coarsen(const HeightMap& map) {
   const int ny = map.grid.ny, cy = out.grid.ny;
   for (int i = 0; i < out.grid.nx; ++i) {
     for (int j = 0; j < cy; ++j) {
-      const auto at = [&](int a, int b) { return map.height[static_cast<std::size_t>(a) * ny + b]; };
+      const auto at = [&](int a, int b) {
+        return map.height[static_cast<std::size_t>(a) * ny + b];
+      };
       out.height[static_cast<std::size_t>(i) * cy + j] =
           0.25 * (at(2 * i, 2 * j) + at(2 * i + 1, 2 * j) + at(2 * i, 2 * j + 1) +
                   at(2 * i + 1, 2 * j + 1));
@@ -227,7 +229,8 @@ SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& res
   const RectangularCell cell = rectangular_cell(problem.lattice);
   s.mean_pressure = s.load_per_indenter / (kPi * s.contact_radius * s.contact_radius);
   if (problem.indenter.bounded_pressure()) {
-    s.centre_pressure = interpolate(g, result.field.pressure, cell.centres[0][0], cell.centres[0][1]);
+    s.centre_pressure =
+        interpolate(g, result.field.pressure, cell.centres[0][0], cell.centres[0][1]);
   }
   // Where the pressure is largest, relative to the nearest indenter centre.
   if (!result.spots.empty()) {
@@ -267,51 +270,56 @@ Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
       j[key] = nullptr;
     }
     j["isolated_reference_name"] = "none";
-    j["hertz"] = {{"name", "none"}, {"contact_radius", nullptr}, {"max_pressure", nullptr},
-                  {"mean_pressure", nullptr}, {"approach", nullptr}};
+    j["hertz"] = {{"name", "none"},
+                  {"contact_radius", nullptr},
+                  {"max_pressure", nullptr},
+                  {"mean_pressure", nullptr},
+                  {"approach", nullptr}};
     for (auto& [key, value] : j["relative_difference"].items()) {
       if (key != "convention") value = nullptr;
     }
     j["relative_difference"]["convention"] = "no isolated reference for a height map";
-    j["dimensionless"] = {{"a_over_l", nullptr},
-                          {"pbar_prime", number(kPi * field.nominal_pressure /
-                                                (2.0 * input.problem.material.contact_modulus))},
-                          {"p_max_prime", number(kPi * field.max_pressure /
-                                                 (2.0 * input.problem.material.contact_modulus))}};
+    j["dimensionless"] = {
+        {"a_over_l", nullptr},
+        {"pbar_prime",
+         number(kPi * field.nominal_pressure / (2.0 * input.problem.material.contact_modulus))},
+        {"p_max_prime",
+         number(kPi * field.max_pressure / (2.0 * input.problem.material.contact_modulus))}};
   }
   j["approach"] = number(field.approach);
   j["pixel_area_fraction"] = number(result.figures.pixel_area_fraction);
   j["cell"] = {{"lx", g.lx}, {"ly", g.ly}, {"indenters", result.indenters_per_cell}};
-  j["solver"] = {{"method", "fft"},
-                 {"kernel", to_string(input.fft.solver.kernel)},
-                 {"grid", {g.nx, g.ny}},
-                 {"pixel_size", {g.dx(), g.dy()}},
-                 {"points_per_radius", number(result.figures.contact_radius / std::max(g.dx(), g.dy()))},
-                 {"iterations", report.iterations},
-                 {"convolutions", report.convolutions},
-                 {"residual", number(report.residual)},
-                 {"tolerance", input.fft.solver.tolerance},
-                 {"converged", report.converged},
-                 {"solve_seconds", number(report.seconds)},
-                 {"setup_seconds", number(report.setup_seconds)},
-                 {"total_seconds", number(result.total_seconds)},
-                 {"threads", report.threads}};
+  j["solver"] = {
+      {"method", "fft"},
+      {"kernel", to_string(input.fft.solver.kernel)},
+      {"grid", {g.nx, g.ny}},
+      {"pixel_size", {g.dx(), g.dy()}},
+      {"points_per_radius", number(result.figures.contact_radius / std::max(g.dx(), g.dy()))},
+      {"iterations", report.iterations},
+      {"convolutions", report.convolutions},
+      {"residual", number(report.residual)},
+      {"tolerance", input.fft.solver.tolerance},
+      {"converged", report.converged},
+      {"solve_seconds", number(report.seconds)},
+      {"setup_seconds", number(report.setup_seconds)},
+      {"total_seconds", number(result.total_seconds)},
+      {"threads", report.threads}};
   Json spots = Json::array();
   for (const Spot& spot : result.spots) {
     const double r = best_radius(spot);
-    spots.push_back({{"area", std::isfinite(spot.subpixel_radius) ? kPi * r * r : spot.area},
-                     {"equivalent_radius", r},
-                     {"pixel_area", spot.area},
-                     {"pixel_radius", spot.equivalent_radius},
-                     {"subpixel_radius", number(spot.subpixel_radius)},
-                     {"pixels", spot.pixels},
-                     {"load", spot.load},
-                     {"max_pressure", spot.max_pressure},
-                     {"max_pressure_at", {spot.max_pressure_at[0], spot.max_pressure_at[1]}},
-                     {"centroid", spot.wraps ? Json(nullptr)
-                                             : Json({spot.centroid[0], spot.centroid[1]})},
-                     {"roundness", spot.roundness},
-                     {"wraps", spot.wraps}});
+    spots.push_back(
+        {{"area", std::isfinite(spot.subpixel_radius) ? kPi * r * r : spot.area},
+         {"equivalent_radius", r},
+         {"pixel_area", spot.area},
+         {"pixel_radius", spot.equivalent_radius},
+         {"subpixel_radius", number(spot.subpixel_radius)},
+         {"pixels", spot.pixels},
+         {"load", spot.load},
+         {"max_pressure", spot.max_pressure},
+         {"max_pressure_at", {spot.max_pressure_at[0], spot.max_pressure_at[1]}},
+         {"centroid", spot.wraps ? Json(nullptr) : Json({spot.centroid[0], spot.centroid[1]})},
+         {"roundness", spot.roundness},
+         {"wraps", spot.wraps}});
   }
   j["spots"] = spots;
   j["spots_per_cell"] = result.spots.size();

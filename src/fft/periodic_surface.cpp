@@ -115,19 +115,22 @@ void read_npy(const std::string& path, const std::string& key, int& nx, int& ny,
   if (!in) bad_file(key, path, "ends inside its .npy header");
   const NpyHeader header = parse_npy_header(header_text, key, path);
   if (header.shape.size() != 2) {
-    bad_file(key, path, "must hold a 2-D array (nx, ny); its shape has " +
-                            std::to_string(header.shape.size()) + " dimensions");
+    bad_file(key, path,
+             "must hold a 2-D array (nx, ny); its shape has " +
+                 std::to_string(header.shape.size()) + " dimensions");
   }
   if (header.shape[0] < 2 || header.shape[1] < 1 || header.shape[0] > 65536 ||
       header.shape[1] > 65536) {
-    bad_file(key, path, "shape (" + std::to_string(header.shape[0]) + ", " +
-                            std::to_string(header.shape[1]) +
-                            ") is outside 2 ... 65536 by 1 ... 65536");
+    bad_file(key, path,
+             "shape (" + std::to_string(header.shape[0]) + ", " + std::to_string(header.shape[1]) +
+                 ") is outside 2 ... 65536 by 1 ... 65536");
   }
   const std::string& d = header.descr;
   if (d.size() < 3 || d[0] == '>') {
-    bad_file(key, path, "dtype '" + d + "' is not supported (little-endian float64, float32, "
-                                        "int64 or int32)");
+    bad_file(key, path,
+             "dtype '" + d +
+                 "' is not supported (little-endian float64, float32, "
+                 "int64 or int32)");
   }
   const std::string kind = d.substr(1);
   const std::size_t count = static_cast<std::size_t>(header.shape[0] * header.shape[1]);
@@ -225,8 +228,8 @@ RectangularCell rectangular_cell(const Lattice& lattice) {
     const Vec2& b = lattice.second();
     throw InputError(
         "lattice.vectors",
-        "[[" + format_value(a[0]) + ", " + format_value(a[1]) + "], [" + format_value(b[0]) +
-            ", " + format_value(b[1]) + "]]",
+        "[[" + format_value(a[0]) + ", " + format_value(a[1]) + "], [" + format_value(b[0]) + ", " +
+            format_value(b[1]) + "]]",
         std::string("the FFT method needs a rectangular periodic cell with sides along x and y, "
                     "but no lattice vector within 24 steps lies along ") +
             (lx == 0.0 ? "x" : "y") +
@@ -263,8 +266,8 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
       for (int sy = -1; sy <= 1; ++sy) {
         const double x = std::fmod(c[0] + origin[0], cell.lx);
         const double y = std::fmod(c[1] + origin[1], cell.ly);
-        centres.push_back({(x < 0 ? x + cell.lx : x) + sx * cell.lx,
-                           (y < 0 ? y + cell.ly : y) + sy * cell.ly});
+        centres.push_back(
+            {(x < 0 ? x + cell.lx : x) + sx * cell.lx, (y < 0 ? y + cell.ly : y) + sy * cell.ly});
       }
     }
   }
@@ -282,11 +285,11 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
     }
   }
   if (indenter.kind() == ShapeKind::table && farthest > indenter.max_radius()) {
-    throw InputError("indenter.file", format_value(indenter.max_radius()),
-                     "the profile table ends at r = " + format_value(indenter.max_radius()) +
-                         ", but the FFT method needs the height up to r = " +
-                         format_value(farthest) +
-                         " (the point of the cell farthest from an indenter); extend the table");
+    throw InputError(
+        "indenter.file", format_value(indenter.max_radius()),
+        "the profile table ends at r = " + format_value(indenter.max_radius()) +
+            ", but the FFT method needs the height up to r = " + format_value(farthest) +
+            " (the point of the cell farthest from an indenter); extend the table");
   }
   return map;
 }

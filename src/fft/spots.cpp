@@ -70,10 +70,22 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
         for (int d = 0; d < 4; ++d) {
           int ni = i + di[d], nj = j + dj[d];
           int wx = shift_x[k], wy = shift_y[k];
-          if (ni < 0) { ni += nx; --wx; }
-          if (ni >= nx) { ni -= nx; ++wx; }
-          if (nj < 0) { nj += ny; --wy; }
-          if (nj >= ny) { nj -= ny; ++wy; }
+          if (ni < 0) {
+            ni += nx;
+            --wx;
+          }
+          if (ni >= nx) {
+            ni -= nx;
+            ++wx;
+          }
+          if (nj < 0) {
+            nj += ny;
+            --wy;
+          }
+          if (nj >= ny) {
+            nj -= ny;
+            ++wy;
+          }
           const std::size_t q = index(ni, nj);
           if (p[q] <= 0.0) continue;
           if (label[q] < 0) {
@@ -91,7 +103,8 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
       spot.equivalent_radius = std::sqrt(spot.area / std::numbers::pi);
       spot.load *= dx * dy;
       const double cx = sx / spot.pixels, cy = sy / spot.pixels;
-      spot.centroid = {std::fmod(cx + 4.0 * grid.lx, grid.lx), std::fmod(cy + 4.0 * grid.ly, grid.ly)};
+      spot.centroid = {std::fmod(cx + 4.0 * grid.lx, grid.lx),
+                       std::fmod(cy + 4.0 * grid.ly, grid.ly)};
       spot.subpixel_radius = kNaN;
       if (spot.wraps) {
         spot.roundness = 0.0;

@@ -42,18 +42,19 @@ const std::vector<std::string> kLatticeKinds = {"hexagonal", "square", "custom"}
 const std::vector<std::string> kIndenterKeys = {"shape",       "radius",   "slope",
                                                 "coefficient", "exponent", "file"};
 const std::vector<std::string> kShapes = {"sphere", "cone", "power", "table", "flat"};
-const std::vector<std::string> kLoadKeys = {"load_per_indenter", "nominal_pressure",
-                                            "contact_radius", "P_prime", "pbar_prime",
-                                            "approach"};
+const std::vector<std::string> kLoadKeys = {
+    "load_per_indenter", "nominal_pressure", "contact_radius", "P_prime", "pbar_prime", "approach"};
 const std::vector<std::string> kSurfaceKeys = {"file", "size"};
 const std::vector<std::string> kMethods = {"localization", "fft", "both"};
-const std::vector<std::string> kFftKeys = {"grid",      "points_per_radius", "kernel",
-                                           "tolerance", "fft_max_iterations", "threads",
+const std::vector<std::string> kFftKeys = {"grid",          "points_per_radius",  "kernel",
+                                           "tolerance",     "fft_max_iterations", "threads",
                                            "error_estimate"};
 const std::vector<std::string> kSolverKeys = {
-    "method",         "rings",          "radial_nodes", "angular_nodes",      "use_symmetry",
-    "load_tolerance", "max_iterations", "grid",         "points_per_radius",  "kernel",
-    "tolerance",      "fft_max_iterations", "threads",  "error_estimate"};
+    "method",         "rings",         "radial_nodes",
+    "angular_nodes",  "use_symmetry",  "load_tolerance",
+    "max_iterations", "grid",          "points_per_radius",
+    "kernel",         "tolerance",     "fft_max_iterations",
+    "threads",        "error_estimate"};
 const std::vector<std::string> kSweepKeys = {"quantity", "from",    "to",
                                              "points",   "spacing", "values"};
 constexpr std::int64_t kMaxSweepPoints = 100000;
@@ -713,8 +714,7 @@ LocalizationOptions read_solver(const Section& section, Json& resolved, std::str
                                 FftCaseOptions& fft, bool surface) {
   section.check_keys(kSolverKeys);
   LocalizationOptions options;
-  method = section.choice("method", kMethods,
-                          std::string(surface ? "fft" : "localization"));
+  method = section.choice("method", kMethods, std::string(surface ? "fft" : "localization"));
   if (surface && method != "fft") {
     throw InputError("solver.method", in_quotes(method),
                      "a [surface] height map is solved by the FFT method only: method = \"fft\"");
@@ -815,21 +815,21 @@ LocalizationOptions read_solver(const Section& section, Json& resolved, std::str
     }
     options.max_iterations = static_cast<int>(*iterations);
   }
-  resolved = {{"method", method},
-              {"rings", options.rings},
-              {"radial_nodes", options.radial_nodes},
-              {"angular_nodes", options.angular_nodes},
-              {"use_symmetry", options.use_symmetry},
-              {"load_tolerance", options.load_tolerance},
-              {"max_iterations", options.max_iterations},
-              {"grid", fft.nx > 0 ? Json::array({fft.nx, fft.ny}) : Json(nullptr)},
-              {"points_per_radius", fft.nx > 0 || surface ? Json(nullptr)
-                                                          : Json(fft.points_per_radius)},
-              {"kernel", kernel},
-              {"tolerance", fft.solver.tolerance},
-              {"fft_max_iterations", fft.solver.max_iterations},
-              {"threads", fft.solver.threads},
-              {"error_estimate", fft.error_estimate}};
+  resolved = {
+      {"method", method},
+      {"rings", options.rings},
+      {"radial_nodes", options.radial_nodes},
+      {"angular_nodes", options.angular_nodes},
+      {"use_symmetry", options.use_symmetry},
+      {"load_tolerance", options.load_tolerance},
+      {"max_iterations", options.max_iterations},
+      {"grid", fft.nx > 0 ? Json::array({fft.nx, fft.ny}) : Json(nullptr)},
+      {"points_per_radius", fft.nx > 0 || surface ? Json(nullptr) : Json(fft.points_per_radius)},
+      {"kernel", kernel},
+      {"tolerance", fft.solver.tolerance},
+      {"fft_max_iterations", fft.solver.max_iterations},
+      {"threads", fft.solver.threads},
+      {"error_estimate", fft.error_estimate}};
   return options;
 }
 
@@ -1042,8 +1042,15 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   resolved["solver"] = solver_json;
   resolved["sweep"] = sweep_json;
   resolved["source"] = source;
-  Case result{std::move(problem), load, options, method, fft, surface, std::move(sweep),
-              std::move(resolved), std::move(source)};
+  Case result{std::move(problem),
+              load,
+              options,
+              method,
+              fft,
+              surface,
+              std::move(sweep),
+              std::move(resolved),
+              std::move(source)};
   return result;
 }
 
