@@ -5,3 +5,7 @@ target_link_libraries(bench_localization PRIVATE pericontact::pericontact benchm
 # Prints the self-convergence table of docs/validation.md.
 add_executable(convergence_table convergence_table.cpp)
 target_link_libraries(convergence_table PRIVATE pericontact::pericontact)
+
+# Timing of the FFT solver: transform pair, time per CG iteration, the seed's cases.
+add_executable(bench_fft bench_fft.cpp)
+target_link_libraries(bench_fft PRIVATE pericontact::pericontact benchmark::benchmark)
