@@ -34,6 +34,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr std::size_t kThreadedPixels = std::size_t{1} << 16;
 constexpr std::size_t kMeasuredPixels = std::size_t{1} << 18;
+constexpr std::size_t kDirectPoints = 12;
 
 /// FFTW's planner is not thread-safe; threads are initialised once.
 std::mutex& planner_mutex() {
@@ -110,6 +111,7 @@ struct PeriodicContactSolver::Impl {
   int nx, ny, nyh;
   std::size_t n, nh;
   FftwBuffer<double> p, v, t, r;
+  FftwBuffer<double> column;  ///< K e_0: displacement of unit pressure on pixel (0, 0)
   FftwBuffer<fftw_complex> spectrum;
   FftwBuffer<double> kernel;     ///< multiplier / (E* N) on the half spectrum
   std::vector<double> weight_j;  ///< Parseval weights of the half-spectrum columns
@@ -127,6 +129,7 @@ struct PeriodicContactSolver::Impl {
         v(n),
         t(n),
         r(n),
+        column(n),
         spectrum(nh),
         kernel(nh) {}
   ~Impl() {
@@ -135,8 +138,8 @@ struct PeriodicContactSolver::Impl {
     if (backward) fftw_destroy_plan(backward);
   }
 
-  /// out = K in (one convolution); returns in.K in (Parseval) when `energy` is set.
-  double convolve(double* in, double* out) {
+  /// out = scale K in (one convolution; `in` is kept); returns scale in.K in (Parseval).
+  double convolve(double* in, double* out, double scale = 1.0) {
     fftw_execute_dft_r2c(forward, in, spectrum.data);
     double energy = 0.0;
     const std::ptrdiff_t rows = nx;
@@ -145,7 +148,7 @@ struct PeriodicContactSolver::Impl {
       const std::size_t row = static_cast<std::size_t>(i) * nyh;
       for (int j = 0; j < nyh; ++j) {
         fftw_complex& c = spectrum.data[row + j];
-        const double k = kernel.data[row + j];
+        const double k = scale * kernel.data[row + j];
         energy += weight_j[j] * k * (c[0] * c[0] + c[1] * c[1]);
         c[0] *= k;
         c[1] *= k;
@@ -153,6 +156,25 @@ struct PeriodicContactSolver::Impl {
     }
     fftw_execute_dft_c2r(backward, spectrum.data, out);
     return energy;  // kernel holds 1/N: this is sum_x in * (K in)
+  }
+
+  /// v += sum_k delta_k K e_{i_k}: the displacement of a few changed pressures, by direct
+  /// summation with the periodic influence column (K is translation invariant on the torus).
+  void add_point_responses(double* out, const std::vector<std::pair<std::size_t, double>>& points) {
+    const std::ptrdiff_t rows = nx;
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t i = 0; i < rows; ++i) {
+      double* row = out + static_cast<std::size_t>(i) * ny;
+      for (const auto& [index, delta] : points) {
+        const int pi = static_cast<int>(index / ny), pj = static_cast<int>(index % ny);
+        const int di = static_cast<int>((i - pi + nx) % nx);
+        const double* g = column.data + static_cast<std::size_t>(di) * ny;
+        // row[j] += delta * g[(j - pj) mod ny], in two contiguous runs
+        const int split = pj;
+        for (int j = split; j < ny; ++j) row[j] += delta * g[j - split];
+        for (int j = 0; j < split; ++j) row[j] += delta * g[j - split + ny];
+      }
+    }
   }
 };
 
@@ -218,6 +240,9 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
           scale * quarter[static_cast<std::size_t>(ia) * m.nyh + j];
     }
   }
+  std::fill(m.t.data, m.t.data + m.n, 0.0);
+  m.t[0] = 1.0;
+  m.convolve(m.t.data, m.column.data);
   setup_seconds_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
 }
@@ -231,7 +256,7 @@ double PeriodicContactSolver::kernel_multiplier(int i, int j) const {
 
 std::size_t PeriodicContactSolver::memory_bytes() const {
   const Impl& m = *impl_;
-  return sizeof(double) * (surface_.height.size() + 4 * m.n + m.nh) + sizeof(fftw_complex) * m.nh;
+  return sizeof(double) * (surface_.height.size() + 5 * m.n + m.nh) + sizeof(fftw_complex) * m.nh;
 }
 
 void PeriodicContactSolver::transform_pair() {
@@ -302,32 +327,36 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   struct SetSums {
     double count = 0, v_sum = 0, v_shifted_sq = 0, t_sum = 0, p_sum = 0;
   };
-  // Recomputes v = K p + h after p moved off the search direction (two passes and one
-  // convolution): p is rescaled to the load first; the sums over I are gathered on the way.
-  const auto refresh = [&](double p_sum, double shift) {
-    const double c = load_controlled && p_sum > 0.0 ? total_load / p_sum : 1.0;
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      p[i] *= c;
-      r[i] = p[i];  // r is free here; t must survive (the direction is kept when points leave)
-    }
-    m.convolve(r, v);
-    ++report.convolutions;
-    double count = 0, v_sum = 0, v_sq = 0, t_sum = 0, new_sum = 0;
-#pragma omp parallel for reduction(+ : count, v_sum, v_sq, t_sum, new_sum) num_threads(threads) \
+  // The sums over I after v changed everywhere (one pass; `add_h` completes v = K p + h).
+  const auto gather = [&](double shift, bool add_h) {
+    double count = 0, v_sum = 0, v_sq = 0, t_sum = 0, p_sum = 0;
+#pragma omp parallel for reduction(+ : count, v_sum, v_sq, t_sum, p_sum) num_threads(threads) \
     schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const double vi = v[i] + h[i];
+      const double vi = add_h ? v[i] + h[i] : v[i];
       v[i] = vi;
       if (p[i] > 0.0) {
         count += 1.0;
         v_sum += vi;
         v_sq += (vi - shift) * (vi - shift);
         t_sum += t[i];
-        new_sum += p[i];
+        p_sum += p[i];
       }
     }
-    return SetSums{count, v_sum, v_sq, t_sum, new_sum};
+    return SetSums{count, v_sum, v_sq, t_sum, p_sum};
+  };
+  // Recomputes v = K p + h after p moved off the search direction: one convolution and one
+  // pass. Under load control p is rescaled to the load: the scale enters the convolution and
+  // the pass applies it to p.
+  const auto refresh = [&](double p_sum, double shift) {
+    const double c = load_controlled && p_sum > 0.0 ? total_load / p_sum : 1.0;
+    m.convolve(p, v, c);
+    ++report.convolutions;
+    if (c != 1.0) {
+#pragma omp parallel for num_threads(threads) schedule(static)
+      for (std::ptrdiff_t i = 0; i < n; ++i) p[i] *= c;
+    }
+    return gather(shift, true);
   };
 
   double initial_sum = 0.0;
@@ -340,6 +369,11 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   double g_old = 1.0;
   double residual = std::numeric_limits<double>::infinity();
   double vbar = load_controlled ? 0.0 : target;
+  // Up to this many changed points are applied by direct summation (each costs about one pass
+  // over the grid, against a convolution and a pass for a refresh).
+  const std::size_t direct_limit = kDirectPoints;
+  std::vector<std::vector<std::pair<std::size_t, double>>> changes(threads);
+  std::vector<std::pair<std::size_t, double>> changed_points;
 
   while (report.iterations < options_.max_iterations) {
     if (sums.count == 0.0) break;  // no contact (approach control below first touch)
@@ -347,10 +381,18 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     vbar = load_controlled ? sums.v_sum / sums.count : target;
     // sum over I of (v - vbar)^2 from the shifted sums
     const double d = vbar - shift;
-    const double g_norm = std::max(
-        0.0, sums.v_shifted_sq - 2.0 * d * (sums.v_sum - sums.count * shift) + sums.count * d * d);
+    const double g_norm =
+        std::max(0.0, sums.v_shifted_sq - 2.0 * d * (sums.v_sum - sums.count * shift) +
+                          sums.count * d * d);
     residual = std::sqrt(g_norm / sums.count) / h_scale;
     if (residual < options_.tolerance && clean) {
+      // Direct corrections leave the load slightly off: put it back and go on if that matters.
+      if (load_controlled && std::abs(sums.p_sum - total_load) > 1e-13 * total_load) {
+        sums = refresh(sums.p_sum, shift);
+        restart = true;
+        clean = false;
+        continue;
+      }
       report.converged = true;
       break;
     }
@@ -379,44 +421,59 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     const double tau = et / tkt;
 
     // Pass 2: the step; pressures that turn negative leave the set, overlapping points join.
+    // Each thread keeps the first few changes (index, pressure added off the step).
     double count = 0, v_sum = 0, v_sq = 0, t_sum = 0, p_sum = 0;
     long changed = 0, joined = 0;
     shift = vbar;
-#pragma omp parallel for reduction(+ : count, v_sum, v_sq, t_sum, p_sum, changed, joined) \
-    num_threads(threads) schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const double e_old = v[i] - vbar;
-      const double vi = v[i] - tau * r[i];
-      v[i] = vi;
-      double pi = p[i];
-      if (pi > 0.0) {
-        pi -= tau * t[i];
-        if (pi <= 0.0) {
-          pi = 0.0;
+#pragma omp parallel num_threads(threads) reduction(+ : count, v_sum, v_sq, t_sum, p_sum, changed, joined)
+    {
+      auto& mine = changes[static_cast<std::size_t>(omp_get_thread_num())];
+      mine.clear();
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const double e_old = v[i] - vbar;
+        const double vi = v[i] - tau * r[i];
+        v[i] = vi;
+        double pi = p[i];
+        if (pi > 0.0) {
+          pi -= tau * t[i];
+          if (pi <= 0.0) {
+            if (mine.size() <= direct_limit) mine.emplace_back(i, -pi);
+            pi = 0.0;
+            ++changed;
+          }
+        } else if (e_old < 0.0) {
+          pi = -tau * e_old;  // overlap: the point joins the set
+          if (mine.size() <= direct_limit) mine.emplace_back(i, pi);
           ++changed;
+          ++joined;
         }
-      } else if (e_old < 0.0) {
-        pi = -tau * e_old;  // overlap: the point joins the set
-        ++changed;
-        ++joined;
-      }
-      p[i] = pi;
-      if (pi > 0.0) {
-        count += 1.0;
-        v_sum += vi;
-        v_sq += (vi - vbar) * (vi - vbar);
-        t_sum += t[i];
-        p_sum += pi;
+        p[i] = pi;
+        if (pi > 0.0) {
+          count += 1.0;
+          v_sum += vi;
+          v_sq += (vi - vbar) * (vi - vbar);
+          t_sum += t[i];
+          p_sum += pi;
+        }
       }
     }
     clean = changed == 0;
-    if (changed > 0) {
-      sums = refresh(p_sum, shift);
-      // Keep the conjugate direction when points only left (their t entries are masked out by
-      // pass 1); start again from steepest descent when points joined (Polonsky & Keer).
-      restart = joined > 0;
-    } else {
+    // Keep the conjugate direction when points only left (their t entries are masked out by
+    // pass 1); start again from steepest descent when points joined (Polonsky & Keer).
+    if (joined > 0) restart = true;
+    if (changed == 0) {
       sums = SetSums{count, v_sum, v_sq, t_sum, p_sum};
+    } else if (static_cast<std::size_t>(changed) <= direct_limit) {
+      changed_points.clear();
+      for (const auto& mine : changes) {
+        changed_points.insert(changed_points.end(), mine.begin(), mine.end());
+      }
+      m.add_point_responses(v, changed_points);
+      ++report.direct_corrections;
+      sums = gather(shift, false);
+    } else {
+      sums = refresh(p_sum, shift);
     }
   }
 
