@@ -9,3 +9,7 @@ target_link_libraries(convergence_table PRIVATE pericontact::pericontact)
 # Timing of the FFT solver: transform pair, time per CG iteration, the seed's cases.
 add_executable(bench_fft bench_fft.cpp)
 target_link_libraries(bench_fft PRIVATE pericontact::pericontact benchmark::benchmark)
+
+# Prints the FFT solver's convergence table on Hertz's problem (docs/validation.md).
+add_executable(fft_convergence fft_convergence.cpp)
+target_link_libraries(fft_convergence PRIVATE pericontact::pericontact)

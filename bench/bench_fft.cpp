@@ -4,8 +4,11 @@
 // 1. Square lattice of spheres, pitch l = 1, R = 1, E* = 1, nominal pressure pbar = 0.036
 //    (Hertz a = (3 pbar l^2 R / (4 E*))^(1/3) = 0.3, so a/l ~ 0.3), on n x n grids:
 //    - BM_TransformPair/n: one r2c + one c2r transform with the solver's own plans and threads;
-//    - BM_SolverIteration/n: time per CG iteration, report.seconds / report.iterations of a full
-//      solve to 1e-8 (manual time), with counters
+//    - BM_SolverIteration/n/start: time per CG iteration, report.seconds / report.iterations of
+//      a full solve to 1e-8 (manual time), from the uniform pressure (start = 0) or from the
+//      solution on the n/2 grid (start = 1, what `pericontact solve` does), with counters
+//        iteration_ratio    time of an iteration proper (one fused convolution) / pair_ms,
+//        refreshes, direct  set changes applied by a refresh (a convolution) or directly,
 //        cg_iterations      iterations of the solve,
 //        conv_per_iter      convolutions (transform pairs) per iteration,
 //        pair_ms            mean of 20 transform_pair() calls, measured in the same function,
@@ -89,11 +92,24 @@ BENCHMARK(BM_TransformPair)->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMi
 
 void BM_SolverIteration(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  std::vector<double> start;
+  if (state.range(1) == 1) {  // the coarse solution, each coarse pixel on its 2 x 2 fine ones
+    PeriodicContactSolver coarse(lattice_surface(square_problem(), n / 2, n / 2), kModulus,
+                                 options());
+    const FftSolution c = coarse.solve_nominal_pressure(kSquarePressure);
+    start.resize(static_cast<std::size_t>(n) * n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        start[static_cast<std::size_t>(i) * n + j] =
+            c.pressure[static_cast<std::size_t>(i / 2) * (n / 2) + j / 2];
+  }
   PeriodicContactSolver solver(lattice_surface(square_problem(), n, n), kModulus, options());
   FftSolution s;
   double seconds = 0.0, iterations = 0.0, convolutions = 0.0;  // over all solves
+  double proper = 0.0;
   for (auto _ : state) {
-    s = solver.solve_nominal_pressure(kSquarePressure);
+    s = solver.solve_nominal_pressure(kSquarePressure, start);
+    proper += s.report.iteration_seconds;
     state.SetIterationTime(s.report.seconds / s.report.iterations);
     seconds += s.report.seconds;
     iterations += s.report.iterations;
@@ -109,6 +125,9 @@ void BM_SolverIteration(benchmark::State& state) {
   state.counters["pair_ms"] = 1e3 * pair;
   state.counters["ratio"] = per_iteration / pair;
   state.counters["ratio_per_conv"] = seconds / convolutions / pair;
+  state.counters["iteration_ratio"] = proper / iterations / pair;
+  state.counters["refreshes"] = s.report.refreshes;
+  state.counters["direct"] = s.report.direct_corrections;
   state.counters["doubles_per_point"] =
       static_cast<double>(solver.memory_bytes()) / (sizeof(double) * n2);
   state.counters["a_over_l"] =
@@ -118,13 +137,16 @@ void BM_SolverIteration(benchmark::State& state) {
 }
 // Two solves at 512^2 and 1024^2, one at 2048^2 (a few seconds each).
 BENCHMARK(BM_SolverIteration)
-    ->Arg(512)
-    ->Arg(1024)
+    ->Args({512, 0})
+    ->Args({512, 1})
+    ->Args({1024, 0})
+    ->Args({1024, 1})
     ->Iterations(2)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SolverIteration)
-    ->Arg(2048)
+    ->Args({2048, 0})
+    ->Args({2048, 1})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

@@ -2,16 +2,19 @@
 /// convolution per iteration.
 ///
 /// State kept between iterations (all on the grid): p (pressure), v = w + h (displacement plus
-/// height; the gap is v - delta), t (search direction), r = K t (its displacement). An iteration
-/// is two fused passes around one convolution:
-///   pass 1: t = (v - vbar) + beta t  on the contact set I (p > 0), t = 0 elsewhere;
-///   convolution r = K t (r2c, multiply, c2r), with t.Kt from Parseval in the spectrum;
-///   pass 2: p -= tau t, v -= tau r, and the sums the next pass 1 needs.
-/// v is updated through r, so it stays K p + h exactly as long as p changes only along t. When
-/// the step makes pressures negative (set to 0) or finds overlap outside I (pressure added), p
-/// changes off t: then p is rescaled to the load and v recomputed from p (one extra convolution).
-/// These refreshes happen while the contact set is still moving; once it has settled every
-/// iteration costs exactly one convolution.
+/// height; the gap is v - delta) and t (search direction). An iteration is one convolution
+/// r = K t with the element-wise work folded into its passes over the data:
+///   stage 1, row by row: t = (v - vbar) + beta t on the contact set I (p > 0), t = 0 off it,
+///            then the row's real-to-complex transform while the row is in cache;
+///   stage 2, blocks of columns: the transform along x, the multiplier (and t.Kt by
+///            Parseval), the inverse transform along x;
+///   stage 3, row by row: the row's complex-to-real transform gives r for that row, and
+///            p -= tau t, v -= tau r with the sums the next stage 1 needs.
+/// r never goes to memory. v is updated through r, so it stays K p + h exactly as long as p
+/// changes only along t. When a step makes pressures negative (set to 0) or finds overlap
+/// outside I (pressure added), p changes off t: a few such points are applied to v by direct
+/// summation with the influence column; many (while the contact set is still moving) by
+/// recomputing v from p, rescaled to the load (one more convolution).
 #include "pericontact/fft_solver.hpp"
 
 #include <fftw3.h>
@@ -19,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -34,7 +38,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr std::size_t kThreadedPixels = std::size_t{1} << 16;
 constexpr std::size_t kMeasuredPixels = std::size_t{1} << 18;
-constexpr std::size_t kDirectPoints = 12;
+constexpr std::size_t kDirectPoints = 32;
 
 /// FFTW's planner is not thread-safe; threads are initialised once.
 std::mutex& planner_mutex() {
@@ -115,8 +119,21 @@ struct PeriodicContactSolver::Impl {
   FftwBuffer<fftw_complex> spectrum;
   FftwBuffer<double> kernel;     ///< multiplier / (E* N) on the half spectrum
   std::vector<double> weight_j;  ///< Parseval weights of the half-spectrum columns
-  fftw_plan forward = nullptr;   ///< t -> spectrum
-  fftw_plan backward = nullptr;  ///< spectrum -> r
+  fftw_plan forward = nullptr;   ///< 2-D r2c, t -> spectrum
+  fftw_plan backward = nullptr;  ///< 2-D c2r, spectrum -> r
+  // The same transforms split into passes for the fused iteration (planned for one thread;
+  // the threads run rows and column blocks side by side).
+  struct RowBuffer {
+    FftwBuffer<double> real;
+    FftwBuffer<fftw_complex> half;
+    std::vector<std::pair<std::size_t, double>> changes;
+    RowBuffer(int ny, int nyh) : real(ny), half(nyh) {}
+  };
+  std::vector<std::unique_ptr<RowBuffer>> buffers;  ///< one per thread
+  fftw_plan row_forward = nullptr, row_backward = nullptr;
+  int block = 8;  ///< columns per block of the x transforms
+  fftw_plan column_forward = nullptr, column_backward = nullptr;
+  fftw_plan tail_forward = nullptr, tail_backward = nullptr;  ///< the last, narrower block
   int threads = 1;
 
   Impl(int nx_, int ny_)
@@ -134,8 +151,10 @@ struct PeriodicContactSolver::Impl {
         kernel(nh) {}
   ~Impl() {
     std::lock_guard<std::mutex> lock(planner_mutex());
-    if (forward) fftw_destroy_plan(forward);
-    if (backward) fftw_destroy_plan(backward);
+    for (fftw_plan plan : {forward, backward, row_forward, row_backward, column_forward,
+                           column_backward, tail_forward, tail_backward}) {
+      if (plan) fftw_destroy_plan(plan);
+    }
   }
 
   /// out = scale K in (one convolution; `in` is kept); returns scale in.K in (Parseval).
@@ -212,6 +231,32 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
     m.forward = fftw_plan_dft_r2c_2d(g.nx, g.ny, m.t.data, m.spectrum.data, flags);
     m.backward = fftw_plan_dft_c2r_2d(g.nx, g.ny, m.spectrum.data, m.r.data, flags);
     if (!m.forward || !m.backward) throw std::runtime_error("FFTW could not make a plan");
+    for (int k = 0; k < m.threads; ++k) m.buffers.push_back(std::make_unique<Impl::RowBuffer>(g.ny, m.nyh));
+    fftw_plan_with_nthreads(1);
+    Impl::RowBuffer& b = *m.buffers.front();
+    m.row_forward = fftw_plan_dft_r2c_1d(g.ny, b.real.data, b.half.data, flags);
+    m.row_backward = fftw_plan_dft_c2r_1d(g.ny, b.half.data, b.real.data, flags);
+    // Blocks of columns small enough to stay in the second-level cache.
+    // (measured: 8 columns up to 1024 rows, 16 at 2048, 4 beyond, keep the split transforms as
+    // fast as FFTW's own 2-D plans)
+    m.block = std::max(1, std::min(m.nyh, g.nx >= 4096 ? 4 : (g.nx >= 2048 ? 16 : 8)));
+    const auto columns = [&](int count, fftw_complex* at, int sign) {
+      const int length = g.nx;
+      return fftw_plan_many_dft(1, &length, count, at, nullptr, m.nyh, 1, at, nullptr, m.nyh, 1,
+                                sign, flags);
+    };
+    m.column_forward = columns(m.block, m.spectrum.data, FFTW_FORWARD);
+    m.column_backward = columns(m.block, m.spectrum.data, FFTW_BACKWARD);
+    const int tail = m.nyh % m.block;
+    if (tail > 0) {
+      fftw_complex* at = m.spectrum.data + (m.nyh - tail);
+      m.tail_forward = columns(tail, at, FFTW_FORWARD);
+      m.tail_backward = columns(tail, at, FFTW_BACKWARD);
+    }
+    if (!m.row_forward || !m.row_backward || !m.column_forward || !m.column_backward ||
+        (tail > 0 && (!m.tail_forward || !m.tail_backward))) {
+      throw std::runtime_error("FFTW could not make a plan");
+    }
   }
   m.weight_j.assign(m.nyh, 2.0);
   m.weight_j[0] = 1.0;
@@ -349,6 +394,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   // pass. Under load control p is rescaled to the load: the scale enters the convolution and
   // the pass applies it to p.
   const auto refresh = [&](double p_sum, double shift) {
+    const auto refresh_start = std::chrono::steady_clock::now();
     const double c = load_controlled && p_sum > 0.0 ? total_load / p_sum : 1.0;
     m.convolve(p, v, c);
     ++report.convolutions;
@@ -356,7 +402,11 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
 #pragma omp parallel for num_threads(threads) schedule(static)
       for (std::ptrdiff_t i = 0; i < n; ++i) p[i] *= c;
     }
-    return gather(shift, true);
+    const SetSums sums = gather(shift, true);
+    report.refresh_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - refresh_start).count();
+    ++report.refreshes;
+    return sums;
   };
 
   double initial_sum = 0.0;
@@ -372,7 +422,6 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   // Up to this many changed points are applied by direct summation (each costs about one pass
   // over the grid, against a convolution and a pass for a refresh).
   const std::size_t direct_limit = kDirectPoints;
-  std::vector<std::vector<std::pair<std::size_t, double>>> changes(threads);
   std::vector<std::pair<std::size_t, double>> changed_points;
 
   while (report.iterations < options_.max_iterations) {
@@ -400,64 +449,106 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     g_old = g_norm;
     restart = false;
 
-    // Pass 1: the new direction on the set, with zero mean there under load control.
+    // The fused iteration (see the top of the file): stages 1, 2, 3 in one parallel region.
     const double t_shift = load_controlled ? beta * sums.t_sum / sums.count : 0.0;
-    double et = 0.0;
-#pragma omp parallel for reduction(+ : et) num_threads(threads) schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (p[i] > 0.0) {
-        const double e = v[i] - vbar;
-        const double ti = e + beta * t[i] - t_shift;
-        t[i] = ti;
-        et += e * ti;
-      } else {
-        t[i] = 0.0;
+    double et = 0.0, tkt = 0.0, tau = 0.0;
+    double count = 0, v_sum = 0, v_sq = 0, t_sum = 0, p_sum = 0;
+    long changed = 0, joined = 0;
+    const int nx = m.nx, ny = m.ny, nyh = m.nyh, block = m.block;
+    const int blocks = (nyh + block - 1) / block;
+    const auto fused_start = std::chrono::steady_clock::now();
+#pragma omp parallel num_threads(threads)
+    {
+      Impl::RowBuffer& buffer = *m.buffers[static_cast<std::size_t>(omp_get_thread_num())];
+      buffer.changes.clear();
+      // Stage 1: the new direction on the set (zero mean there under load control), each row
+      // transformed along y at once.
+#pragma omp for schedule(static) reduction(+ : et)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t row = static_cast<std::size_t>(i) * ny;
+        for (int j = 0; j < ny; ++j) {
+          const std::size_t k = row + j;
+          double ti = 0.0;
+          if (p[k] > 0.0) {
+            const double e = v[k] - vbar;
+            ti = e + beta * t[k] - t_shift;
+            et += e * ti;
+          }
+          t[k] = ti;
+          buffer.real[j] = ti;
+        }
+        fftw_execute_dft_r2c(m.row_forward, buffer.real.data, buffer.half.data);
+        std::memcpy(m.spectrum.data + static_cast<std::size_t>(i) * nyh, buffer.half.data,
+                    sizeof(fftw_complex) * nyh);
+      }
+      // Stage 2: along x, block by block: forward, multiplier with Parseval's t.Kt, inverse.
+#pragma omp for schedule(static) reduction(+ : tkt)
+      for (int b = 0; b < blocks; ++b) {
+        const int j0 = b * block;
+        const int width = std::min(block, nyh - j0);
+        fftw_complex* at = m.spectrum.data + j0;
+        fftw_execute_dft(width == block ? m.column_forward : m.tail_forward, at, at);
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t row = static_cast<std::size_t>(i) * nyh;
+          for (int j = j0; j < j0 + width; ++j) {
+            fftw_complex& c = m.spectrum.data[row + j];
+            const double k = m.kernel.data[row + j];
+            tkt += m.weight_j[j] * k * (c[0] * c[0] + c[1] * c[1]);
+            c[0] *= k;
+            c[1] *= k;
+          }
+        }
+        fftw_execute_dft(width == block ? m.column_backward : m.tail_backward, at, at);
+      }
+#pragma omp single
+      tau = tkt > 0.0 ? et / tkt : 0.0;
+      // Stage 3: each row's r from its inverse transform along y, then the step on that row:
+      // pressures that turn negative leave the set, overlapping points join. Each thread keeps
+      // the first few changes (index, pressure added off the step).
+      if (tkt > 0.0) {
+#pragma omp for schedule(static) reduction(+ : count, v_sum, v_sq, t_sum, p_sum, changed, joined)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t row = static_cast<std::size_t>(i) * ny;
+          std::memcpy(buffer.half.data, m.spectrum.data + static_cast<std::size_t>(i) * nyh,
+                      sizeof(fftw_complex) * nyh);
+          fftw_execute_dft_c2r(m.row_backward, buffer.half.data, buffer.real.data);
+          for (int j = 0; j < ny; ++j) {
+            const std::size_t k = row + j;
+            const double e_old = v[k] - vbar;
+            const double vk = v[k] - tau * buffer.real[j];
+            v[k] = vk;
+            double pk = p[k];
+            if (pk > 0.0) {
+              pk -= tau * t[k];
+              if (pk <= 0.0) {
+                if (buffer.changes.size() <= direct_limit) buffer.changes.emplace_back(k, -pk);
+                pk = 0.0;
+                ++changed;
+              }
+            } else if (e_old < 0.0) {
+              pk = -tau * e_old;  // overlap: the point joins the set
+              if (buffer.changes.size() <= direct_limit) buffer.changes.emplace_back(k, pk);
+              ++changed;
+              ++joined;
+            }
+            p[k] = pk;
+            if (pk > 0.0) {
+              count += 1.0;
+              v_sum += vk;
+              v_sq += (vk - vbar) * (vk - vbar);
+              t_sum += t[k];
+              p_sum += pk;
+            }
+          }
+        }
       }
     }
-    const double tkt = m.convolve(t, r);
+    report.iteration_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - fused_start).count();
     ++report.convolutions;
     ++report.iterations;
     if (!(tkt > 0.0)) break;
-    const double tau = et / tkt;
-
-    // Pass 2: the step; pressures that turn negative leave the set, overlapping points join.
-    // Each thread keeps the first few changes (index, pressure added off the step).
-    double count = 0, v_sum = 0, v_sq = 0, t_sum = 0, p_sum = 0;
-    long changed = 0, joined = 0;
     shift = vbar;
-#pragma omp parallel num_threads(threads) reduction(+ : count, v_sum, v_sq, t_sum, p_sum, changed, joined)
-    {
-      auto& mine = changes[static_cast<std::size_t>(omp_get_thread_num())];
-      mine.clear();
-#pragma omp for schedule(static)
-      for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const double e_old = v[i] - vbar;
-        const double vi = v[i] - tau * r[i];
-        v[i] = vi;
-        double pi = p[i];
-        if (pi > 0.0) {
-          pi -= tau * t[i];
-          if (pi <= 0.0) {
-            if (mine.size() <= direct_limit) mine.emplace_back(i, -pi);
-            pi = 0.0;
-            ++changed;
-          }
-        } else if (e_old < 0.0) {
-          pi = -tau * e_old;  // overlap: the point joins the set
-          if (mine.size() <= direct_limit) mine.emplace_back(i, pi);
-          ++changed;
-          ++joined;
-        }
-        p[i] = pi;
-        if (pi > 0.0) {
-          count += 1.0;
-          v_sum += vi;
-          v_sq += (vi - vbar) * (vi - vbar);
-          t_sum += t[i];
-          p_sum += pi;
-        }
-      }
-    }
     clean = changed == 0;
     // Keep the conjugate direction when points only left (their t entries are masked out by
     // pass 1); start again from steepest descent when points joined (Polonsky & Keer).
@@ -466,12 +557,16 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
       sums = SetSums{count, v_sum, v_sq, t_sum, p_sum};
     } else if (static_cast<std::size_t>(changed) <= direct_limit) {
       changed_points.clear();
-      for (const auto& mine : changes) {
-        changed_points.insert(changed_points.end(), mine.begin(), mine.end());
+      for (const auto& buffer : m.buffers) {
+        changed_points.insert(changed_points.end(), buffer->changes.begin(),
+                              buffer->changes.end());
       }
+      const auto direct_start = std::chrono::steady_clock::now();
       m.add_point_responses(v, changed_points);
       ++report.direct_corrections;
       sums = gather(shift, false);
+      report.direct_seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - direct_start).count();
     } else {
       sums = refresh(p_sum, shift);
     }
