@@ -244,3 +244,55 @@ TEST_F(CliTest, LoadsAndMethodsThatDoNotFitStopWithExitTwoAndWriteNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CliTest, FlatPunchConeAndDegenerateSurfacesSolveAndSayWhatIsUnbounded) {
+  const std::string square =
+      "[material]\ncontact_modulus = 1.0\n"
+      "[lattice]\nkind = \"square\"\npitch = 1.0\n";
+  // Flat punch of radius 0.1: the contact is the punch face, its edge pressure unbounded.
+  write("flat.toml", square +
+                         "[indenter]\nshape = \"flat\"\nradius = 0.1\n"
+                         "[load]\nnominal_pressure = 0.02\n[solver]\nmethod = \"fft\"\n");
+  ASSERT_EQ(run("solve flat.toml -o flat -q").exit_code, 0);
+  const Json flat = read_json(folder() / "flat" / "summary.json");
+  EXPECT_TRUE(flat["solver"]["converged"].get<bool>());
+  EXPECT_LT(flat["solver"]["iterations"].get<int>(), 200);
+  const double dx = flat["solver"]["pixel_size"][0];
+  EXPECT_NEAR(flat["contact_radius"].get<double>(), 0.1, dx);  // the punch, to a pixel
+  EXPECT_TRUE(flat["max_pressure"].is_null());
+  EXPECT_TRUE(flat["spots"][0]["subpixel_radius"].is_null());  // no sqrt edge to fit
+  // Cone: logarithmic peak at the tip, reported unbounded like the localization method does.
+  write("cone.toml", square +
+                         "[indenter]\nshape = \"cone\"\nslope = 0.1\n"
+                         "[load]\nnominal_pressure = 0.005\n[solver]\nmethod = \"fft\"\n");
+  ASSERT_EQ(run("solve cone.toml -o cone -q").exit_code, 0);
+  const Json cone = read_json(folder() / "cone" / "summary.json");
+  EXPECT_TRUE(cone["max_pressure"].is_null());
+  EXPECT_TRUE(cone["discretisation_error"]["max_pressure"].is_null());
+  // A flat height map: complete contact at once, uniform pressure.
+  write("flat.csv", "0 0 0 0\n0 0 0 0\n0 0 0 0\n0 0 0 0\n");
+  write("map.toml",
+        "[material]\ncontact_modulus = 1.0\n[surface]\nfile = \"flat.csv\"\n"
+        "size = [1, 1]\n[load]\nnominal_pressure = 0.1\n");
+  const Outcome map = run("solve map.toml -o map -q");
+  ASSERT_EQ(map.exit_code, 0) << map.err;
+  EXPECT_EQ(map.err.find("warning"), std::string::npos) << map.err;
+  const Json uniform = read_json(folder() / "map" / "summary.json");
+  EXPECT_TRUE(uniform["solver"]["converged"].get<bool>());
+  EXPECT_DOUBLE_EQ(uniform["max_pressure"].get<double>(), 0.1);
+  // An approach below the first touch: no contact, which is the exact solution.
+  write("csv.csv", "0 1\n1 0\n");
+  write("away.toml",
+        "[material]\ncontact_modulus = 1.0\n[surface]\nfile = \"csv.csv\"\n"
+        "size = [1, 1]\n[load]\napproach = -0.5\n");
+  const Outcome away = run("solve away.toml -o away -q");
+  ASSERT_EQ(away.exit_code, 0) << away.err;
+  const Json none = read_json(folder() / "away" / "summary.json");
+  EXPECT_TRUE(none["solver"]["converged"].get<bool>());
+  EXPECT_EQ(none["nominal_pressure"].get<double>(), 0.0);
+  EXPECT_EQ(none["spots"].size(), 0u);
+}
+
+}  // namespace

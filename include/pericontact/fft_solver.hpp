@@ -31,14 +31,14 @@ struct FftOptions {
 
 /// What the solver did.
 struct FftReport {
-  int iterations = 0;          ///< conjugate-gradient iterations
-  int convolutions = 0;        ///< FFT convolutions (pairs of r2c + c2r transforms)
-  int direct_corrections = 0;  ///< iterations whose set change was applied by direct summation
-  int refreshes = 0;           ///< recomputations of the displacement from the pressure
+  int iterations = 0;              ///< conjugate-gradient iterations
+  int convolutions = 0;            ///< FFT convolutions (pairs of r2c + c2r transforms)
+  int direct_corrections = 0;      ///< iterations whose set change was applied by direct summation
+  int refreshes = 0;               ///< recomputations of the displacement from the pressure
   double iteration_seconds = 0.0;  ///< time in the iterations proper (one convolution each)
   double refresh_seconds = 0.0;    ///< time in refreshes (one convolution and a pass each)
   double direct_seconds = 0.0;     ///< time in direct corrections
-  double residual = 0.0;       ///< final relative residual
+  double residual = 0.0;           ///< final relative residual
   bool converged = false;
   double seconds = 0.0;  ///< solve time (plans and kernel excluded)
   double setup_seconds = 0.0;

@@ -29,7 +29,9 @@ struct Spot {
   bool wraps = false;  ///< the spot connects to its own periodic image (percolates)
 };
 
-/// All spots of a grid solution, largest first. `contact_modulus` enters the sub-pixel edge law.
-std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus);
+/// All spots of a grid solution, largest first. `contact_modulus` enters the sub-pixel edge law;
+/// `subpixel = false` skips it (for edges that are not smooth, such as a flat punch's).
+std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus,
+                             bool subpixel = true);
 
 }  // namespace pericontact

@@ -22,8 +22,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <numbers>
@@ -231,7 +231,8 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
     m.forward = fftw_plan_dft_r2c_2d(g.nx, g.ny, m.t.data, m.spectrum.data, flags);
     m.backward = fftw_plan_dft_c2r_2d(g.nx, g.ny, m.spectrum.data, m.r.data, flags);
     if (!m.forward || !m.backward) throw std::runtime_error("FFTW could not make a plan");
-    for (int k = 0; k < m.threads; ++k) m.buffers.push_back(std::make_unique<Impl::RowBuffer>(g.ny, m.nyh));
+    for (int k = 0; k < m.threads; ++k)
+      m.buffers.push_back(std::make_unique<Impl::RowBuffer>(g.ny, m.nyh));
     fftw_plan_with_nthreads(1);
     Impl::RowBuffer& b = *m.buffers.front();
     m.row_forward = fftw_plan_dft_r2c_1d(g.ny, b.real.data, b.half.data, flags);
@@ -352,7 +353,11 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     h_min = std::min(h_min, value);
     if (value < 0.5 * unreachable_height(surface_.grid)) h_max = std::max(h_max, value);
   }
-  const double h_scale = std::max(h_max - h_min, std::numeric_limits<double>::min());
+  // A surface with no height variation where it can touch (a flat punch) takes the elastic
+  // displacement scale instead: p-bar L / E* (load control) or the approach (approach control).
+  const double cell = std::sqrt(surface_.grid.lx * surface_.grid.ly);
+  const double elastic = load_controlled ? target * cell / modulus_ : std::abs(target - h_min);
+  const double h_scale = std::max({h_max - h_min, elastic, std::numeric_limits<double>::min()});
 
   const double total_load = load_controlled ? target * static_cast<double>(m.n) : 0.0;
   // Start: uniform pressure (load control; its displacement is zero) or the overlap of the
@@ -425,14 +430,19 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   std::vector<std::pair<std::size_t, double>> changed_points;
 
   while (report.iterations < options_.max_iterations) {
-    if (sums.count == 0.0) break;  // no contact (approach control below first touch)
+    if (sums.count == 0.0) {
+      // No contact: under approach control below the first touch (every gap is open, p = 0
+      // is the exact solution); under load control this cannot happen (the load is > 0).
+      residual = 0.0;
+      report.converged = !load_controlled;
+      break;
+    }
     // The level the set's v is driven to: its mean (load control) or delta (approach control).
     vbar = load_controlled ? sums.v_sum / sums.count : target;
     // sum over I of (v - vbar)^2 from the shifted sums
     const double d = vbar - shift;
-    const double g_norm =
-        std::max(0.0, sums.v_shifted_sq - 2.0 * d * (sums.v_sum - sums.count * shift) +
-                          sums.count * d * d);
+    const double g_norm = std::max(
+        0.0, sums.v_shifted_sq - 2.0 * d * (sums.v_sum - sums.count * shift) + sums.count * d * d);
     residual = std::sqrt(g_norm / sums.count) / h_scale;
     if (residual < options_.tolerance && clean) {
       // Direct corrections leave the load slightly off: put it back and go on if that matters.
@@ -547,7 +557,11 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - fused_start).count();
     ++report.convolutions;
     ++report.iterations;
-    if (!(tkt > 0.0)) break;
+    if (!(tkt > 0.0)) {
+      // t = 0: the gap is already uniform on the set (e.g. a flat surface): solved exactly.
+      report.converged = g_norm == 0.0;
+      break;
+    }
     shift = vbar;
     clean = changed == 0;
     // Keep the conjugate direction when points only left (their t entries are masked out by
@@ -558,8 +572,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     } else if (static_cast<std::size_t>(changed) <= direct_limit) {
       changed_points.clear();
       for (const auto& buffer : m.buffers) {
-        changed_points.insert(changed_points.end(), buffer->changes.begin(),
-                              buffer->changes.end());
+        changed_points.insert(changed_points.end(), buffer->changes.begin(), buffer->changes.end());
       }
       const auto direct_start = std::chrono::steady_clock::now();
       m.add_point_responses(v, changed_points);

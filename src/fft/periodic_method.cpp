@@ -147,6 +147,8 @@ PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
   PeriodicResult result;
   const double modulus = problem.material.contact_modulus;
   const bool lattice = !input.surface.has_value();
+  // The sub-pixel edge law (p ~ s^1/2) holds for smooth surfaces, not at a flat punch's edge.
+  const bool subpixel = !lattice || problem.indenter.smooth();
 
   double nominal = kNaN;
   if (lattice) {
@@ -192,7 +194,7 @@ PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
                  std::to_string(coarse.grid.ny) + " (error estimate)");
       }
       const FftSolution field = run(coarse, {});
-      result.coarse = figures_of(field, find_spots(field, modulus));
+      result.coarse = figures_of(field, find_spots(field, modulus, subpixel));
       result.coarse_grid = coarse.grid;
       first = resample(field, fine);  // the coarse contact set starts the fine solve
     }
@@ -201,7 +203,7 @@ PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
     progress("grid " + std::to_string(fine.nx) + " x " + std::to_string(fine.ny));
   }
   result.field = run(result.surface, first);
-  result.spots = find_spots(result.field, modulus);
+  result.spots = find_spots(result.field, modulus, subpixel);
   result.figures = figures_of(result.field, result.spots);
   if (lattice) result.load_per_indenter = result.field.nominal_pressure / problem.lattice.density();
   result.total_seconds =
@@ -216,7 +218,9 @@ SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& res
   s.contact_radius = f.contact_radius;
   s.nominal_pressure = f.nominal_pressure;
   s.load_per_indenter = result.load_per_indenter;
-  s.max_pressure = problem.indenter.smooth() ? f.max_pressure : kNaN;
+  // The cone's logarithmic peak and the flat punch's edge are unbounded: the grid's largest
+  // pixel pressure only measures the pixel (as the localization method, report none).
+  s.max_pressure = input.surface || problem.indenter.bounded_pressure() ? f.max_pressure : kNaN;
   s.contact_area_fraction = f.contact_area_fraction;
   s.centre_pressure = kNaN;
   s.centre_pressure_spread = kNaN;
@@ -341,7 +345,9 @@ Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
     error["coarse_grid"] = {result.coarse_grid.nx, result.coarse_grid.ny};
     error["contact_radius"] = rel(f.contact_radius, c.contact_radius);
     error["contact_area_fraction"] = rel(f.contact_area_fraction, c.contact_area_fraction);
-    error["max_pressure"] = rel(f.max_pressure, c.max_pressure);
+    error["max_pressure"] = std::isfinite(single.max_pressure)
+                                ? rel(f.max_pressure, c.max_pressure)
+                                : Json(nullptr);  // unbounded: the pixel value is no estimate
     error["nominal_pressure"] = rel(f.nominal_pressure, c.nominal_pressure);
     error["coarse_spots_per_cell"] = c.spots;
     if (!input.surface) {

@@ -25,7 +25,7 @@ double edge_offset(double ratio, double spacing) {
 
 }  // namespace
 
-std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus) {
+std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus, bool subpixel) {
   const PeriodicGrid& grid = solution.grid;
   const int nx = grid.nx, ny = grid.ny;
   const double dx = grid.dx(), dy = grid.dy();
@@ -136,7 +136,9 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
         }
       }
       spot.roundness = spot.equivalent_radius / (far + 0.5 * std::min(dx, dy));
-      if (spot.roundness > 0.95 && edge_count > 0) spot.subpixel_radius = edge_sum / edge_count;
+      if (subpixel && spot.roundness > 0.95 && edge_count > 0) {
+        spot.subpixel_radius = edge_sum / edge_count;
+      }
       spots.push_back(spot);
     }
   }
