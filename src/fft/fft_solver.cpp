@@ -378,20 +378,29 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     double count = 0, v_sum = 0, v_shifted_sq = 0, t_sum = 0, p_sum = 0;
   };
   // The sums over I after v changed everywhere (one pass; `add_h` completes v = K p + h).
+  // Rows without contact have t = 0 and a zero transform along y: stage 1 skips them.
+  std::vector<int> row_contacts(static_cast<std::size_t>(m.nx), 1);
+  std::vector<char> row_t_zero(static_cast<std::size_t>(m.nx), 0);
   const auto gather = [&](double shift, bool add_h) {
     double count = 0, v_sum = 0, v_sq = 0, t_sum = 0, p_sum = 0;
+    const int rows = m.nx, cols = m.ny;
 #pragma omp parallel for reduction(+ : count, v_sum, v_sq, t_sum, p_sum) num_threads(threads) \
     schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const double vi = add_h ? v[i] + h[i] : v[i];
-      v[i] = vi;
-      if (p[i] > 0.0) {
-        count += 1.0;
-        v_sum += vi;
-        v_sq += (vi - shift) * (vi - shift);
-        t_sum += t[i];
-        p_sum += p[i];
+    for (int i = 0; i < rows; ++i) {
+      int contacts = 0;
+      for (std::size_t k = static_cast<std::size_t>(i) * cols; k < static_cast<std::size_t>(i + 1) * cols; ++k) {
+        const double vk = add_h ? v[k] + h[k] : v[k];
+        v[k] = vk;
+        if (p[k] > 0.0) {
+          ++contacts;
+          count += 1.0;
+          v_sum += vk;
+          v_sq += (vk - shift) * (vk - shift);
+          t_sum += t[k];
+          p_sum += p[k];
+        }
       }
+      row_contacts[static_cast<std::size_t>(i)] = contacts;
     }
     return SetSums{count, v_sum, v_sq, t_sum, p_sum};
   };
@@ -476,6 +485,16 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
 #pragma omp for schedule(static) reduction(+ : et)
       for (int i = 0; i < nx; ++i) {
         const std::size_t row = static_cast<std::size_t>(i) * ny;
+        fftw_complex* out = m.spectrum.data + static_cast<std::size_t>(i) * nyh;
+        if (row_contacts[static_cast<std::size_t>(i)] == 0) {
+          if (!row_t_zero[static_cast<std::size_t>(i)]) {
+            std::fill(t + row, t + row + ny, 0.0);
+            row_t_zero[static_cast<std::size_t>(i)] = 1;
+          }
+          std::memset(out, 0, sizeof(fftw_complex) * nyh);
+          continue;
+        }
+        row_t_zero[static_cast<std::size_t>(i)] = 0;
         for (int j = 0; j < ny; ++j) {
           const std::size_t k = row + j;
           double ti = 0.0;
@@ -488,8 +507,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
           buffer.real[j] = ti;
         }
         fftw_execute_dft_r2c(m.row_forward, buffer.real.data, buffer.half.data);
-        std::memcpy(m.spectrum.data + static_cast<std::size_t>(i) * nyh, buffer.half.data,
-                    sizeof(fftw_complex) * nyh);
+        std::memcpy(out, buffer.half.data, sizeof(fftw_complex) * nyh);
       }
       // Stage 2: along x, block by block: forward, multiplier with Parseval's t.Kt, inverse.
 #pragma omp for schedule(static) reduction(+ : tkt)
@@ -522,6 +540,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
           std::memcpy(buffer.half.data, m.spectrum.data + static_cast<std::size_t>(i) * nyh,
                       sizeof(fftw_complex) * nyh);
           fftw_execute_dft_c2r(m.row_backward, buffer.half.data, buffer.real.data);
+          int contacts = 0;
           for (int j = 0; j < ny; ++j) {
             const std::size_t k = row + j;
             const double e_old = v[k] - vbar;
@@ -543,6 +562,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
             }
             p[k] = pk;
             if (pk > 0.0) {
+              ++contacts;
               count += 1.0;
               v_sum += vk;
               v_sq += (vk - vbar) * (vk - vbar);
@@ -550,6 +570,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
               p_sum += pk;
             }
           }
+          row_contacts[static_cast<std::size_t>(i)] = contacts;
         }
       }
     }
