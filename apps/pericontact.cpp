@@ -353,21 +353,6 @@ double relative_to(double localization, double fft) {
   return (localization - fft) / fft;
 }
 
-/// Bilinear interpolation of a periodic grid field at (x, y).
-double grid_value(const pc::PeriodicGrid& g, const std::vector<double>& f, double x, double y) {
-  const double u = x / g.dx() - 0.5, v = y / g.dy() - 0.5;
-  const double fu = std::floor(u), fv = std::floor(v);
-  const double wu = u - fu, wv = v - fv;
-  const auto at = [&](long i, long j) {
-    i = ((i % g.nx) + g.nx) % g.nx;
-    j = ((j % g.ny) + g.ny) % g.ny;
-    return f[static_cast<std::size_t>(i) * g.ny + static_cast<std::size_t>(j)];
-  };
-  const long i = static_cast<long>(fu), j = static_cast<long>(fv);
-  return (1 - wu) * (1 - wv) * at(i, j) + wu * (1 - wv) * at(i + 1, j) +
-         (1 - wu) * wv * at(i, j + 1) + wu * wv * at(i + 1, j + 1);
-}
-
 /// Checks that the case suits both methods (a lattice, a load both take).
 void check_both_methods(const pc::Case& input, const std::string& command) {
   if (input.surface) {
@@ -475,8 +460,8 @@ int run_compare(const Arguments& args) {
       for (int k = 0; k <= 100; ++k) {
         const double r = 1.1 * reach * k / 100.0;
         const double pl = local->pressure(r, th);
-        const double pf = grid_value(g, exact.field.pressure, centre[0] + r * std::cos(th),
-                                     centre[1] + r * std::sin(th));
+        const double pf = pc::interpolate_periodic(
+            g, exact.field.pressure, centre[0] + r * std::cos(th), centre[1] + r * std::sin(th));
         char line[160];
         std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g\n", r, th, pl, pf);
         profile += line;

@@ -59,6 +59,10 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin = 
 HeightMap read_height_map(const std::string& path, double lx, double ly,
                           const std::string& key = "surface.file");
 
+/// Bilinear interpolation of a grid field (values at the pixel centres, periodic) at (x, y).
+double interpolate_periodic(const PeriodicGrid& grid, const std::vector<double>& field, double x,
+                            double y);
+
 /// The height given to points no indenter reaches (outside a flat punch): 10 cell diagonals.
 double unreachable_height(const PeriodicGrid& grid);
 

@@ -388,7 +388,8 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     schedule(static)
     for (int i = 0; i < rows; ++i) {
       int contacts = 0;
-      for (std::size_t k = static_cast<std::size_t>(i) * cols; k < static_cast<std::size_t>(i + 1) * cols; ++k) {
+      for (std::size_t k = static_cast<std::size_t>(i) * cols;
+           k < static_cast<std::size_t>(i + 1) * cols; ++k) {
         const double vk = add_h ? v[k] + h[k] : v[k];
         v[k] = vk;
         if (p[k] > 0.0) {

@@ -78,21 +78,6 @@ std::vector<double> resample(const FftSolution& from, const PeriodicGrid& to) {
   return out;
 }
 
-/// Bilinear interpolation of a periodic grid field at (x, y).
-double interpolate(const PeriodicGrid& g, const std::vector<double>& f, double x, double y) {
-  const double u = x / g.dx() - 0.5, v = y / g.dy() - 0.5;
-  const double fu = std::floor(u), fv = std::floor(v);
-  const double wu = u - fu, wv = v - fv;
-  const auto at = [&](long i, long j) {
-    i = ((i % g.nx) + g.nx) % g.nx;
-    j = ((j % g.ny) + g.ny) % g.ny;
-    return f[static_cast<std::size_t>(i) * g.ny + static_cast<std::size_t>(j)];
-  };
-  const long i = static_cast<long>(fu), j = static_cast<long>(fv);
-  return (1 - wu) * (1 - wv) * at(i, j) + wu * (1 - wv) * at(i + 1, j) +
-         (1 - wu) * wv * at(i, j + 1) + wu * wv * at(i + 1, j + 1);
-}
-
 /// The radius the grid is built for: the localization method's, else (beyond touching, or a
 /// load it does not take) a fraction of the pitch.
 double radius_estimate(const Case& input, const LoadSpec& load,
@@ -234,7 +219,7 @@ SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& res
   s.mean_pressure = s.load_per_indenter / (kPi * s.contact_radius * s.contact_radius);
   if (problem.indenter.bounded_pressure()) {
     s.centre_pressure =
-        interpolate(g, result.field.pressure, cell.centres[0][0], cell.centres[0][1]);
+        interpolate_periodic(g, result.field.pressure, cell.centres[0][0], cell.centres[0][1]);
   }
   // Where the pressure is largest, relative to the nearest indenter centre.
   if (!result.spots.empty()) {

@@ -207,6 +207,21 @@ void read_csv(const std::string& path, const std::string& key, int& nx, int& ny,
 
 }  // namespace
 
+double interpolate_periodic(const PeriodicGrid& g, const std::vector<double>& f, double x,
+                            double y) {
+  const double u = x / g.dx() - 0.5, v = y / g.dy() - 0.5;
+  const double fu = std::floor(u), fv = std::floor(v);
+  const double wu = u - fu, wv = v - fv;
+  const auto at = [&](long i, long j) {
+    i = ((i % g.nx) + g.nx) % g.nx;
+    j = ((j % g.ny) + g.ny) % g.ny;
+    return f[static_cast<std::size_t>(i) * g.ny + static_cast<std::size_t>(j)];
+  };
+  const long i = static_cast<long>(fu), j = static_cast<long>(fv);
+  return (1 - wu) * (1 - wv) * at(i, j) + wu * (1 - wv) * at(i + 1, j) +
+         (1 - wu) * wv * at(i, j + 1) + wu * wv * at(i + 1, j + 1);
+}
+
 double unreachable_height(const PeriodicGrid& grid) { return 10.0 * std::hypot(grid.lx, grid.ly); }
 
 int smooth_size(int n) {
