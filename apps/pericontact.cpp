@@ -118,6 +118,12 @@ double largest_value(const pc::LocalizationSolver& solver, const std::string& ke
 void print_problem(const pc::Case& input) {
   const pc::Problem& problem = input.problem;
   std::printf("pericontact %s: %s\n", pc::version, input.source.c_str());
+  if (input.surface) {
+    std::printf("  surface   height map %s, cell %s x %s\n", input.surface->path.c_str(),
+                show(input.surface->lx).c_str(), show(input.surface->ly).c_str());
+    std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
+    return;
+  }
   std::printf("  indenter  %s\n", problem.indenter.describe().c_str());
   std::printf("  lattice   %s, nearest-neighbour distance l = %s, %s indenters per unit area\n",
               problem.lattice.kind().c_str(), show(problem.lattice.nearest_distance()).c_str(),
@@ -277,11 +283,14 @@ void print_fft_solution(const pc::Case& input, const nlohmann::json& summary) {
 
 void warn_unconverged(const pc::PeriodicResult& result, const pc::Case& input) {
   if (result.field.report.converged) return;
+  const pc::FftReport& report = result.field.report;
   std::fprintf(stderr,
                "pericontact: warning: the FFT solver stopped after %d iterations with the "
-               "residual %.3g above solver.tolerance = %.3g; raise solver.fft_max_iterations\n",
-               result.field.report.iterations, result.field.report.residual,
-               input.fft.solver.tolerance);
+               "residual %.3g above solver.tolerance = %.3g%s\n",
+               report.iterations, report.residual, input.fft.solver.tolerance,
+               report.iterations >= input.fft.solver.max_iterations
+                   ? "; raise solver.fft_max_iterations"
+                   : " (the iteration broke down; the results are not a solution)");
 }
 
 int run_solve_fft(const Arguments& args, const pc::Case& input) {
@@ -575,16 +584,29 @@ std::pair<std::vector<double>, std::vector<double>> fft_point(const pc::Case& in
   std::vector<double> extra = {
       f.contact_radius,
       f.contact_area_fraction,
-      f.max_pressure,
+      single.max_pressure,  // NaN where the peak is unbounded (cone tip, punch edge)
       result.load_per_indenter,
       f.nominal_pressure,
       f.approach,
       static_cast<double>(f.spots),
       result.coarse ? error(f.contact_radius, result.coarse->contact_radius) : nan,
-      result.coarse ? error(f.max_pressure, result.coarse->max_pressure) : nan,
+      result.coarse && std::isfinite(single.max_pressure)
+          ? error(f.max_pressure, result.coarse->max_pressure)
+          : nan,
       static_cast<double>(result.field.report.iterations),
       relative_to(localization_radius, f.contact_radius)};
-  return {pc::curve_row(input.problem, single), extra};
+  std::vector<double> row = pc::curve_row(input.problem, single);
+  if (input.surface) {
+    // A height map has no indenters: only the columns that do not count or scale by them.
+    const std::vector<std::string> names = pc::curve_columns();
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      static const std::vector<std::string> kept = {
+          "contact_radius", "nominal_pressure", "max_pressure", "contact_area_fraction",
+          "pbar_prime",     "p_max_prime",      "iterations"};
+      if (std::find(kept.begin(), kept.end(), names[k]) == kept.end()) row[k] = nan;
+    }
+  }
+  return {row, extra};
 }
 
 /// Up to `count` row indices spread evenly over `size` rows, first and last included.
@@ -849,13 +871,6 @@ int run_cli(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // The OpenMP runtime reads its wait policy when it is loaded, before main: run again with
-  // passive waiting unless the user chose a policy. Spinning threads waste the cores that a
-  // second process (or the other solver threads) on a busy machine would use.
-  if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
-    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
-    execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
-  }
   try {
     return run_cli(argc, argv);
   } catch (const std::exception& error) {

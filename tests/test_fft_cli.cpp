@@ -296,3 +296,82 @@ TEST_F(CliTest, FlatPunchConeAndDegenerateSurfacesSolveAndSayWhatIsUnbounded) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CliTest, ApproachControlFindsContactTheCoarseGridMissesAndRefusesTheImpossible) {
+  // Square lattice, R = 1: the apex lies on a pixel corner, so the half-resolution grid's lowest
+  // height is four times the fine grid's and an approach between the two touches only the
+  // fine grid. The coarse start must not hide that contact.
+  const std::string square =
+      "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 1.0\n"
+      "[indenter]\nshape = \"sphere\"\nradius = 1.0\n";
+  write("with.toml", square +
+                         "[load]\napproach = 1e-4\n[solver]\nmethod = \"fft\"\n"
+                         "grid = [64, 64]\n");
+  write("without.toml", square +
+                            "[load]\napproach = 1e-4\n[solver]\nmethod = \"fft\"\n"
+                            "grid = [64, 64]\nerror_estimate = false\n");
+  ASSERT_EQ(run("solve with.toml -o with -q").exit_code, 0);
+  ASSERT_EQ(run("solve without.toml -o without -q").exit_code, 0);
+  const Json with = read_json(folder() / "with" / "summary.json");
+  const Json without = read_json(folder() / "without" / "summary.json");
+  ASSERT_GT(without["nominal_pressure"].get<double>(), 0.0);
+  EXPECT_NEAR(with["nominal_pressure"].get<double>(), without["nominal_pressure"].get<double>(),
+              1e-6 * without["nominal_pressure"].get<double>());
+  EXPECT_EQ(with["spots"].size(), 1u);
+  // The mean gap is mean(h) - delta (w has zero mean): at or beyond mean(h) = 1/12 there is no
+  // solution, and the case is refused.
+  write("deep.toml", square +
+                         "[load]\napproach = 0.09\n[solver]\nmethod = \"fft\"\n"
+                         "grid = [32, 32]\n");
+  const Outcome deep = run("solve deep.toml -o deep");
+  EXPECT_EQ(deep.exit_code, 2) << deep.err;
+  EXPECT_NE(deep.err.find("load.approach"), std::string::npos) << deep.err;
+  EXPECT_FALSE(fs::exists(folder() / "deep"));
+}
+
+TEST_F(CliTest, SmallGridsMalformedMapsAndHeightMapSweeps) {
+  const std::string square =
+      "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 1.0\n"
+      "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\nnominal_pressure = 0.05\n";
+  // A grid too small to halve: solved, with the error estimate's keys null.
+  write("thin.toml", square + "[solver]\nmethod = \"fft\"\ngrid = [2, 16]\n");
+  const Outcome thin = run("solve thin.toml -o thin -q");
+  ASSERT_EQ(thin.exit_code, 0) << thin.err;
+  const Json summary = read_json(folder() / "thin" / "summary.json");
+  EXPECT_TRUE(summary["discretisation_error"]["contact_radius"].is_null());
+  EXPECT_TRUE(summary["discretisation_error"].contains("coarse_grid"));
+  // A file that claims to be .npy but is not: bad input (exit 2), not a crash.
+  write("bad.npy", std::string("\x93NUMPY\x01\x00\x10\x00{'descr': '<f8',}\n", 26));
+  write("bad.toml",
+        "[material]\ncontact_modulus = 1.0\n[surface]\nfile = \"bad.npy\"\n"
+        "size = [1, 1]\n[load]\nnominal_pressure = 0.1\n");
+  const Outcome bad = run("solve bad.toml -o bad");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("surface.file"), std::string::npos) << bad.err;
+  // A sweep over a height map: the columns that need indenters are nan.
+  write("map.csv", "0 1 2 1\n1 2 3 2\n2 3 4 3\n1 2 3 2\n");
+  write("sweep.toml",
+        "[material]\ncontact_modulus = 1.0\n[surface]\nfile = \"map.csv\"\n"
+        "size = [1, 1]\n[sweep]\nquantity = \"nominal_pressure\"\n"
+        "values = [0.5, 1.0]\n");
+  const Outcome sweep = run("sweep sweep.toml -o sweep -q");
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  const std::string curve = read_text(folder() / "sweep" / "curve.csv");
+  const std::vector<std::string> header = csv_header(curve);
+  const std::string first_row = curve.substr(curve.find('\n') + 1);
+  std::vector<std::string> cells;
+  std::stringstream fields(first_row.substr(0, first_row.find('\n')));
+  std::string cell;
+  while (std::getline(fields, cell, ',')) cells.push_back(cell);
+  ASSERT_EQ(cells.size(), header.size());
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    if (header[k] == "a_over_l" || header[k] == "a_over_R" || header[k] == "load_per_indenter") {
+      EXPECT_EQ(cells[k], "nan") << header[k];
+    }
+    if (header[k] == "iterations") EXPECT_GT(std::stod(cells[k]), 0.0);
+  }
+}
+
+}  // namespace

@@ -330,6 +330,17 @@ FftSolution PeriodicContactSolver::solve_nominal_pressure(double nominal_pressur
 FftSolution PeriodicContactSolver::solve_approach(double approach,
                                                   const std::vector<double>& start) {
   if (!std::isfinite(approach)) throw InputError("load.approach", format_value(approach), "finite");
+  // The displacement has zero mean, so the mean gap is mean(h) - delta: it must stay positive.
+  double mean_height = 0.0;
+  for (const double value : surface_.height) mean_height += value;
+  mean_height /= static_cast<double>(surface_.height.size());
+  if (!(approach < mean_height * (1.0 - 1e-12))) {
+    throw InputError("load.approach", format_value(approach),
+                     "must be below the mean height of the surface above its lowest point, " +
+                         format_value(mean_height) +
+                         ", where the contact is complete (the mean gap is that mean minus the "
+                         "approach); for complete contact give a nominal_pressure");
+  }
   return solve(false, approach, start);
 }
 
@@ -362,14 +373,23 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   const double total_load = load_controlled ? target * static_cast<double>(m.n) : 0.0;
   // Start: uniform pressure (load control; its displacement is zero) or the overlap of the
   // undeformed surfaces, pressed with the stiffness of the cell's longest wave (approach).
-  if (!start_pressure.empty()) {
-    if (start_pressure.size() != m.n) throw std::invalid_argument("start pressure: wrong size");
-    for (std::ptrdiff_t i = 0; i < n; ++i) p[i] = std::max(0.0, start_pressure[i]);
-  } else if (load_controlled) {
-    std::fill(p, p + n, target);
+  if (!start_pressure.empty() && start_pressure.size() != m.n) {
+    throw std::invalid_argument("start pressure: wrong size");
+  }
+  if (load_controlled) {
+    double start_sum = 0.0;
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      p[i] = start_pressure.empty() ? target : std::max(0.0, start_pressure[i]);
+      start_sum += p[i];
+    }
+    if (!(start_sum > 0.0)) std::fill(p, p + n, target);  // an empty start: uniform instead
   } else {
+    // Every overlapping point starts in the set (a coarser grid may have missed a peak).
     const double stiffness = modulus_ * kPi / std::max(surface_.grid.lx, surface_.grid.ly);
-    for (std::ptrdiff_t i = 0; i < n; ++i) p[i] = std::max(0.0, target - h[i]) * stiffness;
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const double overlap = std::max(0.0, target - h[i]) * stiffness;
+      p[i] = start_pressure.empty() ? overlap : std::max(overlap, start_pressure[i]);
+    }
   }
 
   // Sums over the contact set I = {p > 0} that the next pass 1 needs; `shift` is a value near
@@ -441,10 +461,11 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
 
   while (report.iterations < options_.max_iterations) {
     if (sums.count == 0.0) {
-      // No contact: under approach control below the first touch (every gap is open, p = 0
-      // is the exact solution); under load control this cannot happen (the load is > 0).
-      residual = 0.0;
-      report.converged = !load_controlled;
+      // No contact: exact under approach control below the first touch (every gap is open,
+      // p = 0); anything else is a failure, not a solution.
+      const bool open = !load_controlled && target <= h_min;
+      residual = open ? 0.0 : std::numeric_limits<double>::infinity();
+      report.converged = open;
       break;
     }
     // The level the set's v is driven to: its mean (load control) or delta (approach control).
@@ -477,10 +498,10 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     const int nx = m.nx, ny = m.ny, nyh = m.nyh, block = m.block;
     const int blocks = (nyh + block - 1) / block;
     const auto fused_start = std::chrono::steady_clock::now();
+    for (auto& buffer : m.buffers) buffer->changes.clear();
 #pragma omp parallel num_threads(threads)
     {
       Impl::RowBuffer& buffer = *m.buffers[static_cast<std::size_t>(omp_get_thread_num())];
-      buffer.changes.clear();
       // Stage 1: the new direction on the set (zero mean there under load control), each row
       // transformed along y at once.
 #pragma omp for schedule(static) reduction(+ : et)

@@ -86,6 +86,7 @@ double radius_estimate(const Case& input, const LoadSpec& load,
   const double half_pitch = 0.5 * problem.lattice.nearest_distance();
   if (!problem.indenter.smooth()) return problem.indenter.radius();
   if (load.kind == LoadKind::approach) {
+    if (load.value <= 0.0) return half_pitch;  // at or before the first touch: no contact
     // The spots at the approach delta are no larger than the geometric overlap f(r) = delta.
     double lo = 0.0, hi = half_pitch;
     if (problem.indenter.height(hi) <= load.value) return half_pitch;
@@ -167,10 +168,10 @@ PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
   std::vector<double> first;
   if (input.fft.error_estimate) {
     HeightMap coarse;
-    if (lattice) {
+    if (lattice && fine.nx >= 8 && fine.ny >= 8) {
       const int cx = smooth_size((fine.nx + 1) / 2), cy = smooth_size((fine.ny + 1) / 2);
       coarse = lattice_surface(problem, cx, cy);
-    } else if (fine.nx % 2 == 0 && fine.ny % 2 == 0 && fine.nx >= 4 && fine.ny >= 4) {
+    } else if (!lattice && fine.nx % 2 == 0 && fine.ny % 2 == 0 && fine.nx >= 8 && fine.ny >= 8) {
       coarse = coarsen(result.surface);
     }
     if (!coarse.height.empty()) {
@@ -213,6 +214,8 @@ SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& res
   s.max_pressure_angle = kNaN;
   s.mean_pressure = kNaN;
   s.isolated = IsolatedReference{"none", kNaN, kNaN, kNaN, kNaN};
+  s.report.iterations = result.field.report.iterations;
+  s.report.seconds = result.field.report.seconds;
   if (input.surface) return s;
   const PeriodicGrid& g = result.field.grid;
   const RectangularCell cell = rectangular_cell(problem.lattice);
@@ -313,7 +316,8 @@ Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
   j["spots"] = spots;
   j["spots_per_cell"] = result.spots.size();
   if (!input.surface) {
-    j["spots_joined"] = static_cast<int>(result.spots.size()) < result.indenters_per_cell;
+    j["spots_joined"] =
+        !result.spots.empty() && static_cast<int>(result.spots.size()) < result.indenters_per_cell;
   }
   Json error = {{"method",
                  "relative difference from the same solve on a grid of half the resolution; "
@@ -336,13 +340,18 @@ Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
     error["nominal_pressure"] = rel(f.nominal_pressure, c.nominal_pressure);
     error["coarse_spots_per_cell"] = c.spots;
     if (!input.surface) {
-      error["coarse_spots_joined"] = c.spots < result.indenters_per_cell;
+      error["coarse_spots_joined"] = c.spots > 0 && c.spots < result.indenters_per_cell;
     }
   } else {
-    error["coarse_grid"] = nullptr;
-    error["note"] = input.fft.error_estimate
-                        ? "a height map needs even nx and ny for the coarse grid"
-                        : "solver.error_estimate = false";
+    for (const char* key : {"coarse_grid", "contact_radius", "contact_area_fraction",
+                            "max_pressure", "nominal_pressure", "coarse_spots_per_cell"}) {
+      error[key] = nullptr;
+    }
+    if (!input.surface) error["coarse_spots_joined"] = nullptr;
+    error["note"] = !input.fft.error_estimate
+                        ? "solver.error_estimate = false"
+                        : (input.surface ? "a height map needs even nx, ny >= 8 for the coarse grid"
+                                         : "the grid is too small (below 8 pixels) to halve");
   }
   j["discretisation_error"] = error;
   return j;

@@ -14,6 +14,8 @@
 namespace pericontact {
 namespace {
 
+constexpr long kMaxPixels = 1L << 25;
+
 /// The shortest lattice vector i a + j b along the axis (0 = x, 1 = y), or 0 if none with
 /// |i|, |j| <= reach.
 double axis_period(const Lattice& lattice, int axis, int reach) {
@@ -113,17 +115,24 @@ void read_npy(const std::string& path, const std::string& key, int& nx, int& ny,
   std::string header_text(header_length, ' ');
   in.read(header_text.data(), header_length);
   if (!in) bad_file(key, path, "ends inside its .npy header");
-  const NpyHeader header = parse_npy_header(header_text, key, path);
+  NpyHeader header;
+  try {
+    header = parse_npy_header(header_text, key, path);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception&) {
+    bad_file(key, path, "has a malformed .npy header: " + header_text);
+  }
   if (header.shape.size() != 2) {
     bad_file(key, path,
              "must hold a 2-D array (nx, ny); its shape has " +
                  std::to_string(header.shape.size()) + " dimensions");
   }
-  if (header.shape[0] < 2 || header.shape[1] < 1 || header.shape[0] > 65536 ||
-      header.shape[1] > 65536) {
+  if (header.shape[0] < 2 || header.shape[1] < 1 || header.shape[0] > 16384 ||
+      header.shape[1] > 16384 || header.shape[0] * header.shape[1] > kMaxPixels) {
     bad_file(key, path,
              "shape (" + std::to_string(header.shape[0]) + ", " + std::to_string(header.shape[1]) +
-                 ") is outside 2 ... 65536 by 1 ... 65536");
+                 ") is outside 2 ... 16384 by 1 ... 16384 pixels, 2^25 in all");
   }
   const std::string& d = header.descr;
   if (d.size() < 3 || d[0] == '>') {
@@ -198,6 +207,10 @@ void read_csv(const std::string& path, const std::string& key, int& nx, int& ny,
   }
   if (rows.size() < 2 || rows.front().empty()) {
     bad_file(key, path, "needs at least 2 rows (x) of at least 1 value (y)");
+  }
+  if (rows.size() > 16384 || rows.front().size() > 16384 ||
+      rows.size() * rows.front().size() > static_cast<std::size_t>(kMaxPixels)) {
+    bad_file(key, path, "holds more than 16384 rows or columns, or 2^25 values in all");
   }
   nx = static_cast<int>(rows.size());
   ny = static_cast<int>(rows.front().size());

@@ -729,8 +729,8 @@ LocalizationOptions read_solver(const Section& section, Json& resolved, std::str
       throw InputError("solver.grid", node_text(*n), allowed);
     }
     const auto nx = (*array)[0].as_integer()->get(), ny = (*array)[1].as_integer()->get();
-    if (nx < 2 || ny < 2 || nx > 16384 || ny > 16384) {
-      throw InputError("solver.grid", node_text(*n), allowed);
+    if (nx < 2 || ny < 2 || nx > 16384 || ny > 16384 || nx * ny > (std::int64_t{1} << 25)) {
+      throw InputError("solver.grid", node_text(*n), allowed + ", at most 2^25 = 33554432 in all");
     }
     if (section.has("points_per_radius")) {
       throw InputError("solver.points_per_radius", section.text("points_per_radius"),
@@ -758,9 +758,10 @@ LocalizationOptions read_solver(const Section& section, Json& resolved, std::str
       section.choice("kernel", {"spectral", "pixel"}, std::string("spectral"));
   fft.solver.kernel = kernel == "pixel" ? FftKernel::pixel : FftKernel::spectral;
   if (auto tolerance = section.number("tolerance")) {
-    if (!(*tolerance >= 1e-14 && *tolerance < 1.0)) {
+    if (!(*tolerance >= 1e-12 && *tolerance < 1.0)) {
       throw InputError("solver.tolerance", section.text("tolerance"),
-                       "must lie in [1e-14, 1) (relative residual of the FFT solver)");
+                       "must lie in [1e-12, 1) (relative residual of the FFT solver; below 1e-12 "
+                       "it is rounding, not convergence, that decides)");
     }
     fft.solver.tolerance = *tolerance;
   }
