@@ -353,7 +353,6 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   double* p = m.p.data;
   double* v = m.v.data;
   double* t = m.t.data;
-  double* r = m.r.data;
   const int threads = m.threads;
   FftReport report;
   report.threads = threads;
