@@ -114,13 +114,13 @@ std::string to_string(FftKernel kernel) {
 struct PeriodicContactSolver::Impl {
   int nx, ny, nyh;
   std::size_t n, nh;
-  FftwBuffer<double> p, v, t, r;
+  FftwBuffer<double> p, v, t;  ///< pressure, displacement plus height, search direction
   FftwBuffer<double> column;  ///< K e_0: displacement of unit pressure on pixel (0, 0)
   FftwBuffer<fftw_complex> spectrum;
   FftwBuffer<double> kernel;     ///< multiplier / (E* N) on the half spectrum
   std::vector<double> weight_j;  ///< Parseval weights of the half-spectrum columns
   fftw_plan forward = nullptr;   ///< 2-D r2c, t -> spectrum
-  fftw_plan backward = nullptr;  ///< 2-D c2r, spectrum -> r
+  fftw_plan backward = nullptr;  ///< 2-D c2r, spectrum -> v (refreshes, displacement())
   // The same transforms split into passes for the fused iteration (planned for one thread;
   // the threads run rows and column blocks side by side).
   struct RowBuffer {
@@ -145,7 +145,6 @@ struct PeriodicContactSolver::Impl {
         p(n),
         v(n),
         t(n),
-        r(n),
         column(n),
         spectrum(nh),
         kernel(nh) {}
@@ -229,7 +228,7 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
     fftw_set_timelimit(2.0);
     const unsigned flags = g.size() < kMeasuredPixels ? FFTW_ESTIMATE : FFTW_MEASURE;
     m.forward = fftw_plan_dft_r2c_2d(g.nx, g.ny, m.t.data, m.spectrum.data, flags);
-    m.backward = fftw_plan_dft_c2r_2d(g.nx, g.ny, m.spectrum.data, m.r.data, flags);
+    m.backward = fftw_plan_dft_c2r_2d(g.nx, g.ny, m.spectrum.data, m.v.data, flags);
     if (!m.forward || !m.backward) throw std::runtime_error("FFTW could not make a plan");
     for (int k = 0; k < m.threads; ++k)
       m.buffers.push_back(std::make_unique<Impl::RowBuffer>(g.ny, m.nyh));
@@ -302,21 +301,21 @@ double PeriodicContactSolver::kernel_multiplier(int i, int j) const {
 
 std::size_t PeriodicContactSolver::memory_bytes() const {
   const Impl& m = *impl_;
-  return sizeof(double) * (surface_.height.size() + 5 * m.n + m.nh) + sizeof(fftw_complex) * m.nh;
+  return sizeof(double) * (surface_.height.size() + 4 * m.n + m.nh) + sizeof(fftw_complex) * m.nh;
 }
 
 void PeriodicContactSolver::transform_pair() {
   Impl& m = *impl_;
   fftw_execute_dft_r2c(m.forward, m.t.data, m.spectrum.data);
-  fftw_execute_dft_c2r(m.backward, m.spectrum.data, m.r.data);
+  fftw_execute_dft_c2r(m.backward, m.spectrum.data, m.v.data);
 }
 
 std::vector<double> PeriodicContactSolver::displacement(const std::vector<double>& pressure) {
   Impl& m = *impl_;
   if (pressure.size() != m.n) throw std::invalid_argument("displacement: wrong field size");
   std::copy(pressure.begin(), pressure.end(), m.t.data);
-  m.convolve(m.t.data, m.r.data);
-  return std::vector<double>(m.r.data, m.r.data + m.n);
+  m.convolve(m.t.data, m.v.data);  // both are scratch between solves
+  return std::vector<double>(m.v.data, m.v.data + m.n);
 }
 
 FftSolution PeriodicContactSolver::solve_nominal_pressure(double nominal_pressure,
