@@ -375,3 +375,28 @@ TEST_F(CliTest, SmallGridsMalformedMapsAndHeightMapSweeps) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CliTest, EveryExampleRuns) {
+  // Each case file in examples/ with the command its header names: sweep for a [sweep],
+  // compare for compare_*.toml, solve otherwise.
+  int count = 0;
+  for (const auto& entry :
+       fs::directory_iterator(std::string(PERICONTACT_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".toml") continue;
+    const std::string text = read_text(entry.path());
+    const std::string name = entry.path().stem().string();
+    const std::string command = text.find("\n[sweep]") != std::string::npos ? "sweep"
+                                : name.rfind("compare", 0) == 0             ? "compare"
+                                                                            : "solve";
+    const Outcome outcome = run(command + " '" + entry.path().string() + "' --output out_" + name);
+    EXPECT_EQ(outcome.exit_code, 0) << name << ": " << outcome.err;
+    EXPECT_NE(outcome.out.find(name), std::string::npos) << name << ": no summary printed";
+    EXPECT_TRUE(fs::exists(folder() / ("out_" + name))) << name;
+    ++count;
+  }
+  EXPECT_GE(count, 9);
+}
+
+}  // namespace
