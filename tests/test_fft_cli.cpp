@@ -41,13 +41,22 @@ std::string python(const std::string& code) {
   return out;
 }
 
-std::vector<std::string> csv_header(const std::string& text) {
-  std::vector<std::string> names;
-  std::stringstream line(text.substr(0, text.find('\n')));
-  std::string name;
-  while (std::getline(line, name, ',')) names.push_back(name);
-  return names;
+/// The lines of a CSV text split at commas; the first is the header.
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::stringstream fields(line);
+    std::string cell;
+    while (std::getline(fields, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
 }
+
+std::vector<std::string> csv_header(const std::string& text) { return csv_rows(text).front(); }
 
 TEST_F(CliTest, FftSummaryHasTheLocalizationKeysAndTheSolverReport) {
   write("loc.toml", kHexagonalCase);
@@ -162,17 +171,8 @@ TEST_F(CliTest, SweepWithBothMethodsAddsExactColumnsAndGoesBeyondTouching) {
     return std::find(header.begin(), header.end(), name) - header.begin();
   };
   ASSERT_LT(static_cast<std::size_t>(column("fft_contact_radius")), header.size());
-  std::vector<std::vector<std::string>> rows;
-  std::stringstream lines(text);
-  std::string line;
-  std::getline(lines, line);
-  while (std::getline(lines, line)) {
-    std::vector<std::string> cells;
-    std::stringstream fields(line);
-    std::string cell;
-    while (std::getline(fields, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
+  std::vector<std::vector<std::string>> rows = csv_rows(text);
+  rows.erase(rows.begin());  // the header
   ASSERT_EQ(rows.size(), 2u);
   // First point: both methods, agreeing; second: only the exact solution.
   const double a_loc = std::stod(rows[0][column("contact_radius")]);
@@ -360,11 +360,7 @@ TEST_F(CliTest, SmallGridsMalformedMapsAndHeightMapSweeps) {
   ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
   const std::string curve = read_text(folder() / "sweep" / "curve.csv");
   const std::vector<std::string> header = csv_header(curve);
-  const std::string first_row = curve.substr(curve.find('\n') + 1);
-  std::vector<std::string> cells;
-  std::stringstream fields(first_row.substr(0, first_row.find('\n')));
-  std::string cell;
-  while (std::getline(fields, cell, ',')) cells.push_back(cell);
+  const std::vector<std::string> cells = csv_rows(curve).at(1);
   ASSERT_EQ(cells.size(), header.size());
   for (std::size_t k = 0; k < header.size(); ++k) {
     if (header[k] == "a_over_l" || header[k] == "a_over_R" || header[k] == "load_per_indenter") {
