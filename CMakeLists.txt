@@ -38,6 +38,7 @@ add_library(pericontact_lib
   src/fft/fft_solver.cpp
   src/fft/spots.cpp
   src/fft/periodic_method.cpp
+  src/stress/periodic_stress.cpp
   src/io/case_reader.cpp
   src/io/writers.cpp
   src/io/field_io.cpp

@@ -13,3 +13,6 @@ target_link_libraries(bench_fft PRIVATE pericontact::pericontact benchmark::benc
 # Prints the FFT solver's convergence table on Hertz's problem (docs/validation.md).
 add_executable(fft_convergence fft_convergence.cpp)
 target_link_libraries(fft_convergence PRIVATE pericontact::pericontact)
+
+add_executable(bench_stress bench_stress.cpp)
+target_link_libraries(bench_stress PRIVATE pericontact::pericontact benchmark::benchmark)

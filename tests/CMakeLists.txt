@@ -17,6 +17,7 @@ set(PERICONTACT_TESTS
   test_field_io
   test_fft_cli
   test_method_agreement
+  test_stress
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)

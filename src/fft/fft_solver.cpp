@@ -30,6 +30,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "fftw_planner.hpp"
 #include "pericontact/error.hpp"
 
 namespace pericontact {
@@ -39,12 +40,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr std::size_t kThreadedPixels = std::size_t{1} << 16;
 constexpr std::size_t kMeasuredPixels = std::size_t{1} << 18;
 constexpr std::size_t kDirectPoints = 32;
-
-/// FFTW's planner is not thread-safe; threads are initialised once.
-std::mutex& planner_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
 
 void init_fftw_threads() {
   static std::once_flag once;
@@ -107,6 +102,11 @@ double pixel_multiplier(double qx, double qy, double dx, double dy) {
 
 }  // namespace
 
+std::mutex& fftw_planner_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 std::string to_string(FftKernel kernel) {
   return kernel == FftKernel::spectral ? "spectral" : "pixel";
 }
@@ -115,7 +115,7 @@ struct PeriodicContactSolver::Impl {
   int nx, ny, nyh;
   std::size_t n, nh;
   FftwBuffer<double> p, v, t;  ///< pressure, displacement plus height, search direction
-  FftwBuffer<double> column;  ///< K e_0: displacement of unit pressure on pixel (0, 0)
+  FftwBuffer<double> column;   ///< K e_0: displacement of unit pressure on pixel (0, 0)
   FftwBuffer<fftw_complex> spectrum;
   FftwBuffer<double> kernel;     ///< multiplier / (E* N) on the half spectrum
   std::vector<double> weight_j;  ///< Parseval weights of the half-spectrum columns
@@ -149,7 +149,7 @@ struct PeriodicContactSolver::Impl {
         spectrum(nh),
         kernel(nh) {}
   ~Impl() {
-    std::lock_guard<std::mutex> lock(planner_mutex());
+    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     for (fftw_plan plan : {forward, backward, row_forward, row_backward, column_forward,
                            column_backward, tail_forward, tail_backward}) {
       if (plan) fftw_destroy_plan(plan);
@@ -220,7 +220,7 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
                          ? 1
                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   {
-    std::lock_guard<std::mutex> lock(planner_mutex());
+    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     init_fftw_threads();
     fftw_plan_with_nthreads(m.threads);
     // Measured plans are up to 1.8 times faster from 512 x 512 on, and cost about a second

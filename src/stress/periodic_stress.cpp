@@ -1,0 +1,233 @@
+/// Stresses under a periodic surface pressure, mode by mode.
+///
+/// A pressure wave p = P cos(k x') on the surface z = 0 of the half-space z > 0 (x' along the
+/// wave vector q, k = |q|) has the plane-strain field
+///   sigma_zz   = -P (1 + k z) e^{-k z} cos(k x'),   sigma_x'x' = -P (1 - k z) e^{-k z} cos(k x'),
+///   sigma_x'z  = -P k z e^{-k z} sin(k x'),        sigma_y'y' = -2 nu P e^{-k z} cos(k x'),
+/// (equilibrium and the boundary conditions check directly; sigma_y'y' = nu (sigma_x'x' +
+/// sigma_zz) because the wave does not vary along y'). For a complex mode P e^{i q.x} the shear is
+/// i P k z e^{-k z} e^{i q.x}; rotating from (x', y') to (x, y) with the direction cosines c, s of
+/// q gives the six components. The q = 0 mode is sigma_zz = -p-bar with the chosen mean in-plane
+/// stress.
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <stdexcept>
+
+#include "../fft/fftw_planner.hpp"
+#include "pericontact/error.hpp"
+#include "pericontact/stress.hpp"
+
+namespace pericontact {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+/// exp(-k z) below exp(-kCutoff) is dropped (1e-22 of the mode's surface amplitude).
+constexpr double kCutoff = 50.0;
+
+/// The six components of a mode of unit amplitude at k z, in the grid's axes.
+struct ModeStress {
+  double sxx, syy, szz, sxy, shear;  ///< shear: the factor of i for sigma_xz / c = sigma_yz / s
+};
+
+ModeStress mode_stress(double kz, double e, double c, double s, double nu) {
+  const double along = -(1.0 - kz) * e;  // sigma_x'x'
+  const double across = -2.0 * nu * e;   // sigma_y'y'
+  return {along * c * c + across * s * s, along * s * s + across * c * c, -(1.0 + kz) * e,
+          (along - across) * c * s, kz * e};
+}
+
+}  // namespace
+
+std::string to_string(MeanStress convention) {
+  switch (convention) {
+    case MeanStress::seed:
+      return "seed";
+    case MeanStress::uniaxial_strain:
+      return "uniaxial_strain";
+    case MeanStress::zero:
+      return "zero";
+  }
+  return "seed";
+}
+
+double mean_in_plane_stress(MeanStress convention, double pbar, double nu) {
+  switch (convention) {
+    case MeanStress::seed:
+      return -0.5 * pbar * (1.0 + 2.0 * nu);
+    case MeanStress::uniaxial_strain:
+      return -pbar * nu / (1.0 - nu);
+    case MeanStress::zero:
+      return 0.0;
+  }
+  return 0.0;
+}
+
+PeriodicStress::PeriodicStress(const PeriodicGrid& grid, const std::vector<double>& pressure,
+                               double poisson, MeanStress convention)
+    : grid_(grid), poisson_(poisson) {
+  if (pressure.size() != grid.size()) {
+    throw std::invalid_argument("PeriodicStress: pressure field size does not match the grid");
+  }
+  if (!(poisson > -1.0 && poisson <= 0.5)) {
+    throw InputError("stress.poisson_ratio", format_value(poisson), "must lie in (-1, 0.5]");
+  }
+  const int nx = grid.nx, ny = grid.ny, nyh = ny / 2 + 1;
+  const std::size_t n = grid.size();
+  std::vector<double> input(pressure);
+  std::vector<std::complex<double>> spectrum(static_cast<std::size_t>(nx) * nyh);
+  {
+    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+    fftw_plan plan =
+        fftw_plan_dft_r2c_2d(nx, ny, input.data(), reinterpret_cast<fftw_complex*>(spectrum.data()),
+                             FFTW_ESTIMATE | FFTW_UNALIGNED);
+    fftw_execute(plan);
+    fftw_destroy_plan(plan);
+  }
+  nominal_ = spectrum[0].real() / static_cast<double>(n);
+  mean_in_plane_ = mean_in_plane_stress(convention, nominal_, poisson);
+  for (int i = 0; i < nx; ++i) {
+    const int fi = i <= nx / 2 ? i : i - nx;
+    for (int j = 0; j < nyh; ++j) {
+      if (i == 0 && j == 0) continue;
+      const double qx = 2.0 * kPi * fi / grid.lx, qy = 2.0 * kPi * j / grid.ly;
+      const double k = std::hypot(qx, qy);
+      // the conjugate mode -q is implied for 0 < j < ny/2 (a real field's half spectrum)
+      const double weight = (j == 0 || (ny % 2 == 0 && j == ny / 2)) ? 1.0 : 2.0;
+      const std::complex<double> a =
+          spectrum[static_cast<std::size_t>(i) * nyh + j] * (weight / static_cast<double>(n));
+      if (std::abs(a) == 0.0) continue;
+      // A Nyquist row or column stands for the waves +q and -q alike: half each, so that the
+      // field keeps the symmetries of the pressure between the samples too.
+      const bool split_x = nx % 2 == 0 && i == nx / 2;
+      const bool split_y = ny % 2 == 0 && j == ny / 2 && j > 0;
+      const double share = (split_x ? 0.5 : 1.0) * (split_y ? 0.5 : 1.0);
+      for (const double sx : {1.0, -1.0}) {
+        if (sx < 0 && !split_x) continue;
+        for (const double sy : {1.0, -1.0}) {
+          if (sy < 0 && !split_y) continue;
+          modes_.push_back({k, sx * qx / k, sy * qy / k, sx * qx, sy * qy, share * a});
+        }
+      }
+    }
+  }
+  // Sorted by |q|: deep below, the loop over a profile stops at the first negligible mode.
+  std::sort(modes_.begin(), modes_.end(), [](const Mode& a, const Mode& b) { return a.k < b.k; });
+}
+
+std::vector<StressTensor> PeriodicStress::profile(double x, double y,
+                                                  const std::vector<double>& depths) const {
+  std::vector<StressTensor> out(depths.size());
+  for (std::size_t d = 0; d < depths.size(); ++d) {
+    if (!(depths[d] >= 0.0)) {
+      throw InputError("stress.depth", format_value(depths[d]), "depths must be >= 0");
+    }
+    out[d].sxx = out[d].syy = mean_in_plane_;
+    out[d].szz = -nominal_;
+  }
+  const double nu = poisson_;
+  // Ascending, equally spaced depths (the usual profile): exp(-k z) by a running product.
+  bool uniform = depths.size() > 2;
+  for (std::size_t d = 1; uniform && d < depths.size(); ++d) {
+    const double step = depths[1] - depths[0];
+    uniform = step > 0.0 && std::abs(depths[d] - depths[d - 1] - step) <= 1e-9 * step;
+  }
+  const bool ascending = std::is_sorted(depths.begin(), depths.end());
+  // The grid's first sample is at (dx/2, dy/2): phases are taken from there.
+  const double x0 = x - 0.5 * grid_.dx(), y0 = y - 0.5 * grid_.dy();
+  for (const Mode& m : modes_) {
+    const std::complex<double> a = m.amplitude * std::polar(1.0, m.qx * x0 + m.qy * y0);
+    const double re = a.real(), im = a.imag();
+    const double ratio = uniform ? std::exp(-m.k * (depths[1] - depths[0])) : 0.0;
+    double e = uniform ? std::exp(-m.k * depths[0]) : 0.0;
+    for (std::size_t d = 0; d < depths.size(); ++d, e *= ratio) {
+      const double kz = m.k * depths[d];
+      if (kz > kCutoff) {
+        if (ascending) break;
+        continue;
+      }
+      const ModeStress s = mode_stress(kz, uniform ? e : std::exp(-kz), m.c, m.s, nu);
+      StressTensor& t = out[d];
+      t.sxx += re * s.sxx;
+      t.syy += re * s.syy;
+      t.szz += re * s.szz;
+      t.sxy += re * s.sxy;
+      // Re(i a) = -Im(a)
+      t.sxz -= im * s.shear * m.c;
+      t.syz -= im * s.shear * m.s;
+    }
+  }
+  return out;
+}
+
+std::array<std::vector<double>, 6> PeriodicStress::plane(double z) const {
+  if (!(z >= 0.0)) throw InputError("stress.depth", format_value(z), "depths must be >= 0");
+  const int nx = grid_.nx, ny = grid_.ny, nyh = ny / 2 + 1;
+  std::array<std::vector<std::complex<double>>, 6> spectra;
+  for (auto& s : spectra) s.assign(static_cast<std::size_t>(nx) * nyh, 0.0);
+  const double values[6] = {mean_in_plane_, mean_in_plane_, -nominal_, 0.0, 0.0, 0.0};
+  for (int c = 0; c < 6; ++c) spectra[c][0] = values[c];
+  const std::complex<double> i_unit(0.0, 1.0);
+  for (const Mode& m : modes_) {
+    const double kz = m.k * z;
+    if (kz > kCutoff) break;  // sorted by |q|
+    const ModeStress s = mode_stress(kz, std::exp(-kz), m.c, m.s, poisson_);
+    // back from the weighted amplitude to the half-spectrum coefficient of the c2r transform
+    const int fi = static_cast<int>(std::lround(m.qx * grid_.lx / (2.0 * kPi)));
+    const int i = fi < 0 ? fi + nx : fi;
+    const int j = std::abs(static_cast<int>(std::lround(m.qy * grid_.ly / (2.0 * kPi))));
+    const double weight = (j == 0 || (ny % 2 == 0 && j == ny / 2)) ? 1.0 : 2.0;
+    const std::complex<double> a = m.amplitude / weight;
+    const std::size_t at = static_cast<std::size_t>(i) * nyh + j;
+    spectra[0][at] += a * s.sxx;
+    spectra[1][at] += a * s.syy;
+    spectra[2][at] += a * s.szz;
+    spectra[3][at] += a * s.sxy;
+    spectra[4][at] += i_unit * a * (s.shear * m.c);
+    spectra[5][at] += i_unit * a * (s.shear * m.s);
+  }
+  std::array<std::vector<double>, 6> out;
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  for (int c = 0; c < 6; ++c) {
+    out[c].resize(grid_.size());
+    fftw_plan plan =
+        fftw_plan_dft_c2r_2d(nx, ny, reinterpret_cast<fftw_complex*>(spectra[c].data()),
+                             out[c].data(), FFTW_ESTIMATE | FFTW_UNALIGNED);
+    fftw_execute(plan);
+    fftw_destroy_plan(plan);
+  }
+  return out;
+}
+
+StressMeasures measures(const StressTensor& t) {
+  // Eigenvalues of the symmetric 3 x 3 tensor (trigonometric solution of the characteristic
+  // cubic, exact for repeated roots).
+  const double mean = (t.sxx + t.syy + t.szz) / 3.0;
+  const double a = t.sxx - mean, b = t.syy - mean, c = t.szz - mean;
+  const double off = t.sxy * t.sxy + t.sxz * t.sxz + t.syz * t.syz;
+  const double j2 = (a * a + b * b + c * c) / 2.0 + off;  // second deviatoric invariant
+  StressMeasures m;
+  m.hydrostatic = mean;
+  m.von_mises = std::sqrt(3.0 * j2);
+  if (j2 <= 1e-300) {
+    m.s1 = m.s2 = m.s3 = mean;
+    return m;
+  }
+  const double j3 = a * (b * c - t.syz * t.syz) - t.sxy * (t.sxy * c - t.syz * t.sxz) +
+                    t.sxz * (t.sxy * t.syz - b * t.sxz);
+  const double r = std::sqrt(j2 / 3.0);
+  const double cos3 = std::clamp(j3 / (2.0 * r * r * r), -1.0, 1.0);
+  const double phi = std::acos(cos3) / 3.0;
+  m.s1 = mean + 2.0 * r * std::cos(phi);
+  m.s3 = mean + 2.0 * r * std::cos(phi + 2.0 * kPi / 3.0);
+  m.s2 = 3.0 * mean - m.s1 - m.s3;
+  m.tau_max = 0.5 * (m.s1 - m.s3);
+  return m;
+}
+
+}  // namespace pericontact
