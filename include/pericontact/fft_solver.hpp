@@ -26,7 +26,8 @@ struct FftOptions {
   FftKernel kernel = FftKernel::spectral;
   double tolerance = 1e-8;  ///< on the relative residual (see FftReport::residual)
   int max_iterations = 20000;
-  int threads = 0;  ///< FFTW threads; 0 = all cores
+  int threads = 0;  ///< threads of the transforms and loops; 0 = all cores from 256 x 256 pixels
+                    ///< on, one below
 };
 
 /// What the solver did.

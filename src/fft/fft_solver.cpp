@@ -39,6 +39,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr std::size_t kThreadedPixels = std::size_t{1} << 16;
 constexpr std::size_t kMeasuredPixels = std::size_t{1} << 18;
+/// Up to this many changed points are applied by direct summation (each costs about one pass
+/// over the grid, against a convolution and a pass for a refresh).
 constexpr std::size_t kDirectPoints = 32;
 
 void init_fftw_threads() {
@@ -49,8 +51,7 @@ void init_fftw_threads() {
 template <class T>
 struct FftwBuffer {
   T* data = nullptr;
-  std::size_t count = 0;
-  explicit FftwBuffer(std::size_t n) : count(n) {
+  explicit FftwBuffer(std::size_t n) {
     data = static_cast<T*>(fftw_malloc(sizeof(T) * std::max<std::size_t>(n, 1)));
     if (data == nullptr) throw std::bad_alloc();
   }
@@ -156,24 +157,30 @@ struct PeriodicContactSolver::Impl {
     }
   }
 
+  /// Multiplies columns [j0, j1) of spectrum row i by scale times the kernel; returns that
+  /// part of Parseval's sum for in.K in (the kernel holds 1/N).
+  double multiply(int i, int j0, int j1, double scale) {
+    const std::size_t row = static_cast<std::size_t>(i) * nyh;
+    double energy = 0.0;
+    for (int j = j0; j < j1; ++j) {
+      fftw_complex& c = spectrum.data[row + j];
+      const double k = scale * kernel.data[row + j];
+      energy += weight_j[j] * k * (c[0] * c[0] + c[1] * c[1]);
+      c[0] *= k;
+      c[1] *= k;
+    }
+    return energy;
+  }
+
   /// out = scale K in (one convolution; `in` is kept); returns scale in.K in (Parseval).
   double convolve(double* in, double* out, double scale = 1.0) {
     fftw_execute_dft_r2c(forward, in, spectrum.data);
     double energy = 0.0;
-    const std::ptrdiff_t rows = nx;
+    const int rows = nx;
 #pragma omp parallel for reduction(+ : energy) num_threads(threads) schedule(static)
-    for (std::ptrdiff_t i = 0; i < rows; ++i) {
-      const std::size_t row = static_cast<std::size_t>(i) * nyh;
-      for (int j = 0; j < nyh; ++j) {
-        fftw_complex& c = spectrum.data[row + j];
-        const double k = scale * kernel.data[row + j];
-        energy += weight_j[j] * k * (c[0] * c[0] + c[1] * c[1]);
-        c[0] *= k;
-        c[1] *= k;
-      }
-    }
+    for (int i = 0; i < rows; ++i) energy += multiply(i, 0, nyh, scale);
     fftw_execute_dft_c2r(backward, spectrum.data, out);
-    return energy;  // kernel holds 1/N: this is sum_x in * (K in)
+    return energy;
   }
 
   /// v += sum_k delta_k K e_{i_k}: the displacement of a few changed pressures, by direct
@@ -374,13 +381,16 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   if (!start_pressure.empty() && start_pressure.size() != m.n) {
     throw std::invalid_argument("start pressure: wrong size");
   }
+  double start_sum = 0.0;
   if (load_controlled) {
-    double start_sum = 0.0;
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       p[i] = start_pressure.empty() ? target : std::max(0.0, start_pressure[i]);
       start_sum += p[i];
     }
-    if (!(start_sum > 0.0)) std::fill(p, p + n, target);  // an empty start: uniform instead
+    if (!(start_sum > 0.0)) {  // an empty start: uniform instead
+      std::fill(p, p + n, target);
+      start_sum = total_load;
+    }
   } else {
     // Every overlapping point starts in the set (a coarser grid may have missed a peak).
     const double stiffness = modulus_ * kPi / std::max(surface_.grid.lx, surface_.grid.ly);
@@ -442,19 +452,14 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     return sums;
   };
 
-  double initial_sum = 0.0;
-  for (std::ptrdiff_t i = 0; i < n; ++i) initial_sum += p[i];
   std::fill(t, t + n, 0.0);
   double shift = h_min;
-  SetSums sums = refresh(initial_sum, shift);
+  SetSums sums = refresh(start_sum, shift);  // (approach control: the sum is not used)
   bool restart = true;  // beta = 0: steepest descent (at the start and after points joined)
   bool clean = false;   // the last step changed no point of the set
   double g_old = 1.0;
   double residual = std::numeric_limits<double>::infinity();
   double vbar = load_controlled ? 0.0 : target;
-  // Up to this many changed points are applied by direct summation (each costs about one pass
-  // over the grid, against a convolution and a pass for a refresh).
-  const std::size_t direct_limit = kDirectPoints;
   std::vector<std::pair<std::size_t, double>> changed_points;
 
   while (report.iterations < options_.max_iterations) {
@@ -536,16 +541,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
         const int width = std::min(block, nyh - j0);
         fftw_complex* at = m.spectrum.data + j0;
         fftw_execute_dft(width == block ? m.column_forward : m.tail_forward, at, at);
-        for (int i = 0; i < nx; ++i) {
-          const std::size_t row = static_cast<std::size_t>(i) * nyh;
-          for (int j = j0; j < j0 + width; ++j) {
-            fftw_complex& c = m.spectrum.data[row + j];
-            const double k = m.kernel.data[row + j];
-            tkt += m.weight_j[j] * k * (c[0] * c[0] + c[1] * c[1]);
-            c[0] *= k;
-            c[1] *= k;
-          }
-        }
+        for (int i = 0; i < nx; ++i) tkt += m.multiply(i, j0, j0 + width, 1.0);
         fftw_execute_dft(width == block ? m.column_backward : m.tail_backward, at, at);
       }
 #pragma omp single
@@ -570,13 +566,13 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
             if (pk > 0.0) {
               pk -= tau * t[k];
               if (pk <= 0.0) {
-                if (buffer.changes.size() <= direct_limit) buffer.changes.emplace_back(k, -pk);
+                if (buffer.changes.size() <= kDirectPoints) buffer.changes.emplace_back(k, -pk);
                 pk = 0.0;
                 ++changed;
               }
             } else if (e_old < 0.0) {
               pk = -tau * e_old;  // overlap: the point joins the set
-              if (buffer.changes.size() <= direct_limit) buffer.changes.emplace_back(k, pk);
+              if (buffer.changes.size() <= kDirectPoints) buffer.changes.emplace_back(k, pk);
               ++changed;
               ++joined;
             }
@@ -610,7 +606,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     if (joined > 0) restart = true;
     if (changed == 0) {
       sums = SetSums{count, v_sum, v_sq, t_sum, p_sum};
-    } else if (static_cast<std::size_t>(changed) <= direct_limit) {
+    } else if (static_cast<std::size_t>(changed) <= kDirectPoints) {
       changed_points.clear();
       for (const auto& buffer : m.buffers) {
         changed_points.insert(changed_points.end(), buffer->changes.begin(), buffer->changes.end());
