@@ -42,6 +42,7 @@ add_library(pericontact_lib
   src/io/case_reader.cpp
   src/io/writers.cpp
   src/io/field_io.cpp
+  src/io/numeric_table.cpp
 )
 add_library(pericontact::pericontact ALIAS pericontact_lib)
 set_target_properties(pericontact_lib PROPERTIES OUTPUT_NAME pericontact)

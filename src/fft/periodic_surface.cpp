@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../io/numeric_table.hpp"
 #include "pericontact/error.hpp"
 #include "pericontact/periodic.hpp"
 
@@ -171,51 +172,27 @@ void read_npy(const std::string& path, const std::string& key, int& nx, int& ny,
 
 void read_csv(const std::string& path, const std::string& key, int& nx, int& ny,
               std::vector<double>& values) {
-  std::ifstream in(path);
-  if (!in) bad_file(key, path, "cannot be opened");
-  std::string line;
-  int line_number = 0;
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::replace(line.begin(), line.end(), ';', ' ');
-    std::stringstream fields(line);
-    std::vector<double> row;
-    std::string field;
-    int column = 0;
-    while (fields >> field) {
-      ++column;
-      char* end = nullptr;
-      const double value = std::strtod(field.c_str(), &end);
-      if (end == field.c_str() || *end != '\0' || !std::isfinite(value)) {
-        bad_file(key, path,
-                 "line " + std::to_string(line_number) + ", column " + std::to_string(column) +
-                     ": '" + field + "' is not a finite number");
-      }
-      row.push_back(value);
-    }
-    if (!rows.empty() && row.size() != rows.front().size()) {
-      bad_file(key, path,
-               "line " + std::to_string(line_number) + " has " + std::to_string(row.size()) +
-                   " values, the first row " + std::to_string(rows.front().size()) +
-                   " (every row is one x index and holds ny values)");
-    }
-    rows.push_back(std::move(row));
-  }
-  if (rows.size() < 2 || rows.front().empty()) {
+  const std::vector<NumericRow> rows = read_numeric_rows(path, key, "\"" + path + "\"", false);
+  if (rows.size() < 2 || rows.front().values.empty()) {
     bad_file(key, path, "needs at least 2 rows (x) of at least 1 value (y)");
   }
-  if (rows.size() > 16384 || rows.front().size() > 16384 ||
-      rows.size() * rows.front().size() > static_cast<std::size_t>(kMaxPixels)) {
+  const std::size_t columns = rows.front().values.size();
+  if (rows.size() > 16384 || columns > 16384 ||
+      rows.size() * columns > static_cast<std::size_t>(kMaxPixels)) {
     bad_file(key, path, "holds more than 16384 rows or columns, or 2^25 values in all");
   }
-  nx = static_cast<int>(rows.size());
-  ny = static_cast<int>(rows.front().size());
   values.clear();
-  for (const auto& row : rows) values.insert(values.end(), row.begin(), row.end());
+  for (const NumericRow& row : rows) {
+    if (row.values.size() != columns) {
+      bad_file(key, path,
+               "line " + std::to_string(row.line) + " has " + std::to_string(row.values.size()) +
+                   " values, the first row " + std::to_string(columns) +
+                   " (every row is one x index and holds ny values)");
+    }
+    values.insert(values.end(), row.values.begin(), row.values.end());
+  }
+  nx = static_cast<int>(rows.size());
+  ny = static_cast<int>(columns);
 }
 
 }  // namespace

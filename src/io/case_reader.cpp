@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -20,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "numeric_table.hpp"
 #include "pericontact/case.hpp"
 #include "pericontact/error.hpp"
 
@@ -462,91 +462,29 @@ struct Profile {
   std::vector<double> height;
 };
 
-std::string trim(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string_view::npos) return "";
-  const auto last = text.find_last_not_of(" \t\r\n");
-  return std::string(text.substr(first, last - first + 1));
-}
-
-/// Cells of one CSV line; commas, semicolons, tabs or spaces separate them.
-std::vector<std::string> split_cells(const std::string& line) {
-  const bool delimited = line.find_first_of(",;") != std::string::npos;
-  std::vector<std::string> cells;
-  std::string cell;
-  for (const char c : line) {
-    const bool separator = delimited ? (c == ',' || c == ';') : (c == ' ' || c == '\t');
-    if (separator) {
-      if (delimited || !cell.empty()) cells.push_back(trim(cell));
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  if (delimited || !trim(cell).empty()) cells.push_back(trim(cell));
-  return cells;
-}
-
-std::optional<double> parse_number(const std::string& cell) {
-  const char* begin = cell.data();
-  const char* end = cell.data() + cell.size();
-  if (begin != end && *begin == '+') ++begin;
-  double value = 0.0;
-  const auto [ptr, error] = std::from_chars(begin, end, value);
-  if (error != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
-
 /// Reads a two-column profile r, f: an optional header line, then at least 4 numeric rows with
 /// radii strictly increasing from 0. Blank lines and lines starting with '#' are skipped.
 Profile read_profile(const fs::path& path, const std::string& given) {
   const std::string key = "indenter.file";
-  std::ifstream in(path);
-  if (!in) throw InputError(key, in_quotes(given), "cannot open " + path.string());
   Profile profile;
-  std::string line;
-  int line_number = 0;
-  bool first_content = true;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::string content = trim(line);
-    if (content.empty() || content[0] == '#') continue;
-    const std::vector<std::string> cells = split_cells(content);
-    std::vector<double> numbers;
-    std::optional<std::size_t> bad_cell;
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      if (auto v = parse_number(cells[k])) {
-        numbers.push_back(*v);
-      } else if (!bad_cell) {
-        bad_cell = k;
-      }
-    }
-    const std::string where = "line " + std::to_string(line_number) + " of " + path.string();
-    if (bad_cell && first_content) {  // a header line such as "r,f"
-      first_content = false;
-      continue;
-    }
-    first_content = false;
-    if (bad_cell) {
-      throw InputError(key, in_quotes(given),
-                       where + ", column " + std::to_string(*bad_cell + 1) + ": '" +
-                           cells[*bad_cell] + "' is not a number");
-    }
+  for (const NumericRow& row : read_numeric_rows(path, key, in_quotes(given), true)) {
+    const std::string where = "line " + std::to_string(row.line) + " of " + path.string();
+    const std::vector<double>& numbers = row.values;
     if (numbers.size() != 2) {
       throw InputError(
           key, in_quotes(given),
           where + ": expected two columns r, f, found " + std::to_string(numbers.size()));
     }
-    const std::size_t row = profile.radius.size() + 1;
-    if (row == 1 && numbers[0] != 0.0) {
+    const std::size_t index = profile.radius.size() + 1;
+    if (index == 1 && numbers[0] != 0.0) {
       throw InputError(
           key, in_quotes(given),
           where + " (row 1): the radii must start at r = 0, found r = " + format_value(numbers[0]));
     }
-    if (row > 1 && !(numbers[0] > profile.radius.back())) {
+    if (index > 1 && !(numbers[0] > profile.radius.back())) {
       throw InputError(
           key, in_quotes(given),
-          where + " (row " + std::to_string(row) +
+          where + " (row " + std::to_string(index) +
               "): the radii must increase strictly, found r = " + format_value(numbers[0]) +
               " after " + format_value(profile.radius.back()));
     }
