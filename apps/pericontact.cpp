@@ -103,13 +103,14 @@ double column(const std::vector<double>& row, const std::string& name) {
 
 /// The largest value of load quantity `key` the model carries: the load at which the spots
 /// (nearly) touch. NaN if it cannot be found (e.g. the flat punch, whose radius is fixed).
-double largest_value(const pc::LocalizationSolver& solver, const std::string& key) {
+double largest_value(const pc::Case& input, const pc::LocalizationSolver& solver,
+                     const std::string& key) {
   const pc::Problem& problem = solver.problem();
   if (!problem.indenter.smooth()) return std::numeric_limits<double>::quiet_NaN();
   // Just inside the touching radius, as the solver's own search limit.
   const double a = std::min(solver.touching_radius() * (1.0 - 2e-4), problem.indenter.max_radius());
   try {
-    return column(pc::curve_row(problem, solver.solve({pc::LoadKind::contact_radius, a})), key);
+    return column(pc::curve_row(input, solver.solve({pc::LoadKind::contact_radius, a})), key);
   } catch (const std::exception&) {
     return std::numeric_limits<double>::quiet_NaN();
   }
@@ -334,7 +335,7 @@ int run_solve(const Arguments& args) {
   } catch (const pc::ModelLimitError& error) {
     std::fprintf(stderr, "pericontact: model limit: %s\n", error.what());
     const std::string key = input.resolved["load"]["given"].begin().key();
-    const double largest = largest_value(solver, key);
+    const double largest = largest_value(input, solver, key);
     if (std::isfinite(largest)) {
       std::fprintf(stderr, "  the largest load.%s the model carries is about %s.\n", key.c_str(),
                    show(largest, "n/a", 3).c_str());
@@ -595,18 +596,7 @@ std::pair<std::vector<double>, std::vector<double>> fft_point(const pc::Case& in
           : nan,
       static_cast<double>(result.field.report.iterations),
       relative_to(localization_radius, f.contact_radius)};
-  std::vector<double> row = pc::curve_row(input.problem, single);
-  if (input.surface) {
-    // A height map has no indenters: only the columns that do not count or scale by them.
-    const std::vector<std::string> names = pc::curve_columns();
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      static const std::vector<std::string> kept = {
-          "contact_radius", "nominal_pressure", "max_pressure", "contact_area_fraction",
-          "pbar_prime",     "p_max_prime",      "iterations"};
-      if (std::find(kept.begin(), kept.end(), names[k]) == kept.end()) row[k] = nan;
-    }
-  }
-  return {row, extra};
+  return {pc::curve_row(input, single), extra};
 }
 
 /// Up to `count` row indices spread evenly over `size` rows, first and last included.
@@ -683,7 +673,7 @@ int run_sweep(const Arguments& args) {
           const pc::SingleLevelSolution solution = solver.solve(loads[i], guess);
           guess = solution.contact_radius;
           local_radius = solution.contact_radius;
-          row = pc::curve_row(input.problem, solution);
+          row = pc::curve_row(input, solution);
         } catch (const pc::ModelLimitError&) {
           row.assign(pc::curve_columns().size(), std::numeric_limits<double>::quiet_NaN());
         }
@@ -695,7 +685,7 @@ int run_sweep(const Arguments& args) {
       const pc::SingleLevelSolution solution = solver.solve(loads[i], guess);
       guess = solution.contact_radius;
       isolated_name = solution.isolated.name;
-      rows.push_back(pc::curve_row(input.problem, solution));
+      rows.push_back(pc::curve_row(input, solution));
     } catch (const pc::ModelLimitError& error) {
       if (progress) std::fprintf(stderr, "\n");
       std::fprintf(stderr, "pericontact: model limit at sweep point %zu of %zu (%s = %s): %s\n",
@@ -705,7 +695,7 @@ int run_sweep(const Arguments& args) {
         std::fprintf(stderr, "  points 1-%zu solved (%s up to %s).\n", i, sweep.quantity.c_str(),
                      show(sweep.values[i - 1]).c_str());
       }
-      const double largest = largest_value(solver, sweep.quantity);
+      const double largest = largest_value(input, solver, sweep.quantity);
       if (std::isfinite(largest)) {
         std::fprintf(stderr,
                      "  the largest %s the model carries is about %s (near touching it depends "

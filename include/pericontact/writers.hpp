@@ -17,7 +17,8 @@ nlohmann::json summary_json(const Case& input, const SingleLevelSolution& soluti
 /// Column names of the sweep curve, in order.
 std::vector<std::string> curve_columns();
 /// One row of the sweep curve, in the order of curve_columns().
-std::vector<double> curve_row(const Problem& problem, const SingleLevelSolution& solution);
+/// For a height map the columns that need indenters (pitch, radius, load per indenter) are NaN.
+std::vector<double> curve_row(const Case& input, const SingleLevelSolution& solution);
 /// The sweep curve as CSV text: a header of curve_columns(), then one line per row (%.10g;
 /// NaN written "nan", e.g. the sphere-only columns for other shapes).
 std::string curve_csv(const std::vector<std::vector<double>>& rows);

@@ -256,28 +256,6 @@ Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
   const FftSolution& field = result.field;
   const FftReport& report = field.report;
   const PeriodicGrid& g = field.grid;
-  if (input.surface) {
-    for (const char* key : {"load_per_indenter", "touching_radius", "centre_pressure",
-                            "centre_pressure_spread", "mean_pressure"}) {
-      j[key] = nullptr;
-    }
-    j["isolated_reference_name"] = "none";
-    j["hertz"] = {{"name", "none"},
-                  {"contact_radius", nullptr},
-                  {"max_pressure", nullptr},
-                  {"mean_pressure", nullptr},
-                  {"approach", nullptr}};
-    for (auto& [key, value] : j["relative_difference"].items()) {
-      if (key != "convention") value = nullptr;
-    }
-    j["relative_difference"]["convention"] = "no isolated reference for a height map";
-    j["dimensionless"] = {
-        {"a_over_l", nullptr},
-        {"pbar_prime",
-         number(kPi * field.nominal_pressure / (2.0 * input.problem.material.contact_modulus))},
-        {"p_max_prime",
-         number(kPi * field.max_pressure / (2.0 * input.problem.material.contact_modulus))}};
-  }
   j["approach"] = number(field.approach);
   j["pixel_area_fraction"] = number(result.figures.pixel_area_fraction);
   j["cell"] = {{"lx", g.lx}, {"ly", g.ly}, {"indenters", result.indenters_per_cell}};

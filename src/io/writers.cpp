@@ -45,6 +45,10 @@ bool is_sphere(const Problem& problem) {
   return problem.indenter.kind() == ShapeKind::sphere && std::isfinite(problem.indenter.radius());
 }
 
+/// Whether the case is a lattice of indenters (a height map has no pitch, radius or load per
+/// indenter to scale by).
+bool has_indenters(const Case& input) { return !input.surface.has_value(); }
+
 /// The seed's dimensionless groups (section 4): a' = a/R, l' = l/R, P' = pi P/(2 E* R^2),
 /// pbar' = pi pbar/(2 E*), p' = pi p/(2 E*). R only exists for the sphere (NaN otherwise).
 struct Groups {
@@ -57,13 +61,15 @@ struct Groups {
   double p_max_prime = kNaN;
 };
 
-Groups groups(const Problem& problem, const SingleLevelSolution& solution) {
+Groups groups(const Case& input, const SingleLevelSolution& solution) {
+  const Problem& problem = input.problem;
   Groups g;
   const double modulus = problem.material.contact_modulus;
   const double pitch = problem.lattice.nearest_distance();
-  g.a_over_l = solution.contact_radius / pitch;
   g.pbar_prime = std::numbers::pi * solution.nominal_pressure / (2.0 * modulus);
   g.p_max_prime = std::numbers::pi * solution.max_pressure / (2.0 * modulus);
+  if (!has_indenters(input)) return g;
+  g.a_over_l = solution.contact_radius / pitch;
   if (is_sphere(problem)) {
     const double radius = problem.indenter.radius();
     g.a_over_R = solution.contact_radius / radius;
@@ -126,7 +132,7 @@ std::string random_suffix() {
 
 Json summary_json(const Case& input, const SingleLevelSolution& solution) {
   const Problem& problem = input.problem;
-  const Groups g = groups(problem, solution);
+  const Groups g = groups(input, solution);
   const Differences d = differences(solution);
   const IsolatedReference& iso = solution.isolated;
   const LocalizationReport& report = solution.report;
@@ -134,7 +140,7 @@ Json summary_json(const Case& input, const SingleLevelSolution& solution) {
   Json dimensionless = {{"a_over_l", number(g.a_over_l)},
                         {"pbar_prime", number(g.pbar_prime)},
                         {"p_max_prime", number(g.p_max_prime)}};
-  if (is_sphere(problem)) {
+  if (has_indenters(input) && is_sphere(problem)) {
     dimensionless["a_over_R"] = number(g.a_over_R);
     dimensionless["l_over_R"] = number(g.l_over_R);
     dimensionless["P_prime"] = number(g.P_prime);
@@ -155,7 +161,8 @@ Json summary_json(const Case& input, const SingleLevelSolution& solution) {
        {{"r", number(solution.max_pressure_radius)},
         {"theta", number(solution.max_pressure_angle)}}},
       {"contact_area_fraction", number(solution.contact_area_fraction)},
-      {"touching_radius", number(0.5 * problem.lattice.nearest_distance())},
+      {"touching_radius",
+       number(has_indenters(input) ? 0.5 * problem.lattice.nearest_distance() : kNaN)},
       {"isolated_reference_name", iso.name},
       {"hertz",
        {{"name", iso.name},
@@ -164,10 +171,11 @@ Json summary_json(const Case& input, const SingleLevelSolution& solution) {
         {"mean_pressure", number(iso.mean_pressure)},
         {"approach", number(iso.approach)}}},
       {"relative_difference",
-       {{"convention",
-         "(isolated - periodic) / periodic at the same load per indenter; > 0 means the "
-         "isolated indenter (" +
-             iso.name + ") gives the larger value"},
+       {{"convention", has_indenters(input)
+                           ? "(isolated - periodic) / periodic at the same load per indenter; > "
+                             "0 means the isolated indenter (" +
+                                 iso.name + ") gives the larger value"
+                           : std::string("no isolated reference for a height map")},
         {"contact_radius", number(d.contact_radius)},
         {"contact_area", number(d.contact_area)},
         {"max_pressure", number(d.max_pressure)},
@@ -211,8 +219,8 @@ std::vector<std::string> curve_columns() {
           "iterations"};
 }
 
-std::vector<double> curve_row(const Problem& problem, const SingleLevelSolution& solution) {
-  const Groups g = groups(problem, solution);
+std::vector<double> curve_row(const Case& input, const SingleLevelSolution& solution) {
+  const Groups g = groups(input, solution);
   const Differences d = differences(solution);
   return {solution.contact_radius,
           solution.load_per_indenter,
