@@ -577,10 +577,7 @@ std::pair<std::vector<double>, std::vector<double>> fft_point(const pc::Case& in
   const pc::PeriodicResult result = pc::solve_periodic(input, load);
   warn_unconverged(result, input);
   const pc::SingleLevelSolution single = pc::as_single_level(input, result);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto error = [&](double fine, double coarse) {
-    return result.coarse && fine != 0.0 ? std::abs(coarse - fine) / std::abs(fine) : nan;
-  };
+  const pc::DiscretisationError error = pc::discretisation_error(input, result);
   const pc::PeriodicFigures& f = result.figures;
   std::vector<double> extra = {
       f.contact_radius,
@@ -590,10 +587,8 @@ std::pair<std::vector<double>, std::vector<double>> fft_point(const pc::Case& in
       f.nominal_pressure,
       f.approach,
       static_cast<double>(f.spots),
-      result.coarse ? error(f.contact_radius, result.coarse->contact_radius) : nan,
-      result.coarse && std::isfinite(single.max_pressure)
-          ? error(f.max_pressure, result.coarse->max_pressure)
-          : nan,
+      error.contact_radius,
+      error.max_pressure,
       static_cast<double>(result.field.report.iterations),
       relative_to(localization_radius, f.contact_radius)};
   return {pc::curve_row(input, single), extra};

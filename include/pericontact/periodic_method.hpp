@@ -52,6 +52,16 @@ PeriodicGrid choose_grid(const Case& input, double radius_estimate);
 PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
                               const std::function<void(const std::string&)>& progress = {});
 
+/// Relative differences |coarse - fine| / |fine| of the half-resolution solve; NaN where there
+/// is none (no coarse grid, an unbounded peak pressure).
+struct DiscretisationError {
+  double contact_radius = std::numeric_limits<double>::quiet_NaN();
+  double contact_area_fraction = std::numeric_limits<double>::quiet_NaN();
+  double max_pressure = std::numeric_limits<double>::quiet_NaN();
+  double nominal_pressure = std::numeric_limits<double>::quiet_NaN();
+};
+DiscretisationError discretisation_error(const Case& input, const PeriodicResult& result);
+
 /// summary.json of an FFT solution: the keys of the localization summary (same meaning; the
 /// contact radius is the spots' mean equivalent radius), plus solver {method, iterations,
 /// residual, solve_seconds, grid, ...}, spots [...], discretisation_error {...}.

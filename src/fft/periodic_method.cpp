@@ -24,15 +24,25 @@ Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nul
 double best_radius(const Spot& spot) {
   return std::isfinite(spot.subpixel_radius) ? spot.subpixel_radius : spot.equivalent_radius;
 }
+/// The area of that disc: the sub-pixel area of a round spot, the pixel area of any other.
+double best_area(const Spot& spot) { return kPi * best_radius(spot) * best_radius(spot); }
+
+/// The cone's logarithmic peak and the flat punch's edge are unbounded: the grid's largest pixel
+/// pressure then only measures the pixel, and none is reported (as by the localization method).
+bool peak_bounded(const Case& input) {
+  return input.surface || input.problem.indenter.bounded_pressure();
+}
+
+/// Neighbouring spots have joined on the grid: fewer spots than indenters (and some contact).
+bool joined(int spots, int indenters) { return spots > 0 && spots < indenters; }
 
 PeriodicFigures figures_of(const FftSolution& field, const std::vector<Spot>& spots) {
   PeriodicFigures f;
   const double cell = field.grid.lx * field.grid.ly;
   double radius_sum = 0.0, area = 0.0;
   for (const Spot& spot : spots) {
-    const double r = best_radius(spot);
-    radius_sum += r;
-    area += std::isfinite(spot.subpixel_radius) ? kPi * r * r : spot.area;
+    radius_sum += best_radius(spot);
+    area += best_area(spot);
   }
   f.spots = static_cast<int>(spots.size());
   f.contact_radius = spots.empty() ? 0.0 : radius_sum / static_cast<double>(spots.size());
@@ -204,9 +214,7 @@ SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& res
   s.contact_radius = f.contact_radius;
   s.nominal_pressure = f.nominal_pressure;
   s.load_per_indenter = result.load_per_indenter;
-  // The cone's logarithmic peak and the flat punch's edge are unbounded: the grid's largest
-  // pixel pressure only measures the pixel (as the localization method, report none).
-  s.max_pressure = input.surface || problem.indenter.bounded_pressure() ? f.max_pressure : kNaN;
+  s.max_pressure = peak_bounded(input) ? f.max_pressure : kNaN;
   s.contact_area_fraction = f.contact_area_fraction;
   s.centre_pressure = kNaN;
   s.centre_pressure_spread = kNaN;
@@ -245,9 +253,24 @@ SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& res
     }
   }
   s.isolated = isolated_reference(problem, s.load_per_indenter);
-  s.report.iterations = result.field.report.iterations;
-  s.report.seconds = result.field.report.seconds;
   return s;
+}
+
+DiscretisationError discretisation_error(const Case& input, const PeriodicResult& result) {
+  DiscretisationError e;
+  if (!result.coarse) return e;
+  const PeriodicFigures& c = *result.coarse;
+  const PeriodicFigures& f = result.figures;
+  const auto relative = [](double fine, double coarse) {
+    return std::isfinite(fine) && std::isfinite(coarse) && fine != 0.0
+               ? std::abs(coarse - fine) / std::abs(fine)
+               : kNaN;
+  };
+  e.contact_radius = relative(f.contact_radius, c.contact_radius);
+  e.contact_area_fraction = relative(f.contact_area_fraction, c.contact_area_fraction);
+  if (peak_bounded(input)) e.max_pressure = relative(f.max_pressure, c.max_pressure);
+  e.nominal_pressure = relative(f.nominal_pressure, c.nominal_pressure);
+  return e;
 }
 
 Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
@@ -276,10 +299,9 @@ Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
       {"threads", report.threads}};
   Json spots = Json::array();
   for (const Spot& spot : result.spots) {
-    const double r = best_radius(spot);
     spots.push_back(
-        {{"area", std::isfinite(spot.subpixel_radius) ? kPi * r * r : spot.area},
-         {"equivalent_radius", r},
+        {{"area", best_area(spot)},
+         {"equivalent_radius", best_radius(spot)},
          {"pixel_area", spot.area},
          {"pixel_radius", spot.equivalent_radius},
          {"subpixel_radius", number(spot.subpixel_radius)},
@@ -294,31 +316,22 @@ Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
   j["spots"] = spots;
   j["spots_per_cell"] = result.spots.size();
   if (!input.surface) {
-    j["spots_joined"] =
-        !result.spots.empty() && static_cast<int>(result.spots.size()) < result.indenters_per_cell;
+    j["spots_joined"] = joined(static_cast<int>(result.spots.size()), result.indenters_per_cell);
   }
   Json error = {{"method",
                  "relative difference from the same solve on a grid of half the resolution; "
                  "for pixel-counted areas (first order) the fine grid's error is about this "
                  "large, for sub-pixel radii and the peak pressure it is an upper bound"}};
   if (result.coarse) {
-    const PeriodicFigures& c = *result.coarse;
-    const PeriodicFigures& f = result.figures;
-    const auto rel = [](double fine, double coarse) {
-      return std::isfinite(fine) && std::isfinite(coarse) && fine != 0.0
-                 ? Json(std::abs(coarse - fine) / std::abs(fine))
-                 : Json(nullptr);
-    };
+    const DiscretisationError e = discretisation_error(input, result);
     error["coarse_grid"] = {result.coarse_grid.nx, result.coarse_grid.ny};
-    error["contact_radius"] = rel(f.contact_radius, c.contact_radius);
-    error["contact_area_fraction"] = rel(f.contact_area_fraction, c.contact_area_fraction);
-    error["max_pressure"] = std::isfinite(single.max_pressure)
-                                ? rel(f.max_pressure, c.max_pressure)
-                                : Json(nullptr);  // unbounded: the pixel value is no estimate
-    error["nominal_pressure"] = rel(f.nominal_pressure, c.nominal_pressure);
-    error["coarse_spots_per_cell"] = c.spots;
+    error["contact_radius"] = number(e.contact_radius);
+    error["contact_area_fraction"] = number(e.contact_area_fraction);
+    error["max_pressure"] = number(e.max_pressure);
+    error["nominal_pressure"] = number(e.nominal_pressure);
+    error["coarse_spots_per_cell"] = result.coarse->spots;
     if (!input.surface) {
-      error["coarse_spots_joined"] = c.spots > 0 && c.spots < result.indenters_per_cell;
+      error["coarse_spots_joined"] = joined(result.coarse->spots, result.indenters_per_cell);
     }
   } else {
     for (const char* key : {"coarse_grid", "contact_radius", "contact_area_fraction",
