@@ -59,9 +59,10 @@ class PeriodicStress {
 
  private:
   struct Mode {
-    double k, c, s;                  ///< |q| and the direction cosines of q
-    double qx, qy;                   ///< the wave vector
-    std::complex<double> amplitude;  ///< P(q) / N, times 2 where the conjugate mode is implied
+    double k, qx, qy;                  ///< |q| and the wave vector
+    std::size_t at;                    ///< index of the mode's coefficient in the half spectrum
+    std::complex<double> coefficient;  ///< its share of P(q) / N (a split Nyquist mode: part)
+    double weight;  ///< 2 where the conjugate mode -q is implied (not in the half spectrum), else 1
   };
   PeriodicGrid grid_;
   double poisson_;

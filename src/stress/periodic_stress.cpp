@@ -99,8 +99,8 @@ PeriodicStress::PeriodicStress(const PeriodicGrid& grid, const std::vector<doubl
       const double k = std::hypot(qx, qy);
       // the conjugate mode -q is implied for 0 < j < ny/2 (a real field's half spectrum)
       const double weight = (j == 0 || (ny % 2 == 0 && j == ny / 2)) ? 1.0 : 2.0;
-      const std::complex<double> a =
-          spectrum[static_cast<std::size_t>(i) * nyh + j] * (weight / static_cast<double>(n));
+      const std::size_t at = static_cast<std::size_t>(i) * nyh + j;
+      const std::complex<double> a = spectrum[at] / static_cast<double>(n);
       if (std::abs(a) == 0.0) continue;
       // A Nyquist row or column stands for the waves +q and -q alike: half each, so that the
       // field keeps the symmetries of the pressure between the samples too.
@@ -111,7 +111,7 @@ PeriodicStress::PeriodicStress(const PeriodicGrid& grid, const std::vector<doubl
         if (sx < 0 && !split_x) continue;
         for (const double sy : {1.0, -1.0}) {
           if (sy < 0 && !split_y) continue;
-          modes_.push_back({k, sx * qx / k, sy * qy / k, sx * qx, sy * qy, share * a});
+          modes_.push_back({k, sx * qx, sy * qy, at, share * a, weight});
         }
       }
     }
@@ -141,7 +141,9 @@ std::vector<StressTensor> PeriodicStress::profile(double x, double y,
   // The grid's first sample is at (dx/2, dy/2): phases are taken from there.
   const double x0 = x - 0.5 * grid_.dx(), y0 = y - 0.5 * grid_.dy();
   for (const Mode& m : modes_) {
-    const std::complex<double> a = m.amplitude * std::polar(1.0, m.qx * x0 + m.qy * y0);
+    const std::complex<double> a =
+        m.weight * m.coefficient * std::polar(1.0, m.qx * x0 + m.qy * y0);
+    const double c = m.qx / m.k, s = m.qy / m.k;
     const double re = a.real(), im = a.imag();
     const double ratio = uniform ? std::exp(-m.k * (depths[1] - depths[0])) : 0.0;
     double e = uniform ? std::exp(-m.k * depths[0]) : 0.0;
@@ -151,15 +153,15 @@ std::vector<StressTensor> PeriodicStress::profile(double x, double y,
         if (ascending) break;
         continue;
       }
-      const ModeStress s = mode_stress(kz, uniform ? e : std::exp(-kz), m.c, m.s, nu);
+      const ModeStress f = mode_stress(kz, uniform ? e : std::exp(-kz), c, s, nu);
       StressTensor& t = out[d];
-      t.sxx += re * s.sxx;
-      t.syy += re * s.syy;
-      t.szz += re * s.szz;
-      t.sxy += re * s.sxy;
+      t.sxx += re * f.sxx;
+      t.syy += re * f.syy;
+      t.szz += re * f.szz;
+      t.sxy += re * f.sxy;
       // Re(i a) = -Im(a)
-      t.sxz -= im * s.shear * m.c;
-      t.syz -= im * s.shear * m.s;
+      t.sxz -= im * f.shear * c;
+      t.syz -= im * f.shear * s;
     }
   }
   return out;
@@ -176,20 +178,16 @@ std::array<std::vector<double>, 6> PeriodicStress::plane(double z) const {
   for (const Mode& m : modes_) {
     const double kz = m.k * z;
     if (kz > kCutoff) break;  // sorted by |q|
-    const ModeStress s = mode_stress(kz, std::exp(-kz), m.c, m.s, poisson_);
-    // back from the weighted amplitude to the half-spectrum coefficient of the c2r transform
-    const int fi = static_cast<int>(std::lround(m.qx * grid_.lx / (2.0 * kPi)));
-    const int i = fi < 0 ? fi + nx : fi;
-    const int j = std::abs(static_cast<int>(std::lround(m.qy * grid_.ly / (2.0 * kPi))));
-    const double weight = (j == 0 || (ny % 2 == 0 && j == ny / 2)) ? 1.0 : 2.0;
-    const std::complex<double> a = m.amplitude / weight;
-    const std::size_t at = static_cast<std::size_t>(i) * nyh + j;
-    spectra[0][at] += a * s.sxx;
-    spectra[1][at] += a * s.syy;
-    spectra[2][at] += a * s.szz;
-    spectra[3][at] += a * s.sxy;
-    spectra[4][at] += i_unit * a * (s.shear * m.c);
-    spectra[5][at] += i_unit * a * (s.shear * m.s);
+    const double c = m.qx / m.k, s = m.qy / m.k;
+    const ModeStress f = mode_stress(kz, std::exp(-kz), c, s, poisson_);
+    const std::complex<double> a = m.coefficient;
+    const std::size_t at = m.at;
+    spectra[0][at] += a * f.sxx;
+    spectra[1][at] += a * f.syy;
+    spectra[2][at] += a * f.szz;
+    spectra[3][at] += a * f.sxy;
+    spectra[4][at] += i_unit * a * (f.shear * c);
+    spectra[5][at] += i_unit * a * (f.shear * s);
   }
   std::array<std::vector<double>, 6> out;
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
