@@ -51,13 +51,16 @@ RectangularCell rectangular_cell(const Lattice& lattice);
 HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin = {0.0, 0.0});
 
 /// Reads a periodic height map from a .npy file (2-D, float64 / float32 / integer, C or Fortran
-/// order) or a CSV file (one row per x index, values separated by commas, semicolons or whitespace; lines
-/// starting with # skipped). Shape (nx, ny): the first index runs along x. The values are
+/// order) or a CSV file (one row per x index, values separated by commas, semicolons or whitespace;
+/// lines starting with # skipped). Shape (nx, ny): the first index runs along x. The values are
 /// topography as a profilometer gives it (peaks high, pointing at the half-space); the stored
 /// height is max - value, the gap at first touch.
 /// Throws InputError naming `key` for unreadable or malformed files.
 HeightMap read_height_map(const std::string& path, double lx, double ly,
                           const std::string& key = "surface.file");
+
+/// x modulo the period, in [0, period).
+double periodic_coordinate(double x, double period);
 
 /// Bilinear interpolation of a grid field (values at the pixel centres, periodic) at (x, y).
 double interpolate_periodic(const PeriodicGrid& grid, const std::vector<double>& field, double x,

@@ -197,6 +197,11 @@ void read_csv(const std::string& path, const std::string& key, int& nx, int& ny,
 
 }  // namespace
 
+double periodic_coordinate(double x, double period) {
+  const double r = std::fmod(x, period);
+  return r < 0.0 ? r + period : r;
+}
+
 double interpolate_periodic(const PeriodicGrid& g, const std::vector<double>& f, double x,
                             double y) {
   const double u = x / g.dx() - 0.5, v = y / g.dy() - 0.5;
@@ -264,20 +269,17 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
   map.grid = {cell.lx, cell.ly, nx, ny};
   const double cap = unreachable_height(map.grid);
   const Indenter& indenter = problem.indenter;
-  // The farthest a pixel can be from its nearest indenter: the profile must be known that far.
+  // The shifted centres in the cell and their images in the eight cells around it.
   std::vector<Vec2> centres;
   for (const Vec2& c : cell.centres) {
+    const double x = periodic_coordinate(c[0] + origin[0], cell.lx);
+    const double y = periodic_coordinate(c[1] + origin[1], cell.ly);
     for (int sx = -1; sx <= 1; ++sx) {
-      for (int sy = -1; sy <= 1; ++sy) {
-        const double x = std::fmod(c[0] + origin[0], cell.lx);
-        const double y = std::fmod(c[1] + origin[1], cell.ly);
-        centres.push_back(
-            {(x < 0 ? x + cell.lx : x) + sx * cell.lx, (y < 0 ? y + cell.ly : y) + sy * cell.ly});
-      }
+      for (int sy = -1; sy <= 1; ++sy) centres.push_back({x + sx * cell.lx, y + sy * cell.ly});
     }
   }
   map.height.resize(map.grid.size());
-  double farthest = 0.0;
+  double farthest = 0.0;  // from a pixel to its nearest indenter: a table must reach that far
   for (int i = 0; i < nx; ++i) {
     for (int j = 0; j < ny; ++j) {
       const double x = map.grid.x(i), y = map.grid.y(j);

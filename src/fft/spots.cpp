@@ -23,6 +23,17 @@ double edge_offset(double ratio, double spacing) {
   return 0.5 * (lo + hi);
 }
 
+/// Brings a neighbour's index back into [0, size), counting the cells crossed in `offset`.
+void wrap(int& index, int size, int& offset) {
+  if (index < 0) {
+    index += size;
+    --offset;
+  } else if (index >= size) {
+    index -= size;
+    ++offset;
+  }
+}
+
 }  // namespace
 
 std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus, bool subpixel) {
@@ -70,22 +81,8 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
         for (int d = 0; d < 4; ++d) {
           int ni = i + di[d], nj = j + dj[d];
           int wx = shift_x[k], wy = shift_y[k];
-          if (ni < 0) {
-            ni += nx;
-            --wx;
-          }
-          if (ni >= nx) {
-            ni -= nx;
-            ++wx;
-          }
-          if (nj < 0) {
-            nj += ny;
-            --wy;
-          }
-          if (nj >= ny) {
-            nj -= ny;
-            ++wy;
-          }
+          wrap(ni, nx, wx);
+          wrap(nj, ny, wy);
           const std::size_t q = index(ni, nj);
           if (p[q] <= 0.0) continue;
           if (label[q] < 0) {
@@ -103,8 +100,7 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
       spot.equivalent_radius = std::sqrt(spot.area / std::numbers::pi);
       spot.load *= dx * dy;
       const double cx = sx / spot.pixels, cy = sy / spot.pixels;
-      spot.centroid = {std::fmod(cx + 4.0 * grid.lx, grid.lx),
-                       std::fmod(cy + 4.0 * grid.ly, grid.ly)};
+      spot.centroid = {periodic_coordinate(cx, grid.lx), periodic_coordinate(cy, grid.ly)};
       spot.subpixel_radius = kNaN;
       if (spot.wraps) {
         spot.roundness = 0.0;
