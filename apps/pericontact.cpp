@@ -224,20 +224,11 @@ void print_fft_solution(const pc::Case& input, const nlohmann::json& summary) {
   const auto value = [&](const char* key) { return show(number(summary[key])); };
   const auto& solver = summary["solver"];
   const auto& error = summary["discretisation_error"];
-  std::printf("pericontact %s: %s\n", pc::version, input.source.c_str());
-  if (input.surface) {
-    std::printf("  surface   height map %s, cell %s x %s\n", input.surface->path.c_str(),
-                show(input.surface->lx).c_str(), show(input.surface->ly).c_str());
-    std::printf("  material  E* = %s\n", show(input.problem.material.contact_modulus).c_str());
-  } else {
-    const pc::Problem& problem = input.problem;
-    std::printf("  indenter  %s\n", problem.indenter.describe().c_str());
-    std::printf("  lattice   %s, l = %s; periodic cell %s x %s with %d indenters\n",
-                problem.lattice.kind().c_str(), show(problem.lattice.nearest_distance()).c_str(),
-                show(number(summary["cell"]["lx"])).c_str(),
-                show(number(summary["cell"]["ly"])).c_str(),
-                summary["cell"]["indenters"].get<int>());
-    std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
+  print_problem(input);
+  if (!input.surface) {
+    std::printf(
+        "  cell      %s x %s with %d indenters\n", show(number(summary["cell"]["lx"])).c_str(),
+        show(number(summary["cell"]["ly"])).c_str(), summary["cell"]["indenters"].get<int>());
   }
   const auto err = [&](const char* key) {
     return error.contains(key) && error[key].is_number()
