@@ -82,7 +82,8 @@ TEST_F(CliTest, FftSummaryHasTheLocalizationKeysAndTheSolverReport) {
       EXPECT_TRUE(spot.contains(key)) << key;
     }
     radius_sum += spot["equivalent_radius"].get<double>();
-    // each spot carries the load of one indenter
+    // each spot carries the load of one indenter (measured: 6e-9, the solver's tolerance on an
+    // odd ny, where the two spots' pixels differ; 1e-6 leaves margin)
     EXPECT_NEAR(spot["load"].get<double>(), summary["load_per_indenter"].get<double>(),
                 1e-6 * summary["load_per_indenter"].get<double>());
   }
@@ -109,6 +110,7 @@ TEST_F(CliTest, FieldFilesHoldThePrescribedLoadInNumpyAndVtk) {
   ASSERT_EQ(std::sscanf(npy.c_str(), "%d %d %lf", &rows, &cols, &sum), 3) << npy;
   EXPECT_EQ(rows, nx);
   EXPECT_EQ(cols, ny);
+  // (the solver holds the load to 1e-13; measured 2e-15 after the round trip through .npy)
   EXPECT_NEAR(sum * (lx / nx) * (ly / ny), load, 1e-9 * load);
   // The same field through VTK's XML reader, on the grid of the summary.
   const std::string vtk = python(
@@ -129,8 +131,8 @@ TEST_F(CliTest, FieldFilesHoldThePrescribedLoadInNumpyAndVtk) {
   EXPECT_EQ(dims[0], nx);
   EXPECT_EQ(dims[1], ny);
   EXPECT_EQ(dims[2], 1);
-  EXPECT_NEAR(vtk_sum, sum, 1e-12 * sum);
-  EXPECT_EQ(complementarity, 0.0);  // p g = 0 pixel by pixel
+  EXPECT_NEAR(vtk_sum, sum, 1e-12 * sum);  // the same doubles, summed in another order
+  EXPECT_EQ(complementarity, 0.0);         // p g = 0 pixel by pixel
   EXPECT_GE(gap_min, 0.0);
 }
 
@@ -179,6 +181,8 @@ TEST_F(CliTest, SweepWithBothMethodsAddsExactColumnsAndGoesBeyondTouching) {
   const double a_fft = std::stod(rows[0][column("fft_contact_radius")]);
   EXPECT_NEAR(a_loc, a_fft, 0.005 * a_fft);
   EXPECT_EQ(rows[1][column("contact_radius")], "nan");
+  // The exact columns carry a dense contact (measured 0.987 at P' = 0.006; touching circles
+  // would cover 0.907): 0.85 only checks they are the dense solution, not a placeholder.
   EXPECT_GT(std::stod(rows[1][column("fft_contact_area_fraction")]), 0.85);
 }
 
@@ -213,6 +217,9 @@ TEST_F(CliTest, HeightMapFromCsvAboveFullContactGivesTheBisinusoidPressure) {
   // full contact: p = pbar + p* cos cos, the largest value pbar + p* (up to the sampling of the
   // peak, which the pixel centres miss by cos^2(pi/32))
   const double peak = pbar + p_star * std::pow(std::cos(std::numbers::pi / n), 2);
+  // measured 2e-12 (complete contact is linear, the spectral kernel exact for one mode); the
+  // tolerance only has to catch a wrong surface reading or sign, the exactness itself is
+  // asserted to 1e-9 in test_fft_solver's Bisinusoid
   EXPECT_NEAR(summary["max_pressure"].get<double>(), peak, 1e-5 * peak);
   EXPECT_TRUE(summary["load_per_indenter"].is_null());
   EXPECT_EQ(summary["hertz"]["name"], "none");
@@ -258,9 +265,11 @@ TEST_F(CliTest, FlatPunchConeAndDegenerateSurfacesSolveAndSayWhatIsUnbounded) {
   ASSERT_EQ(run("solve flat.toml -o flat -q").exit_code, 0);
   const Json flat = read_json(folder() / "flat" / "summary.json");
   EXPECT_TRUE(flat["solver"]["converged"].get<bool>());
+  // measured 34 iterations; a residual scaled by the face's zero height range once took 1244
   EXPECT_LT(flat["solver"]["iterations"].get<int>(), 200);
   const double dx = flat["solver"]["pixel_size"][0];
-  EXPECT_NEAR(flat["contact_radius"].get<double>(), 0.1, dx);  // the punch, to a pixel
+  // the punch, to a pixel: the pixel count of a disc (measured 0.055 dx)
+  EXPECT_NEAR(flat["contact_radius"].get<double>(), 0.1, dx);
   EXPECT_TRUE(flat["max_pressure"].is_null());
   EXPECT_TRUE(flat["spots"][0]["subpixel_radius"].is_null());  // no sqrt edge to fit
   // Cone: logarithmic peak at the tip, reported unbounded like the localization method does.
@@ -317,6 +326,8 @@ TEST_F(CliTest, ApproachControlFindsContactTheCoarseGridMissesAndRefusesTheImpos
   const Json with = read_json(folder() / "with" / "summary.json");
   const Json without = read_json(folder() / "without" / "summary.json");
   ASSERT_GT(without["nominal_pressure"].get<double>(), 0.0);
+  // Both converge to the same solution (measured: equal to the last digit); 1e-6 is far above
+  // what the tolerance 1e-8 on the residual allows and far below a missed contact (100 %).
   EXPECT_NEAR(with["nominal_pressure"].get<double>(), without["nominal_pressure"].get<double>(),
               1e-6 * without["nominal_pressure"].get<double>());
   EXPECT_EQ(with["spots"].size(), 1u);

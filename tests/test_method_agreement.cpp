@@ -44,6 +44,7 @@ TEST_P(MethodsAgree, ContactRadiusWithinHalfAPercent) {
   // Measured: |difference| <= 0.1 % at 32 pixels per radius (0.05 % discretisation error).
   EXPECT_NEAR(local.contact_radius, a, 0.005 * a) << c.lattice << " a/l = " << c.a_over_l;
   // The load per indenter is the one prescribed, on both sides.
+  // (both hold the load far tighter: 1e-10 localization, 1e-13 FFT)
   EXPECT_NEAR(exact.load_per_indenter, local.load_per_indenter, 1e-9 * local.load_per_indenter);
 }
 
@@ -62,8 +63,10 @@ TEST(BeyondTouching, DenseHexagonalArrayCoversMoreThanTouchingCircles) {
   ASSERT_TRUE(exact.field.report.converged);
   const double touching = std::numbers::pi / (2.0 * std::sqrt(3.0));
   EXPECT_GT(exact.figures.contact_area_fraction, touching);
+  // measured 0.9206 here, 0.9203 on 160 x 280: 0.01 is the spread between grids (0.4-0.7 %)
+  // with margin
   EXPECT_NEAR(exact.figures.contact_area_fraction, 0.92, 0.01);
-  // Not round any more: a hexagon has roundness 0.909, a disc 1.
+  // Not round any more: a hexagon has roundness 0.909, a disc about 1 (measured 0.948).
   for (const Spot& spot : exact.spots) EXPECT_LT(spot.roundness, 0.97);
 }
 

@@ -42,7 +42,9 @@ TEST(PeriodicStress, HertzOnTheAxisWithTheImagesOfThePeriodicCell) {
   const HertzGrid h = hertz_grid(512, 1.0 / 16.0);  // 32 pixels per contact radius
   const PeriodicStress stress(h.grid, h.pressure, nu);
   const double pbar = stress.nominal_pressure();
-  EXPECT_NEAR(pbar, 2.0 * kPi * h.a * h.a / 3.0, 2e-3 * pbar);  // P / L^2 for p0 = 1
+  // P / L^2 for p0 = 1; the pixelised disc's load differs from Hertz's by a fraction of the edge
+  // pixels (32 per radius: about 1e-3)
+  EXPECT_NEAR(pbar, 2.0 * kPi * h.a * h.a / 3.0, 2e-3 * pbar);
   // The images: a uniform p-bar over the plane (seed convention) minus a uniform p-bar over a
   // disc of the cell's area, A = 1/sqrt(pi), on its axis (good to O(p-bar (a/L)^2)).
   const double area_radius = 1.0 / std::sqrt(kPi);
@@ -75,7 +77,8 @@ TEST(PeriodicStress, HertzOnTheAxisWithTheImagesOfThePeriodicCell) {
   EXPECT_LT(worst_r, 1.5e-3);
   EXPECT_LT(worst_tau, 1.5e-3);
   EXPECT_LT(worst_shear, 1e-12);  // the axis of a symmetric load
-  // Johnson: tau_max = 0.31 p0 at z = 0.48 a for nu = 0.3
+  // Johnson: tau_max = 0.31 p0 at z = 0.48 a for nu = 0.3, given to two digits (hence 0.005);
+  // the depth also carries the profile's step, 3a/149 = 0.02a
   EXPECT_NEAR(tau_peak, 0.31, 0.005);
   EXPECT_NEAR(z_peak / h.a, 0.48, 0.03);
 }
@@ -119,7 +122,8 @@ TEST(PeriodicStress, SurfaceTractionsMeanStressAndFarField) {
       EXPECT_NEAR(mxx / n, s0, 1e-12);
       EXPECT_NEAR(myy / n, s0, 1e-12);
     }
-    // Far below (several cell sizes) only the mean is left.
+    // Far below (several cell sizes) only the mean is left: the slowest mode has decayed by
+    // exp(-2 pi 5 / 1.3) = 3e-11.
     const auto deep = stress.profile(0.3, 0.2, {5.0});
     EXPECT_NEAR(deep[0].szz, -pbar, 1e-9);
     EXPECT_NEAR(deep[0].sxx, s0, 1e-9);
