@@ -43,7 +43,7 @@ TEST(PeriodicStress, HertzOnTheAxisWithTheImagesOfThePeriodicCell) {
   const PeriodicStress stress(h.grid, h.pressure, nu);
   const double pbar = stress.nominal_pressure();
   // P / L^2 for p0 = 1; the pixelised disc's load differs from Hertz's by a fraction of the edge
-  // pixels (32 per radius: about 1e-3)
+  // pixels (measured 2e-4 at 32 pixels per radius)
   EXPECT_NEAR(pbar, 2.0 * kPi * h.a * h.a / 3.0, 2e-3 * pbar);
   // The images: a uniform p-bar over the plane (seed convention) minus a uniform p-bar over a
   // disc of the cell's area, A = 1/sqrt(pi), on its axis (good to O(p-bar (a/L)^2)).
