@@ -16,3 +16,7 @@ target_link_libraries(fft_convergence PRIVATE pericontact::pericontact)
 
 add_executable(bench_stress bench_stress.cpp)
 target_link_libraries(bench_stress PRIVATE pericontact::pericontact benchmark::benchmark)
+
+# Prints the comparison of the two methods (docs/validation.md).
+add_executable(method_agreement method_agreement.cpp)
+target_link_libraries(method_agreement PRIVATE pericontact::pericontact)

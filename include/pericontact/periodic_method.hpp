@@ -37,14 +37,13 @@ struct PeriodicResult {
   /// The same figures on a grid of half the resolution (solver.error_estimate), if solved.
   std::optional<PeriodicFigures> coarse;
   PeriodicGrid coarse_grid;
-  /// The localization solution used to choose the grid, if it exists for this load.
-  std::optional<SingleLevelSolution> estimate;
   double total_seconds = 0.0;
 };
 
 /// Chooses the grid for a lattice case: points_per_radius pixels per estimated contact radius
 /// (from the localization method, or the touching radius where it does not apply), sizes with
 /// prime factors 2, 3, 5, 7 only, pixels as square as the cell allows.
+/// A grid given in the case (solver.grid) is returned as it is.
 PeriodicGrid choose_grid(const Case& input, double radius_estimate);
 
 /// Solves the case by the FFT method at `load` (nominal_pressure, load_per_indenter or

@@ -90,8 +90,7 @@ std::vector<double> resample(const FftSolution& from, const PeriodicGrid& to) {
 
 /// The radius the grid is built for: the localization method's, else (beyond touching, or a
 /// load it does not take) a fraction of the pitch.
-double radius_estimate(const Case& input, const LoadSpec& load,
-                       std::optional<SingleLevelSolution>& estimate) {
+double radius_estimate(const Case& input, const LoadSpec& load) {
   const Problem& problem = input.problem;
   const double half_pitch = 0.5 * problem.lattice.nearest_distance();
   if (!problem.indenter.smooth()) return problem.indenter.radius();
@@ -107,9 +106,7 @@ double radius_estimate(const Case& input, const LoadSpec& load,
     return std::max(0.7 * lo, 0.02 * half_pitch);
   }
   try {
-    LocalizationSolver solver(problem, input.localization);
-    estimate = solver.solve(load);
-    return estimate->contact_radius;
+    return LocalizationSolver(problem, input.localization).solve(load).contact_radius;
   } catch (const ModelLimitError&) {
     return half_pitch;
   }
@@ -150,7 +147,8 @@ PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
   if (lattice) {
     const RectangularCell cell = rectangular_cell(problem.lattice);
     result.indenters_per_cell = static_cast<int>(cell.centres.size());
-    const double radius = radius_estimate(input, load, result.estimate);
+    // (a grid given in the case needs no estimate: near touching that saves a 0.3 s solve)
+    const double radius = input.fft.nx > 0 ? 0.0 : radius_estimate(input, load);
     const PeriodicGrid grid = choose_grid(input, radius);
     result.surface = lattice_surface(problem, grid.nx, grid.ny);
   } else {
