@@ -49,6 +49,10 @@ class Lattice {
   std::vector<LatticeSymmetry> point_group() const;
   /// Order of the largest rotation subgroup (2, 4 or 6).
   int rotation_order() const;
+  /// The centre of the unloaded zone between the points: a point of the plane farthest from
+  /// every lattice point (a vertex of the Voronoi cell of the origin; of several, the one of
+  /// smallest polar angle). Hexagonal: (l/2, l/(2 sqrt 3)); square: (l/2, l/2).
+  Vec2 deepest_hole() const;
 
  private:
   Lattice(Vec2 first, Vec2 second, std::string kind);

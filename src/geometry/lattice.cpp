@@ -155,3 +155,42 @@ int Lattice::rotation_order() const {
 }
 
 }  // namespace pericontact
+
+namespace pericontact {
+
+Vec2 Lattice::deepest_hole() const {
+  // Voronoi vertices of the origin are circumcentres of (0, p, q) for lattice points p, q whose
+  // circumcircle holds no lattice point inside; the first three shells hold all candidates.
+  std::vector<Vec2> points;
+  for (const auto& shell : shells(3))
+    for (const auto& point : shell.points) points.push_back(point);
+  const double scale = nearest_distance();
+  Vec2 best{0.0, 0.0};
+  double best_radius = -1.0, best_angle = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t j = i + 1; j < points.size(); ++j) {
+      const Vec2& p = points[i];
+      const Vec2& q = points[j];
+      const double det = 2.0 * (p[0] * q[1] - p[1] * q[0]);
+      if (std::abs(det) < 1e-9 * scale * scale) continue;
+      const double p2 = p[0] * p[0] + p[1] * p[1], q2 = q[0] * q[0] + q[1] * q[1];
+      const Vec2 c{(p2 * q[1] - q2 * p[1]) / det, (q2 * p[0] - p2 * q[0]) / det};
+      const double radius = std::hypot(c[0], c[1]);
+      bool empty = true;
+      for (const auto& other : points)
+        if (std::hypot(other[0] - c[0], other[1] - c[1]) < radius * (1.0 - 1e-9)) {
+          empty = false;
+          break;
+        }
+      if (!empty) continue;
+      double angle = std::atan2(c[1], c[0]);
+      if (angle < -1e-12) angle += 2.0 * std::numbers::pi;
+      if (radius > best_radius * (1.0 + 1e-9) ||
+          (radius > best_radius * (1.0 - 1e-9) && angle < best_angle - 1e-9)) {
+        best = c, best_radius = radius, best_angle = angle;
+      }
+    }
+  return best;
+}
+
+}  // namespace pericontact

@@ -14,6 +14,7 @@
 // unknown per orbit.
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -36,6 +37,7 @@ struct SpotPressure::State {
   double modulus = 1.0;
   Indenter indenter = Indenter::sphere(1.0);
   std::size_t neighbour_count = 0;  // m, spots treated exactly
+  int rotation_order = 1;           // of the lattice's point group (the solution's symmetry)
   double outer_radius = 0.0;        // A_n
   double density = 0.0;             // N
   double load = 0.0;                // P
@@ -93,6 +95,15 @@ struct SpotPressure::State {
     }
   }
 
+  // The direction-independent terms of the interpolant: the isolated (or flat-punch) pressure
+  // and the nominal pressure's share.
+  double radial_part(double radius) const {
+    const double pbar = density * load;
+    if (smooth)
+      return modulus * indenter.isolated_pressure(radius, a) + pbar * nominal_shape(radius);
+    return flat_coefficient / std::sqrt(a * a - radius * radius) + pbar * nominal_shape(radius);
+  }
+
   // Nyström interpolant: the discretised equation evaluated at any point of the spot.
   double evaluate(double radius, double angle) const {
     if (radius >= a) return 0.0;
@@ -100,15 +111,126 @@ struct SpotPressure::State {
     kernel_row(radius, angle, k, scratch);
     double value = 0.0;
     for (std::size_t l = 0; l < r.size(); ++l) value += w[l] * k[l] * p[l];
-    const double pbar = density * load;
-    if (smooth)
-      return value + modulus * indenter.isolated_pressure(radius, a) + pbar * nominal_shape(radius);
-    return value + flat_coefficient / std::sqrt(a * a - radius * radius) +
-           pbar * nominal_shape(radius);
+    return value + radial_part(radius);
+  }
+
+  // The neighbours' share of the interpolant divided by its edge factor E(r) (sqrt(a^2 - r^2),
+  // or its inverse for the flat punch): smooth in (r, theta) and defined a little beyond r = a.
+  // With x = r e, x_a = a e: d^2 - d_a^2 = (r - a)(r + a - 2 e.y), which removes the edge factor
+  // of the smooth kernel in closed form.
+  double interaction_factor(double radius, double angle) const {
+    const double c = std::cos(angle), s = std::sin(angle);
+    const double x = radius * c, y = radius * s;
+    const double xa = a * c, ya = a * s;
+    const std::size_t m = neighbour_count;
+    double total = 0.0;
+    for (std::size_t l = 0; l < r.size(); ++l) {
+      double sum = 0.0;
+      for (std::size_t j = 0; j < m; ++j) {
+        const std::size_t q = l * m + j;
+        const double dx = x - source_x[q], dy = y - source_y[q];
+        const double d2 = dx * dx + dy * dy;
+        if (smooth) {
+          const double dxa = xa - source_x[q], dya = ya - source_y[q];
+          const double da2 = dxa * dxa + dya * dya;
+          const double along = c * source_x[q] + s * source_y[q];
+          sum += source_L[q] * (2.0 * along / (radius + a) - 1.0) / (da2 * d2);
+        } else {
+          const double y2 = source_x[q] * source_x[q] + source_y[q] * source_y[q];
+          sum += source_L[q] * (d2 - y2) / (d2 * y2);
+        }
+      }
+      total += w[l] * p[l] * sum;
+    }
+    return total / (pi * pi);
   }
 };
 
 double SpotPressure::operator()(double r, double theta) const { return state_->evaluate(r, theta); }
+
+namespace {
+/// Weights of the cubic Lagrange polynomial through the nodes 0, 1, 2, 3 at u.
+std::array<double, 4> cubic_weights(double u) {
+  return {-(u - 1.0) * (u - 2.0) * (u - 3.0) / 6.0, u * (u - 2.0) * (u - 3.0) / 2.0,
+          -u * (u - 1.0) * (u - 3.0) / 2.0, u * (u - 1.0) * (u - 2.0) / 6.0};
+}
+}  // namespace
+
+SpotPressureTable::SpotPressureTable(const SpotPressure& pressure) : state_(pressure.state_) {
+  const SpotPressure::State& s = *state_;
+  a_ = s.a;
+  smooth_ = s.smooth;
+  const ShapeKind kind = s.indenter.kind();
+  exact_radial_ = kind == ShapeKind::sphere || kind == ShapeKind::cone || kind == ShapeKind::flat;
+  // h varies on the scale of the gap g to the nearest neighbour spot (its kernel's sources sit
+  // there): intervals of about g / 8 in r and g / (8 a) in theta, cubic interpolation.
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < s.neighbour_count; ++j)
+    nearest = std::min(nearest, std::hypot(s.source_x[j] - s.r[0] * std::cos(s.theta[0]),
+                                           s.source_y[j] - s.r[0] * std::sin(s.theta[0])));
+  const double gap = s.neighbour_count > 0 ? std::max(nearest - 2.0 * a_, 1e-3 * a_) : a_;
+  // nt is a multiple of 24, hence of the rotation order k (2, 4 or 6): h has the lattice's
+  // rotation symmetry, so one k-th of the angles is computed and the rest copied.
+  nr_ = std::clamp(static_cast<int>(std::ceil(8.0 * a_ / gap)), 32, 160);
+  nt_ = 24 * std::clamp(static_cast<int>(std::ceil(2.0 * pi * 8.0 * a_ / gap / 24.0)), 3, 24);
+  h_.assign(static_cast<std::size_t>(nr_ + 3) * nt_, 0.0);
+  if (s.neighbour_count > 0) {
+    const int k = std::max(1, s.rotation_order);
+    const int sector = nt_ / k;
+#pragma omp parallel for schedule(dynamic)
+    for (int i = 0; i <= nr_ + 2; ++i) {
+      double* row = &h_[static_cast<std::size_t>(i) * nt_];
+      for (int j = 0; j < sector; ++j)
+        row[j] = s.interaction_factor(a_ * i / nr_, 2.0 * pi * j / nt_);
+      for (int j = sector; j < nt_; ++j) row[j] = row[j % sector];
+    }
+  }
+  if (!exact_radial_) {
+    // b / E as a function of t, r = a sin t: smooth for the power law with k > 1 and tables.
+    nb_ = 256;
+    b_over_e_.resize(nb_ + 1);
+    for (int i = 0; i <= nb_; ++i) {
+      const double t = std::min(0.5 * pi * i / nb_, 0.5 * pi * (1.0 - 1e-9));
+      const double r = a_ * std::sin(t);
+      const double e = a_ * std::cos(t);
+      b_over_e_[i] = s.radial_part(r) / e;
+    }
+  }
+}
+
+double SpotPressureTable::radial_part(double r) const {
+  if (exact_radial_) return state_->radial_part(r);
+  const double t = std::asin(std::min(r / a_, 1.0));
+  const double u = t / (0.5 * pi) * nb_;
+  const int i0 = std::clamp(static_cast<int>(u) - 1, 0, nb_ - 3);
+  const auto w = cubic_weights(u - i0);
+  double v = 0.0;
+  for (int k = 0; k < 4; ++k) v += w[k] * b_over_e_[i0 + k];
+  return v * a_ * std::cos(t);
+}
+
+double SpotPressureTable::operator()(double r, double theta) const {
+  if (r >= a_) return 0.0;
+  const double e2 = a_ * a_ - r * r;
+  const double edge = smooth_ ? std::sqrt(e2) : 1.0 / std::sqrt(e2);
+  double h = 0.0;
+  if (state_->neighbour_count > 0) {
+    const double u = r / a_ * nr_;
+    const int i0 = std::clamp(static_cast<int>(u) - 1, 0, nr_ - 1);
+    const auto wr = cubic_weights(u - i0);
+    double v = theta / (2.0 * pi) * nt_;
+    v -= std::floor(v / nt_) * nt_;
+    const int j = static_cast<int>(v);
+    const auto wt = cubic_weights(v - j + 1.0);
+    for (int k = 0; k < 4; ++k) {
+      const double* row = &h_[static_cast<std::size_t>(i0 + k) * nt_];
+      double along = 0.0;
+      for (int m = 0; m < 4; ++m) along += wt[m] * row[(j - 1 + m + nt_) % nt_];
+      h += wr[k] * along;
+    }
+  }
+  return radial_part(r) + edge * h;
+}
 double SpotPressure::contact_radius() const { return state_->a; }
 const std::vector<double>& SpotPressure::node_radius() const { return state_->r; }
 const std::vector<double>& SpotPressure::node_angle() const { return state_->theta; }
@@ -234,6 +356,7 @@ class SpotSystem {
     state->modulus = problem_.material.contact_modulus;
     state->indenter = problem_.indenter;
     state->neighbour_count = neighbours_.size();
+    state->rotation_order = problem_.lattice.rotation_order();
     state->outer_radius = outer_radius_;
     state->density = problem_.lattice.density();
 
