@@ -2,9 +2,13 @@
 /// Stresses inside the elastic half-space under a periodic surface pressure.
 #include <array>
 #include <complex>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "pericontact/lattice.hpp"
+#include "pericontact/localization.hpp"
 #include "pericontact/periodic.hpp"
 
 namespace pericontact {
@@ -69,6 +73,79 @@ class PeriodicStress {
   double nominal_;
   double mean_in_plane_;
   std::vector<Mode> modes_;  ///< every non-zero mode of the half spectrum
+};
+
+/// The stress at (dx, dy, z) of a unit normal force pressing on the surface at the origin
+/// (Boussinesq's solution), for the Poisson ratio nu; z > 0, or z = 0 away from the origin.
+StressTensor boussinesq_point_force(double dx, double dy, double z, double poisson);
+
+/// A uniform pressure p on the disc of radius A centred on the axis, at depth z on the axis
+/// (closed form): sigma_zz = -p (1 - z^3/R^3), sigma_xx = sigma_yy = -(p/2) ((1 + 2 nu) -
+/// 2 (1 + nu) z/R + z^3/R^3), R = sqrt(A^2 + z^2); the shears vanish.
+StressTensor uniform_disc_axis_stress(double pressure, double radius, double z, double poisson);
+
+/// How the localization method's stresses treat the spots around the point of interest.
+struct SpotStressOptions {
+  /// rho_1: spots whose centres lie within this distance of the point's projection carry their
+  /// own pressure in full. 0 = twice the nearest-neighbour distance.
+  double near_radius = 0.0;
+  /// W: beyond rho_1 the spots hand their share over to the nominal pressure smoothly, over a
+  /// ring of this width (a C-infinity blend). 0 = the seed's sharp form: the spots within
+  /// rho_1 exactly, the nominal pressure outside the circle of radius A with N pi A^2 = their
+  /// number. Negative = the default, twice the nearest-neighbour distance.
+  double blend_width = -1.0;
+};
+
+/// Stresses from the localization solution (the seed's way): the Boussinesq solution integrated
+/// over the contact spots around the point of interest, each carrying the central spot's
+/// pressure p(r, theta) (translation symmetry of the lattice), plus the nominal pressure p-bar
+/// over the rest of the surface, outside a circle centred on the point's projection, whose
+/// field on the axis is closed-form. Near the surface the integral over a spot is taken in polar
+/// coordinates around the point's projection, the local pressure subtracted and added back in
+/// closed form, so that the surface values (sigma_zz = -p and the rest) come out right.
+class LocalizationStress {
+ public:
+  /// `pressure(r, theta)` is the pressure on the spot of radius a centred on every lattice point
+  /// (0 for r >= a), P = load_per_indenter the force it carries.
+  LocalizationStress(const Lattice& lattice, double contact_radius, double load_per_indenter,
+                     std::function<double(double, double)> pressure, double poisson,
+                     MeanStress convention = MeanStress::seed, SpotStressOptions options = {});
+  /// The same for a localization solution (its pressure tabulated by SpotPressureTable).
+  LocalizationStress(const Lattice& lattice, const SingleLevelSolution& solution, double poisson,
+                     MeanStress convention = MeanStress::seed, SpotStressOptions options = {});
+
+  /// The stress at (x, y, z), z >= 0.
+  StressTensor at(double x, double y, double z) const;
+  /// The stress at (x, y) and the given depths.
+  std::vector<StressTensor> profile(double x, double y, const std::vector<double>& depths) const;
+
+  double nominal_pressure() const { return nominal_; }
+  double poisson() const { return poisson_; }
+  double near_radius() const { return near_radius_; }
+  double blend_width() const { return blend_width_; }
+
+ private:
+  struct Rule {
+    std::vector<double> x, y, force;  ///< nodes on the spot; pressure times quadrature weight
+  };
+  StressTensor spot_by_rule(const Rule& rule, double ex, double ey, double z, bool blended) const;
+  StressTensor spot_near(double ex, double ey, double z) const;
+  double window(double rho) const;  ///< w(rho) of the blend
+  StressTensor far_field(double z, int sites_within) const;
+
+  Lattice lattice_;
+  double a_;
+  double load_;
+  std::function<double(double, double)> pressure_;
+  double poisson_;
+  double nominal_;
+  double mean_in_plane_;  ///< per unit nominal pressure
+  double near_radius_;
+  double blend_width_;
+  std::vector<Rule> rules_;  ///< product rules, coarse (far spots) to fine
+  std::vector<Vec2> sites_;  ///< lattice points whose spots can reach rho_1 + W of a cell point
+  std::vector<double> blend_s_, blend_w_;  ///< the blend ring's radii and weights (-w'(s) ds)
+  std::vector<double> window_;             ///< w on the blend ring, tabulated
 };
 
 }  // namespace pericontact

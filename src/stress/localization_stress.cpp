@@ -1,0 +1,403 @@
+/// Stresses from the localization solution: Boussinesq's point-force solution integrated over the
+/// spots around the point of interest, plus the nominal pressure over the rest of the surface.
+///
+/// Far part. Around the projection x0 of the point, spot k at distance d_k carries the weight
+/// w(d_k): 1 for d_k <= rho_1, falling smoothly to 0 at rho_1 + W. The surface beyond carries the
+/// nominal pressure p-bar (1 - w(|x - x0|)), a superposition of uniform pressures outside circles
+/// centred on x0: p-bar (1 - w(rho)) = p-bar int (-w'(s)) H(rho - s) ds. On the axis of each
+/// circle the field is closed-form (a uniform load everywhere, with the chosen mean in-plane
+/// stress, minus the disc), so the far part is a one-dimensional quadrature over s. A smooth w
+/// makes the difference between the spots and the nominal pressure they stand for (a lattice sum
+/// against its integral) fall off rapidly with W; W = 0 is the seed's sharp circle.
+///
+/// Spots. Away from the spot (distance from the point to the disc above 0.25a) product rules in
+/// r = a sin t (Gauss–Legendre in t) and theta (trapezoid), coarser the farther the spot,
+/// integrate the kernel; the pressure at their nodes is evaluated once. Closer, the integral is
+/// taken in polar coordinates (rho, phi) around x0: for each rho the circle's part inside the spot
+/// is an arc (whose ends, where p vanishes like a square root, a cosine substitution smooths), and
+/// the kernel's dependence on phi has only the harmonics 0, 1, 2, so five angular moments of p per
+/// circle suffice. The radial panels are graded geometrically toward rho = 0 on the scale of z,
+/// and mapped so that square-root behaviour at their ends costs no accuracy.
+/// On the full circles rho < a - d, the local pressure p(x0) is subtracted and its field added
+/// back as that of a uniform disc (closed form), so that at z -> 0 the integrand stays regular and
+/// sigma_zz = -p(x0), sigma_xx + sigma_yy = -(1 + 2 nu) p(x0) come out exactly.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "pericontact/error.hpp"
+#include "pericontact/quadrature.hpp"
+#include "pericontact/stress.hpp"
+
+namespace pericontact {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+void add(StressTensor& s, const StressTensor& t, double f = 1.0) {
+  s.sxx += f * t.sxx, s.syy += f * t.syy, s.szz += f * t.szz;
+  s.sxy += f * t.sxy, s.sxz += f * t.sxz, s.syz += f * t.syz;
+}
+
+/// The radial factors of the point-force field at horizontal distance rho and depth z:
+/// sigma_theta-like term `st` and D = (sigma_r - sigma_theta) / rho^2, written without 1/rho^2
+/// cancellations (1 - z/r = rho^2 / (r (r + z))).
+struct RadialFactors {
+  double st, D, zz, xz;  ///< xz: the factor of dx in sigma_xz
+};
+RadialFactors radial_factors(double rho2, double z, double nu) {
+  const double r = std::sqrt(rho2 + z * z);
+  const double r3 = r * r * r, r5 = r3 * r * r;
+  const double c = 0.5 / kPi;
+  const double m = 1.0 - 2.0 * nu;
+  RadialFactors f{};
+  f.st = -m * c * (1.0 / (r * (r + z)) - z / r3);
+  f.D = c * (m * (2.0 * r + z) / (r3 * (r + z) * (r + z)) - 3.0 * z / r5);
+  f.zz = -3.0 * c * z * z * z / r5;
+  f.xz = -3.0 * c * z * z / r5;
+  return f;
+}
+
+/// C-infinity step: 0 at u <= 0, 1 at u >= 1, and its derivative.
+double smooth_step(double u) {
+  if (u <= 0.0) return 0.0;
+  if (u >= 1.0) return 1.0;
+  const double f = std::exp(-1.0 / u), g = std::exp(-1.0 / (1.0 - u));
+  return f / (f + g);
+}
+double smooth_step_derivative(double u) {
+  if (u <= 0.0 || u >= 1.0) return 0.0;
+  const double f = std::exp(-1.0 / u), g = std::exp(-1.0 / (1.0 - u));
+  const double df = f / (u * u), dg = -g / ((1.0 - u) * (1.0 - u));
+  return (df * (f + g) - f * (df + dg)) / ((f + g) * (f + g));
+}
+
+/// Product rule on the disc r < a: r = a sin t, Gauss–Legendre in t, trapezoid in theta; the
+/// nodes' pressure times weight, scaled so that the rule carries exactly the force `load`.
+template <class Rule>
+Rule disc_rule(int radial, int angular, double a, double load,
+               const std::function<double(double, double)>& pressure) {
+  const GaussLegendre rule(radial, 0.0, 0.5 * kPi);
+  Rule out;
+  double total = 0.0;
+  for (int i = 0; i < radial; ++i) {
+    const double t = rule.nodes[i];
+    const double r = a * std::sin(t);
+    const double w = rule.weights[i] * a * a * std::sin(t) * std::cos(t) * 2.0 * kPi / angular;
+    for (int j = 0; j < angular; ++j) {
+      const double theta = 2.0 * kPi * (j + 0.5) / angular;
+      out.x.push_back(r * std::cos(theta));
+      out.y.push_back(r * std::sin(theta));
+      out.force.push_back(w * pressure(r, theta));
+      total += out.force.back();
+    }
+  }
+  if (total > 0.0)
+    for (double& f : out.force) f *= load / total;
+  return out;
+}
+
+// Product rules by the distance from the point to the disc, in units of a (the trapezoid's
+// error falls like (a / distance)^n with n nodes on the circle): {distance, radial, angular}.
+struct RuleLevel {
+  double distance;
+  int radial, angular;
+};
+constexpr std::array<RuleLevel, 7> kRules{{{12.0, 3, 6},
+                                           {6.0, 4, 8},
+                                           {3.0, 6, 12},
+                                           {1.5, 8, 16},
+                                           {1.0, 12, 24},
+                                           {0.5, 24, 48},
+                                           {0.25, 32, 96}}};
+constexpr int kPanelNodes = 12;   // Gauss–Legendre nodes per radial panel (near scheme)
+constexpr int kArcNodes = 24;     // per arc of a circle crossing the spot's edge
+constexpr int kCircleNodes = 48;  // per full circle inside the spot
+constexpr int kBlendNodes = 32;   // in the blend ring of the far part
+// The blend w(rho) weighs the spots' quadrature nodes through a table (linear interpolation;
+// its error, below 1e-8, is what the spots and the nominal pressure see differently).
+constexpr int kWindowIntervals = 8192;
+
+}  // namespace
+
+StressTensor boussinesq_point_force(double dx, double dy, double z, double nu) {
+  const auto f = radial_factors(dx * dx + dy * dy, z, nu);
+  StressTensor s;
+  s.sxx = f.st + f.D * dx * dx;
+  s.syy = f.st + f.D * dy * dy;
+  s.sxy = f.D * dx * dy;
+  s.szz = f.zz;
+  s.sxz = f.xz * dx;
+  s.syz = f.xz * dy;
+  return s;
+}
+
+StressTensor uniform_disc_axis_stress(double p, double radius, double z, double nu) {
+  StressTensor s;
+  const double R = std::sqrt(radius * radius + z * z);
+  if (R == 0.0) return s;
+  const double zr = z / R, zr3 = zr * zr * zr;
+  s.szz = -p * (1.0 - zr3);
+  s.sxx = s.syy = -0.5 * p * ((1.0 + 2.0 * nu) - 2.0 * (1.0 + nu) * zr + zr3);
+  return s;
+}
+
+LocalizationStress::LocalizationStress(const Lattice& lattice, const SingleLevelSolution& solution,
+                                       double poisson, MeanStress convention,
+                                       SpotStressOptions options)
+    : LocalizationStress(
+          lattice, solution.contact_radius, solution.load_per_indenter,
+          [table = std::make_shared<SpotPressureTable>(solution.pressure)](double r, double t) {
+            return (*table)(r, t);
+          },
+          poisson, convention, options) {}
+
+LocalizationStress::LocalizationStress(const Lattice& lattice, double contact_radius,
+                                       double load_per_indenter,
+                                       std::function<double(double, double)> pressure,
+                                       double poisson, MeanStress convention,
+                                       SpotStressOptions options)
+    : lattice_(lattice),
+      a_(contact_radius),
+      load_(load_per_indenter),
+      pressure_(std::move(pressure)),
+      poisson_(poisson) {
+  if (!(poisson > -1.0 && poisson <= 0.5))
+    throw InputError("stress.poisson_ratio", format_value(poisson), "must lie in (-1, 0.5]");
+  const double l = lattice.nearest_distance();
+  if (!(a_ > 0.0) || !(a_ < 0.5 * l))
+    throw InputError(
+        "contact_radius", format_value(a_),
+        "the localization stresses need 0 < a < half the nearest-neighbour distance, " +
+            format_value(0.5 * l));
+  nominal_ = load_ * lattice.density();
+  mean_in_plane_ = mean_in_plane_stress(convention, 1.0, poisson);
+  near_radius_ = options.near_radius > 0.0 ? options.near_radius : 2.0 * l;
+  if (near_radius_ < 1.5 * l)
+    throw InputError(
+        "stress.near_radius", format_value(near_radius_),
+        "must be at least 1.5 times the nearest-neighbour distance, " + format_value(1.5 * l));
+  blend_width_ = options.blend_width < 0.0 ? 2.0 * l : options.blend_width;
+
+  // Each rule is scaled to carry exactly the force P, which the nominal pressure N P assumes:
+  // the coarse rules' own error in the force would otherwise show deep below, where the far
+  // spots' share dominates.
+  for (const RuleLevel& level : kRules)
+    rules_.push_back(disc_rule<Rule>(level.radial, level.angular, a_, load_, pressure_));
+
+  // Every lattice point whose spot reaches within rho_1 + W of some point of the primitive cell.
+  const Vec2 u = lattice.first(), v = lattice.second();
+  const double reach = near_radius_ + blend_width_ + a_ +
+                       std::max({std::hypot(u[0], u[1]), std::hypot(v[0], v[1]),
+                                 std::hypot(u[0] + v[0], u[1] + v[1])});
+  const double area = lattice.cell_area();
+  const int imax = static_cast<int>(std::ceil(reach * std::hypot(v[0], v[1]) / area)) + 1;
+  const int jmax = static_cast<int>(std::ceil(reach * std::hypot(u[0], u[1]) / area)) + 1;
+  for (int i = -imax; i <= imax; ++i)
+    for (int j = -jmax; j <= jmax; ++j) {
+      const Vec2 c{i * u[0] + j * v[0], i * u[1] + j * v[1]};
+      if (std::hypot(c[0], c[1]) <= reach) sites_.push_back(c);
+    }
+
+  if (blend_width_ > 0.0) {
+    window_.resize(kWindowIntervals + 2);
+    for (int k = 0; k <= kWindowIntervals + 1; ++k)
+      window_[k] = 1.0 - smooth_step(static_cast<double>(k) / kWindowIntervals);
+    const GaussLegendre rule(kBlendNodes, 0.0, 1.0);
+    for (int k = 0; k < kBlendNodes; ++k) {
+      blend_s_.push_back(near_radius_ + blend_width_ * rule.nodes[k]);
+      blend_w_.push_back(rule.weights[k] * smooth_step_derivative(rule.nodes[k]));
+    }
+  }
+}
+
+double LocalizationStress::window(double rho) const {
+  const double u = (rho - near_radius_) / blend_width_ * kWindowIntervals;
+  if (u <= 0.0) return 1.0;
+  if (u >= kWindowIntervals) return 0.0;
+  const int k = static_cast<int>(u);
+  const double f = u - k;
+  return (1.0 - f) * window_[k] + f * window_[k + 1];
+}
+
+StressTensor LocalizationStress::spot_by_rule(const Rule& rule, double ex, double ey, double z,
+                                              bool blended) const {
+  // The point-force field (radial_factors) written out with one square root and two
+  // reciprocals per node, so that the loop vectorises.
+  const double m = 1.0 - 2.0 * poisson_, c = 0.5 / kPi;
+  const double* X = rule.x.data();
+  const double* Y = rule.y.data();
+  const double* F = rule.force.data();
+  const std::size_t n = rule.x.size();
+  std::vector<double> weighted;
+  if (blended) {
+    weighted.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double dx = ex - X[k], dy = ey - Y[k];
+      weighted[k] = F[k] * window(std::sqrt(dx * dx + dy * dy));
+    }
+    F = weighted.data();
+  }
+  double sxx = 0.0, syy = 0.0, sxy = 0.0, szz = 0.0, sxz = 0.0, syz = 0.0;
+#pragma omp simd reduction(+ : sxx, syy, sxy, szz, sxz, syz)
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dx = ex - X[k], dy = ey - Y[k];
+    const double r = std::sqrt(dx * dx + dy * dy + z * z);
+    const double ir = 1.0 / r, irz = 1.0 / (r + z);
+    const double ir3 = ir * ir * ir, ir5 = ir3 * ir * ir;
+    const double st = -m * c * (ir * irz - z * ir3);
+    const double D = c * (m * (2.0 * r + z) * ir3 * irz * irz - 3.0 * z * ir5);
+    const double xz = -3.0 * c * z * z * ir5;
+    const double f = F[k];
+    sxx += f * (st + D * dx * dx);
+    syy += f * (st + D * dy * dy);
+    sxy += f * D * dx * dy;
+    szz += f * xz * z;
+    sxz += f * xz * dx;
+    syz += f * xz * dy;
+  }
+  StressTensor s;
+  s.sxx = sxx, s.syy = syy, s.sxy = sxy, s.szz = szz, s.sxz = sxz, s.syz = syz;
+  return s;
+}
+
+StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const {
+  // (ex, ey): the point's projection relative to the spot centre.
+  static const GaussLegendre panel(kPanelNodes, 0.0, 1.0);
+  static const GaussLegendre arc(kArcNodes, 0.0, kPi);
+  const double a = a_, nu = poisson_;
+  const double d = std::hypot(ex, ey);
+  const double towards = std::atan2(-ey, -ex);  // direction from the point to the spot centre
+  const double lo = std::max(0.0, d - a), hi = d + a;
+  const double inner = std::max(0.0, a - d);  // circles of smaller radius lie inside the spot
+  const double p0 = d < a ? pressure_(d, std::atan2(ey, ex)) : 0.0;
+
+  std::vector<double> breaks{lo, hi};
+  if (inner > lo && inner < hi) breaks.push_back(inner);
+  // Below the surface the integrand varies on the scale of z near rho = 0; at z = 0 (the local
+  // pressure subtracted) on the scale of the distance to the spot's edge.
+  const double scale = 0.25 * std::max({z, lo, z == 0.0 ? inner : 0.0, 1e-4 * a});
+  for (double g = scale; lo + g < hi; g *= 2.0) breaks.push_back(lo + g);
+  std::sort(breaks.begin(), breaks.end());
+
+  StressTensor s;
+  for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
+    const double r0 = breaks[b], r1 = breaks[b + 1];
+    if (r1 - r0 <= 1e-14 * a) continue;
+    for (int k = 0; k < kPanelNodes; ++k) {
+      // rho = r0 + (r1 - r0)(3u^2 - 2u^3): square-root behaviour at a panel's end (the spot's
+      // edge reached by a full circle, or an arc closing) becomes smooth in u.
+      const double u = panel.nodes[k];
+      const double rho = r0 + (r1 - r0) * u * u * (3.0 - 2.0 * u);
+      const double wr = (r1 - r0) * 6.0 * u * (1.0 - u) * panel.weights[k] * rho;
+      // Angular moments of p on the circle of radius rho around the point.
+      double m0 = 0.0, c1 = 0.0, s1 = 0.0, c2 = 0.0, s2 = 0.0;
+      auto sample = [&](double phi, double w) {
+        const double px = ex + rho * std::cos(phi), py = ey + rho * std::sin(phi);
+        const double value = w * pressure_(std::hypot(px, py), std::atan2(py, px));
+        const double c = std::cos(phi), sn = std::sin(phi);
+        m0 += value, c1 += value * c, s1 += value * sn;
+        c2 += value * (c * c - sn * sn), s2 += value * 2.0 * c * sn;
+      };
+      const bool full = rho < inner;
+      if (full) {
+        for (int j = 0; j < kCircleNodes; ++j)
+          sample(2.0 * kPi * (j + 0.5) / kCircleNodes, 2.0 * kPi / kCircleNodes);
+        m0 -= 2.0 * kPi * p0;  // added back below as a uniform disc
+      } else {
+        const double cos_alpha = (rho * rho + d * d - a * a) / (2.0 * rho * d);
+        if (cos_alpha >= 1.0) continue;
+        const double alpha = cos_alpha <= -1.0 ? kPi : std::acos(cos_alpha);
+        for (int j = 0; j < kArcNodes; ++j) {
+          const double t = arc.nodes[j];
+          sample(towards + alpha * std::cos(t), arc.weights[j] * alpha * std::sin(t));
+        }
+      }
+      // The source sits at -rho (cos phi, sin phi) from the point.
+      const auto f = radial_factors(rho * rho, z, nu);
+      const double dd = f.D * rho * rho;
+      s.sxx += wr * (f.st * m0 + 0.5 * dd * (m0 + c2));
+      s.syy += wr * (f.st * m0 + 0.5 * dd * (m0 - c2));
+      s.sxy += wr * 0.5 * dd * s2;
+      s.szz += wr * f.zz * m0;
+      s.sxz -= wr * f.xz * rho * c1;
+      s.syz -= wr * f.xz * rho * s1;
+    }
+  }
+  if (p0 != 0.0 && inner > 0.0) add(s, uniform_disc_axis_stress(p0, inner, z, nu));
+  return s;
+}
+
+StressTensor LocalizationStress::far_field(double z, int sites_within) const {
+  // Unit nominal pressure outside the circle of radius s centred on the point, on its axis.
+  const double nu = poisson_;
+  auto outside = [&](double radius) {
+    StressTensor t = uniform_disc_axis_stress(-1.0, radius, z, nu);
+    t.szz -= 1.0;
+    t.sxx += mean_in_plane_;
+    t.syy += mean_in_plane_;
+    return t;
+  };
+  StressTensor s;
+  if (blend_width_ > 0.0) {
+    for (std::size_t k = 0; k < blend_s_.size(); ++k) add(s, outside(blend_s_[k]), blend_w_[k]);
+  } else {
+    const double A = std::sqrt(sites_within / (kPi * lattice_.density()));
+    s = outside(A);
+  }
+  StressTensor out;
+  add(out, s, nominal_);
+  return out;
+}
+
+StressTensor LocalizationStress::at(double x, double y, double z) const {
+  if (!(z >= 0.0)) throw InputError("stress.depth", format_value(z), "depths must be >= 0");
+  // Reduce the projection to the primitive cell (the field is periodic).
+  const Vec2 u = lattice_.first(), v = lattice_.second();
+  const double det = u[0] * v[1] - u[1] * v[0];
+  const double fu = std::floor((x * v[1] - y * v[0]) / det);
+  const double fv = std::floor((u[0] * y - u[1] * x) / det);
+  const double x0 = x - fu * u[0] - fv * v[0], y0 = y - fu * u[1] - fv * v[1];
+
+  const double rho1 = near_radius_, rho2 = near_radius_ + blend_width_;
+  StressTensor s;
+  int within = 0;
+  for (const Vec2& c : sites_) {
+    const double ex = x0 - c[0], ey = y0 - c[1];
+    const double d = std::hypot(ex, ey);
+    // The blend weighs each point of a spot's pressure by w(|x - x0|), as the nominal pressure
+    // is weighed by 1 - w: both sides then share the same window (weighing whole spots by the
+    // centre's distance would leave an error of order (a / W)^2 deep below).
+    bool blended = false;
+    if (blend_width_ > 0.0) {
+      if (d - a_ >= rho2) continue;
+      blended = d + a_ > rho1;
+    } else if (d > rho1) {
+      continue;
+    }
+    ++within;
+    const double gap = std::max(0.0, d - a_);
+    const double distance = std::sqrt(gap * gap + z * z);
+    std::size_t level = 0;
+    while (level < kRules.size() && distance < kRules[level].distance * a_) ++level;
+    add(s, level < kRules.size() ? spot_by_rule(rules_[level], ex, ey, z, blended)
+                                 : spot_near(ex, ey, z));
+  }
+  add(s, far_field(z, within));
+  return s;
+}
+
+std::vector<StressTensor> LocalizationStress::profile(double x, double y,
+                                                      const std::vector<double>& depths) const {
+  std::vector<StressTensor> out(depths.size());
+  for (double z : depths)
+    if (!(z >= 0.0)) throw InputError("stress.depth", format_value(z), "depths must be >= 0");
+  const long n = static_cast<long>(depths.size());
+#pragma omp parallel for schedule(dynamic)
+  for (long k = 0; k < n; ++k) out[k] = at(x, y, depths[k]);
+  return out;
+}
+
+}  // namespace pericontact
