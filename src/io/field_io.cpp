@@ -113,12 +113,23 @@ void check_size(const PeriodicGrid& grid, const std::vector<double>& values, con
 
 }  // namespace
 
-std::string npy_bytes(const PeriodicGrid& grid, const std::vector<double>& values) {
-  check_dimensions(grid, "npy_bytes");
-  check_size(grid, values, "npy_bytes", "the field");
-
-  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" +
-                       std::to_string(grid.nx) + ", " + std::to_string(grid.ny) + "), }";
+std::string npy_array_bytes(const std::vector<std::size_t>& shape,
+                            const std::vector<double>& values) {
+  std::size_t count = 1;
+  std::string dims;
+  for (const std::size_t n : shape) {
+    count *= n;
+    dims += std::to_string(n) + ", ";
+  }
+  if (shape.empty() || count != values.size()) {
+    throw std::invalid_argument("npy_array_bytes: the shape holds " + std::to_string(count) +
+                                " values, the data " + std::to_string(values.size()));
+  }
+  if (shape.size() > 1)
+    dims.erase(dims.size() - 2);  // (n,) keeps its comma
+  else
+    dims.erase(dims.size() - 1);
+  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + dims + "), }";
   // Magic (6) + version (2) + header length (2) = 10 bytes before the header, which is padded
   // with spaces and ends in '\n' so that the data starts at a multiple of 64.
   constexpr std::size_t kPrefix = 10;
@@ -128,7 +139,6 @@ std::string npy_bytes(const PeriodicGrid& grid, const std::vector<double>& value
   header.append(padded - unpadded, ' ');
   header.push_back('\n');
   if (header.size() > 0xffffu) throw std::invalid_argument("npy_bytes: header too long");
-
   std::string out;
   out.reserve(padded + 8 * values.size());
   out += "\x93NUMPY";
@@ -140,54 +150,75 @@ std::string npy_bytes(const PeriodicGrid& grid, const std::vector<double>& value
   return out;
 }
 
-std::string vti_text(const PeriodicGrid& grid, const std::vector<NamedField>& fields) {
-  check_dimensions(grid, "vti_text");
+std::string npy_bytes(const PeriodicGrid& grid, const std::vector<double>& values) {
+  check_dimensions(grid, "npy_bytes");
+  check_size(grid, values, "npy_bytes", "the field");
+  return npy_array_bytes({static_cast<std::size_t>(grid.nx), static_cast<std::size_t>(grid.ny)},
+                         values);
+}
+
+namespace {
+
+/// The .vti text for fields on nx x ny x nz points, value(i, j, k) = values[(i ny + j) nz + k].
+std::string image_data(const PeriodicGrid& grid, int nz, double dz,
+                       const std::vector<NamedField>& fields, const char* who) {
+  check_dimensions(grid, who);
   if (!(std::isfinite(grid.lx) && grid.lx > 0.0 && std::isfinite(grid.ly) && grid.ly > 0.0)) {
-    throw std::invalid_argument("vti_text: cell size " + g17(grid.lx) + " x " + g17(grid.ly) +
-                                " must be positive and finite");
+    throw std::invalid_argument(std::string(who) + ": cell size " + g17(grid.lx) + " x " +
+                                g17(grid.ly) + " must be positive and finite");
   }
+  if (nz < 1 || !(dz > 0.0) || !std::isfinite(dz)) {
+    throw std::invalid_argument(std::string(who) + ": " + std::to_string(nz) + " planes spaced " +
+                                g17(dz) + " (need >= 1, spacing > 0)");
+  }
+  const auto nx = static_cast<std::size_t>(grid.nx);
+  const auto ny = static_cast<std::size_t>(grid.ny);
+  const auto nk = static_cast<std::size_t>(nz);
   std::set<std::string> names;
   for (const NamedField& field : fields) {
-    if (field.name.empty()) throw std::invalid_argument("vti_text: a field has an empty name");
+    if (field.name.empty()) {
+      throw std::invalid_argument(std::string(who) + ": a field has an empty name");
+    }
     if (!names.insert(field.name).second) {
-      throw std::invalid_argument("vti_text: field name '" + field.name + "' appears twice");
+      throw std::invalid_argument(std::string(who) + ": field name '" + field.name +
+                                  "' appears twice");
     }
     if (field.values == nullptr) {
-      throw std::invalid_argument("vti_text: field '" + field.name + "' has no values");
+      throw std::invalid_argument(std::string(who) + ": field '" + field.name + "' has no values");
     }
-    check_size(grid, *field.values, "vti_text", "field '" + field.name + "'");
+    if (field.values->size() != nx * ny * nk) {
+      throw std::invalid_argument(std::string(who) + ": field '" + field.name + "' has " +
+                                  std::to_string(field.values->size()) +
+                                  " values, the grid needs " + std::to_string(nx * ny * nk));
+    }
   }
-
   const double dx = grid.dx();
   const double dy = grid.dy();
-  const std::string extent =
-      "0 " + std::to_string(grid.nx - 1) + " 0 " + std::to_string(grid.ny - 1) + " 0 0";
-
+  const std::string extent = "0 " + std::to_string(grid.nx - 1) + " 0 " +
+                             std::to_string(grid.ny - 1) + " 0 " + std::to_string(nz - 1);
   std::string out;
   out += "<?xml version=\"1.0\"?>\n";
   out +=
       "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
       "header_type=\"UInt64\">\n";
   out += "  <ImageData WholeExtent=\"" + extent + "\" Origin=\"" + g17(dx / 2) + " " + g17(dy / 2) +
-         " 0\" Spacing=\"" + g17(dx) + " " + g17(dy) + " " + g17(std::max(dx, dy)) + "\">\n";
+         " 0\" Spacing=\"" + g17(dx) + " " + g17(dy) + " " + g17(dz) + "\">\n";
   out += "    <Piece Extent=\"" + extent + "\">\n";
   if (fields.empty()) {
     out += "      <PointData>\n";
   } else {
     out += "      <PointData Scalars=\"" + xml_escaped(fields.front().name) + "\">\n";
   }
-  const auto nx = static_cast<std::size_t>(grid.nx);
-  const auto ny = static_cast<std::size_t>(grid.ny);
   for (const NamedField& field : fields) {
     const std::vector<double>& values = *field.values;
-    // One base64 stream: the UInt64 byte count, then the values with x fastest (VTK point id
-    // i + nx * j holds value(i, j) = values[i * ny + j]).
+    // One base64 stream: the UInt64 byte count, then the values with x fastest and z slowest
+    // (VTK point id i + nx (j + ny k) holds value(i, j, k)).
     std::string raw;
     raw.reserve(8 + 8 * values.size());
     put_le(raw, 8 * static_cast<std::uint64_t>(values.size()), 8);
-    for (std::size_t j = 0; j < ny; ++j) {
-      for (std::size_t i = 0; i < nx; ++i) put_double(raw, values[i * ny + j]);
-    }
+    for (std::size_t k = 0; k < nk; ++k)
+      for (std::size_t j = 0; j < ny; ++j)
+        for (std::size_t i = 0; i < nx; ++i) put_double(raw, values[(i * ny + j) * nk + k]);
     out += "        <DataArray type=\"Float64\" Name=\"" + xml_escaped(field.name) +
            "\" NumberOfComponents=\"1\" format=\"binary\">\n";
     out += "          " + base64(raw) + "\n";
@@ -199,6 +230,17 @@ std::string vti_text(const PeriodicGrid& grid, const std::vector<NamedField>& fi
   out += "  </ImageData>\n";
   out += "</VTKFile>\n";
   return out;
+}
+
+}  // namespace
+
+std::string vti_text(const PeriodicGrid& grid, const std::vector<NamedField>& fields) {
+  return image_data(grid, 1, std::max(grid.dx(), grid.dy()), fields, "vti_text");
+}
+
+std::string vti_volume_text(const PeriodicGrid& grid, int nz, double dz,
+                            const std::vector<NamedField>& fields) {
+  return image_data(grid, nz, dz, fields, "vti_volume_text");
 }
 
 }  // namespace pericontact
