@@ -39,6 +39,8 @@ add_library(pericontact_lib
   src/fft/spots.cpp
   src/fft/periodic_method.cpp
   src/stress/periodic_stress.cpp
+  src/stress/localization_stress.cpp
+  src/stress/stress_report.cpp
   src/io/case_reader.cpp
   src/io/writers.cpp
   src/io/field_io.cpp
@@ -56,6 +58,10 @@ target_link_libraries(pericontact_lib
           ${FFTW3_OMP_LIBRARY} ${FFTW3_LIBRARY})
 target_include_directories(pericontact_lib PRIVATE ${FFTW3_INCLUDE_DIR})
 target_compile_options(pericontact_lib PRIVATE -Wall -Wextra -Wpedantic)
+# The stress quadratures' inner loops take square roots of sums of squares (never negative):
+# without errno handling they vectorise.
+set_source_files_properties(src/stress/localization_stress.cpp PROPERTIES COMPILE_OPTIONS
+                            -fno-math-errno)
 
 add_executable(pericontact apps/pericontact.cpp)
 target_link_libraries(pericontact PRIVATE pericontact::pericontact CLI11::CLI11)

@@ -26,6 +26,7 @@
 #include "pericontact/field_io.hpp"
 #include "pericontact/localization.hpp"
 #include "pericontact/periodic_method.hpp"
+#include "pericontact/stress_report.hpp"
 #include "pericontact/version.hpp"
 #include "pericontact/writers.hpp"
 
@@ -716,6 +717,215 @@ int run_sweep(const Arguments& args) {
   return kExitOk;
 }
 
+// ---------------------------------------------------------------------------------------------
+// stress
+
+/// A depth profile as CSV: z and the stress columns (without the hydrostatic stress).
+std::string profile_csv(const std::vector<double>& depths,
+                        const std::vector<pc::StressTensor>& stresses) {
+  const auto& names = pc::stress_field_names();
+  std::string out = "z";
+  for (std::size_t c = 0; c + 1 < names.size(); ++c) out += "," + names[c];
+  out += "\n";
+  char buffer[32];
+  for (std::size_t k = 0; k < depths.size(); ++k) {
+    std::snprintf(buffer, sizeof buffer, "%.12g", depths[k]);
+    out += buffer;
+    const auto record = pc::stress_record(stresses[k]);
+    for (std::size_t c = 0; c + 1 < record.size(); ++c) {
+      std::snprintf(buffer, sizeof buffer, ",%.12g", record[c]);
+      out += buffer;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+/// The twelve stress fields of a set of points, one vector per field.
+std::vector<std::vector<double>> field_columns(const std::vector<pc::StressTensor>& stresses) {
+  std::vector<std::vector<double>> columns(pc::stress_field_names().size(),
+                                           std::vector<double>(stresses.size()));
+  for (std::size_t k = 0; k < stresses.size(); ++k) {
+    const auto record = pc::stress_record(stresses[k]);
+    for (std::size_t c = 0; c < record.size(); ++c) columns[c][k] = record[c];
+  }
+  return columns;
+}
+
+std::vector<pc::NamedField> named(const std::vector<std::vector<double>>& columns) {
+  std::vector<pc::NamedField> fields;
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    fields.push_back({pc::stress_field_names()[c], &columns[c]});
+  return fields;
+}
+
+nlohmann::json point_json(const pc::StressPoint& p) {
+  return {{"max", p.value}, {"x", p.x}, {"y", p.y}, {"z", p.z}};
+}
+
+int run_stress(const Arguments& args) {
+  pc::Case input = load_case(args);
+  if (!input.load) {
+    throw pc::InputError("load", "(missing)",
+                         "`pericontact stress` needs a [load] table: the stresses are those under "
+                         "that load");
+  }
+  if (input.method == "both") {
+    throw pc::InputError("solver.method", "\"both\"",
+                         "`stress` runs one method: \"localization\" or \"fft\"");
+  }
+  const pc::StressSettings& settings = input.stress;
+  const std::string dir = output_folder(args);
+  const auto start = std::chrono::steady_clock::now();
+  const auto progress = fft_progress(args);
+  nlohmann::json summary;
+  std::optional<pc::StressField> field;
+  if (input.method == "fft") {
+    const pc::PeriodicResult result = pc::solve_periodic(input, *input.load, progress);
+    clear_progress(args);
+    warn_unconverged(result, input);
+    summary = pc::periodic_summary_json(input, result);
+    field.emplace(input, result);
+  } else {
+    const pc::LocalizationSolver solver(input.problem, input.localization);
+    pc::SingleLevelSolution solution;
+    try {
+      solution = solver.solve(*input.load);
+    } catch (const pc::ModelLimitError& error) {
+      std::fprintf(stderr, "pericontact: model limit: %s\n  nothing was written.\n", error.what());
+      return kExitModelLimit;
+    }
+    summary = pc::summary_json(input, solution);
+    field.emplace(input, solution);
+  }
+
+  std::vector<double> depths(settings.points);
+  for (int k = 0; k < settings.points; ++k)
+    depths[k] = settings.max_depth * k / (settings.points - 1);
+  std::vector<std::pair<std::string, std::string>> files;
+  nlohmann::json profiles = nlohmann::json::array();
+  auto add_profile = [&](const std::string& name, pc::Vec2 point) {
+    files.push_back({name, profile_csv(depths, field->profile(point[0], point[1], depths))});
+    profiles.push_back({{"file", name}, {"x", point[0]}, {"y", point[1]}});
+  };
+  add_profile("profile_spot_centre.csv", field->spot_centre());
+  add_profile("profile_gap_centre.csv", field->gap_centre());
+  for (std::size_t k = 0; k < settings.profile_points.size(); ++k)
+    add_profile("profile_point_" + std::to_string(k + 1) + ".csv", settings.profile_points[k]);
+
+  const pc::PeriodicGrid& grid = field->map_grid();
+  const auto nx = static_cast<std::size_t>(grid.nx), ny = static_cast<std::size_t>(grid.ny);
+  const std::size_t nf = pc::stress_field_names().size();
+  nlohmann::json planes = nlohmann::json::array();
+  for (std::size_t k = 0; k < settings.planes.size(); ++k) {
+    if (progress) progress("stress map " + std::to_string(k + 1));
+    const auto columns = field_columns(field->plane(settings.planes[k]));
+    std::vector<double> stacked;
+    for (const auto& c : columns) stacked.insert(stacked.end(), c.begin(), c.end());
+    const std::string stem = "plane_" + std::to_string(k + 1);
+    files.push_back({stem + ".vti", pc::vti_text(grid, named(columns))});
+    files.push_back({stem + ".npy", pc::npy_array_bytes({nf, nx, ny}, stacked)});
+    planes.push_back({{"z", settings.planes[k]}, {"vti", stem + ".vti"}, {"npy", stem + ".npy"}});
+  }
+  nlohmann::json volume = nullptr;
+  if (settings.volume) {
+    const int nz = settings.volume_depths;
+    const double dz = settings.max_depth / (nz - 1);
+    std::vector<std::vector<double>> columns(nf, std::vector<double>(nx * ny * nz));
+    for (int k = 0; k < nz; ++k) {
+      if (progress) progress("stress volume, plane " + std::to_string(k + 1));
+      const auto plane = field_columns(field->plane(k * dz));
+      for (std::size_t c = 0; c < nf; ++c)
+        for (std::size_t p = 0; p < nx * ny; ++p) columns[c][p * nz + k] = plane[c][p];
+    }
+    std::vector<double> stacked;
+    for (const auto& c : columns) stacked.insert(stacked.end(), c.begin(), c.end());
+    files.push_back({"volume.vti", pc::vti_volume_text(grid, nz, dz, named(columns))});
+    files.push_back(
+        {"volume.npy", pc::npy_array_bytes({nf, nx, ny, static_cast<std::size_t>(nz)}, stacked)});
+    volume = {{"vti", "volume.vti"}, {"npy", "volume.npy"}, {"depths", nz}, {"dz", dz}};
+  }
+  if (progress) progress("stress maxima");
+  const pc::StressMaxima maxima = pc::stress_maxima(*field, settings.max_depth);
+
+  nlohmann::json stress = {
+      {"method", field->method()},
+      {"poisson_ratio", settings.poisson_ratio},
+      {"mean_stress", pc::to_string(settings.mean_stress)},
+      {"mean_in_plane_stress",
+       pc::mean_in_plane_stress(settings.mean_stress, field->nominal_pressure(),
+                                settings.poisson_ratio)},
+      {"nominal_pressure", field->nominal_pressure()},
+      {"max_depth", settings.max_depth},
+      {"criterion", settings.criterion},
+      {"tau_max", point_json(maxima.tau_max)},
+      {"von_mises", point_json(maxima.von_mises)},
+      {"fields", pc::stress_field_names()},
+      {"profiles", profiles},
+      {"planes", planes},
+      {"volume", volume},
+      {"map_grid", {grid.nx, grid.ny}},
+      {"cell", {grid.lx, grid.ly}}};
+  stress["yield_stress"] = settings.yield_stress ? nlohmann::json(*settings.yield_stress) : nullptr;
+  if (settings.yield_stress) {
+    const auto progress_line = [&](const std::string& line) {
+      if (progress) progress(line);
+    };
+    const pc::YieldOnset onset = pc::yield_onset(input, progress_line);
+    if (onset.reached) {
+      stress["yield_onset"] = {{"nominal_pressure", onset.nominal_pressure},
+                               {"load_per_indenter", onset.load_per_indenter},
+                               {"x", onset.where.x},
+                               {"y", onset.where.y},
+                               {"z", onset.where.z},
+                               {"measure", onset.where.value},
+                               {"solves", onset.solves}};
+    } else {
+      stress["yield_onset"] = {
+          {"nominal_pressure", nullptr}, {"note", onset.note}, {"solves", onset.solves}};
+    }
+  }
+  clear_progress(args);
+  stress["seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary["stress"] = stress;
+  files.insert(files.begin(), {"summary.json", summary.dump(2) + "\n"});
+  pc::write_files_atomically(dir, files);
+
+  if (!args.quiet) {
+    print_problem(input);
+    const double pbar = field->nominal_pressure();
+    std::printf("  stresses  %s method, nu = %s, mean in-plane stress \"%s\", depth 0 .. %s\n",
+                field->method().c_str(), show(settings.poisson_ratio).c_str(),
+                pc::to_string(settings.mean_stress).c_str(), show(settings.max_depth).c_str());
+    std::printf("nominal pressure      pbar = %s\n", show(pbar).c_str());
+    const auto line = [&](const char* name, const pc::StressPoint& p) {
+      std::printf("%-21s %s = %s pbar at x = %s, y = %s, z = %s\n", name, show(p.value).c_str(),
+                  show(p.value / pbar, "n/a", 4).c_str(), show(p.x, "n/a", 4).c_str(),
+                  show(p.y, "n/a", 4).c_str(), show(p.z, "n/a", 4).c_str());
+    };
+    line("max tau_max", maxima.tau_max);
+    line("max von Mises", maxima.von_mises);
+    if (settings.yield_stress) {
+      const auto& onset = stress["yield_onset"];
+      if (onset["nominal_pressure"].is_null()) {
+        std::printf("yield onset           not found: %s\n",
+                    onset["note"].get<std::string>().c_str());
+      } else {
+        std::printf("yield onset (%s)  pbar = %s at x = %s, y = %s, z = %s (%d solves)\n",
+                    settings.criterion == "tresca" ? "Tresca" : "von Mises",
+                    show(number(onset["nominal_pressure"])).c_str(),
+                    show(number(onset["x"]), "n/a", 4).c_str(),
+                    show(number(onset["y"]), "n/a", 4).c_str(),
+                    show(number(onset["z"]), "n/a", 4).c_str(), onset["solves"].get<int>());
+      }
+    }
+    std::printf("wrote %s: summary.json, %zu profiles, %zu maps%s\n", dir.c_str(), profiles.size(),
+                planes.size(), settings.volume ? ", volume" : "");
+  }
+  return kExitOk;
+}
+
 void add_common_options(CLI::App& command, Arguments& args) {
   command.add_option("case", args.case_file, "The case file (TOML), see docs/input.md")
       ->required()
@@ -819,6 +1029,36 @@ int run_cli(int argc, char** argv) {
           "Example: pericontact compare examples/compare_hexagonal.toml\n\n") +
       kExitCodes);
 
+  Arguments stress_args;
+  CLI::App* stress = app.add_subcommand(
+      "stress", "Stresses under the surface: profiles, maps, maxima and the yield onset");
+  add_common_options(*stress, stress_args);
+  stress->footer(
+      std::string(
+          "Solves the case's [load] (solver.method = \"localization\" or \"fft\") and computes\n"
+          "the stress field in the half-space: all six components, the principal stresses,\n"
+          "the principal shear stress tau_max = (s1 - s3)/2 and von Mises. [stress] sets the\n"
+          "Poisson ratio (poisson_ratio, default the material's), the profiles' depth\n"
+          "(max_depth, points), maps at depths (planes = [...]), a volume (volume = true),\n"
+          "more profiles (profile_points = [[x, y], ...]), the mean in-plane stress\n"
+          "convention (mean_stress = \"seed\", \"uniaxial_strain\" or \"zero\") and, with\n"
+          "yield_stress and criterion (\"von_mises\" or \"tresca\"), the nominal pressure at\n"
+          "which yield starts (found by solving at increasing load).\n"
+          "\n"
+          "Files written in DIR (default out/<case file name>):\n"
+          "  summary.json             the solution (keys of `solve`) and \"stress\": tau_max and\n"
+          "                           von_mises {max, x, y, z}, yield_onset, files, settings\n"
+          "  profile_spot_centre.csv  z,sxx,syy,szz,sxy,sxz,syz,s1,s2,s3,tau_max,von_mises on\n"
+          "                           the axis of a spot (Oz)\n"
+          "  profile_gap_centre.csv   the same through the centre of the unloaded zone (O'z)\n"
+          "  profile_point_K.csv      the same at the K-th of stress.profile_points\n"
+          "  plane_K.vti, plane_K.npy the K-th map of stress.planes (ParaView; NumPy array of\n"
+          "                           shape (12, nx, ny), fields in summary's stress.fields)\n"
+          "  volume.vti, volume.npy   with stress.volume = true (shape (12, nx, ny, nz))\n"
+          "\n"
+          "Example: pericontact stress examples/stress_fig7.toml\n\n") +
+      kExitCodes);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -829,6 +1069,7 @@ int run_cli(int argc, char** argv) {
   try {
     if (solve->parsed()) return run_solve(solve_args);
     if (compare->parsed()) return run_compare(compare_args);
+    if (stress->parsed()) return run_stress(stress_args);
     return run_sweep(sweep_args);
   } catch (const pc::InputError& error) {
     std::fprintf(stderr,

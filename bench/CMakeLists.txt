@@ -15,7 +15,8 @@ add_executable(fft_convergence fft_convergence.cpp)
 target_link_libraries(fft_convergence PRIVATE pericontact::pericontact)
 
 add_executable(bench_stress bench_stress.cpp)
-target_link_libraries(bench_stress PRIVATE pericontact::pericontact benchmark::benchmark)
+target_link_libraries(bench_stress PRIVATE pericontact::pericontact benchmark::benchmark
+                      OpenMP::OpenMP_CXX)
 
 # Prints the comparison of the two methods (docs/validation.md).
 add_executable(method_agreement method_agreement.cpp)

@@ -18,6 +18,8 @@ set(PERICONTACT_TESTS
   test_fft_cli
   test_method_agreement
   test_stress
+  test_localization_stress
+  test_stress_cli
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)
@@ -33,3 +35,4 @@ foreach(name IN LISTS PERICONTACT_TESTS)
 endforeach()
 add_dependencies(test_cli pericontact)
 add_dependencies(test_fft_cli pericontact)
+add_dependencies(test_stress_cli pericontact)

@@ -387,7 +387,7 @@ namespace {
 
 TEST_F(CliTest, EveryExampleRuns) {
   // Each case file in examples/ with the command its header names: sweep for a [sweep],
-  // compare for compare_*.toml, solve otherwise.
+  // compare for compare_*.toml, stress for stress_*.toml, solve otherwise.
   int count = 0;
   for (const auto& entry :
        fs::directory_iterator(std::string(PERICONTACT_SOURCE_DIR) + "/examples")) {
@@ -396,6 +396,7 @@ TEST_F(CliTest, EveryExampleRuns) {
     const std::string name = entry.path().stem().string();
     const std::string command = text.find("\n[sweep]") != std::string::npos ? "sweep"
                                 : name.rfind("compare", 0) == 0             ? "compare"
+                                : name.rfind("stress", 0) == 0              ? "stress"
                                                                             : "solve";
     const Outcome outcome = run(command + " '" + entry.path().string() + "' --output out_" + name);
     EXPECT_EQ(outcome.exit_code, 0) << name << ": " << outcome.err;
@@ -403,7 +404,7 @@ TEST_F(CliTest, EveryExampleRuns) {
     EXPECT_TRUE(fs::exists(folder() / ("out_" + name))) << name;
     ++count;
   }
-  EXPECT_GE(count, 9);
+  EXPECT_GE(count, 10);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "pericontact/fft_solver.hpp"
 #include "pericontact/localization.hpp"
 #include "pericontact/problem.hpp"
+#include "pericontact/stress.hpp"
 
 namespace pericontact {
 
@@ -34,6 +35,22 @@ struct SurfaceInput {
   double ly = 0.0;
 };
 
+/// Settings of `pericontact stress`, read from [stress].
+struct StressSettings {
+  double poisson_ratio = 0.3;           ///< nu of the half-space (default: the material's)
+  double max_depth = 0.0;               ///< profiles run from z = 0 to max_depth  [length]
+  int points = 201;                     ///< depths per profile
+  std::string criterion = "von_mises";  ///< "von_mises" or "tresca"
+  std::optional<double> yield_stress;   ///< Y: yield when sigma_vM = Y, or sigma_1 - sigma_3 = Y
+  MeanStress mean_stress = MeanStress::seed;
+  std::vector<double> planes;        ///< depths of the maps z = const  [length]
+  std::vector<Vec2> profile_points;  ///< more profiles, at these (x, y)
+  bool volume = false;               ///< write the field on a volume grid
+  int volume_depths = 32;            ///< depths of the volume, 0 .. max_depth
+  int map_nx = 0, map_ny = 0;        ///< map grid of the localization method; 0 = chosen
+  SpotStressOptions spot;            ///< the localization method's near region
+};
+
 /// Everything a case file describes.
 struct Case {
   /// The material, and the lattice and indenter. For a [surface] case the lattice is the cell's
@@ -45,6 +62,7 @@ struct Case {
   FftCaseOptions fft;                   ///< from [solver]
   std::optional<SurfaceInput> surface;  ///< from [surface]
   std::optional<SweepSpec> sweep;       ///< from [sweep]; required by `sweep`
+  StressSettings stress;                ///< from [stress] (defaults where it is absent)
   nlohmann::json resolved;              ///< the input with defaults filled in, for the output
   std::string source;                   ///< file name, or "<string>"
 };

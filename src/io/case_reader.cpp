@@ -30,7 +30,7 @@ using Json = nlohmann::json;
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kTables = {"material", "lattice", "indenter", "surface",
-                                          "load",     "solver",  "sweep"};
+                                          "load",     "solver",  "sweep",    "stress"};
 const std::vector<std::string> kTopLevelKeys = {"title"};
 const std::vector<std::string> kMaterialKeys = {"contact_modulus", "halfspace_poisson",
                                                 "indenter_E",      "indenter_nu",
@@ -58,6 +58,12 @@ const std::vector<std::string> kSolverKeys = {
 const std::vector<std::string> kSweepKeys = {"quantity", "from",    "to",
                                              "points",   "spacing", "values"};
 constexpr std::int64_t kMaxSweepPoints = 100000;
+const std::vector<std::string> kStressKeys = {
+    "poisson_ratio", "max_depth",   "points",         "criterion", "yield_stress",
+    "mean_stress",   "planes",      "profile_points", "volume",    "volume_depths",
+    "map_grid",      "near_radius", "blend_width"};
+const std::vector<std::string> kCriteria = {"von_mises", "tresca"};
+const std::vector<std::string> kMeanStress = {"seed", "uniaxial_strain", "zero"};
 
 std::string join(const std::vector<std::string>& items, std::string_view separator = ", ") {
   std::string out;
@@ -773,6 +779,136 @@ LocalizationOptions read_solver(const Section& section, Json& resolved, std::str
 }
 
 // ---------------------------------------------------------------------------------------------
+// [stress]
+
+/// A finite number from an array element, or an InputError for the whole key.
+double array_number(const toml::node& element, const std::string& key, const std::string& whole,
+                    const std::string& allowed) {
+  if (const auto* i = element.as_integer()) return static_cast<double>(i->get());
+  if (const auto* f = element.as_floating_point(); f && std::isfinite(f->get())) return f->get();
+  throw InputError(key, whole, allowed + "; " + node_text(element) + " is not a finite number");
+}
+
+StressSettings read_stress(const Section& section, const Section& material_section,
+                           const Problem& problem, Json& resolved) {
+  section.check_keys(kStressKeys);
+  StressSettings out;
+  const double material_nu = problem.material.halfspace_poisson;
+  const bool material_gives_nu =
+      material_section.has("halfspace_poisson") || material_section.has("halfspace_nu");
+  if (const auto nu = section.number("poisson_ratio")) {
+    if (!(*nu > -1.0 && *nu <= 0.5))
+      throw InputError("stress.poisson_ratio", section.text("poisson_ratio"),
+                       "must lie in (-1, 0.5] (Poisson ratio of the half-space)");
+    if (material_gives_nu && std::abs(*nu - material_nu) > 1e-12)
+      throw InputError("stress.poisson_ratio", section.text("poisson_ratio"),
+                       "differs from the material's half-space Poisson ratio " +
+                           format_value(material_nu) +
+                           "; the stresses are the half-space's own: give it once");
+    out.poisson_ratio = *nu;
+  } else {
+    out.poisson_ratio = material_nu;
+  }
+  const double scale = problem.lattice.nearest_distance();
+  if (section.has("max_depth")) {
+    out.max_depth = section.positive("max_depth", "the depth the profiles reach");
+  } else {
+    out.max_depth = 1.5 * scale;
+  }
+  if (const auto n = section.integer("points")) {
+    if (*n < 2 || *n > 100000)
+      throw InputError("stress.points", section.text("points"),
+                       "must be an integer in [2, 100000] (depths per profile)");
+    out.points = static_cast<int>(*n);
+  }
+  out.criterion = section.choice("criterion", kCriteria, std::string("von_mises"));
+  if (section.has("yield_stress"))
+    out.yield_stress = section.positive("yield_stress", "the yield stress Y");
+  const std::string mean = section.choice("mean_stress", kMeanStress, std::string("seed"));
+  out.mean_stress = mean == "seed"              ? MeanStress::seed
+                    : mean == "uniaxial_strain" ? MeanStress::uniaxial_strain
+                                                : MeanStress::zero;
+  if (section.has("planes")) {
+    const toml::node* n = section.node("planes");
+    const std::string allowed = "must be a list of depths >= 0, e.g. planes = [0.0, 0.08]";
+    const auto* array = n->as_array();
+    if (array == nullptr || array->empty() || array->size() > 1000)
+      throw InputError("stress.planes", node_text(*n), allowed + " (1 to 1000 of them)");
+    for (const auto& element : *array) {
+      const double z = array_number(element, "stress.planes", node_text(*n), allowed);
+      if (z < 0.0) throw InputError("stress.planes", node_text(*n), allowed);
+      out.planes.push_back(z);
+    }
+  }
+  if (section.has("profile_points")) {
+    const toml::node* n = section.node("profile_points");
+    const std::string allowed =
+        "must be a list of [x, y] points, e.g. profile_points = [[0.1, 0.0], [0.2, 0.05]]";
+    const auto* array = n->as_array();
+    if (array == nullptr || array->empty() || array->size() > 1000)
+      throw InputError("stress.profile_points", node_text(*n), allowed + " (1 to 1000 of them)");
+    for (const auto& element : *array) {
+      const auto* pair = element.as_array();
+      if (pair == nullptr || pair->size() != 2)
+        throw InputError("stress.profile_points", node_text(*n),
+                         allowed + "; " + node_text(element) + " is not [x, y]");
+      out.profile_points.push_back(
+          {array_number(*pair->get(0), "stress.profile_points", node_text(*n), allowed),
+           array_number(*pair->get(1), "stress.profile_points", node_text(*n), allowed)});
+    }
+  }
+  if (const auto v = section.boolean("volume")) out.volume = *v;
+  if (const auto n = section.integer("volume_depths")) {
+    if (*n < 2 || *n > 4096)
+      throw InputError("stress.volume_depths", section.text("volume_depths"),
+                       "must be an integer in [2, 4096] (planes of the volume, 0 .. max_depth)");
+    out.volume_depths = static_cast<int>(*n);
+  }
+  if (section.has("map_grid")) {
+    const toml::node* n = section.node("map_grid");
+    const auto* array = n->as_array();
+    const std::string allowed = "must be [nx, ny], two integers in [2, 4096]";
+    if (array == nullptr || array->size() != 2 || !(*array)[0].is_integer() ||
+        !(*array)[1].is_integer())
+      throw InputError("stress.map_grid", node_text(*n), allowed);
+    const auto nx = (*array)[0].as_integer()->get(), ny = (*array)[1].as_integer()->get();
+    if (nx < 2 || ny < 2 || nx > 4096 || ny > 4096)
+      throw InputError("stress.map_grid", node_text(*n), allowed);
+    out.map_nx = static_cast<int>(nx);
+    out.map_ny = static_cast<int>(ny);
+  }
+  if (section.has("near_radius")) {
+    out.spot.near_radius = section.positive("near_radius", "the exact spots' radius");
+    if (out.spot.near_radius < 1.5 * scale)
+      throw InputError("stress.near_radius", section.text("near_radius"),
+                       "must be at least 1.5 times the nearest-neighbour distance, " +
+                           format_value(1.5 * scale));
+  }
+  if (const auto w = section.number("blend_width")) {
+    if (*w < 0.0)
+      throw InputError("stress.blend_width", section.text("blend_width"),
+                       "must be >= 0 (0 = the seed's sharp circle)");
+    out.spot.blend_width = *w;
+  }
+  resolved = {{"poisson_ratio", out.poisson_ratio},
+              {"max_depth", out.max_depth},
+              {"points", out.points},
+              {"criterion", out.criterion},
+              {"mean_stress", mean},
+              {"planes", out.planes},
+              {"volume", out.volume},
+              {"volume_depths", out.volume_depths},
+              {"near_radius", out.spot.near_radius > 0.0 ? out.spot.near_radius : 2.0 * scale},
+              {"blend_width", out.spot.blend_width >= 0.0 ? out.spot.blend_width : 2.0 * scale}};
+  resolved["yield_stress"] = out.yield_stress ? Json(*out.yield_stress) : Json(nullptr);
+  Json points = Json::array();
+  for (const auto& p : out.profile_points) points.push_back({p[0], p[1]});
+  resolved["profile_points"] = points;
+  if (out.map_nx > 0) resolved["map_grid"] = {out.map_nx, out.map_ny};
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
 // [sweep]
 
 std::optional<SweepSpec> read_sweep(const Section& section, const Problem& problem,
@@ -973,6 +1109,11 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
                       in_quotes(sweep->quantity));
   }
 
+  Json stress_json;
+  StressSettings stress =
+      read_stress(Section(sub_table(root, "stress"), "stress"),
+                  Section(sub_table(root, "material"), "material"), problem, stress_json);
+
   resolved["material"] = material_json;
   resolved["lattice"] = lattice_json;
   resolved["indenter"] = indenter_json;
@@ -980,6 +1121,7 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   resolved["load"] = load_json;
   resolved["solver"] = solver_json;
   resolved["sweep"] = sweep_json;
+  if (sub_table(root, "stress") != nullptr) resolved["stress"] = stress_json;
   resolved["source"] = source;
   Case result{std::move(problem),
               load,
@@ -988,6 +1130,7 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
               fft,
               surface,
               std::move(sweep),
+              std::move(stress),
               std::move(resolved),
               std::move(source)};
   return result;

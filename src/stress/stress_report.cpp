@@ -1,0 +1,355 @@
+/// The stress field of a solved case from either method, its maxima and the yield onset.
+#include "pericontact/stress_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "pericontact/error.hpp"
+#include "pericontact/periodic.hpp"
+
+namespace pericontact {
+namespace {
+
+constexpr int kSearchPoints = 16;  // per primitive-cell edge (localization method)
+constexpr int kSearchDepths = 32;  // graded toward the surface: z_k = max_depth (k / 31)^2
+constexpr int kCandidates = 3;     // grid maxima refined by the compass search, per measure
+constexpr int kDefaultMapPoints = 48;
+
+/// The map grid of the localization method: the lattice's rectangular cell, or (for a lattice
+/// without one) a box over the primitive cell.
+PeriodicGrid localization_map_grid(const Lattice& lattice, const StressSettings& settings) {
+  double lx = 0.0, ly = 0.0;
+  try {
+    const RectangularCell cell = rectangular_cell(lattice);
+    lx = cell.lx, ly = cell.ly;
+  } catch (const InputError&) {
+    const Vec2 u = lattice.first();
+    lx = std::hypot(u[0], u[1]);
+    ly = lattice.cell_area() / lx;
+  }
+  int nx = settings.map_nx, ny = settings.map_ny;
+  if (nx == 0) {
+    nx = kDefaultMapPoints;
+    ny = std::clamp(static_cast<int>(std::lround(nx * ly / lx)), 2, 4096);
+  }
+  return PeriodicGrid{lx, ly, nx, ny};
+}
+
+StressTensor tensor_of(const std::array<std::vector<double>, 6>& c, std::size_t k) {
+  return {c[0][k], c[1][k], c[2][k], c[3][k], c[4][k], c[5][k]};
+}
+
+}  // namespace
+
+StressField::StressField(const Case& input, const SingleLevelSolution& solution)
+    : method_("localization") {
+  const StressSettings& s = input.stress;
+  const Lattice& lattice = input.problem.lattice;
+  localization_ = std::make_unique<LocalizationStress>(lattice, solution, s.poisson_ratio,
+                                                       s.mean_stress, s.spot);
+  grid_ = localization_map_grid(lattice, s);
+  gap_ = lattice.deepest_hole();
+  first_ = lattice.first();
+  second_ = lattice.second();
+  nominal_ = solution.nominal_pressure;
+}
+
+StressField::StressField(const Case& input, const PeriodicResult& result) : method_("fft") {
+  const StressSettings& s = input.stress;
+  const FftSolution& field = result.field;
+  periodic_ =
+      std::make_unique<PeriodicStress>(field.grid, field.pressure, s.poisson_ratio, s.mean_stress);
+  grid_ = field.grid;
+  nominal_ = periodic_->nominal_pressure();
+  if (input.surface) {
+    const auto peak = std::max_element(field.pressure.begin(), field.pressure.end());
+    const auto gap = std::max_element(field.gap.begin(), field.gap.end());
+    const auto at = [&](std::size_t k) {
+      const int i = static_cast<int>(k / static_cast<std::size_t>(grid_.ny));
+      const int j = static_cast<int>(k % static_cast<std::size_t>(grid_.ny));
+      return Vec2{grid_.x(i), grid_.y(j)};
+    };
+    spot_ = at(static_cast<std::size_t>(peak - field.pressure.begin()));
+    gap_ = at(static_cast<std::size_t>(gap - field.gap.begin()));
+    first_ = {grid_.lx, 0.0};
+    second_ = {0.0, grid_.ly};
+  } else {
+    const Lattice& lattice = input.problem.lattice;
+    gap_ = lattice.deepest_hole();
+    first_ = lattice.first();
+    second_ = lattice.second();
+  }
+}
+
+StressField::~StressField() = default;
+StressField::StressField(StressField&&) noexcept = default;
+StressField& StressField::operator=(StressField&&) noexcept = default;
+
+StressTensor StressField::at(double x, double y, double z) const {
+  if (localization_) return localization_->at(x, y, z);
+  return periodic_->profile(x, y, {z}).front();
+}
+
+std::vector<StressTensor> StressField::profile(double x, double y,
+                                               const std::vector<double>& depths) const {
+  if (localization_) return localization_->profile(x, y, depths);
+  return periodic_->profile(x, y, depths);
+}
+
+std::vector<StressTensor> StressField::plane(double z) const {
+  std::vector<StressTensor> out(grid_.size());
+  if (periodic_) {
+    const auto c = periodic_->plane(z);
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = tensor_of(c, k);
+    return out;
+  }
+  const long n = static_cast<long>(out.size());
+#pragma omp parallel for schedule(dynamic, 16)
+  for (long k = 0; k < n; ++k) {
+    const int i = static_cast<int>(k / grid_.ny), j = static_cast<int>(k % grid_.ny);
+    out[k] = localization_->at(grid_.x(i), grid_.y(j), z);
+  }
+  return out;
+}
+
+const std::vector<std::string>& stress_field_names() {
+  static const std::vector<std::string> names = {"sxx", "syy",     "szz",       "sxy",
+                                                 "sxz", "syz",     "s1",        "s2",
+                                                 "s3",  "tau_max", "von_mises", "hydrostatic"};
+  return names;
+}
+
+std::array<double, 12> stress_record(const StressTensor& s) {
+  const StressMeasures m = measures(s);
+  return {s.sxx, s.syy, s.szz, s.sxy,     s.sxz,       s.syz,
+          m.s1,  m.s2,  m.s3,  m.tau_max, m.von_mises, m.hydrostatic};
+}
+
+StressMaxima stress_maxima(const StressField& field, double max_depth, const StressMaxima* start) {
+  struct Sample {
+    double x, y, z, tau, vm;
+  };
+  std::vector<Sample> samples;
+  if (start) {
+    for (const StressPoint& p : {start->tau_max, start->von_mises}) {
+      const StressMeasures m = measures(field.at(p.x, p.y, p.z));
+      samples.push_back({p.x, p.y, p.z, m.tau_max, m.von_mises});
+    }
+  }
+  std::vector<double> depths(kSearchDepths);
+  for (int k = 0; k < kSearchDepths; ++k) {
+    const double u = static_cast<double>(k) / (kSearchDepths - 1);
+    depths[k] = max_depth * u * u;
+  }
+  const Vec2 u = field.cell_first(), v = field.cell_second();
+  if (start) {
+    // warm start: the compass search alone
+  } else if (field.method() == "fft") {
+    const PeriodicGrid& g = field.map_grid();
+    for (double z : depths) {
+      const auto plane = field.plane(z);
+      for (std::size_t k = 0; k < plane.size(); ++k) {
+        const StressMeasures m = measures(plane[k]);
+        const int i = static_cast<int>(k / g.ny), j = static_cast<int>(k % g.ny);
+        samples.push_back({g.x(i), g.y(j), z, m.tau_max, m.von_mises});
+      }
+    }
+  } else {
+    const int n = kSearchPoints;
+    std::vector<std::vector<StressTensor>> columns(static_cast<std::size_t>(n) * n);
+#pragma omp parallel for schedule(dynamic)
+    for (int c = 0; c < n * n; ++c) {
+      const double a = (c / n + 0.5) / n, b = (c % n + 0.5) / n;
+      columns[c] = field.profile(a * u[0] + b * v[0], a * u[1] + b * v[1], depths);
+    }
+    for (int c = 0; c < n * n; ++c) {
+      const double a = (c / n + 0.5) / n, b = (c % n + 0.5) / n;
+      for (int k = 0; k < kSearchDepths; ++k) {
+        const StressMeasures m = measures(columns[c][k]);
+        samples.push_back(
+            {a * u[0] + b * v[0], a * u[1] + b * v[1], depths[k], m.tau_max, m.von_mises});
+      }
+    }
+  }
+  // Step sizes of the compass search: the search grid's spacing.
+  double h = field.method() == "fft"
+                 ? std::max(field.map_grid().dx(), field.map_grid().dy())
+                 : std::max(std::hypot(u[0], u[1]), std::hypot(v[0], v[1])) / kSearchPoints;
+  double hz = max_depth / (kSearchDepths - 1);
+  if (start) h *= 0.25, hz *= 0.25;
+
+  auto refine = [&](bool von_mises) {
+    std::vector<std::size_t> order(samples.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    const auto value = [&](std::size_t k) { return von_mises ? samples[k].vm : samples[k].tau; };
+    const std::size_t top = std::min<std::size_t>(order.size(), 64);
+    std::partial_sort(order.begin(), order.begin() + top, order.end(),
+                      [&](std::size_t a, std::size_t b) { return value(a) > value(b); });
+    StressPoint best{-std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0};
+    std::vector<Sample> starts;
+    for (std::size_t r = 0; r < top && starts.size() < static_cast<std::size_t>(kCandidates); ++r) {
+      const Sample& s = samples[order[r]];
+      bool distinct = true;
+      for (const Sample& t : starts)
+        if (std::hypot(s.x - t.x, s.y - t.y) < 2.0 * h && std::abs(s.z - t.z) < 2.0 * hz)
+          distinct = false;
+      if (distinct) starts.push_back(s);
+    }
+    for (const Sample& s : starts) {
+      const auto measure = [&](double x, double y, double z) {
+        const StressMeasures m = measures(field.at(x, y, z));
+        return von_mises ? m.von_mises : m.tau_max;
+      };
+      double x = s.x, y = s.y, z = s.z, f = measure(x, y, z);
+      double step = h, step_z = hz;
+      for (int it = 0; it < 400 && (step > 1e-7 * h || step_z > 1e-7 * hz); ++it) {
+        bool moved = false;
+        const double trial[6][3] = {{step, 0, 0},  {-step, 0, 0},  {0, step, 0},
+                                    {0, -step, 0}, {0, 0, step_z}, {0, 0, -step_z}};
+        for (const auto& d : trial) {
+          const double zz = std::clamp(z + d[2], 0.0, max_depth);
+          if (d[2] != 0.0 && zz == z) continue;
+          const double g = measure(x + d[0], y + d[1], zz);
+          if (g > f) {
+            x += d[0], y += d[1], z = zz, f = g;
+            moved = true;
+            break;
+          }
+        }
+        if (!moved) step *= 0.5, step_z *= 0.5;
+      }
+      if (f > best.value) best = {f, x, y, z};
+    }
+    return best;
+  };
+  return {refine(false), refine(true)};
+}
+
+double yield_measure(const StressMaxima& maxima, const std::string& criterion) {
+  return criterion == "tresca" ? 2.0 * maxima.tau_max.value : maxima.von_mises.value;
+}
+
+YieldOnset yield_onset(const Case& input, const std::function<void(const std::string&)>& progress) {
+  const StressSettings& s = input.stress;
+  if (!s.yield_stress)
+    throw InputError("stress.yield_stress", "(missing)", "required for the yield onset");
+  const double Y = *s.yield_stress;
+  const bool fft = input.method == "fft";
+  Case quick = input;
+  quick.fft.error_estimate = false;  // the iterations need the field, not its error estimate
+  const double density = input.problem.lattice.density();
+
+  YieldOnset out;
+  double guess = 0.0;
+  // The search for the maximum starts, after the first solve, from the previous maximum's
+  // location (the field changes little between the iterations); the converged load is checked
+  // with a full search, and the iteration goes on with full searches if that finds more.
+  std::optional<StressMaxima> previous;
+  bool warm = true;
+  // The measure's maximum at a load; throws ModelLimitError beyond the localization model.
+  auto evaluate = [&](const LoadSpec& load, double& pbar) {
+    ++out.solves;
+    StressMaxima maxima;
+    const StressMaxima* start = warm && previous ? &*previous : nullptr;
+    if (fft) {
+      const PeriodicResult result = solve_periodic(quick, load);
+      const StressField field(quick, result);
+      pbar = field.nominal_pressure();
+      maxima = stress_maxima(field, s.max_depth, start);
+    } else {
+      const LocalizationSolver solver(input.problem, input.localization);
+      const SingleLevelSolution solution = solver.solve(load, guess);
+      guess = solution.contact_radius;
+      const StressField field(input, solution);
+      pbar = field.nominal_pressure();
+      maxima = stress_maxima(field, s.max_depth, start);
+    }
+    previous = maxima;
+    StressPoint where = s.criterion == "tresca" ? maxima.tau_max : maxima.von_mises;
+    where.value = yield_measure(maxima, s.criterion);
+    if (progress) {
+      char line[160];
+      std::snprintf(line, sizeof line,
+                    "yield onset: solve %d, pbar = %.6g, max %s = %.6g (Y = %.6g)", out.solves,
+                    pbar, s.criterion == "tresca" ? "s1 - s3" : "von Mises", where.value, Y);
+      progress(line);
+    }
+    return where;
+  };
+
+  if (!input.load)
+    throw InputError("load", "(missing)", "the yield search starts from the case's [load]");
+  double p = 0.0;
+  StressPoint at = evaluate(*input.load, p);
+  double lo = 0.0, hi = std::numeric_limits<double>::infinity();  // measure < Y / > Y
+  double limit = std::numeric_limits<double>::infinity();         // model limit (localization)
+  StressPoint at_lo{};
+  double prev_p = 0.0, prev_m = 0.0;
+  for (int iteration = 0; iteration < 80; ++iteration) {
+    const double m = at.value;
+    if (m < Y) {
+      lo = p, at_lo = at;
+    } else {
+      hi = p;
+    }
+    if (std::abs(m / Y - 1.0) < 1e-6 || (std::isfinite(hi) && hi / lo < 1.0 + 1e-9)) {
+      if (warm) {
+        // Confirm with a full search at this load; a larger maximum elsewhere reopens the
+        // iteration (with full searches from now on).
+        warm = false;
+        double check = 0.0;
+        const StressPoint full = evaluate({LoadKind::nominal_pressure, p}, check);
+        if (full.value > m * (1.0 + 1e-9)) {
+          at = full;
+          hi = std::numeric_limits<double>::infinity();
+          lo = 0.0;
+          prev_p = 0.0;
+          continue;
+        }
+      }
+      out.reached = true;
+      out.nominal_pressure = p;
+      out.where = at;
+      break;
+    }
+    // Secant in log-log (a Hertz contact has m ~ pbar^(1/3) to start with), kept in the bracket.
+    double slope = 1.0 / 3.0;
+    if (prev_p > 0.0 && prev_p != p && prev_m > 0.0)
+      slope = std::clamp(std::log(m / prev_m) / std::log(p / prev_p), 0.1, 2.0);
+    double next = p * std::pow(Y / m, 1.0 / slope);
+    const double upper = std::min(hi, limit);
+    if (lo > 0.0 && std::isfinite(upper)) {
+      if (!(next > lo && next < upper)) next = std::sqrt(lo * upper);
+    } else if (!(next < upper)) {
+      next = std::isfinite(upper) ? 0.5 * (p + upper) : next;
+    }
+    if (std::isfinite(limit) && !std::isfinite(hi) && limit / std::max(lo, 1e-300) < 1.0 + 1e-6) {
+      out.note =
+          "the yield stress is not reached below the localization model's limit (the "
+          "spots touch at about pbar = " +
+          format_value(limit) + ", where the maximum is " + format_value(at_lo.value) +
+          "); use solver.method = \"fft\"";
+      break;
+    }
+    prev_p = p, prev_m = m;
+    try {
+      at = evaluate({LoadKind::nominal_pressure, next}, p);
+    } catch (const ModelLimitError&) {
+      limit = next;
+      p = lo, at = at_lo;
+      prev_p = 0.0;
+      continue;
+    }
+  }
+  if (out.reached) {
+    out.load_per_indenter =
+        input.surface ? std::numeric_limits<double>::quiet_NaN() : out.nominal_pressure / density;
+  } else if (out.note.empty()) {
+    out.note = "the search did not converge in " + std::to_string(out.solves) + " solves";
+  }
+  return out;
+}
+
+}  // namespace pericontact
