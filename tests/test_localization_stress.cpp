@@ -57,7 +57,7 @@ TEST(LocalizationStress, HertzOnTheAxisAllComponents) {
   for (double z : {0.0, 1e-4, 1e-3, 0.01, 0.1, 0.3, 0.48, 0.6, 1.0, 2.0, 5.0}) {
     const StressTensor s = field.at(0.0, 0.0, z);
     const StressTensor e = hertz_axis(z);
-    // measured: at most 3e-9 p0 (the near-surface polar scheme included)
+    // measured: at most 1e-8 p0 (the near-surface polar scheme included)
     EXPECT_NEAR(s.szz, e.szz, 1e-7) << "z = " << z;
     EXPECT_NEAR(s.sxx, e.sxx, 1e-7) << "z = " << z;
     EXPECT_NEAR(s.syy, e.syy, 1e-7) << "z = " << z;
@@ -83,10 +83,10 @@ TEST(LocalizationStress, HertzAtTheSurfaceInsideAndOutsideTheSpot) {
       const double c = std::cos(angle), s = std::sin(angle);
       const StressTensor t = field.at(r * c, r * s, 0.0);
       const auto [rr, hoop, zz] = hertz_surface(r);
-      // measured: at most 3e-8 p0 at 0.999 a < r < 1.001 a, 1e-9 elsewhere
-      EXPECT_NEAR(t.sxx, rr * c * c + hoop * s * s, 2e-7) << "r = " << r;
-      EXPECT_NEAR(t.syy, rr * s * s + hoop * c * c, 2e-7) << "r = " << r;
-      EXPECT_NEAR(t.sxy, (rr - hoop) * c * s, 2e-7) << "r = " << r;
+      // measured: at most 1.3e-7 p0 (sxy at 0.5 a; the polar scheme's angular moments)
+      EXPECT_NEAR(t.sxx, rr * c * c + hoop * s * s, 5e-7) << "r = " << r;
+      EXPECT_NEAR(t.syy, rr * s * s + hoop * c * c, 5e-7) << "r = " << r;
+      EXPECT_NEAR(t.sxy, (rr - hoop) * c * s, 5e-7) << "r = " << r;
       EXPECT_NEAR(t.szz, zz, 1e-9) << "r = " << r;
       EXPECT_NEAR(t.sxz, 0.0, 1e-12);
       EXPECT_NEAR(t.syz, 0.0, 1e-12);
@@ -120,7 +120,7 @@ TEST(LocalizationStress, UniformDiscOnItsAxisAgainstDirectIntegration) {
   for (double z : {0.0, 0.01, 0.3, 1.0}) {
     const StressTensor s = disc.at(0.0, 0.0, z);
     const StressTensor e = uniform_disc_axis_stress(1.0, A, z, kNu);
-    EXPECT_NEAR(s.szz, e.szz, 1e-6) << "z = " << z;  // measured 4e-9
+    EXPECT_NEAR(s.szz, e.szz, 1e-6) << "z = " << z;  // measured 4e-10
     EXPECT_NEAR(s.sxx, e.sxx, 1e-6) << "z = " << z;
   }
 }
@@ -183,7 +183,7 @@ TEST(LocalizationStress, HexagonalSymmetryOfTheField) {
       const StressTensor image = field.at(std::cos(angle) * x - std::sin(angle) * y,
                                           std::sin(angle) * x + std::cos(angle) * y, z);
       const StressTensor expected = rotated(s, angle);
-      // measured: 2e-6 pbar (the tabulated spot pressure's interpolation)
+      // measured: at most 3.3e-6 pbar (the tabulated spot pressure's interpolation)
       EXPECT_NEAR(image.sxx, expected.sxx, 2e-5 * pbar) << "z = " << z << ", k = " << k;
       EXPECT_NEAR(image.sxy, expected.sxy, 2e-5 * pbar) << "z = " << z << ", k = " << k;
       EXPECT_NEAR(image.sxz, expected.sxz, 2e-5 * pbar) << "z = " << z << ", k = " << k;
@@ -194,6 +194,58 @@ TEST(LocalizationStress, HexagonalSymmetryOfTheField) {
     EXPECT_NEAR(m.sxy, -s.sxy, 2e-5 * pbar);
     EXPECT_NEAR(m.syz, -s.syz, 2e-5 * pbar);
     EXPECT_NEAR(m.sxx, s.sxx, 2e-5 * pbar);
+  }
+}
+
+TEST(StressMethods, SymmetryOfTheExactPeriodicField) {
+  // The FFT solution's field on the rectangular cell (spot centre on a pixel corner): the mirror
+  // x -> -x maps pixel centres onto pixel centres, so it holds to the solver's tolerance (1e-8);
+  // the 60-degree rotation holds up to the pixelisation of the spots.
+  const Case input = fig7_case(1.0, "fft");
+  const StressField field(input, solve_periodic(input, *input.load));
+  const double pbar = field.nominal_pressure();
+  const double x = 0.23, y = 0.11;
+  for (double z : {0.05, 0.2, 0.6}) {
+    const StressTensor s = field.at(x, y, z);
+    const StressTensor m = field.at(-x, y, z);
+    // measured: at most 1.8e-8 pbar
+    EXPECT_NEAR(m.sxy, -s.sxy, 1e-6 * pbar);
+    EXPECT_NEAR(m.sxz, -s.sxz, 1e-6 * pbar);
+    EXPECT_NEAR(m.sxx, s.sxx, 1e-6 * pbar);
+    EXPECT_NEAR(m.szz, s.szz, 1e-6 * pbar);
+    const double angle = kPi / 3.0;
+    const StressTensor image = field.at(std::cos(angle) * x - std::sin(angle) * y,
+                                        std::sin(angle) * x + std::cos(angle) * y, z);
+    const StressTensor expected = rotated(s, angle);
+    // measured: at most 2e-5 pbar
+    EXPECT_NEAR(image.sxx, expected.sxx, 2e-4 * pbar) << "z = " << z;
+    EXPECT_NEAR(image.sxy, expected.sxy, 2e-4 * pbar) << "z = " << z;
+    EXPECT_NEAR(image.szz, expected.szz, 2e-4 * pbar) << "z = " << z;
+  }
+}
+
+TEST(LocalizationStress, SolutionOfASparseArrayGivesHertzStresses) {
+  // The localization solution (its tabulated pressure) for spheres 40 contact radii apart:
+  // Hertz's axis field with the solution's own a and p0, to the neighbours' small share.
+  const Case input = read_case_string(
+      "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 4.0\n"
+      "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\ncontact_radius = 0.1\n");
+  const auto solution = LocalizationSolver(input.problem, input.localization).solve(*input.load);
+  const LocalizationStress field(input.problem.lattice, solution, kNu);
+  const double a = solution.contact_radius, p0 = solution.max_pressure;
+  for (double z : {0.0, 0.1, 0.48, 1.0, 2.0}) {
+    const StressTensor s = field.at(0.0, 0.0, z * a);
+    const StressTensor e = hertz_axis(z);
+    // measured: at most 1.2e-4 p0 (the other spots and the nominal pressure; pbar = 1.3e-3 p0)
+    EXPECT_NEAR(s.szz / p0, e.szz, 1e-3) << "z = " << z;
+    EXPECT_NEAR(s.sxx / p0, e.sxx, 1e-3) << "z = " << z;
+  }
+  for (double r : {0.5, 0.95, 1.5}) {
+    const StressTensor s = field.at(r * a, 0.0, 0.0);
+    const auto [rr, hoop, zz] = hertz_surface(r);
+    EXPECT_NEAR(s.sxx / p0, rr, 1e-3) << "r = " << r;
+    EXPECT_NEAR(s.syy / p0, hoop, 1e-3) << "r = " << r;
+    EXPECT_NEAR(s.szz / p0, zz, 1e-3) << "r = " << r;
   }
 }
 

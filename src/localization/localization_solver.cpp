@@ -222,10 +222,16 @@ double SpotPressureTable::operator()(double r, double theta) const {
     v -= std::floor(v / nt_) * nt_;
     const int j = static_cast<int>(v);
     const auto wt = cubic_weights(v - j + 1.0);
+    int column[4];
+    for (int m = 0; m < 4; ++m) {
+      column[m] = j - 1 + m;
+      if (column[m] < 0) column[m] += nt_;
+      if (column[m] >= nt_) column[m] -= nt_;
+    }
     for (int k = 0; k < 4; ++k) {
       const double* row = &h_[static_cast<std::size_t>(i0 + k) * nt_];
       double along = 0.0;
-      for (int m = 0; m < 4; ++m) along += wt[m] * row[(j - 1 + m + nt_) % nt_];
+      for (int m = 0; m < 4; ++m) along += wt[m] * row[column[m]];
       h += wr[k] * along;
     }
   }

@@ -114,7 +114,8 @@ constexpr std::array<RuleLevel, 7> kRules{{{12.0, 3, 6},
                                            {0.25, 32, 96}}};
 constexpr int kPanelNodes = 12;   // Gauss–Legendre nodes per radial panel (near scheme)
 constexpr int kArcNodes = 24;     // per arc of a circle crossing the spot's edge
-constexpr int kCircleNodes = 48;  // per full circle inside the spot
+constexpr int kCircleNodes = 32;  // per full circle inside the spot
+constexpr double kGrading = 4.0;  // ratio of successive radial panels from rho = 0
 constexpr int kBlendNodes = 32;   // in the blend ring of the far part
 // The blend w(rho) weighs the spots' quadrature nodes through a table (linear interpolation;
 // its error, below 1e-8, is what the spots and the nominal pressure see differently).
@@ -267,6 +268,14 @@ StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const
   // (ex, ey): the point's projection relative to the spot centre.
   static const GaussLegendre panel(kPanelNodes, 0.0, 1.0);
   static const GaussLegendre arc(kArcNodes, 0.0, kPi);
+  static const auto circle = [] {
+    std::array<std::array<double, 2>, kCircleNodes> nodes{};
+    for (int j = 0; j < kCircleNodes; ++j) {
+      const double phi = 2.0 * kPi * (j + 0.5) / kCircleNodes;
+      nodes[j] = {std::cos(phi), std::sin(phi)};
+    }
+    return nodes;
+  }();
   const double a = a_, nu = poisson_;
   const double d = std::hypot(ex, ey);
   const double towards = std::atan2(-ey, -ex);  // direction from the point to the spot centre
@@ -279,7 +288,7 @@ StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const
   // Below the surface the integrand varies on the scale of z near rho = 0; at z = 0 (the local
   // pressure subtracted) on the scale of the distance to the spot's edge.
   const double scale = 0.25 * std::max({z, lo, z == 0.0 ? inner : 0.0, 1e-4 * a});
-  for (double g = scale; lo + g < hi; g *= 2.0) breaks.push_back(lo + g);
+  for (double g = scale; lo + g < hi; g *= kGrading) breaks.push_back(lo + g);
   std::sort(breaks.begin(), breaks.end());
 
   StressTensor s;
@@ -294,17 +303,16 @@ StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const
       const double wr = (r1 - r0) * 6.0 * u * (1.0 - u) * panel.weights[k] * rho;
       // Angular moments of p on the circle of radius rho around the point.
       double m0 = 0.0, c1 = 0.0, s1 = 0.0, c2 = 0.0, s2 = 0.0;
-      auto sample = [&](double phi, double w) {
-        const double px = ex + rho * std::cos(phi), py = ey + rho * std::sin(phi);
-        const double value = w * pressure_(std::hypot(px, py), std::atan2(py, px));
-        const double c = std::cos(phi), sn = std::sin(phi);
+      auto sample = [&](double c, double sn, double w) {
+        const double px = ex + rho * c, py = ey + rho * sn;
+        const double value = w * pressure_(std::sqrt(px * px + py * py), std::atan2(py, px));
         m0 += value, c1 += value * c, s1 += value * sn;
         c2 += value * (c * c - sn * sn), s2 += value * 2.0 * c * sn;
       };
       const bool full = rho < inner;
       if (full) {
         for (int j = 0; j < kCircleNodes; ++j)
-          sample(2.0 * kPi * (j + 0.5) / kCircleNodes, 2.0 * kPi / kCircleNodes);
+          sample(circle[j][0], circle[j][1], 2.0 * kPi / kCircleNodes);
         m0 -= 2.0 * kPi * p0;  // added back below as a uniform disc
       } else {
         const double cos_alpha = (rho * rho + d * d - a * a) / (2.0 * rho * d);
@@ -312,7 +320,8 @@ StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const
         const double alpha = cos_alpha <= -1.0 ? kPi : std::acos(cos_alpha);
         for (int j = 0; j < kArcNodes; ++j) {
           const double t = arc.nodes[j];
-          sample(towards + alpha * std::cos(t), arc.weights[j] * alpha * std::sin(t));
+          const double phi = towards + alpha * std::cos(t);
+          sample(std::cos(phi), std::sin(phi), arc.weights[j] * alpha * std::sin(t));
         }
       }
       // The source sits at -rho (cos phi, sin phi) from the point.
