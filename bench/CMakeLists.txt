@@ -21,3 +21,7 @@ target_link_libraries(bench_stress PRIVATE pericontact::pericontact benchmark::b
 # Prints the comparison of the two methods (docs/validation.md).
 add_executable(method_agreement method_agreement.cpp)
 target_link_libraries(method_agreement PRIVATE pericontact::pericontact)
+
+# Prints the stress tables of docs/validation.md (two methods; blend widths).
+add_executable(stress_agreement stress_agreement.cpp)
+target_link_libraries(stress_agreement PRIVATE pericontact::pericontact)

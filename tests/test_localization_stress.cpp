@@ -318,7 +318,8 @@ TEST(LocalizationStress, TableCopyOfTheSpotPressure) {
 
 TEST(StressMethods, TauMaxAlongOzAndOprimeZAgreeForTheSeedFig7Cases) {
   // The localization method against the exact periodic FFT solution, each with its own
-  // pressure: tau_max along the spot axis Oz and the unloaded zone's axis O'z, 0 <= z <= 1.5 l.
+  // pressure: tau_max along the spot axis Oz and the unloaded zone's axis O'z, 0 <= z <= 1.5 l
+  // (301 depths).
   for (double pitch : {1.0, 0.5}) {
     const Case loc = fig7_case(pitch, "localization");
     const Case fft = fig7_case(pitch, "fft");
@@ -326,7 +327,7 @@ TEST(StressMethods, TauMaxAlongOzAndOprimeZAgreeForTheSeedFig7Cases) {
     const StressField a(loc, solution);
     const StressField b(fft, solve_periodic(fft, *fft.load));
     std::vector<double> depths;
-    for (int k = 0; k <= 150; ++k) depths.push_back(0.01 * k * pitch);
+    for (int k = 0; k <= 300; ++k) depths.push_back(0.005 * k * pitch);
     for (const Vec2 point : {a.spot_centre(), a.gap_centre()}) {
       const auto pa = a.profile(point[0], point[1], depths);
       const auto pb = b.profile(point[0], point[1], depths);
@@ -336,7 +337,8 @@ TEST(StressMethods, TauMaxAlongOzAndOprimeZAgreeForTheSeedFig7Cases) {
         largest = std::max(largest, tb);
         difference = std::max(difference, std::abs(ta - tb));
       }
-      // measured: l' = 1: 0.10 % (Oz), 0.09 % (O'z); l' = 0.5: 0.31 %, 0.86 %
+      // measured (build/bench/stress_agreement): l' = 1: 0.10 % (Oz), 0.20 % (O'z);
+      // l' = 0.5: 0.33 %, 0.86 %
       EXPECT_LT(difference / largest, 0.01)
           << "l' = " << pitch << " at (" << point[0] << ", " << point[1] << ")";
     }
