@@ -74,27 +74,8 @@ void blend_widths() {
   const double l = 0.5;
   const Case input = fig7_case(l, "localization");
   const auto solution = LocalizationSolver(input.problem, input.localization).solve(*input.load);
-  const SpotPressureTable table(solution.pressure);
-  const double a = solution.contact_radius;
   const PeriodicGrid grid{l, l * std::sqrt(3.0), 128, 222};
-  std::vector<double> p(grid.size(), 0.0);
-  const Vec2 centres[2] = {{0.0, 0.0}, {0.5 * l, 0.5 * l * std::sqrt(3.0)}};
-  for (int i = 0; i < grid.nx; ++i)
-    for (int j = 0; j < grid.ny; ++j) {
-      double sum = 0.0;
-      for (int si = 0; si < 4; ++si)
-        for (int sj = 0; sj < 4; ++sj) {
-          const double x = (i + (si + 0.5) / 4) * grid.dx(), y = (j + (sj + 0.5) / 4) * grid.dy();
-          for (const Vec2& c : centres)
-            for (int u = -1; u <= 1; ++u)
-              for (int v = -1; v <= 1; ++v) {
-                const double dx = x - c[0] - u * grid.lx, dy = y - c[1] - v * grid.ly;
-                const double r = std::hypot(dx, dy);
-                if (r < a) sum += table(r, std::atan2(dy, dx));
-              }
-        }
-      p[static_cast<std::size_t>(i) * grid.ny + j] = sum / 16.0;
-    }
+  const std::vector<double> p = localization_pressure_map(input.problem.lattice, solution, grid);
   const PeriodicStress exact(grid, p, 0.3);
   const std::vector<double> depths = {0.05 * l, 0.2 * l, 0.5 * l, l, 2.0 * l, 3.0 * l};
   std::printf(

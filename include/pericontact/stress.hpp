@@ -84,6 +84,15 @@ StressTensor boussinesq_point_force(double dx, double dy, double z, double poiss
 /// 2 (1 + nu) z/R + z^3/R^3), R = sqrt(A^2 + z^2); the shears vanish.
 StressTensor uniform_disc_axis_stress(double pressure, double radius, double z, double poisson);
 
+/// The localization solution's pressure on the pixels of a grid of the lattice's rectangular
+/// cell (spot centres at the cell's indenter centres and their periodic images), each pixel the
+/// mean of `subsamples` x `subsamples` point values: the same pressure as a periodic field, for
+/// PeriodicStress or a comparison with the FFT method. Throws InputError where the lattice has
+/// no rectangular cell, or the grid is not that cell.
+std::vector<double> localization_pressure_map(const Lattice& lattice,
+                                              const SingleLevelSolution& solution,
+                                              const PeriodicGrid& grid, int subsamples = 4);
+
 /// How the localization method's stresses treat the spots around the point of interest.
 struct SpotStressOptions {
   /// rho_1: spots whose centres lie within this distance of the point's projection carry their

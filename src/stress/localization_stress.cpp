@@ -28,6 +28,7 @@
 #include <numbers>
 
 #include "pericontact/error.hpp"
+#include "pericontact/periodic.hpp"
 #include "pericontact/quadrature.hpp"
 #include "pericontact/stress.hpp"
 
@@ -143,6 +144,38 @@ StressTensor uniform_disc_axis_stress(double p, double radius, double z, double 
   s.szz = -p * (1.0 - zr3);
   s.sxx = s.syy = -0.5 * p * ((1.0 + 2.0 * nu) - 2.0 * (1.0 + nu) * zr + zr3);
   return s;
+}
+
+std::vector<double> localization_pressure_map(const Lattice& lattice,
+                                              const SingleLevelSolution& solution,
+                                              const PeriodicGrid& grid, int subsamples) {
+  const RectangularCell cell = rectangular_cell(lattice);
+  if (std::abs(cell.lx - grid.lx) > 1e-9 * cell.lx || std::abs(cell.ly - grid.ly) > 1e-9 * cell.ly)
+    throw InputError("grid", format_value(grid.lx) + " x " + format_value(grid.ly),
+                     "must be the lattice's rectangular cell, " + format_value(cell.lx) + " x " +
+                         format_value(cell.ly));
+  const SpotPressureTable table(solution.pressure);
+  const double a = solution.contact_radius;
+  const int n = std::max(1, subsamples);
+  std::vector<double> p(grid.size(), 0.0);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < grid.nx; ++i)
+    for (int j = 0; j < grid.ny; ++j) {
+      double sum = 0.0;
+      for (int si = 0; si < n; ++si)
+        for (int sj = 0; sj < n; ++sj) {
+          const double x = (i + (si + 0.5) / n) * grid.dx(), y = (j + (sj + 0.5) / n) * grid.dy();
+          for (const Vec2& c : cell.centres)
+            for (int u = -1; u <= 1; ++u)
+              for (int v = -1; v <= 1; ++v) {
+                const double dx = x - c[0] - u * grid.lx, dy = y - c[1] - v * grid.ly;
+                const double r = std::sqrt(dx * dx + dy * dy);
+                if (r < a) sum += table(r, std::atan2(dy, dx));
+              }
+        }
+      p[static_cast<std::size_t>(i) * grid.ny + j] = sum / (n * n);
+    }
+  return p;
 }
 
 LocalizationStress::LocalizationStress(const Lattice& lattice, const SingleLevelSolution& solution,
