@@ -866,6 +866,16 @@ int run_stress(const Arguments& args) {
       {"volume", volume},
       {"map_grid", {grid.nx, grid.ny}},
       {"cell", {grid.lx, grid.ly}}};
+  // Unbounded pressures (flat punch edge, cone tip, power law k <= 1) make the stresses
+  // unbounded there: the maxima found are those the search reached, not the field's.
+  const bool bounded = input.surface || input.problem.indenter.bounded_pressure();
+  stress["maxima_bounded"] = bounded;
+  if (!bounded) {
+    stress["maxima_note"] =
+        "the contact pressure of this indenter is unbounded, and so are the stresses at the "
+        "surface there; tau_max and von_mises are the largest values the search reached and "
+        "depend on its resolution";
+  }
   stress["yield_stress"] = settings.yield_stress ? nlohmann::json(*settings.yield_stress) : nullptr;
   if (settings.yield_stress) {
     const auto progress_line = [&](const std::string& line) {
@@ -906,6 +916,11 @@ int run_stress(const Arguments& args) {
     };
     line("max tau_max", maxima.tau_max);
     line("max von Mises", maxima.von_mises);
+    if (!bounded)
+      std::printf(
+          "  (the indenter, %s, has an unbounded pressure, and the stresses at the\n"
+          "   surface are unbounded there: the maxima above are where the search stopped)\n",
+          input.problem.indenter.describe().c_str());
     if (settings.yield_stress) {
       const auto& onset = stress["yield_onset"];
       if (onset["nominal_pressure"].is_null()) {

@@ -142,6 +142,23 @@ TEST_F(StressCli, BadStressInputNamesTheKey) {
   r = run("stress bad3.toml -o bad");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("stress.planes"), std::string::npos) << r.err;
+  // A flat punch's pressure, and so its stresses, are unbounded at its edge: no yield onset.
+  const std::string flat =
+      "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 1.0\n"
+      "[indenter]\nshape = \"flat\"\nradius = 0.2\n[load]\nnominal_pressure = 0.01\n"
+      "[stress]\npoints = 11\n";
+  write("flat.toml", flat + "yield_stress = 0.1\n");
+  r = run("stress flat.toml -o bad");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("stress.yield_stress"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unbounded"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder() / "bad"));
+  write("flat_ok.toml", flat);
+  r = run("stress flat_ok.toml -o flat");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json stress = Json::parse(read_text(folder() / "flat/summary.json"))["stress"];
+  EXPECT_FALSE(stress["maxima_bounded"].get<bool>());
+  EXPECT_TRUE(stress.contains("maxima_note"));
 }
 
 }  // namespace
