@@ -200,7 +200,7 @@ std::function<void(const std::string&)> fft_progress(const Arguments& args) {
 }
 
 void clear_progress(const Arguments& args) {
-  if (!args.quiet && isatty(fileno(stderr)) != 0) std::fprintf(stderr, "\r%72s\r", "");
+  if (!args.quiet && isatty(fileno(stderr)) != 0) std::fprintf(stderr, "\r%80s\r", "");
 }
 
 /// The grid fields of an FFT solution as .npy files and one .vti file.
@@ -777,11 +777,18 @@ int run_stress(const Arguments& args) {
   const pc::StressSettings& settings = input.stress;
   const std::string dir = output_folder(args);
   const auto start = std::chrono::steady_clock::now();
-  const auto progress = fft_progress(args);
+  // Progress on a terminal (stderr), one line rewritten in place.
+  std::function<void(const std::string&)> progress;
+  if (!args.quiet && isatty(fileno(stderr)) != 0) {
+    progress = [](const std::string& message) {
+      std::fprintf(stderr, "\r%-78.78s", ("stress: " + message + " ...").c_str());
+      std::fflush(stderr);
+    };
+  }
   nlohmann::json summary;
   std::optional<pc::StressField> field;
   if (input.method == "fft") {
-    const pc::PeriodicResult result = pc::solve_periodic(input, *input.load, progress);
+    const pc::PeriodicResult result = pc::solve_periodic(input, *input.load, fft_progress(args));
     clear_progress(args);
     warn_unconverged(result, input);
     summary = pc::periodic_summary_json(input, result);
@@ -818,7 +825,8 @@ int run_stress(const Arguments& args) {
   const std::size_t nf = pc::stress_field_names().size();
   nlohmann::json planes = nlohmann::json::array();
   for (std::size_t k = 0; k < settings.planes.size(); ++k) {
-    if (progress) progress("stress map " + std::to_string(k + 1));
+    if (progress)
+      progress("map " + std::to_string(k + 1) + " of " + std::to_string(settings.planes.size()));
     const auto columns = field_columns(field->plane(settings.planes[k]));
     std::vector<double> stacked;
     for (const auto& c : columns) stacked.insert(stacked.end(), c.begin(), c.end());
@@ -833,7 +841,8 @@ int run_stress(const Arguments& args) {
     const double dz = settings.max_depth / (nz - 1);
     std::vector<std::vector<double>> columns(nf, std::vector<double>(nx * ny * nz));
     for (int k = 0; k < nz; ++k) {
-      if (progress) progress("stress volume, plane " + std::to_string(k + 1));
+      if (progress)
+        progress("volume, plane " + std::to_string(k + 1) + " of " + std::to_string(nz));
       const auto plane = field_columns(field->plane(k * dz));
       for (std::size_t c = 0; c < nf; ++c)
         for (std::size_t p = 0; p < nx * ny; ++p) columns[c][p * nz + k] = plane[c][p];
@@ -845,7 +854,7 @@ int run_stress(const Arguments& args) {
         {"volume.npy", pc::npy_array_bytes({nf, nx, ny, static_cast<std::size_t>(nz)}, stacked)});
     volume = {{"vti", "volume.vti"}, {"npy", "volume.npy"}, {"depths", nz}, {"dz", dz}};
   }
-  if (progress) progress("stress maxima");
+  if (progress) progress("searching the cell for the maxima");
   const pc::StressMaxima maxima = pc::stress_maxima(*field, settings.max_depth);
 
   nlohmann::json stress = {

@@ -271,9 +271,8 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
     where.value = yield_measure(maxima, s.criterion);
     if (progress) {
       char line[160];
-      std::snprintf(line, sizeof line,
-                    "yield onset: solve %d, pbar = %.6g, max %s = %.6g (Y = %.6g)", out.solves,
-                    pbar, s.criterion == "tresca" ? "s1 - s3" : "von Mises", where.value, Y);
+      std::snprintf(line, sizeof line, "yield onset: solve %d, pbar = %.5g, max %s %.5g, Y = %.5g",
+                    out.solves, pbar, s.criterion == "tresca" ? "s1-s3" : "vM", where.value, Y);
       progress(line);
     }
     return where;
