@@ -733,6 +733,10 @@ std::string profile_csv(const std::vector<double>& depths,
     out += buffer;
     const auto record = pc::stress_record(stresses[k]);
     for (std::size_t c = 0; c + 1 < record.size(); ++c) {
+      if (std::isnan(record[c])) {
+        out += ",nan";  // not "-nan": the same word for every missing value
+        continue;
+      }
       std::snprintf(buffer, sizeof buffer, ",%.12g", record[c]);
       out += buffer;
     }
@@ -775,6 +779,7 @@ int run_stress(const Arguments& args) {
                          "`stress` runs one method: \"localization\" or \"fft\"");
   }
   const pc::StressSettings& settings = input.stress;
+  if (settings.yield_stress) pc::check_yield_onset_case(input);  // before any solve
   const std::string dir = output_folder(args);
   const auto start = std::chrono::steady_clock::now();
   // Progress on a terminal (stderr), one line rewritten in place.

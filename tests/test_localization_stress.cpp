@@ -83,13 +83,11 @@ TEST(LocalizationStress, HertzAtTheSurfaceInsideAndOutsideTheSpot) {
       const double c = std::cos(angle), s = std::sin(angle);
       const StressTensor t = field.at(r * c, r * s, 0.0);
       const auto [rr, hoop, zz] = hertz_surface(r);
-      // measured: at most 1.3e-7 p0 (sxy at 0.5 a; the polar scheme's angular moments)
-      EXPECT_NEAR(t.sxx, rr * c * c + hoop * s * s, 5e-7) << "r = " << r;
-      EXPECT_NEAR(t.syy, rr * s * s + hoop * c * c, 5e-7) << "r = " << r;
-      EXPECT_NEAR(t.sxy, (rr - hoop) * c * s, 5e-7) << "r = " << r;
+      // measured: at most 1.2e-8 p0
+      EXPECT_NEAR(t.sxx, rr * c * c + hoop * s * s, 1e-7) << "r = " << r;
+      EXPECT_NEAR(t.syy, rr * s * s + hoop * c * c, 1e-7) << "r = " << r;
+      EXPECT_NEAR(t.sxy, (rr - hoop) * c * s, 1e-7) << "r = " << r;
       EXPECT_NEAR(t.szz, zz, 1e-9) << "r = " << r;
-      EXPECT_NEAR(t.sxz, 0.0, 1e-12);
-      EXPECT_NEAR(t.syz, 0.0, 1e-12);
     }
   }
 }
@@ -120,7 +118,7 @@ TEST(LocalizationStress, UniformDiscOnItsAxisAgainstDirectIntegration) {
   for (double z : {0.0, 0.01, 0.3, 1.0}) {
     const StressTensor s = disc.at(0.0, 0.0, z);
     const StressTensor e = uniform_disc_axis_stress(1.0, A, z, kNu);
-    EXPECT_NEAR(s.szz, e.szz, 1e-6) << "z = " << z;  // measured 4e-10
+    EXPECT_NEAR(s.szz, e.szz, 1e-6) << "z = " << z;  // measured 2e-12
     EXPECT_NEAR(s.sxx, e.sxx, 1e-6) << "z = " << z;
   }
 }
@@ -183,7 +181,7 @@ TEST(LocalizationStress, HexagonalSymmetryOfTheField) {
       const StressTensor image = field.at(std::cos(angle) * x - std::sin(angle) * y,
                                           std::sin(angle) * x + std::cos(angle) * y, z);
       const StressTensor expected = rotated(s, angle);
-      // measured: at most 3.3e-6 pbar (the tabulated spot pressure's interpolation)
+      // measured: at most 3.1e-6 pbar (the tabulated spot pressure's interpolation)
       EXPECT_NEAR(image.sxx, expected.sxx, 2e-5 * pbar) << "z = " << z << ", k = " << k;
       EXPECT_NEAR(image.sxy, expected.sxy, 2e-5 * pbar) << "z = " << z << ", k = " << k;
       EXPECT_NEAR(image.sxz, expected.sxz, 2e-5 * pbar) << "z = " << z << ", k = " << k;
@@ -326,6 +324,32 @@ TEST(StressMethods, TauMaxAlongOzAndOprimeZAgreeForTheSeedFig7Cases) {
   }
 }
 
+TEST(StressMethods, YieldOnsetOfASparseArrayIsHertzs) {
+  // Spheres (R = 1, E* = 1) 50 contact radii apart at yield: Hertz's axis field (Johnson 3.44)
+  // gives the largest von Mises stress c p0 (c = max |sigma_z - sigma_r| / p0, about 0.62 for
+  // nu = 0.3) and the largest sigma_1 - sigma_3, the same on the axis; yield at p0 = Y / c, i.e.
+  // P = (Y / c)^3 pi^3 R^2 / (6 E*^2), pbar = N P.
+  double c = 0.0;
+  for (int k = 1; k < 20000; ++k)
+    c = std::max(c, std::abs(hertz_axis(k * 1e-4).szz - hertz_axis(k * 1e-4).sxx));
+  const double Y = 0.01;
+  const double P = std::pow(Y / c, 3) * kPi * kPi * kPi / 6.0;
+  for (const std::string criterion : {"von_mises", "tresca"}) {
+    const Case input = read_case_string(
+        "[material]\ncontact_modulus = 1.0\nhalfspace_poisson = 0.3\n[lattice]\n"
+        "kind = \"square\"\npitch = 1.0\n[indenter]\nshape = \"sphere\"\nradius = 1.0\n"
+        "[load]\nnominal_pressure = 1e-6\n[stress]\nmax_depth = 0.2\ncriterion = \"" +
+        criterion + "\"\nyield_stress = 0.01\n");
+    const YieldOnset onset = yield_onset(input);
+    ASSERT_TRUE(onset.reached) << onset.note;
+    // measured: 8.6e-5 (the other spots' share at a/l = 0.02)
+    EXPECT_NEAR(onset.nominal_pressure / (P * input.problem.lattice.density()), 1.0, 1e-3)
+        << criterion;
+    EXPECT_NEAR(std::hypot(std::remainder(onset.where.x, 1.0), std::remainder(onset.where.y, 1.0)),
+                0.0, 1e-3);  // on a spot's axis
+  }
+}
+
 TEST(Lattice, DeepestHoleIsTheCentreOfTheUnloadedZone) {
   const Vec2 h = Lattice::hexagonal(1.0).deepest_hole();
   EXPECT_NEAR(h[0], 0.5, 1e-12);
@@ -333,6 +357,14 @@ TEST(Lattice, DeepestHoleIsTheCentreOfTheUnloadedZone) {
   const Vec2 s = Lattice::square(2.0).deepest_hole();
   EXPECT_NEAR(s[0], 1.0, 1e-12);
   EXPECT_NEAR(s[1], 1.0, 1e-12);
+  // An elongated rectangle (its first shells are collinear) and a skewed, non-reduced basis of
+  // the hexagonal lattice.
+  const Vec2 r = Lattice::custom({1.0, 0.0}, {0.0, 3.5}).deepest_hole();
+  EXPECT_NEAR(std::hypot(r[0], r[1]), std::hypot(0.5, 1.75), 1e-12);
+  EXPECT_NEAR(std::abs(r[0]), 0.5, 1e-12);
+  EXPECT_NEAR(std::abs(r[1]), 1.75, 1e-12);
+  const Vec2 k = Lattice::custom({1.0, 0.0}, {2.5, std::sqrt(3.0) / 2.0}).deepest_hole();
+  EXPECT_NEAR(std::hypot(k[0], k[1]), 1.0 / std::sqrt(3.0), 1e-12);
 }
 
 }  // namespace

@@ -40,6 +40,10 @@ class StressField {
   /// largest gap).
   Vec2 gap_centre() const { return gap_; }
   double nominal_pressure() const { return nominal_; }
+  /// The contact spots' radius (the FFT method: their mean equivalent radius)  [length].
+  double contact_scale() const { return contact_scale_; }
+  /// The lattice's nearest-neighbour distance (a height map: the shorter cell side)  [length].
+  double layer_scale() const { return layer_scale_; }
   /// The primitive cell searched for the maxima: corner and two edge vectors.
   Vec2 cell_first() const { return first_; }
   Vec2 cell_second() const { return second_; }
@@ -51,6 +55,8 @@ class StressField {
   PeriodicGrid grid_;
   Vec2 spot_{0.0, 0.0}, gap_{0.0, 0.0}, first_{1.0, 0.0}, second_{0.0, 1.0};
   double nominal_ = 0.0;
+  double contact_scale_ = 0.0;
+  double layer_scale_ = 1.0;
 };
 
 /// The twelve columns of a stress record: sxx, syy, szz, sxy, sxz, syz, s1, s2, s3, tau_max,
@@ -69,8 +75,9 @@ struct StressMaxima {
   StressPoint von_mises;
 };
 /// The largest tau_max and von Mises stress in the cell for 0 <= z <= max_depth: a search on a
-/// grid over the primitive cell (16 x 16 points, or the FFT grid; 32 depths graded toward the
-/// surface), then a compass search from the best grid points. With `start`, only the compass
+/// grid over the primitive cell (16 x 16 points, or the FFT grid; depths graded toward the
+/// surface over 1.5 nearest-neighbour distances and over three contact radii, a few more down
+/// to max_depth), then a compass search from the best grid points. With `start`, only the compass
 /// search, from start's two locations (a field close to the one that gave them).
 StressMaxima stress_maxima(const StressField& field, double max_depth,
                            const StressMaxima* start = nullptr);
@@ -87,9 +94,15 @@ struct YieldOnset {
   int solves = 0;
   std::string note;  ///< why it was not reached, where it was not
 };
+/// Throws InputError where the case cannot have a yield onset: no stress.yield_stress, no
+/// [load], or an indenter with an unbounded pressure (yield at any load).
+void check_yield_onset_case(const Case& input);
+
 /// Solves the case at increasing nominal pressure (the method of solver.method) until the
 /// criterion's maximum equals stress.yield_stress, to a relative 1e-6; `progress` is told of
-/// each solve.
+/// each solve. The FFT method solves every load on the grid of the case's own load. Where the
+/// yield stress is not reached (the localization model's limit first, a maximum that stops
+/// growing, a failed solve) the result says why in `note`.
 YieldOnset yield_onset(const Case& input,
                        const std::function<void(const std::string&)>& progress = {});
 

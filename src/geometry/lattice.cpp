@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "pericontact/error.hpp"
 
@@ -160,10 +161,20 @@ namespace pericontact {
 
 Vec2 Lattice::deepest_hole() const {
   // Voronoi vertices of the origin are circumcentres of (0, p, q) for lattice points p, q whose
-  // circumcircle holds no lattice point inside; the first three shells hold all candidates.
+  // circumcircle holds no lattice point inside. With a reduced basis (Lagrange–Gauss: |u| <=
+  // |v|, |u.v| <= |u|^2 / 2) the points i u + j v, |i|, |j| <= 2, hold every candidate and
+  // every point that could lie inside such a circle, however elongated the cell.
+  Vec2 u = first_, v = second_;
+  for (int step = 0; step < 100; ++step) {
+    if (u[0] * u[0] + u[1] * u[1] > v[0] * v[0] + v[1] * v[1]) std::swap(u, v);
+    const double m = std::round((u[0] * v[0] + u[1] * v[1]) / (u[0] * u[0] + u[1] * u[1]));
+    if (m == 0.0) break;
+    v = {v[0] - m * u[0], v[1] - m * u[1]};
+  }
   std::vector<Vec2> points;
-  for (const auto& shell : shells(3))
-    for (const auto& point : shell.points) points.push_back(point);
+  for (int i = -2; i <= 2; ++i)
+    for (int j = -2; j <= 2; ++j)
+      if (i != 0 || j != 0) points.push_back({i * u[0] + j * v[0], i * u[1] + j * v[1]});
   const double scale = nearest_distance();
   Vec2 best{0.0, 0.0};
   double best_radius = -1.0, best_angle = 0.0;
@@ -190,6 +201,7 @@ Vec2 Lattice::deepest_hole() const {
         best = c, best_radius = radius, best_angle = angle;
       }
     }
+  if (best_radius <= 0.0) throw std::logic_error("Lattice::deepest_hole: no Voronoi vertex found");
   return best;
 }
 

@@ -822,15 +822,8 @@ StressSettings read_stress(const Section& section, const Section& material_secti
     out.points = static_cast<int>(*n);
   }
   out.criterion = section.choice("criterion", kCriteria, std::string("von_mises"));
-  if (section.has("yield_stress")) {
+  if (section.has("yield_stress"))
     out.yield_stress = section.positive("yield_stress", "the yield stress Y");
-    if (!problem.indenter.bounded_pressure())
-      throw InputError("stress.yield_stress", section.text("yield_stress"),
-                       "the indenter (" + problem.indenter.describe() +
-                           ") has an unbounded contact pressure (at the punch's edge, the "
-                           "cone's tip, a power law with k <= 1), and the stresses there "
-                           "too: yield starts at any load. Remove yield_stress");
-  }
   const std::string mean = section.choice("mean_stress", kMeanStress, std::string("seed"));
   out.mean_stress = mean == "seed"              ? MeanStress::seed
                     : mean == "uniaxial_strain" ? MeanStress::uniaxial_strain

@@ -314,7 +314,16 @@ StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const
   const double towards = std::atan2(-ey, -ex);  // direction from the point to the spot centre
   const double lo = std::max(0.0, d - a), hi = d + a;
   const double inner = std::max(0.0, a - d);  // circles of smaller radius lie inside the spot
-  const double p0 = d < a ? pressure_(d, std::atan2(ey, ex)) : 0.0;
+  double p0 = d < a ? pressure_(d, std::atan2(ey, ex)) : 0.0;
+  if (!std::isfinite(p0)) {
+    // An unbounded pressure here (a cone's tip): the stress at the surface point is unbounded;
+    // below it the integral converges without the subtraction.
+    if (z == 0.0) {
+      const double inf = std::numeric_limits<double>::infinity();
+      return {-inf, -inf, -inf, 0.0, 0.0, 0.0};
+    }
+    p0 = 0.0;
+  }
 
   std::vector<double> breaks{lo, hi};
   if (inner > lo && inner < hi) breaks.push_back(inner);
@@ -343,10 +352,20 @@ StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const
         c2 += value * (c * c - sn * sn), s2 += value * 2.0 * c * sn;
       };
       const bool full = rho < inner;
-      if (full) {
+      if (full && d <= 1e-9 * a) {
+        // a circle around the spot centre: the pressure is smooth along it (trapezoid rule)
         for (int j = 0; j < kCircleNodes; ++j)
           sample(circle[j][0], circle[j][1], 2.0 * kPi / kCircleNodes);
         m0 -= 2.0 * kPi * p0;  // added back below as a uniform disc
+      } else if (full) {
+        // nodes clustered toward the spot's nearest edge, where the circle comes closest to
+        // it: phi = towards + pi cos t puts both ends of t at the edge's direction
+        for (int j = 0; j < kArcNodes; ++j) {
+          const double t = arc.nodes[j];
+          const double phi = towards + kPi * std::cos(t);
+          sample(std::cos(phi), std::sin(phi), arc.weights[j] * kPi * std::sin(t));
+        }
+        m0 -= 2.0 * kPi * p0;
       } else {
         const double cos_alpha = (rho * rho + d * d - a * a) / (2.0 * rho * d);
         if (cos_alpha >= 1.0) continue;
@@ -357,7 +376,8 @@ StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const
           sample(std::cos(phi), std::sin(phi), arc.weights[j] * alpha * std::sin(t));
         }
       }
-      // The source sits at -rho (cos phi, sin phi) from the point.
+      // The source sits at +rho (cos phi, sin phi) from the point: the kernel's offset (point
+      // minus source) is -rho (cos phi, sin phi), which flips the sign of the dx, dy terms.
       const auto f = radial_factors(rho * rho, z, nu);
       const double dd = f.D * rho * rho;
       s.sxx += wr * (f.st * m0 + 0.5 * dd * (m0 + c2));

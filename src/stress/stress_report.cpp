@@ -13,7 +13,7 @@ namespace pericontact {
 namespace {
 
 constexpr int kSearchPoints = 16;  // per primitive-cell edge (localization method)
-constexpr int kSearchDepths = 32;  // graded toward the surface: z_k = max_depth (k / 31)^2
+constexpr int kSearchDepths = 32;  // graded toward the surface: z_k = D (k / 31)^2
 constexpr int kCandidates = 3;     // grid maxima refined by the compass search, per measure
 constexpr int kDefaultMapPoints = 48;
 
@@ -54,6 +54,8 @@ StressField::StressField(const Case& input, const SingleLevelSolution& solution)
   first_ = lattice.first();
   second_ = lattice.second();
   nominal_ = solution.nominal_pressure;
+  contact_scale_ = solution.contact_radius;
+  layer_scale_ = lattice.nearest_distance();
 }
 
 StressField::StressField(const Case& input, const PeriodicResult& result) : method_("fft") {
@@ -63,6 +65,8 @@ StressField::StressField(const Case& input, const PeriodicResult& result) : meth
       std::make_unique<PeriodicStress>(field.grid, field.pressure, s.poisson_ratio, s.mean_stress);
   grid_ = field.grid;
   nominal_ = periodic_->nominal_pressure();
+  contact_scale_ = result.figures.contact_radius;
+  layer_scale_ = input.problem.lattice.nearest_distance();
   if (input.surface) {
     const auto peak = std::max_element(field.pressure.begin(), field.pressure.end());
     const auto gap = std::max_element(field.gap.begin(), field.gap.end());
@@ -138,11 +142,32 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
       samples.push_back({p.x, p.y, p.z, m.tau_max, m.von_mises});
     }
   }
-  std::vector<double> depths(kSearchDepths);
+  // Depths: graded toward the surface over the stressed layer (1.5 nearest-neighbour distances,
+  // below which the field is the mean) and over three contact radii, then a few down to
+  // max_depth.
+  std::vector<double> depths;
+  const double layer = std::min(max_depth, 1.5 * field.layer_scale());
+  const double spot = std::min(max_depth, 3.0 * field.contact_scale());
   for (int k = 0; k < kSearchDepths; ++k) {
     const double u = static_cast<double>(k) / (kSearchDepths - 1);
-    depths[k] = max_depth * u * u;
+    depths.push_back(layer * u * u);
+    if (spot > 0.0 && k % 2 == 0) depths.push_back(spot * u * u);
   }
+  for (int k = 1; k <= 8 && max_depth > layer; ++k)
+    depths.push_back(layer + (max_depth - layer) * k / 8.0);
+  std::sort(depths.begin(), depths.end());
+  depths.erase(std::unique(depths.begin(), depths.end(),
+                           [&](double a, double b) { return b - a <= 1e-12 * max_depth; }),
+               depths.end());
+  // The compass search's first depth step: the search grid's spacing at that depth.
+  const auto depth_step = [&](double z) {
+    const auto it = std::lower_bound(depths.begin(), depths.end(), z);
+    const std::size_t k = static_cast<std::size_t>(it - depths.begin());
+    double step = 0.0;
+    if (k + 1 < depths.size()) step = std::max(step, depths[k + 1] - depths[k]);
+    if (k > 0) step = std::max(step, depths[k] - depths[k - 1]);
+    return step > 0.0 ? step : max_depth;
+  };
   const Vec2 u = field.cell_first(), v = field.cell_second();
   if (start) {
     // warm start: the compass search alone
@@ -166,7 +191,7 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
     }
     for (int c = 0; c < n * n; ++c) {
       const double a = (c / n + 0.5) / n, b = (c % n + 0.5) / n;
-      for (int k = 0; k < kSearchDepths; ++k) {
+      for (std::size_t k = 0; k < depths.size(); ++k) {
         const StressMeasures m = measures(columns[c][k]);
         samples.push_back(
             {a * u[0] + b * v[0], a * u[1] + b * v[1], depths[k], m.tau_max, m.von_mises});
@@ -177,8 +202,8 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
   double h = field.method() == "fft"
                  ? std::max(field.map_grid().dx(), field.map_grid().dy())
                  : std::max(std::hypot(u[0], u[1]), std::hypot(v[0], v[1])) / kSearchPoints;
-  double hz = max_depth / (kSearchDepths - 1);
-  if (start) h *= 0.25, hz *= 0.25;
+  const double reduce = start ? 0.25 : 1.0;  // a warm start is close to the maximum already
+  h *= reduce;
 
   auto refine = [&](bool von_mises) {
     std::vector<std::size_t> order(samples.size());
@@ -193,7 +218,8 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
       const Sample& s = samples[order[r]];
       bool distinct = true;
       for (const Sample& t : starts)
-        if (std::hypot(s.x - t.x, s.y - t.y) < 2.0 * h && std::abs(s.z - t.z) < 2.0 * hz)
+        if (std::hypot(s.x - t.x, s.y - t.y) < 2.0 * h &&
+            std::abs(s.z - t.z) < 2.0 * depth_step(t.z))
           distinct = false;
       if (distinct) starts.push_back(s);
     }
@@ -203,6 +229,7 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
         return von_mises ? m.von_mises : m.tau_max;
       };
       double x = s.x, y = s.y, z = s.z, f = measure(x, y, z);
+      const double hz = reduce * depth_step(s.z);
       double step = h, step_z = hz;
       for (int it = 0; it < 400 && (step > 1e-7 * h || step_z > 1e-7 * hz); ++it) {
         bool moved = false;
@@ -231,10 +258,23 @@ double yield_measure(const StressMaxima& maxima, const std::string& criterion) {
   return criterion == "tresca" ? 2.0 * maxima.tau_max.value : maxima.von_mises.value;
 }
 
-YieldOnset yield_onset(const Case& input, const std::function<void(const std::string&)>& progress) {
+void check_yield_onset_case(const Case& input) {
   const StressSettings& s = input.stress;
   if (!s.yield_stress)
     throw InputError("stress.yield_stress", "(missing)", "required for the yield onset");
+  if (!input.surface && !input.problem.indenter.bounded_pressure())
+    throw InputError("stress.yield_stress", format_value(*s.yield_stress),
+                     "the indenter (" + input.problem.indenter.describe() +
+                         ") has an unbounded contact pressure (at the punch's edge, the cone's "
+                         "tip, a power law with k <= 1), and so are the stresses there: yield "
+                         "starts at any load. Remove yield_stress");
+  if (!input.load)
+    throw InputError("load", "(missing)", "the yield search starts from the case's [load]");
+}
+
+YieldOnset yield_onset(const Case& input, const std::function<void(const std::string&)>& progress) {
+  check_yield_onset_case(input);
+  const StressSettings& s = input.stress;
   const double Y = *s.yield_stress;
   const bool fft = input.method == "fft";
   Case quick = input;
@@ -255,6 +295,12 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
     const StressMaxima* start = warm && previous ? &*previous : nullptr;
     if (fft) {
       const PeriodicResult result = solve_periodic(quick, load);
+      if (quick.fft.nx == 0 && !quick.surface) {
+        // Every further solve on the grid of the case's own load: one resolution throughout,
+        // and no grid of millions of pixels for a tiny spot.
+        quick.fft.nx = result.field.grid.nx;
+        quick.fft.ny = result.field.grid.ny;
+      }
       const StressField field(quick, result);
       pbar = field.nominal_pressure();
       maxima = stress_maxima(field, s.max_depth, start);
@@ -278,14 +324,13 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
     return where;
   };
 
-  if (!input.load)
-    throw InputError("load", "(missing)", "the yield search starts from the case's [load]");
   double p = 0.0;
   StressPoint at = evaluate(*input.load, p);
   double lo = 0.0, hi = std::numeric_limits<double>::infinity();  // measure < Y / > Y
   double limit = std::numeric_limits<double>::infinity();         // model limit (localization)
   StressPoint at_lo{};
   double prev_p = 0.0, prev_m = 0.0;
+  int stalled = 0;  // load increases in a row that did not raise the measure
   for (int iteration = 0; iteration < 80; ++iteration) {
     const double m = at.value;
     if (m < Y) {
@@ -313,11 +358,24 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
       out.where = at;
       break;
     }
-    // Secant in log-log (a Hertz contact has m ~ pbar^(1/3) to start with), kept in the bracket.
+    if (!std::isfinite(hi) && prev_p > 0.0 && p > 1.5 * prev_p) {
+      stalled = m <= prev_m * (1.0 + 1e-6) ? stalled + 1 : 0;
+      if (stalled >= 2) {
+        out.note =
+            "the yield stress is not reached: the criterion's maximum stops growing with "
+            "the load (" +
+            format_value(m) + " at pbar = " + format_value(p) +
+            "), as under complete contact, where it is proportional to pbar and may vanish";
+        break;
+      }
+    }
+    // Secant in log-log (a Hertz contact has m ~ pbar^(1/3) to start with), kept in the
+    // bracket, and at most a factor 10 per step.
     double slope = 1.0 / 3.0;
-    if (prev_p > 0.0 && prev_p != p && prev_m > 0.0)
+    if (prev_p > 0.0 && prev_p != p && prev_m > 0.0 && m > 0.0)
       slope = std::clamp(std::log(m / prev_m) / std::log(p / prev_p), 0.1, 2.0);
-    double next = p * std::pow(Y / m, 1.0 / slope);
+    double next = m > 0.0 ? p * std::pow(Y / m, 1.0 / slope) : 10.0 * p;
+    next = std::clamp(next, 0.1 * p, 10.0 * p);
     const double upper = std::min(hi, limit);
     if (lo > 0.0 && std::isfinite(upper)) {
       if (!(next > lo && next < upper)) next = std::sqrt(lo * upper);
@@ -340,6 +398,9 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
       p = lo, at = at_lo;
       prev_p = 0.0;
       continue;
+    } catch (const std::exception& error) {
+      out.note = "the search stopped at pbar = " + format_value(next) + ": " + error.what();
+      break;
     }
   }
   if (out.reached) {
