@@ -836,13 +836,21 @@ int run_stress(const Arguments& args) {
     std::vector<double> stacked;
     for (const auto& c : columns) stacked.insert(stacked.end(), c.begin(), c.end());
     const std::string stem = "plane_" + std::to_string(k + 1);
-    files.push_back({stem + ".vti", pc::vti_text(grid, named(columns))});
+    files.push_back({stem + ".vti", pc::vti_text(grid, named(columns), settings.planes[k])});
     files.push_back({stem + ".npy", pc::npy_array_bytes({nf, nx, ny}, stacked)});
     planes.push_back({{"z", settings.planes[k]}, {"vti", stem + ".vti"}, {"npy", stem + ".npy"}});
   }
   nlohmann::json volume = nullptr;
   if (settings.volume) {
     const int nz = settings.volume_depths;
+    constexpr std::size_t kMaxVolumePoints = std::size_t{1} << 24;  // 12 fields: 1.6 GB
+    if (nx * ny * static_cast<std::size_t>(nz) > kMaxVolumePoints)
+      throw pc::InputError("stress.volume_depths", std::to_string(nz),
+                           "the volume would hold " + std::to_string(nx * ny * nz) + " points (" +
+                               std::to_string(nx) + " x " + std::to_string(ny) + " x " +
+                               std::to_string(nz) +
+                               "), more than 2^24 = 16777216; "
+                               "use fewer depths or a coarser map grid");
     const double dz = settings.max_depth / (nz - 1);
     std::vector<std::vector<double>> columns(nf, std::vector<double>(nx * ny * nz));
     for (int k = 0; k < nz; ++k) {

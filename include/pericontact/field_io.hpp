@@ -23,10 +23,12 @@ std::string npy_array_bytes(const std::vector<std::size_t>& shape,
                             const std::vector<double>& values);
 
 /// The text of a .vti file (VTK XML ImageData, version 1.0) holding the fields as point data
-/// on the pixel centres: origin (dx/2, dy/2, 0), spacing (dx, dy, max(dx, dy)), extent
+/// on the pixel centres: origin (dx/2, dy/2, z), spacing (dx, dy, max(dx, dy)), extent
 /// 0..nx-1, 0..ny-1, 0..0. The values are written as base64-encoded binary Float64 arrays
 /// (VTK's inline "binary" format with a UInt64 header), x fastest as VTK requires.
-std::string vti_text(const PeriodicGrid& grid, const std::vector<NamedField>& fields);
+/// `z` is the third coordinate of the points (e.g. the depth of a stress map).
+std::string vti_text(const PeriodicGrid& grid, const std::vector<NamedField>& fields,
+                     double z = 0.0);
 /// The same for a volume: nz planes z = 0, dz, ..., (nz - 1) dz below the cell (z is the depth,
 /// positive into the body), each field holding nx * ny * nz values, value(i, j, k) at
 /// [(i * ny + j) * nz + k].

@@ -160,7 +160,7 @@ std::string npy_bytes(const PeriodicGrid& grid, const std::vector<double>& value
 namespace {
 
 /// The .vti text for fields on nx x ny x nz points, value(i, j, k) = values[(i ny + j) nz + k].
-std::string image_data(const PeriodicGrid& grid, int nz, double dz,
+std::string image_data(const PeriodicGrid& grid, int nz, double dz, double z0,
                        const std::vector<NamedField>& fields, const char* who) {
   check_dimensions(grid, who);
   if (!(std::isfinite(grid.lx) && grid.lx > 0.0 && std::isfinite(grid.ly) && grid.ly > 0.0)) {
@@ -202,7 +202,7 @@ std::string image_data(const PeriodicGrid& grid, int nz, double dz,
       "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
       "header_type=\"UInt64\">\n";
   out += "  <ImageData WholeExtent=\"" + extent + "\" Origin=\"" + g17(dx / 2) + " " + g17(dy / 2) +
-         " 0\" Spacing=\"" + g17(dx) + " " + g17(dy) + " " + g17(dz) + "\">\n";
+         " " + g17(z0) + "\" Spacing=\"" + g17(dx) + " " + g17(dy) + " " + g17(dz) + "\">\n";
   out += "    <Piece Extent=\"" + extent + "\">\n";
   if (fields.empty()) {
     out += "      <PointData>\n";
@@ -234,13 +234,13 @@ std::string image_data(const PeriodicGrid& grid, int nz, double dz,
 
 }  // namespace
 
-std::string vti_text(const PeriodicGrid& grid, const std::vector<NamedField>& fields) {
-  return image_data(grid, 1, std::max(grid.dx(), grid.dy()), fields, "vti_text");
+std::string vti_text(const PeriodicGrid& grid, const std::vector<NamedField>& fields, double z) {
+  return image_data(grid, 1, std::max(grid.dx(), grid.dy()), z, fields, "vti_text");
 }
 
 std::string vti_volume_text(const PeriodicGrid& grid, int nz, double dz,
                             const std::vector<NamedField>& fields) {
-  return image_data(grid, nz, dz, fields, "vti_volume_text");
+  return image_data(grid, nz, dz, 0.0, fields, "vti_volume_text");
 }
 
 }  // namespace pericontact
