@@ -38,6 +38,7 @@ struct SpotPressure::State {
   Indenter indenter = Indenter::sphere(1.0);
   std::size_t neighbour_count = 0;  // m, spots treated exactly
   int rotation_order = 1;           // of the lattice's point group (the solution's symmetry)
+  double nearest_distance = 0.0;    // l, to the nearest neighbour
   double outer_radius = 0.0;        // A_n
   double density = 0.0;             // N
   double load = 0.0;                // P
@@ -53,16 +54,18 @@ struct SpotPressure::State {
                      std::sqrt(outer_radius * outer_radius - a * a));
   }
 
-  // sum_j K(x, x_l) for a receiver at (radius, angle) and every source node l, into `out`.
-  // The pairs (l, j) are stored contiguously so that the loop vectorises; the bracket of K is
-  // formed as one quotient, 1/d_a^2 - 1/d^2 = (d^2 - d_a^2) / (d_a^2 d^2).
-  void kernel_row(double radius, double angle, std::vector<double>& out,
-                  std::vector<double>& scratch) const {
+  // sum_j K(x, x_l) / E(r) for a receiver at (radius, angle) and every source node l, into
+  // `out`: the kernel without its edge factor E(r) = sqrt(a^2 - r^2) (1/sqrt for the flat
+  // punch), so defined a little beyond r = a too. For the smooth kernel, with x = r e and
+  // x_a = a e, the bracket is 1/d_a^2 - 1/d^2 = (d^2 - d_a^2) / (d_a^2 d^2) and
+  // d^2 - d_a^2 = (a^2 - r^2)(2 e.y / (r + a) - 1), which removes E in closed form. The pairs
+  // (l, j) are stored contiguously so that the loop vectorises.
+  void node_factors(double radius, double angle, std::vector<double>& out,
+                    std::vector<double>& scratch) const {
     const double c = std::cos(angle);
     const double s = std::sin(angle);
     const double x = radius * c, y = radius * s;
     const double xa = a * c, ya = a * s;
-    const double scale = 1.0 / (pi * pi * std::sqrt(a * a - radius * radius));
     const std::size_t m = neighbour_count;
     const std::size_t n = r.size();
     const std::size_t pairs = n * m;
@@ -72,12 +75,13 @@ struct SpotPressure::State {
     const double* sL = source_L.data();
     double* v = scratch.data();
     if (smooth) {
+      const double to_edge = 2.0 / (radius + a);
       for (std::size_t q = 0; q < pairs; ++q) {
         const double dxa = xa - sx[q], dya = ya - sy[q];
         const double dx = x - sx[q], dy = y - sy[q];
         const double da2 = dxa * dxa + dya * dya;
         const double d2 = dx * dx + dy * dy;
-        v[q] = sL[q] * (d2 - da2) / (da2 * d2);
+        v[q] = sL[q] * (to_edge * (c * sx[q] + s * sy[q]) - 1.0) / (da2 * d2);
       }
     } else {
       for (std::size_t q = 0; q < pairs; ++q) {
@@ -91,8 +95,17 @@ struct SpotPressure::State {
     for (std::size_t l = 0; l < n; ++l) {
       double sum = 0.0;
       for (std::size_t j = 0; j < m; ++j) sum += v[l * m + j];
-      out[l] = scale * sum;
+      out[l] = sum / (pi * pi);
     }
+  }
+
+  // sum_j K(x, x_l) for every source node l (the kernel row of eq. (2.1)), into `out`.
+  void kernel_row(double radius, double angle, std::vector<double>& out,
+                  std::vector<double>& scratch) const {
+    node_factors(radius, angle, out, scratch);
+    const double e = std::sqrt(a * a - radius * radius);
+    const double edge = smooth ? e : 1.0 / e;
+    for (double& k : out) k *= edge;
   }
 
   // The direction-independent terms of the interpolant: the isolated (or flat-punch) pressure
@@ -114,35 +127,14 @@ struct SpotPressure::State {
     return value + radial_part(radius);
   }
 
-  // The neighbours' share of the interpolant divided by its edge factor E(r) (sqrt(a^2 - r^2),
-  // or its inverse for the flat punch): smooth in (r, theta) and defined a little beyond r = a.
-  // With x = r e, x_a = a e: d^2 - d_a^2 = (r - a)(r + a - 2 e.y), which removes the edge factor
-  // of the smooth kernel in closed form.
+  // The neighbours' share of the interpolant divided by its edge factor E(r): smooth in
+  // (r, theta) and defined a little beyond r = a.
   double interaction_factor(double radius, double angle) const {
-    const double c = std::cos(angle), s = std::sin(angle);
-    const double x = radius * c, y = radius * s;
-    const double xa = a * c, ya = a * s;
-    const std::size_t m = neighbour_count;
+    std::vector<double> f, scratch;
+    node_factors(radius, angle, f, scratch);
     double total = 0.0;
-    for (std::size_t l = 0; l < r.size(); ++l) {
-      double sum = 0.0;
-      for (std::size_t j = 0; j < m; ++j) {
-        const std::size_t q = l * m + j;
-        const double dx = x - source_x[q], dy = y - source_y[q];
-        const double d2 = dx * dx + dy * dy;
-        if (smooth) {
-          const double dxa = xa - source_x[q], dya = ya - source_y[q];
-          const double da2 = dxa * dxa + dya * dya;
-          const double along = c * source_x[q] + s * source_y[q];
-          sum += source_L[q] * (2.0 * along / (radius + a) - 1.0) / (da2 * d2);
-        } else {
-          const double y2 = source_x[q] * source_x[q] + source_y[q] * source_y[q];
-          sum += source_L[q] * (d2 - y2) / (d2 * y2);
-        }
-      }
-      total += w[l] * p[l] * sum;
-    }
-    return total / (pi * pi);
+    for (std::size_t l = 0; l < r.size(); ++l) total += w[l] * p[l] * f[l];
+    return total;
   }
 };
 
@@ -164,11 +156,8 @@ SpotPressureTable::SpotPressureTable(const SpotPressure& pressure) : state_(pres
   exact_radial_ = kind == ShapeKind::sphere || kind == ShapeKind::cone || kind == ShapeKind::flat;
   // h varies on the scale of the gap g to the nearest neighbour spot (its kernel's sources sit
   // there): intervals of about g / 8 in r and g / (8 a) in theta, cubic interpolation.
-  double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < s.neighbour_count; ++j)
-    nearest = std::min(nearest, std::hypot(s.source_x[j] - s.r[0] * std::cos(s.theta[0]),
-                                           s.source_y[j] - s.r[0] * std::sin(s.theta[0])));
-  const double gap = s.neighbour_count > 0 ? std::max(nearest - 2.0 * a_, 1e-3 * a_) : a_;
+  const double gap =
+      s.neighbour_count > 0 ? std::max(s.nearest_distance - 2.0 * a_, 1e-3 * a_) : a_;
   // nt is a multiple of 24, hence of the rotation order k (2, 4 or 6): h has the lattice's
   // rotation symmetry, so one k-th of the angles is computed and the rest copied.
   nr_ = std::clamp(static_cast<int>(std::ceil(8.0 * a_ / gap)), 32, 160);
@@ -363,6 +352,7 @@ class SpotSystem {
     state->indenter = problem_.indenter;
     state->neighbour_count = neighbours_.size();
     state->rotation_order = problem_.lattice.rotation_order();
+    state->nearest_distance = problem_.lattice.nearest_distance();
     state->outer_radius = outer_radius_;
     state->density = problem_.lattice.density();
 
