@@ -1,14 +1,14 @@
 /// Stresses from the localization solution: Boussinesq's point-force solution integrated over the
 /// spots around the point of interest, plus the nominal pressure over the rest of the surface.
 ///
-/// Far part. Around the projection x0 of the point, spot k at distance d_k carries the weight
-/// w(d_k): 1 for d_k <= rho_1, falling smoothly to 0 at rho_1 + W. The surface beyond carries the
-/// nominal pressure p-bar (1 - w(|x - x0|)), a superposition of uniform pressures outside circles
-/// centred on x0: p-bar (1 - w(rho)) = p-bar int (-w'(s)) H(rho - s) ds. On the axis of each
-/// circle the field is closed-form (a uniform load everywhere, with the chosen mean in-plane
-/// stress, minus the disc), so the far part is a one-dimensional quadrature over s. A smooth w
-/// makes the difference between the spots and the nominal pressure they stand for (a lattice sum
-/// against its integral) fall off rapidly with W; W = 0 is the seed's sharp circle.
+/// Far part. Around the projection x0 of the point, every point x of the spots' pressure carries
+/// the weight w(|x - x0|): 1 up to rho_1, falling smoothly to 0 at rho_1 + W. The surface carries
+/// the nominal pressure p-bar (1 - w(|x - x0|)) as well, a superposition of uniform pressures
+/// outside circles centred on x0: p-bar (1 - w(rho)) = p-bar int (-w'(s)) H(rho - s) ds. On the
+/// axis of each circle the field is closed-form (a uniform load everywhere, with the chosen mean
+/// in-plane stress, minus the disc), so the far part is a one-dimensional quadrature over s. A
+/// smooth w makes the difference between the spots and the nominal pressure they stand for (a
+/// lattice sum against its integral) fall off rapidly with W; W = 0 is the seed's sharp circle.
 ///
 /// Spots. Away from the spot (distance from the point to the disc above 0.25a) product rules in
 /// r = a sin t (Gauss–Legendre in t) and theta (trapezoid), coarser the farther the spot,
@@ -44,21 +44,20 @@ void add(StressTensor& s, const StressTensor& t, double f = 1.0) {
 
 /// The radial factors of the point-force field at horizontal distance rho and depth z:
 /// sigma_theta-like term `st` and D = (sigma_r - sigma_theta) / rho^2, written without 1/rho^2
-/// cancellations (1 - z/r = rho^2 / (r (r + z))).
+/// cancellations (1 - z/r = rho^2 / (r (r + z))), with one square root and two reciprocals so
+/// that loops over quadrature nodes vectorise.
 struct RadialFactors {
   double st, D, zz, xz;  ///< xz: the factor of dx in sigma_xz
 };
-RadialFactors radial_factors(double rho2, double z, double nu) {
-  const double r = std::sqrt(rho2 + z * z);
-  const double r3 = r * r * r, r5 = r3 * r * r;
+inline RadialFactors radial_factors(double rho2, double z, double nu) {
   const double c = 0.5 / kPi;
   const double m = 1.0 - 2.0 * nu;
-  RadialFactors f{};
-  f.st = -m * c * (1.0 / (r * (r + z)) - z / r3);
-  f.D = c * (m * (2.0 * r + z) / (r3 * (r + z) * (r + z)) - 3.0 * z / r5);
-  f.zz = -3.0 * c * z * z * z / r5;
-  f.xz = -3.0 * c * z * z / r5;
-  return f;
+  const double r = std::sqrt(rho2 + z * z);
+  const double ir = 1.0 / r, irz = 1.0 / (r + z);
+  const double ir3 = ir * ir * ir, ir5 = ir3 * ir * ir;
+  const double xz = -3.0 * c * z * z * ir5;
+  return {-m * c * (ir * irz - z * ir3), c * (m * (2.0 * r + z) * ir3 * irz * irz - 3.0 * z * ir5),
+          xz * z, xz};
 }
 
 /// C-infinity step: 0 at u <= 0, 1 at u >= 1, and its derivative.
@@ -126,14 +125,7 @@ constexpr int kWindowIntervals = 8192;
 
 StressTensor boussinesq_point_force(double dx, double dy, double z, double nu) {
   const auto f = radial_factors(dx * dx + dy * dy, z, nu);
-  StressTensor s;
-  s.sxx = f.st + f.D * dx * dx;
-  s.syy = f.st + f.D * dy * dy;
-  s.sxy = f.D * dx * dy;
-  s.szz = f.zz;
-  s.sxz = f.xz * dx;
-  s.syz = f.xz * dy;
-  return s;
+  return {f.st + f.D * dx * dx, f.st + f.D * dy * dy, f.zz, f.D * dx * dy, f.xz * dx, f.xz * dy};
 }
 
 StressTensor uniform_disc_axis_stress(double p, double radius, double z, double nu) {
@@ -258,14 +250,14 @@ double LocalizationStress::window(double rho) const {
 
 StressTensor LocalizationStress::spot_by_rule(const Rule& rule, double ex, double ey, double z,
                                               bool blended) const {
-  // The point-force field (radial_factors) written out with one square root and two
-  // reciprocals per node, so that the loop vectorises.
-  const double m = 1.0 - 2.0 * poisson_, c = 0.5 / kPi;
+  const double nu = poisson_;
   const double* X = rule.x.data();
   const double* Y = rule.y.data();
   const double* F = rule.force.data();
   const std::size_t n = rule.x.size();
-  std::vector<double> weighted;
+  // The blend's weights in a pass of their own: the window's table lookup in the main loop would
+  // keep it from vectorising.
+  thread_local std::vector<double> weighted;
   if (blended) {
     weighted.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
@@ -278,19 +270,14 @@ StressTensor LocalizationStress::spot_by_rule(const Rule& rule, double ex, doubl
 #pragma omp simd reduction(+ : sxx, syy, sxy, szz, sxz, syz)
   for (std::size_t k = 0; k < n; ++k) {
     const double dx = ex - X[k], dy = ey - Y[k];
-    const double r = std::sqrt(dx * dx + dy * dy + z * z);
-    const double ir = 1.0 / r, irz = 1.0 / (r + z);
-    const double ir3 = ir * ir * ir, ir5 = ir3 * ir * ir;
-    const double st = -m * c * (ir * irz - z * ir3);
-    const double D = c * (m * (2.0 * r + z) * ir3 * irz * irz - 3.0 * z * ir5);
-    const double xz = -3.0 * c * z * z * ir5;
-    const double f = F[k];
-    sxx += f * (st + D * dx * dx);
-    syy += f * (st + D * dy * dy);
-    sxy += f * D * dx * dy;
-    szz += f * xz * z;
-    sxz += f * xz * dx;
-    syz += f * xz * dy;
+    const auto f = radial_factors(dx * dx + dy * dy, z, nu);
+    const double force = F[k];
+    sxx += force * (f.st + f.D * dx * dx);
+    syy += force * (f.st + f.D * dy * dy);
+    sxy += force * f.D * dx * dy;
+    szz += force * f.zz;
+    sxz += force * f.xz * dx;
+    syz += force * f.xz * dy;
   }
   StressTensor s;
   s.sxx = sxx, s.syy = syy, s.sxy = sxy, s.szz = szz, s.sxz = sxz, s.syz = syz;
@@ -428,7 +415,7 @@ StressTensor LocalizationStress::at(double x, double y, double z) const {
   int within = 0;
   for (const Vec2& c : sites_) {
     const double ex = x0 - c[0], ey = y0 - c[1];
-    const double d = std::hypot(ex, ey);
+    const double d = std::sqrt(ex * ex + ey * ey);
     // The blend weighs each point of a spot's pressure by w(|x - x0|), as the nominal pressure
     // is weighed by 1 - w: both sides then share the same window (weighing whole spots by the
     // centre's distance would leave an error of order (a / W)^2 deep below).
