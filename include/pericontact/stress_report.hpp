@@ -26,7 +26,7 @@ class StressField {
   StressField& operator=(StressField&&) noexcept;
 
   /// "localization" or "fft".
-  const std::string& method() const { return method_; }
+  std::string method() const { return localization_ ? "localization" : "fft"; }
   StressTensor at(double x, double y, double z) const;
   std::vector<StressTensor> profile(double x, double y, const std::vector<double>& depths) const;
   /// The stress on map_grid()'s points at depth z (layout of PeriodicGrid).
@@ -49,7 +49,6 @@ class StressField {
   Vec2 cell_second() const { return second_; }
 
  private:
-  std::string method_;
   std::unique_ptr<LocalizationStress> localization_;
   std::unique_ptr<PeriodicStress> periodic_;
   PeriodicGrid grid_;

@@ -43,8 +43,7 @@ StressTensor tensor_of(const std::array<std::vector<double>, 6>& c, std::size_t 
 
 }  // namespace
 
-StressField::StressField(const Case& input, const SingleLevelSolution& solution)
-    : method_("localization") {
+StressField::StressField(const Case& input, const SingleLevelSolution& solution) {
   const StressSettings& s = input.stress;
   const Lattice& lattice = input.problem.lattice;
   localization_ = std::make_unique<LocalizationStress>(lattice, solution, s.poisson_ratio,
@@ -58,7 +57,7 @@ StressField::StressField(const Case& input, const SingleLevelSolution& solution)
   layer_scale_ = lattice.nearest_distance();
 }
 
-StressField::StressField(const Case& input, const PeriodicResult& result) : method_("fft") {
+StressField::StressField(const Case& input, const PeriodicResult& result) {
   const StressSettings& s = input.stress;
   const FftSolution& field = result.field;
   periodic_ =
@@ -183,20 +182,20 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
     }
   } else {
     const int n = kSearchPoints;
-    std::vector<std::vector<StressTensor>> columns(static_cast<std::size_t>(n) * n);
+    std::vector<Vec2> points;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double a = (i + 0.5) / n, b = (j + 0.5) / n;
+        points.push_back({a * u[0] + b * v[0], a * u[1] + b * v[1]});
+      }
+    std::vector<std::vector<StressTensor>> columns(points.size());
 #pragma omp parallel for schedule(dynamic)
-    for (int c = 0; c < n * n; ++c) {
-      const double a = (c / n + 0.5) / n, b = (c % n + 0.5) / n;
-      columns[c] = field.profile(a * u[0] + b * v[0], a * u[1] + b * v[1], depths);
-    }
-    for (int c = 0; c < n * n; ++c) {
-      const double a = (c / n + 0.5) / n, b = (c % n + 0.5) / n;
+    for (int c = 0; c < n * n; ++c) columns[c] = field.profile(points[c][0], points[c][1], depths);
+    for (std::size_t c = 0; c < points.size(); ++c)
       for (std::size_t k = 0; k < depths.size(); ++k) {
         const StressMeasures m = measures(columns[c][k]);
-        samples.push_back(
-            {a * u[0] + b * v[0], a * u[1] + b * v[1], depths[k], m.tau_max, m.von_mises});
+        samples.push_back({points[c][0], points[c][1], depths[k], m.tau_max, m.von_mises});
       }
-    }
   }
   // Step sizes of the compass search: the search grid's spacing.
   double h = field.method() == "fft"
@@ -289,10 +288,11 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
   std::optional<StressMaxima> previous;
   bool warm = true;
   // The measure's maximum at a load; throws ModelLimitError beyond the localization model.
+  const LocalizationSolver solver(input.problem, input.localization);
   auto evaluate = [&](const LoadSpec& load, double& pbar) {
     ++out.solves;
-    StressMaxima maxima;
     const StressMaxima* start = warm && previous ? &*previous : nullptr;
+    std::optional<StressField> field;
     if (fft) {
       const PeriodicResult result = solve_periodic(quick, load);
       if (quick.fft.nx == 0 && !quick.surface) {
@@ -301,17 +301,14 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
         quick.fft.nx = result.field.grid.nx;
         quick.fft.ny = result.field.grid.ny;
       }
-      const StressField field(quick, result);
-      pbar = field.nominal_pressure();
-      maxima = stress_maxima(field, s.max_depth, start);
+      field.emplace(quick, result);
     } else {
-      const LocalizationSolver solver(input.problem, input.localization);
       const SingleLevelSolution solution = solver.solve(load, guess);
       guess = solution.contact_radius;
-      const StressField field(input, solution);
-      pbar = field.nominal_pressure();
-      maxima = stress_maxima(field, s.max_depth, start);
+      field.emplace(input, solution);
     }
+    pbar = field->nominal_pressure();
+    const StressMaxima maxima = stress_maxima(*field, s.max_depth, start);
     previous = maxima;
     StressPoint where = s.criterion == "tresca" ? maxima.tau_max : maxima.von_mises;
     where.value = yield_measure(maxima, s.criterion);
