@@ -61,11 +61,13 @@ TEST(LocalizationStress, HertzOnTheAxisAllComponents) {
     EXPECT_NEAR(s.szz, e.szz, 1e-7) << "z = " << z;
     EXPECT_NEAR(s.sxx, e.sxx, 1e-7) << "z = " << z;
     EXPECT_NEAR(s.syy, e.syy, 1e-7) << "z = " << z;
+    // measured: 0 (the load is axisymmetric and the rules symmetric about the axis)
     EXPECT_NEAR(s.sxy, 0.0, 1e-12);
     EXPECT_NEAR(s.sxz, 0.0, 1e-12);
     EXPECT_NEAR(s.syz, 0.0, 1e-12);
   }
-  // tau_max's maximum: 0.31 p0 at 0.48 a for nu = 0.3 (Johnson)
+  // tau_max's maximum: 0.31 p0 at 0.48 a for nu = 0.3 (Johnson's two-figure values, hence
+  // half a unit of the last figure)
   double best = 0.0, where = 0.0;
   for (int k = 1; k < 200; ++k) {
     const double z = 0.005 * k;
@@ -108,6 +110,7 @@ TEST(LocalizationStress, UniformDiscOnItsAxisAgainstDirectIntegration) {
       direct.sxx += w * 0.5 * (s.sxx + s.syy);
     }
     const StressTensor closed = uniform_disc_axis_stress(1.0, A, z, kNu);
+    // measured: 4e-16 (the 200-point rule is exact to round-off for this smooth integrand)
     EXPECT_NEAR(closed.szz, direct.szz, 1e-10) << "z = " << z;
     EXPECT_NEAR(closed.sxx, direct.sxx, 1e-10) << "z = " << z;
   }
