@@ -190,17 +190,28 @@ void print_solution(const pc::Case& input, const nlohmann::json& summary) {
       solver["iterations"].get<int>(), show(number(solver["solve_seconds"]), "n/a", 3).c_str());
 }
 
-/// Progress of the FFT method on a terminal (stderr), one line rewritten in place.
-std::function<void(const std::string&)> fft_progress(const Arguments& args) {
+constexpr int kProgressWidth = 78;
+
+/// Progress on a terminal (stderr), one line rewritten in place: `prefix` + message + " ...";
+/// empty (no output) with --quiet or when stderr is not a terminal.
+std::function<void(const std::string&)> progress_printer(const Arguments& args,
+                                                         const std::string& prefix) {
   if (args.quiet || isatty(fileno(stderr)) == 0) return {};
-  return [](const std::string& message) {
-    std::fprintf(stderr, "\r%-70s", ("fft: solving on the " + message + " ...").c_str());
+  return [prefix](const std::string& message) {
+    std::fprintf(stderr, "\r%-*.*s", kProgressWidth, kProgressWidth,
+                 (prefix + message + " ...").c_str());
     std::fflush(stderr);
   };
 }
 
+/// Progress of the FFT method.
+std::function<void(const std::string&)> fft_progress(const Arguments& args) {
+  return progress_printer(args, "fft: solving on the ");
+}
+
 void clear_progress(const Arguments& args) {
-  if (!args.quiet && isatty(fileno(stderr)) != 0) std::fprintf(stderr, "\r%80s\r", "");
+  if (!args.quiet && isatty(fileno(stderr)) != 0)
+    std::fprintf(stderr, "\r%*s\r", kProgressWidth, "");
 }
 
 /// The grid fields of an FFT solution as .npy files and one .vti file.
@@ -634,7 +645,7 @@ int run_sweep(const Arguments& args) {
   if (input.method == "both") check_both_methods(input, "a sweep with solver.method = \"both\"");
   const std::string dir = output_folder(args);
   const pc::LocalizationSolver solver(input.problem, input.localization);
-  const bool progress = !args.quiet && isatty(fileno(stderr)) != 0;
+  const auto progress = progress_printer(args, "sweep ");
   const auto start = std::chrono::steady_clock::now();
   std::string isolated_name = input.surface ? "none" : "isolated";
   std::vector<std::vector<double>> rows;
@@ -642,11 +653,9 @@ int run_sweep(const Arguments& args) {
   if (input.method == "both") columns.insert(columns.end(), kFftColumns.begin(), kFftColumns.end());
   double guess = 0.0;  // each point starts from the previous point's contact radius
   for (std::size_t i = 0; i < loads.size(); ++i) {
-    if (progress) {
-      std::fprintf(stderr, "\rsweep %zu/%zu  %s = %s   ", i + 1, loads.size(),
-                   sweep.quantity.c_str(), show(sweep.values[i]).c_str());
-      std::fflush(stderr);
-    }
+    if (progress)
+      progress(std::to_string(i + 1) + "/" + std::to_string(loads.size()) + "  " + sweep.quantity +
+               " = " + show(sweep.values[i]));
     try {
       if (input.method == "fft") {
         rows.push_back(fft_point(input, loads[i], std::numeric_limits<double>::quiet_NaN()).first);
@@ -702,7 +711,7 @@ int run_sweep(const Arguments& args) {
       return kExitInput;
     }
   }
-  if (progress) std::fprintf(stderr, "\r%*s\r", 60, "");
+  clear_progress(args);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const nlohmann::json summary = {{"version", pc::version},   {"source", input.source},
@@ -782,14 +791,7 @@ int run_stress(const Arguments& args) {
   if (settings.yield_stress) pc::check_yield_onset_case(input);  // before any solve
   const std::string dir = output_folder(args);
   const auto start = std::chrono::steady_clock::now();
-  // Progress on a terminal (stderr), one line rewritten in place.
-  std::function<void(const std::string&)> progress;
-  if (!args.quiet && isatty(fileno(stderr)) != 0) {
-    progress = [](const std::string& message) {
-      std::fprintf(stderr, "\r%-78.78s", ("stress: " + message + " ...").c_str());
-      std::fflush(stderr);
-    };
-  }
+  const auto progress = progress_printer(args, "stress: ");
   nlohmann::json summary;
   std::optional<pc::StressField> field;
   if (input.method == "fft") {
@@ -900,10 +902,7 @@ int run_stress(const Arguments& args) {
   }
   stress["yield_stress"] = settings.yield_stress ? nlohmann::json(*settings.yield_stress) : nullptr;
   if (settings.yield_stress) {
-    const auto progress_line = [&](const std::string& line) {
-      if (progress) progress(line);
-    };
-    const pc::YieldOnset onset = pc::yield_onset(input, progress_line);
+    const pc::YieldOnset onset = pc::yield_onset(input, *field, maxima, progress);
     if (onset.reached) {
       stress["yield_onset"] = {{"nominal_pressure", onset.nominal_pressure},
                                {"load_per_indenter", onset.load_per_indenter},

@@ -104,5 +104,9 @@ void check_yield_onset_case(const Case& input);
 /// growing, a failed solve) the result says why in `note`.
 YieldOnset yield_onset(const Case& input,
                        const std::function<void(const std::string&)>& progress = {});
+/// The same from a field already solved at the case's load, with its maxima (no second solve).
+YieldOnset yield_onset(const Case& input, const StressField& at_case_load,
+                       const StressMaxima& maxima_at_case_load,
+                       const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace pericontact

@@ -257,6 +257,15 @@ double yield_measure(const StressMaxima& maxima, const std::string& criterion) {
   return criterion == "tresca" ? 2.0 * maxima.tau_max.value : maxima.von_mises.value;
 }
 
+namespace {
+/// The criterion's maximum and where it is (value = the yield measure).
+StressPoint criterion_point(const StressMaxima& maxima, const std::string& criterion) {
+  StressPoint where = criterion == "tresca" ? maxima.tau_max : maxima.von_mises;
+  where.value = yield_measure(maxima, criterion);
+  return where;
+}
+}  // namespace
+
 void check_yield_onset_case(const Case& input) {
   const StressSettings& s = input.stress;
   if (!s.yield_stress)
@@ -273,6 +282,20 @@ void check_yield_onset_case(const Case& input) {
 
 YieldOnset yield_onset(const Case& input, const std::function<void(const std::string&)>& progress) {
   check_yield_onset_case(input);
+  if (input.method == "fft") {
+    const StressField field(input, solve_periodic(input, *input.load));
+    return yield_onset(input, field, stress_maxima(field, input.stress.max_depth), progress);
+  }
+  const SingleLevelSolution solution =
+      LocalizationSolver(input.problem, input.localization).solve(*input.load);
+  const StressField field(input, solution);
+  return yield_onset(input, field, stress_maxima(field, input.stress.max_depth), progress);
+}
+
+YieldOnset yield_onset(const Case& input, const StressField& at_case_load,
+                       const StressMaxima& maxima_at_case_load,
+                       const std::function<void(const std::string&)>& progress) {
+  check_yield_onset_case(input);
   const StressSettings& s = input.stress;
   const double Y = *s.yield_stress;
   const bool fft = input.method == "fft";
@@ -281,11 +304,18 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
   const double density = input.problem.lattice.density();
 
   YieldOnset out;
-  double guess = 0.0;
+  out.solves = 1;  // the case's own load
+  double guess = fft ? 0.0 : at_case_load.contact_scale();
+  if (fft && !input.surface) {
+    // Every further solve on the grid of the case's own load: one resolution throughout, and
+    // no grid of millions of pixels for a tiny spot.
+    quick.fft.nx = at_case_load.map_grid().nx;
+    quick.fft.ny = at_case_load.map_grid().ny;
+  }
   // The search for the maximum starts, after the first solve, from the previous maximum's
   // location (the field changes little between the iterations); the converged load is checked
   // with a full search, and the iteration goes on with full searches if that finds more.
-  std::optional<StressMaxima> previous;
+  std::optional<StressMaxima> previous = maxima_at_case_load;
   bool warm = true;
   // The measure's maximum at a load; throws ModelLimitError beyond the localization model.
   const LocalizationSolver solver(input.problem, input.localization);
@@ -294,14 +324,7 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
     const StressMaxima* start = warm && previous ? &*previous : nullptr;
     std::optional<StressField> field;
     if (fft) {
-      const PeriodicResult result = solve_periodic(quick, load);
-      if (quick.fft.nx == 0 && !quick.surface) {
-        // Every further solve on the grid of the case's own load: one resolution throughout,
-        // and no grid of millions of pixels for a tiny spot.
-        quick.fft.nx = result.field.grid.nx;
-        quick.fft.ny = result.field.grid.ny;
-      }
-      field.emplace(quick, result);
+      field.emplace(quick, solve_periodic(quick, load));
     } else {
       const SingleLevelSolution solution = solver.solve(load, guess);
       guess = solution.contact_radius;
@@ -310,8 +333,7 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
     pbar = field->nominal_pressure();
     const StressMaxima maxima = stress_maxima(*field, s.max_depth, start);
     previous = maxima;
-    StressPoint where = s.criterion == "tresca" ? maxima.tau_max : maxima.von_mises;
-    where.value = yield_measure(maxima, s.criterion);
+    const StressPoint where = criterion_point(maxima, s.criterion);
     if (progress) {
       char line[160];
       std::snprintf(line, sizeof line, "yield onset: solve %d, pbar = %.5g, max %s %.5g, Y = %.5g",
@@ -321,8 +343,8 @@ YieldOnset yield_onset(const Case& input, const std::function<void(const std::st
     return where;
   };
 
-  double p = 0.0;
-  StressPoint at = evaluate(*input.load, p);
+  double p = at_case_load.nominal_pressure();
+  StressPoint at = criterion_point(maxima_at_case_load, s.criterion);
   double lo = 0.0, hi = std::numeric_limits<double>::infinity();  // measure < Y / > Y
   double limit = std::numeric_limits<double>::infinity();         // model limit (localization)
   StressPoint at_lo{};
