@@ -403,7 +403,9 @@ int run_compare(const Arguments& args) {
   }
   const double local_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const pc::PeriodicResult exact = pc::solve_periodic(input, *input.load, fft_progress(args));
+  // The grid is sized by the localization radius just found (or, beyond it, the touching one).
+  const double hint = local ? local->contact_radius : solver.touching_radius();
+  const pc::PeriodicResult exact = pc::solve_periodic(input, *input.load, fft_progress(args), hint);
   clear_progress(args);
   warn_unconverged(exact, input);
   const nlohmann::json fft_summary = pc::periodic_summary_json(input, exact);
@@ -574,10 +576,12 @@ const std::vector<std::string> kFftColumns = {
 
 /// A sweep point of the FFT method: the curve row (same columns as the localization method)
 /// and the extra columns of kFftColumns.
+/// `radius_hint`, where positive, sizes the grid (see solve_periodic).
 std::pair<std::vector<double>, std::vector<double>> fft_point(const pc::Case& input,
                                                               const pc::LoadSpec& load,
-                                                              double localization_radius) {
-  const pc::PeriodicResult result = pc::solve_periodic(input, load);
+                                                              double localization_radius,
+                                                              double radius_hint) {
+  const pc::PeriodicResult result = pc::solve_periodic(input, load, {}, radius_hint);
   warn_unconverged(result, input);
   const pc::SingleLevelSolution single = pc::as_single_level(input, result);
   const pc::DiscretisationError error = pc::discretisation_error(input, result);
@@ -658,7 +662,8 @@ int run_sweep(const Arguments& args) {
                " = " + show(sweep.values[i]));
     try {
       if (input.method == "fft") {
-        rows.push_back(fft_point(input, loads[i], std::numeric_limits<double>::quiet_NaN()).first);
+        rows.push_back(
+            fft_point(input, loads[i], std::numeric_limits<double>::quiet_NaN(), 0.0).first);
         continue;
       }
       std::vector<double> row;
@@ -673,7 +678,8 @@ int run_sweep(const Arguments& args) {
         } catch (const pc::ModelLimitError&) {
           row.assign(pc::curve_columns().size(), std::numeric_limits<double>::quiet_NaN());
         }
-        const auto fft = fft_point(input, loads[i], local_radius);
+        const double hint = std::isfinite(local_radius) ? local_radius : solver.touching_radius();
+        const auto fft = fft_point(input, loads[i], local_radius, hint);
         row.insert(row.end(), fft.second.begin(), fft.second.end());
         rows.push_back(row);
         continue;

@@ -48,8 +48,11 @@ PeriodicGrid choose_grid(const Case& input, double radius_estimate);
 
 /// Solves the case by the FFT method at `load` (nominal_pressure, load_per_indenter or
 /// approach). `progress`, if given, is called with a short message before each grid solve.
+/// `radius_hint` (> 0), the contact radius a caller has already found (the localization
+/// method's), sizes the grid instead of a localization solve of its own.
 PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
-                              const std::function<void(const std::string&)>& progress = {});
+                              const std::function<void(const std::string&)>& progress = {},
+                              double radius_hint = 0.0);
 
 /// Relative differences |coarse - fine| / |fine| of the half-resolution solve; NaN where there
 /// is none (no coarse grid, an unbounded peak pressure).

@@ -134,7 +134,8 @@ PeriodicGrid choose_grid(const Case& input, double radius) {
 }
 
 PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
-                              const std::function<void(const std::string&)>& progress) {
+                              const std::function<void(const std::string&)>& progress,
+                              double radius_hint) {
   const auto start = std::chrono::steady_clock::now();
   const Problem& problem = input.problem;
   PeriodicResult result;
@@ -147,8 +148,11 @@ PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
   if (lattice) {
     const RectangularCell cell = rectangular_cell(problem.lattice);
     result.indenters_per_cell = static_cast<int>(cell.centres.size());
-    // (a grid given in the case needs no estimate: near touching that saves a 0.3 s solve)
-    const double radius = input.fft.nx > 0 ? 0.0 : radius_estimate(input, load);
+    // (a grid given in the case, or a caller's radius, needs no estimate: near touching that
+    // saves a localization solve of up to seconds)
+    const double radius = input.fft.nx > 0    ? 0.0
+                          : radius_hint > 0.0 ? radius_hint
+                                              : radius_estimate(input, load);
     const PeriodicGrid grid = choose_grid(input, radius);
     result.surface = lattice_surface(problem, grid.nx, grid.ny);
   } else {
