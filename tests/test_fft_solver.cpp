@@ -63,19 +63,6 @@ void record(const std::string& name, double value) {
   ::testing::Test::RecordProperty(name, text);
 }
 
-/// Distance s in (0, spacing) of a contact edge from the centre of the last pixel in contact,
-/// from the local edge law p = C s^(1/2) inside and g = (4 C / 3 E*) (spacing - s)^(3/2)
-/// outside: (spacing - s)^(3/2) / s^(1/2) = 3 E* g / (4 p), solved by bisection.
-double edge_offset(double p_inside, double gap_outside, double modulus, double spacing) {
-  const double ratio = 3.0 * modulus * gap_outside / (4.0 * p_inside);
-  double lo = 0.0, hi = spacing;
-  for (int k = 0; k < 80; ++k) {
-    const double s = 0.5 * (lo + hi);
-    (std::pow(spacing - s, 1.5) / std::sqrt(s) > ratio ? lo : hi) = s;
-  }
-  return 0.5 * (lo + hi);
-}
-
 /// A smooth periodic surface: a few Fourier modes A cos(qx x + qy y + phase) with random
 /// amplitudes and phases, the wave numbers far below the grid's Nyquist limit.
 struct Mode {

@@ -37,8 +37,6 @@ struct FftReport {
   int direct_corrections = 0;      ///< iterations whose set change was applied by direct summation
   int refreshes = 0;               ///< recomputations of the displacement from the pressure
   double iteration_seconds = 0.0;  ///< time in the iterations proper (one convolution each)
-  double refresh_seconds = 0.0;    ///< time in refreshes (one convolution and a pass each)
-  double direct_seconds = 0.0;     ///< time in direct corrections
   double residual = 0.0;           ///< final relative residual
   bool converged = false;
   double seconds = 0.0;  ///< solve time (plans and kernel excluded)
@@ -86,7 +84,6 @@ class PeriodicContactSolver {
   double kernel_multiplier(int i, int j) const;
 
   const HeightMap& surface() const { return surface_; }
-  const FftOptions& options() const { return options_; }
   /// Bytes held by the solver's arrays (height map, work arrays, spectrum, kernel, plans excluded).
   std::size_t memory_bytes() const;
   /// Runs one r2c and one c2r transform of the solver's plans (for benchmarks).

@@ -29,6 +29,11 @@ struct Spot {
   bool wraps = false;  ///< the spot connects to its own periodic image (percolates)
 };
 
+/// Distance s in (0, spacing) of a contact edge from the centre of the last pixel in contact,
+/// from the local edge law p = C s^(1/2) inside and g = (4 C / 3 E*) (spacing - s)^(3/2)
+/// outside: (spacing - s)^(3/2) / s^(1/2) = 3 E* g / (4 p).
+double edge_offset(double p_inside, double gap_outside, double contact_modulus, double spacing);
+
 /// All spots of a grid solution, largest first. `contact_modulus` enters the sub-pixel edge law;
 /// `subpixel = false` skips it (for edges that are not smooth, such as a flat punch's).
 std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus,

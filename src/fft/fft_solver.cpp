@@ -437,7 +437,6 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   // pass. Under load control p is rescaled to the load: the scale enters the convolution and
   // the pass applies it to p.
   const auto refresh = [&](double p_sum, double shift) {
-    const auto refresh_start = std::chrono::steady_clock::now();
     const double c = load_controlled && p_sum > 0.0 ? total_load / p_sum : 1.0;
     m.convolve(p, v, c);
     ++report.convolutions;
@@ -446,8 +445,6 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
       for (std::ptrdiff_t i = 0; i < n; ++i) p[i] *= c;
     }
     const SetSums sums = gather(shift, true);
-    report.refresh_seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - refresh_start).count();
     ++report.refreshes;
     return sums;
   };
@@ -611,12 +608,9 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
       for (const auto& buffer : m.buffers) {
         changed_points.insert(changed_points.end(), buffer->changes.begin(), buffer->changes.end());
       }
-      const auto direct_start = std::chrono::steady_clock::now();
       m.add_point_responses(v, changed_points);
       ++report.direct_corrections;
       sums = gather(shift, false);
-      report.direct_seconds +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - direct_start).count();
     } else {
       sums = refresh(p_sum, shift);
     }

@@ -11,18 +11,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// Distance s in (0, spacing) of the edge from the inside pixel centre along a grid line, from
-/// (spacing - s)^(3/2) / s^(1/2) = ratio (the left side falls monotonically from +inf to 0).
-double edge_offset(double ratio, double spacing) {
-  double lo = 0.0, hi = spacing;
-  for (int k = 0; k < 60; ++k) {
-    const double s = 0.5 * (lo + hi);
-    const double f = std::pow(spacing - s, 1.5) / std::sqrt(s);
-    (f > ratio ? lo : hi) = s;
-  }
-  return 0.5 * (lo + hi);
-}
-
 /// Brings a neighbour's index back into [0, size), counting the cells crossed in `offset`.
 void wrap(int& index, int size, int& offset) {
   if (index < 0) {
@@ -35,6 +23,17 @@ void wrap(int& index, int size, int& offset) {
 }
 
 }  // namespace
+
+double edge_offset(double p_inside, double gap_outside, double contact_modulus, double spacing) {
+  // (spacing - s)^(3/2) / s^(1/2) falls monotonically from +inf to 0: bisection.
+  const double ratio = 3.0 * contact_modulus * gap_outside / (4.0 * p_inside);
+  double lo = 0.0, hi = spacing;
+  for (int k = 0; k < 60; ++k) {
+    const double s = 0.5 * (lo + hi);
+    (std::pow(spacing - s, 1.5) / std::sqrt(s) > ratio ? lo : hi) = s;
+  }
+  return 0.5 * (lo + hi);
+}
 
 std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus, bool subpixel) {
   const PeriodicGrid& grid = solution.grid;
@@ -116,7 +115,7 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
         const double y = grid.y(j) + shift_y[k] * grid.ly - cy;
         const double dist = std::hypot(x, y);
         far = std::max(far, dist);
-        if (dist == 0.0) continue;
+        if (dist == 0.0 || !subpixel) continue;
         for (int d = 0; d < 4; ++d) {
           const int ni = (i + di[d] + nx) % nx, nj = (j + dj[d] + ny) % ny;
           const std::size_t q = index(ni, nj);
@@ -125,8 +124,8 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
           const double cosine = std::abs(di[d] * x + dj[d] * y) / dist;
           if (cosine < 0.5) continue;
           const double spacing = di[d] != 0 ? dx : dy;
-          const double ratio = 3.0 * contact_modulus * g[q] / (4.0 * p[k] * cosine);
-          const double s = edge_offset(ratio, spacing);
+          // along the grid line the edge law's pressure gradient is the radial one times cosine
+          const double s = edge_offset(p[k] * cosine, g[q], contact_modulus, spacing);
           edge_sum += std::hypot(x + di[d] * s, y + dj[d] * s);
           ++edge_count;
         }
