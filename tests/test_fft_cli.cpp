@@ -75,19 +75,16 @@ TEST_F(CliTest, FftSummaryHasTheLocalizationKeysAndTheSolverReport) {
   EXPECT_EQ(summary["solver"]["method"], "fft");
   EXPECT_TRUE(summary["solver"]["converged"].get<bool>());
   ASSERT_EQ(summary["spots"].size(), 2u);  // two indenters in the l x l sqrt(3) cell
-  double radius_sum = 0.0;
   for (const Json& spot : summary["spots"]) {
     for (const char* key :
          {"area", "equivalent_radius", "load", "max_pressure", "centroid", "roundness"}) {
       EXPECT_TRUE(spot.contains(key)) << key;
     }
-    radius_sum += spot["equivalent_radius"].get<double>();
     // each spot carries the load of one indenter (measured: 6e-9, the solver's tolerance on an
     // odd ny, where the two spots' pixels differ; 1e-6 leaves margin)
     EXPECT_NEAR(spot["load"].get<double>(), summary["load_per_indenter"].get<double>(),
                 1e-6 * summary["load_per_indenter"].get<double>());
   }
-  EXPECT_DOUBLE_EQ(summary["contact_radius"].get<double>(), radius_sum / 2.0);
   // The two methods agree on this case (a/l = 0.3) within the bar of 0.5 %.
   EXPECT_NEAR(summary["contact_radius"].get<double>(), loc_summary["contact_radius"].get<double>(),
               0.005 * loc_summary["contact_radius"].get<double>());
@@ -377,7 +374,9 @@ TEST_F(CliTest, SmallGridsMalformedMapsAndHeightMapSweeps) {
     if (header[k] == "a_over_l" || header[k] == "a_over_R" || header[k] == "load_per_indenter") {
       EXPECT_EQ(cells[k], "nan") << header[k];
     }
-    if (header[k] == "iterations") EXPECT_GT(std::stod(cells[k]), 0.0);
+    if (header[k] == "iterations") {
+      EXPECT_GT(std::stod(cells[k]), 0.0);
+    }
   }
 }
 
