@@ -108,13 +108,27 @@ double largest_value(const pc::Case& input, const pc::LocalizationSolver& solver
                      const std::string& key) {
   const pc::Problem& problem = solver.problem();
   if (!problem.indenter.smooth()) return std::numeric_limits<double>::quiet_NaN();
-  // Just inside the touching radius, as the solver's own search limit.
-  const double a = std::min(solver.touching_radius() * (1.0 - 2e-4), problem.indenter.max_radius());
+  const double a = std::min(solver.largest_radius(), problem.indenter.max_radius());
   try {
     return column(pc::curve_row(input, solver.solve({pc::LoadKind::contact_radius, a})), key);
   } catch (const std::exception&) {
     return std::numeric_limits<double>::quiet_NaN();
   }
+}
+
+/// A [load] beyond the localization model: the library's message, the largest value of the
+/// case's load key the model carries, and that nothing was written. Returns exit code 3.
+int report_model_limit(const pc::Case& input, const pc::LocalizationSolver& solver,
+                       const pc::ModelLimitError& error) {
+  std::fprintf(stderr, "pericontact: model limit: %s\n", error.what());
+  const std::string key = input.resolved["load"]["given"].begin().key();
+  const double largest = largest_value(input, solver, key);
+  if (std::isfinite(largest)) {
+    std::fprintf(stderr, "  the largest load.%s the model carries is about %s.\n", key.c_str(),
+                 show(largest, "n/a", 3).c_str());
+  }
+  std::fprintf(stderr, "  nothing was written.\n");
+  return kExitModelLimit;
 }
 
 void print_problem(const pc::Case& input) {
@@ -336,15 +350,7 @@ int run_solve(const Arguments& args) {
   try {
     solution = solver.solve(*input.load);
   } catch (const pc::ModelLimitError& error) {
-    std::fprintf(stderr, "pericontact: model limit: %s\n", error.what());
-    const std::string key = input.resolved["load"]["given"].begin().key();
-    const double largest = largest_value(input, solver, key);
-    if (std::isfinite(largest)) {
-      std::fprintf(stderr, "  the largest load.%s the model carries is about %s.\n", key.c_str(),
-                   show(largest, "n/a", 3).c_str());
-    }
-    std::fprintf(stderr, "  nothing was written.\n");
-    return kExitModelLimit;
+    return report_model_limit(input, solver, error);
   }
   const nlohmann::json summary = pc::summary_json(input, solution);
   pc::write_files_atomically(
@@ -739,25 +745,16 @@ int run_sweep(const Arguments& args) {
 std::string profile_csv(const std::vector<double>& depths,
                         const std::vector<pc::StressTensor>& stresses) {
   const auto& names = pc::stress_field_names();
-  std::string out = "z";
-  for (std::size_t c = 0; c + 1 < names.size(); ++c) out += "," + names[c];
-  out += "\n";
-  char buffer[32];
+  std::vector<std::string> columns = {"z"};
+  columns.insert(columns.end(), names.begin(), names.end() - 1);
+  std::vector<std::vector<double>> rows;
   for (std::size_t k = 0; k < depths.size(); ++k) {
-    std::snprintf(buffer, sizeof buffer, "%.12g", depths[k]);
-    out += buffer;
     const auto record = pc::stress_record(stresses[k]);
-    for (std::size_t c = 0; c + 1 < record.size(); ++c) {
-      if (std::isnan(record[c])) {
-        out += ",nan";  // not "-nan": the same word for every missing value
-        continue;
-      }
-      std::snprintf(buffer, sizeof buffer, ",%.12g", record[c]);
-      out += buffer;
-    }
-    out += "\n";
+    std::vector<double> row = {depths[k]};
+    row.insert(row.end(), record.begin(), record.end() - 1);
+    rows.push_back(std::move(row));
   }
-  return out;
+  return pc::curve_csv(rows, columns);
 }
 
 /// The twelve stress fields of a set of points, one vector per field.
@@ -812,11 +809,24 @@ int run_stress(const Arguments& args) {
     try {
       solution = solver.solve(*input.load);
     } catch (const pc::ModelLimitError& error) {
-      std::fprintf(stderr, "pericontact: model limit: %s\n  nothing was written.\n", error.what());
-      return kExitModelLimit;
+      return report_model_limit(input, solver, error);
     }
     summary = pc::summary_json(input, solution);
     field.emplace(input, solution);
+  }
+
+  const pc::PeriodicGrid& grid = field->map_grid();
+  const auto nx = static_cast<std::size_t>(grid.nx), ny = static_cast<std::size_t>(grid.ny);
+  if (settings.volume) {  // before any stress is computed
+    const auto points = nx * ny * static_cast<std::size_t>(settings.volume_depths);
+    constexpr std::size_t kMaxVolumePoints = std::size_t{1} << 24;  // 12 fields: 1.6 GB
+    if (points > kMaxVolumePoints)
+      throw pc::InputError("stress.volume_depths", std::to_string(settings.volume_depths),
+                           "the volume would hold " + std::to_string(points) + " points (" +
+                               std::to_string(nx) + " x " + std::to_string(ny) + " x " +
+                               std::to_string(settings.volume_depths) +
+                               "), more than 2^24 = 16777216; use fewer depths or a coarser "
+                               "map grid");
   }
 
   std::vector<double> depths(settings.points);
@@ -833,8 +843,6 @@ int run_stress(const Arguments& args) {
   for (std::size_t k = 0; k < settings.profile_points.size(); ++k)
     add_profile("profile_point_" + std::to_string(k + 1) + ".csv", settings.profile_points[k]);
 
-  const pc::PeriodicGrid& grid = field->map_grid();
-  const auto nx = static_cast<std::size_t>(grid.nx), ny = static_cast<std::size_t>(grid.ny);
   const std::size_t nf = pc::stress_field_names().size();
   nlohmann::json planes = nlohmann::json::array();
   for (std::size_t k = 0; k < settings.planes.size(); ++k) {
@@ -851,14 +859,6 @@ int run_stress(const Arguments& args) {
   nlohmann::json volume = nullptr;
   if (settings.volume) {
     const int nz = settings.volume_depths;
-    constexpr std::size_t kMaxVolumePoints = std::size_t{1} << 24;  // 12 fields: 1.6 GB
-    if (nx * ny * static_cast<std::size_t>(nz) > kMaxVolumePoints)
-      throw pc::InputError("stress.volume_depths", std::to_string(nz),
-                           "the volume would hold " + std::to_string(nx * ny * nz) + " points (" +
-                               std::to_string(nx) + " x " + std::to_string(ny) + " x " +
-                               std::to_string(nz) +
-                               "), more than 2^24 = 16777216; "
-                               "use fewer depths or a coarser map grid");
     const double dz = settings.max_depth / (nz - 1);
     std::vector<std::vector<double>> columns(nf, std::vector<double>(nx * ny * nz));
     for (int k = 0; k < nz; ++k) {

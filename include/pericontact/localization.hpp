@@ -123,8 +123,11 @@ class LocalizationSolver {
   /// previous point of a sweep. Throws InputError for a load that is not allowed for the shape,
   /// ModelLimitError where the spots would touch.
   SingleLevelSolution solve(const LoadSpec& load, double radius_guess = 0.0) const;
-  /// The largest contact radius the model allows: half the nearest-neighbour distance.
+  /// Half the nearest-neighbour distance, where the spots touch.
   double touching_radius() const;
+  /// The largest contact radius the solver accepts: just under the touching radius (a gap of
+  /// 1e-3 of the spot diameter between neighbours).
+  double largest_radius() const;
   const Problem& problem() const { return problem_; }
   const LocalizationOptions& options() const { return options_; }
 

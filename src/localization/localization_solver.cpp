@@ -607,6 +607,10 @@ std::shared_ptr<SpotPressure::State> find_radius(const SpotSystem& system, doubl
 
 }  // namespace
 
+double LocalizationSolver::largest_radius() const {
+  return touching_radius() * (1.0 - minimum_gap);
+}
+
 SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radius_guess) const {
   const auto start = std::chrono::steady_clock::now();
   const Indenter& indenter = problem_.indenter;
