@@ -447,7 +447,7 @@ int run_compare(const Arguments& args) {
 
   // The pressure on the spot of the first indenter of the cell: both solutions at the FFT
   // grid's pixel centres within the larger of the two radii.
-  std::string profile = "r,theta,pressure_localization,pressure_fft\n";
+  std::vector<std::vector<double>> profile_rows;
   double l2_diff = 0.0, l2_ref = 0.0, max_diff = 0.0;
   const pc::PeriodicGrid& g = exact.field.grid;
   const pc::RectangularCell cell = pc::rectangular_cell(input.problem.lattice);
@@ -472,20 +472,12 @@ int run_compare(const Arguments& args) {
       }
     }
     // Two radial lines: toward the nearest neighbour and toward the gap between neighbours.
-    const std::vector<pc::Shell> shells = input.problem.lattice.shells(1);
-    const pc::Vec2 n0 = shells.front().points.front();
-    const double toward = std::atan2(n0[1], n0[0]);
-    const double step = 2.0 * std::numbers::pi / input.problem.lattice.rotation_order();
-    for (const double theta : {toward, toward + 0.5 * step}) {
-      const double th = std::fmod(theta + 4 * std::numbers::pi, 2 * std::numbers::pi);
+    for (const double th : input.problem.lattice.neighbour_and_gap_angles()) {
       for (int k = 0; k <= 100; ++k) {
         const double r = 1.1 * reach * k / 100.0;
-        const double pl = local->pressure(r, th);
         const double pf = pc::interpolate_periodic(
             g, exact.field.pressure, centre[0] + r * std::cos(th), centre[1] + r * std::sin(th));
-        char line[160];
-        std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g\n", r, th, pl, pf);
-        profile += line;
+        profile_rows.push_back({r, th, local->pressure(r, th), pf});
       }
     }
   }
@@ -529,7 +521,8 @@ int run_compare(const Arguments& args) {
   std::vector<std::pair<std::string, std::string>> files = {
       {"comparison.json", comparison.dump(2) + "\n"},
       {"summary_fft.json", fft_summary.dump(2) + "\n"},
-      {"profile_comparison.csv", profile}};
+      {"profile_comparison.csv",
+       pc::curve_csv(profile_rows, {"r", "theta", "pressure_localization", "pressure_fft"})}};
   if (local) {
     files.push_back({"summary_localization.json", pc::summary_json(input, *local).dump(2) + "\n"});
   }

@@ -49,6 +49,9 @@ class Lattice {
   std::vector<LatticeSymmetry> point_group() const;
   /// Order of the largest rotation subgroup (2, 4 or 6).
   int rotation_order() const;
+  /// Polar angles in [0, 2 pi) of the first nearest neighbour and of the direction halfway to
+  /// the next neighbour of the first shell (toward the gap between spots).
+  std::array<double, 2> neighbour_and_gap_angles() const;
   /// The centre of the unloaded zone between the points: a point of the plane farthest from
   /// every lattice point (a vertex of the Voronoi cell of the origin; of several, the one of
   /// smallest polar angle). Hexagonal: (l/2, l/(2 sqrt 3)); square: (l/2, l/2).

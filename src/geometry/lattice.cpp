@@ -159,6 +159,21 @@ int Lattice::rotation_order() const {
 
 namespace pericontact {
 
+std::array<double, 2> Lattice::neighbour_and_gap_angles() const {
+  const auto polar = [](const Vec2& v) {
+    const double angle = std::atan2(v[1], v[0]);
+    return angle < 0.0 ? angle + 2.0 * std::numbers::pi : angle;
+  };
+  const std::vector<Vec2> shell = shells(1).front().points;
+  const double neighbour = polar(shell.front());
+  double next = neighbour + 2.0 * std::numbers::pi;  // wraps round if it is the largest
+  for (const Vec2& p : shell) {
+    const double angle = polar(p);
+    if (angle > neighbour + 1e-12) next = std::min(next, angle);
+  }
+  return {neighbour, std::fmod(0.5 * (neighbour + next), 2.0 * std::numbers::pi)};
+}
+
 Vec2 Lattice::deepest_hole() const {
   // Voronoi vertices of the origin are circumcentres of (0, p, q) for lattice points p, q whose
   // circumcircle holds no lattice point inside. With a reduced basis (Lagrange–Gauss: |u| <=

@@ -112,13 +112,6 @@ std::string csv_line(const std::vector<double>& values) {
   return line + '\n';
 }
 
-/// Angle of a vector in [0, 2 pi).
-double polar_angle(const Vec2& v) {
-  double angle = std::atan2(v[1], v[0]);
-  if (angle < 0.0) angle += 2.0 * std::numbers::pi;
-  return angle;
-}
-
 std::string random_suffix() {
   static std::mt19937_64 engine{std::random_device{}()};
   static const char* digits = "0123456789abcdef";
@@ -321,23 +314,7 @@ std::string pressure_profile_csv(const Problem& problem, const SingleLevelSoluti
                                  int points) {
   points = std::max(points, 2);
   // Direction of a nearest neighbour, and halfway to the next one: the gap between spots.
-  const std::vector<Shell> shells = problem.lattice.shells(1);
-  double neighbour = 0.0;
-  double gap = 0.0;
-  if (!shells.empty() && !shells[0].points.empty()) {
-    neighbour = polar_angle(shells[0].points[0]);
-    std::vector<double> angles;
-    for (const auto& p : shells[0].points) angles.push_back(polar_angle(p));
-    std::sort(angles.begin(), angles.end());
-    double next = neighbour + 2.0 * std::numbers::pi;  // wraps round if it is the largest
-    for (const double angle : angles) {
-      if (angle > neighbour + 1e-12) {
-        next = angle;
-        break;
-      }
-    }
-    gap = 0.5 * (neighbour + next);
-  }
+  const auto [neighbour, gap] = problem.lattice.neighbour_and_gap_angles();
   const double a = solution.contact_radius;
   const double a_iso = solution.isolated.contact_radius;
   const double extent = std::isfinite(a_iso) ? std::max(a, a_iso) : a;
