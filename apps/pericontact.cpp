@@ -645,7 +645,6 @@ int run_sweep(const Arguments& args) {
   for (const double value : sweep.values) {
     loads.push_back(pc::load_from_key(input.problem, sweep.quantity, value));
   }
-  if (input.method == "both") check_both_methods(input, "a sweep with solver.method = \"both\"");
   const std::string dir = output_folder(args);
   const pc::LocalizationSolver solver(input.problem, input.localization);
   const auto progress = progress_printer(args, "sweep ");
@@ -891,7 +890,7 @@ int run_stress(const Arguments& args) {
       {"cell", {grid.lx, grid.ly}}};
   // Unbounded pressures (flat punch edge, cone tip, power law k <= 1) make the stresses
   // unbounded there: the maxima found are those the search reached, not the field's.
-  const bool bounded = input.surface || input.problem.indenter.bounded_pressure();
+  const bool bounded = pc::pressure_bounded(input);
   stress["maxima_bounded"] = bounded;
   if (!bounded) {
     stress["maxima_note"] =

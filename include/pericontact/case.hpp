@@ -71,6 +71,10 @@ struct Case {
 /// "contact_radius", "P_prime", "pbar_prime") into a LoadSpec. The primed keys need a sphere.
 LoadSpec load_from_key(const Problem& problem, const std::string& key, double value);
 
+/// Whether the contact pressure is bounded: always for a height map; not for the flat punch,
+/// the cone or a power law with k <= 1, whose peak (and stresses at the surface) are infinite.
+bool pressure_bounded(const Case& input);
+
 /// Reads and validates a case file. Relative paths inside (a profile table) are taken relative
 /// to the file's folder. Throws InputError naming the key, the value and what is allowed.
 Case read_case_file(const std::string& path);

@@ -105,6 +105,11 @@ struct SpotStressOptions {
   double blend_width = -1.0;
 };
 
+/// The options with their defaults filled in for the lattice (near_radius > 0, blend_width >= 0).
+/// Throws InputError (key stress.near_radius) for a near radius below 1.5 nearest-neighbour
+/// distances.
+SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions options);
+
 /// Stresses from the localization solution (the seed's way): the Boussinesq solution integrated
 /// over the contact spots around the point of interest, each carrying the central spot's
 /// pressure p(r, theta) (translation symmetry of the lattice), plus the nominal pressure p-bar

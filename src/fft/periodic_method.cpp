@@ -27,12 +27,6 @@ double best_radius(const Spot& spot) {
 /// The area of that disc: the sub-pixel area of a round spot, the pixel area of any other.
 double best_area(const Spot& spot) { return kPi * best_radius(spot) * best_radius(spot); }
 
-/// The cone's logarithmic peak and the flat punch's edge are unbounded: the grid's largest pixel
-/// pressure then only measures the pixel, and none is reported (as by the localization method).
-bool peak_bounded(const Case& input) {
-  return input.surface || input.problem.indenter.bounded_pressure();
-}
-
 /// Neighbouring spots have joined on the grid: fewer spots than indenters (and some contact).
 bool joined(int spots, int indenters) { return spots > 0 && spots < indenters; }
 
@@ -216,7 +210,9 @@ SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& res
   s.contact_radius = f.contact_radius;
   s.nominal_pressure = f.nominal_pressure;
   s.load_per_indenter = result.load_per_indenter;
-  s.max_pressure = peak_bounded(input) ? f.max_pressure : kNaN;
+  // An unbounded peak (cone tip, punch edge): the largest pixel pressure only measures the
+  // pixel, and none is reported (as by the localization method).
+  s.max_pressure = pressure_bounded(input) ? f.max_pressure : kNaN;
   s.contact_area_fraction = f.contact_area_fraction;
   s.centre_pressure = kNaN;
   s.centre_pressure_spread = kNaN;
@@ -270,7 +266,7 @@ DiscretisationError discretisation_error(const Case& input, const PeriodicResult
   };
   e.contact_radius = relative(f.contact_radius, c.contact_radius);
   e.contact_area_fraction = relative(f.contact_area_fraction, c.contact_area_fraction);
-  if (peak_bounded(input)) e.max_pressure = relative(f.max_pressure, c.max_pressure);
+  if (pressure_bounded(input)) e.max_pressure = relative(f.max_pressure, c.max_pressure);
   e.nominal_pressure = relative(f.nominal_pressure, c.nominal_pressure);
   return e;
 }

@@ -46,9 +46,6 @@ const std::vector<std::string> kLoadKeys = {
     "load_per_indenter", "nominal_pressure", "contact_radius", "P_prime", "pbar_prime", "approach"};
 const std::vector<std::string> kSurfaceKeys = {"file", "size"};
 const std::vector<std::string> kMethods = {"localization", "fft", "both"};
-const std::vector<std::string> kFftKeys = {"grid",          "points_per_radius",  "kernel",
-                                           "tolerance",     "fft_max_iterations", "threads",
-                                           "error_estimate"};
 const std::vector<std::string> kSolverKeys = {
     "method",         "rings",         "radial_nodes",
     "angular_nodes",  "use_symmetry",  "load_tolerance",
@@ -796,19 +793,13 @@ StressSettings read_stress(const Section& section, const Section& material_secti
   const double material_nu = problem.material.halfspace_poisson;
   const bool material_gives_nu =
       material_section.has("halfspace_poisson") || material_section.has("halfspace_nu");
-  if (const auto nu = section.number("poisson_ratio")) {
-    if (!(*nu > -1.0 && *nu <= 0.5))
-      throw InputError("stress.poisson_ratio", section.text("poisson_ratio"),
-                       "must lie in (-1, 0.5] (Poisson ratio of the half-space)");
-    if (material_gives_nu && std::abs(*nu - material_nu) > 1e-12)
-      throw InputError("stress.poisson_ratio", section.text("poisson_ratio"),
-                       "differs from the material's half-space Poisson ratio " +
-                           format_value(material_nu) +
-                           "; the stresses are the half-space's own: give it once");
-    out.poisson_ratio = *nu;
-  } else {
-    out.poisson_ratio = material_nu;
-  }
+  out.poisson_ratio = poisson(section, "poisson_ratio", material_nu);
+  if (section.has("poisson_ratio") && material_gives_nu &&
+      std::abs(out.poisson_ratio - material_nu) > 1e-12)
+    throw InputError("stress.poisson_ratio", section.text("poisson_ratio"),
+                     "differs from the material's half-space Poisson ratio " +
+                         format_value(material_nu) +
+                         "; the stresses are the half-space's own: give it once");
   const double scale = problem.lattice.nearest_distance();
   if (section.has("max_depth")) {
     out.max_depth = section.positive("max_depth", "the depth the profiles reach");
@@ -877,19 +868,15 @@ StressSettings read_stress(const Section& section, const Section& material_secti
     out.map_nx = static_cast<int>(nx);
     out.map_ny = static_cast<int>(ny);
   }
-  if (section.has("near_radius")) {
+  if (section.has("near_radius"))
     out.spot.near_radius = section.positive("near_radius", "the exact spots' radius");
-    if (out.spot.near_radius < 1.5 * scale)
-      throw InputError("stress.near_radius", section.text("near_radius"),
-                       "must be at least 1.5 times the nearest-neighbour distance, " +
-                           format_value(1.5 * scale));
-  }
   if (const auto w = section.number("blend_width")) {
     if (*w < 0.0)
       throw InputError("stress.blend_width", section.text("blend_width"),
                        "must be >= 0 (0 = the seed's sharp circle)");
     out.spot.blend_width = *w;
   }
+  const SpotStressOptions spot = resolve_spot_options(problem.lattice, out.spot);
   resolved = {{"poisson_ratio", out.poisson_ratio},
               {"max_depth", out.max_depth},
               {"points", out.points},
@@ -898,8 +885,8 @@ StressSettings read_stress(const Section& section, const Section& material_secti
               {"planes", out.planes},
               {"volume", out.volume},
               {"volume_depths", out.volume_depths},
-              {"near_radius", out.spot.near_radius > 0.0 ? out.spot.near_radius : 2.0 * scale},
-              {"blend_width", out.spot.blend_width >= 0.0 ? out.spot.blend_width : 2.0 * scale}};
+              {"near_radius", spot.near_radius},
+              {"blend_width", spot.blend_width}};
   resolved["yield_stress"] = out.yield_stress ? Json(*out.yield_stress) : Json(nullptr);
   Json points = Json::array();
   for (const auto& p : out.profile_points) points.push_back({p[0], p[1]});
@@ -1113,6 +1100,10 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   StressSettings stress =
       read_stress(Section(sub_table(root, "stress"), "stress"),
                   Section(sub_table(root, "material"), "material"), problem, stress_json);
+  // One Poisson ratio for the half-space: a [stress] value stands for the material's default.
+  problem.material.halfspace_poisson = stress.poisson_ratio;
+  if (material_json.contains("halfspace_poisson"))
+    material_json["halfspace_poisson"] = stress.poisson_ratio;
 
   resolved["material"] = material_json;
   resolved["lattice"] = lattice_json;
@@ -1157,6 +1148,10 @@ LoadSpec load_from_key(const Problem& problem, const std::string& key, double va
   check_quantity(problem, key, dotted, format_value(value));
   check_load_value(dotted, format_value(value), value);
   return convert_load(problem, key, value);
+}
+
+bool pressure_bounded(const Case& input) {
+  return input.surface || input.problem.indenter.bounded_pressure();
 }
 
 Case read_case_file(const std::string& path) {

@@ -170,6 +170,17 @@ std::vector<double> localization_pressure_map(const Lattice& lattice,
   return p;
 }
 
+SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions options) {
+  const double l = lattice.nearest_distance();
+  if (options.near_radius <= 0.0) options.near_radius = 2.0 * l;
+  if (options.near_radius < 1.5 * l)
+    throw InputError(
+        "stress.near_radius", format_value(options.near_radius),
+        "must be at least 1.5 times the nearest-neighbour distance, " + format_value(1.5 * l));
+  if (options.blend_width < 0.0) options.blend_width = 2.0 * l;
+  return options;
+}
+
 LocalizationStress::LocalizationStress(const Lattice& lattice, const SingleLevelSolution& solution,
                                        double poisson, MeanStress convention,
                                        SpotStressOptions options)
@@ -200,12 +211,9 @@ LocalizationStress::LocalizationStress(const Lattice& lattice, double contact_ra
             format_value(0.5 * l));
   nominal_ = load_ * lattice.density();
   mean_in_plane_ = mean_in_plane_stress(convention, 1.0, poisson);
-  near_radius_ = options.near_radius > 0.0 ? options.near_radius : 2.0 * l;
-  if (near_radius_ < 1.5 * l)
-    throw InputError(
-        "stress.near_radius", format_value(near_radius_),
-        "must be at least 1.5 times the nearest-neighbour distance, " + format_value(1.5 * l));
-  blend_width_ = options.blend_width < 0.0 ? 2.0 * l : options.blend_width;
+  const SpotStressOptions resolved = resolve_spot_options(lattice, options);
+  near_radius_ = resolved.near_radius;
+  blend_width_ = resolved.blend_width;
 
   // Each rule is scaled to carry exactly the force P, which the nominal pressure N P assumes:
   // the coarse rules' own error in the force would otherwise show deep below, where the far

@@ -270,7 +270,7 @@ void check_yield_onset_case(const Case& input) {
   const StressSettings& s = input.stress;
   if (!s.yield_stress)
     throw InputError("stress.yield_stress", "(missing)", "required for the yield onset");
-  if (!input.surface && !input.problem.indenter.bounded_pressure())
+  if (!pressure_bounded(input))
     throw InputError("stress.yield_stress", format_value(*s.yield_stress),
                      "the indenter (" + input.problem.indenter.describe() +
                          ") has an unbounded contact pressure (at the punch's edge, the cone's "
