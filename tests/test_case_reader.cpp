@@ -196,6 +196,19 @@ const BadInput kBadInputs[] = {
      "-0.02"},
     {"SweepMissingTo", with_rest("[sweep]\nquantity = \"pbar_prime\"\nfrom = 0.01\npoints = 3\n"),
      "sweep.to", "(missing)"},
+    // [stress]
+    {"StressMapGridNotPair", with_rest("[stress]\nmap_grid = [48]\n"), "stress.map_grid", "48",
+     "[nx, ny]"},
+    {"StressProfilePointNotPair", with_rest("[stress]\nprofile_points = [[0.1, 0.2, 0.3]]\n"),
+     "stress.profile_points", "0.3", "[x, y]"},
+    {"StressNearRadiusTooSmall", with_rest("[stress]\nnear_radius = 0.1\n"), "stress.near_radius",
+     "0.1", "1.5 times"},
+    {"StressVolumeDepthsRange", with_rest("[stress]\nvolume_depths = 1\n"), "stress.volume_depths",
+     "1", "[2, 4096]"},
+    {"StressPoissonRange", with_rest("[stress]\npoisson_ratio = 0.7\n"), "stress.poisson_ratio",
+     "0.7", "(-1, 0.5]"},
+    {"StressMeanStressUnknown", with_rest("[stress]\nmean_stress = \"plane\"\n"),
+     "stress.mean_stress", "\"plane\"", "uniaxial_strain"},
 };
 
 INSTANTIATE_TEST_SUITE_P(CaseReader, BadCaseTest, ::testing::ValuesIn(kBadInputs),
@@ -313,6 +326,20 @@ TEST(CaseReader, LoadMayBeAbsent) {
   const Case c = read_case_string(text.text());
   EXPECT_FALSE(c.load.has_value());
   EXPECT_TRUE(c.resolved["load"].is_null());
+}
+
+TEST(CaseReader, ApproachSweepsTakeApproachesBeforeTheFirstTouch) {
+  // delta <= 0 is a valid approach (no contact yet), in [load] and in [sweep] alike.
+  CaseText text = with_rest(
+      "[solver]\nmethod = \"fft\"\n[sweep]\nquantity = \"approach\"\n"
+      "values = [-0.001, 0.0, 0.001]\n");
+  const Case c = read_case_string(text.text());
+  ASSERT_TRUE(c.sweep.has_value());
+  EXPECT_EQ(c.sweep->values, (std::vector<double>{-0.001, 0.0, 0.001}));
+  text = with_rest(
+      "[solver]\nmethod = \"fft\"\n[sweep]\nquantity = \"approach\"\n"
+      "from = -0.001\nto = 0.001\npoints = 3\n");
+  EXPECT_DOUBLE_EQ(read_case_string(text.text()).sweep->values[1], 0.0);
 }
 
 TEST(CaseReader, PPrimeBecomesTheLoadPerIndenter) {

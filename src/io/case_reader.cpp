@@ -611,8 +611,11 @@ LoadSpec convert_load(const Problem& problem, const std::string& quantity, doubl
   return {LoadKind::nominal_pressure, 2.0 * modulus * value / std::numbers::pi};
 }
 
-void check_load_value(const std::string& key, const std::string& text, double value) {
-  if (key.size() >= 8 && key.substr(key.size() - 8) == "approach") {
+/// A value of the load `quantity`, given under `key`: any finite approach (delta <= 0 is before
+/// the first touch), any other load finite and > 0.
+void check_load_value(const std::string& quantity, const std::string& key, const std::string& text,
+                      double value) {
+  if (quantity == "approach") {
     if (!std::isfinite(value)) throw InputError(key, text, "the approach must be finite");
     return;
   }
@@ -640,7 +643,7 @@ std::optional<LoadSpec> read_load(const Section& section, const Problem& problem
   }
   const double value = *section.number(*quantity);
   const std::string key = section.dotted(*quantity);
-  check_load_value(key, section.text(*quantity), value);
+  check_load_value(*quantity, key, section.text(*quantity), value);
   check_quantity(problem, *quantity, key, section.text(*quantity));
   const LoadSpec spec = convert_load(problem, *quantity, value);
   resolved = {
@@ -921,19 +924,14 @@ std::optional<SweepSpec> read_sweep(const Section& section, const Problem& probl
     const auto* array = n->as_array();
     if (array == nullptr || array->empty()) {
       throw InputError("sweep.values", node_text(*n),
-                       "must be a non-empty array of numbers > 0, e.g. [0.01, 0.02, 0.05]");
+                       "must be a non-empty array of loads, e.g. [0.01, 0.02, 0.05]");
     }
     for (std::size_t i = 0; i < array->size(); ++i) {
       const toml::node& item = *array->get(i);
-      std::optional<double> value;
-      if (const auto* integer = item.as_integer()) value = static_cast<double>(integer->get());
-      if (const auto* real = item.as_floating_point()) value = real->get();
-      if (!value || !(*value > 0.0) || !std::isfinite(*value)) {
-        throw InputError("sweep.values", node_text(*n),
-                         "every value must be a finite number > 0; value " + std::to_string(i + 1) +
-                             " is " + node_text(item));
-      }
-      sweep.values.push_back(*value);
+      const std::string allowed = "value " + std::to_string(i + 1) + " is " + node_text(item);
+      const double value = array_number(item, "sweep.values", node_text(*n), allowed);
+      check_load_value(sweep.quantity, "sweep.values", node_text(*n), value);
+      sweep.values.push_back(value);
     }
     resolved["values"] = sweep.values;
     resolved["points"] = sweep.values.size();
@@ -957,11 +955,9 @@ std::optional<SweepSpec> read_sweep(const Section& section, const Problem& probl
   const std::string spacing = section.choice("spacing", {"linear", "log"}, std::string("linear"));
   for (const auto& key : {"from", "to"}) {
     const double value = *section.number(key);
-    if (!(value > 0.0)) {
-      throw InputError(
-          section.dotted(key), section.text(key),
-          spacing == "log" ? "log spacing needs bounds > 0 (loads are > 0)" : "a load must be > 0");
-    }
+    if (spacing == "log" && !(value > 0.0))
+      throw InputError(section.dotted(key), section.text(key), "log spacing needs bounds > 0");
+    check_load_value(sweep.quantity, section.dotted(key), section.text(key), value);
   }
   const auto n = static_cast<std::size_t>(*points);
   sweep.values.resize(n);
@@ -1146,7 +1142,7 @@ toml::table parse_toml(const std::string& text, const std::string& source) {
 LoadSpec load_from_key(const Problem& problem, const std::string& key, double value) {
   const std::string dotted = "load." + key;
   check_quantity(problem, key, dotted, format_value(value));
-  check_load_value(dotted, format_value(value), value);
+  check_load_value(key, dotted, format_value(value), value);
   return convert_load(problem, key, value);
 }
 
