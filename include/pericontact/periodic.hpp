@@ -2,6 +2,7 @@
 /// Periodic surfaces on a rectangular cell: the grid, height maps, and the surface of an indenter
 /// array on the smallest rectangular cell of its lattice.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,17 @@ struct PeriodicGrid {
   double x(int i) const { return (i + 0.5) * dx(); }
   double y(int j) const { return (j + 0.5) * dy(); }
 };
+
+/// The largest grids accepted anywhere (case files, height maps, the chosen grid): 16384 pixels
+/// per side and 2^25 in all.
+constexpr std::int64_t kMaxGridSide = 16384;
+constexpr std::int64_t kMaxGridPixels = std::int64_t{1} << 25;
+/// Whether nx x ny pixels are within those limits and at least min_nx x min_ny.
+constexpr bool grid_shape_allowed(std::int64_t nx, std::int64_t ny, std::int64_t min_nx = 2,
+                                  std::int64_t min_ny = 2) {
+  return nx >= min_nx && ny >= min_ny && nx <= kMaxGridSide && ny <= kMaxGridSide &&
+         nx * ny <= kMaxGridPixels;
+}
 
 /// A periodic height map of the rigid surface: z = height(x, y) is the distance of the rigid
 /// surface above its lowest point (>= 0), on the grid.

@@ -15,7 +15,6 @@ namespace {
 using Json = nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = std::numbers::pi;
-constexpr std::size_t kMaxPixels = std::size_t{1} << 25;
 
 Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
 
@@ -115,7 +114,8 @@ PeriodicGrid choose_grid(const Case& input, double radius) {
   const double ppr = input.fft.points_per_radius;
   const double dx = radius / ppr;
   const double nx = std::ceil(cell.lx / dx), ny = std::ceil(cell.ly / dx);
-  if (nx * ny > static_cast<double>(kMaxPixels) || nx > 16384 || ny > 16384) {
+  if (nx > static_cast<double>(kMaxGridSide) || ny > static_cast<double>(kMaxGridSide) ||
+      !grid_shape_allowed(static_cast<std::int64_t>(nx), static_cast<std::int64_t>(ny), 1, 1)) {
     throw InputError("solver.points_per_radius", format_value(ppr),
                      "the grid would be " + format_value(nx) + " x " + format_value(ny) +
                          " pixels for the estimated contact radius " + format_value(radius) +

@@ -15,8 +15,6 @@
 namespace pericontact {
 namespace {
 
-constexpr long kMaxPixels = 1L << 25;
-
 /// The shortest lattice vector i a + j b along the axis (0 = x, 1 = y), or 0 if none with
 /// |i|, |j| <= reach.
 double axis_period(const Lattice& lattice, int axis, int reach) {
@@ -129,8 +127,7 @@ void read_npy(const std::string& path, const std::string& key, int& nx, int& ny,
              "must hold a 2-D array (nx, ny); its shape has " +
                  std::to_string(header.shape.size()) + " dimensions");
   }
-  if (header.shape[0] < 2 || header.shape[1] < 1 || header.shape[0] > 16384 ||
-      header.shape[1] > 16384 || header.shape[0] * header.shape[1] > kMaxPixels) {
+  if (!grid_shape_allowed(header.shape[0], header.shape[1], 2, 1)) {
     bad_file(key, path,
              "shape (" + std::to_string(header.shape[0]) + ", " + std::to_string(header.shape[1]) +
                  ") is outside 2 ... 16384 by 1 ... 16384 pixels, 2^25 in all");
@@ -177,8 +174,8 @@ void read_csv(const std::string& path, const std::string& key, int& nx, int& ny,
     bad_file(key, path, "needs at least 2 rows (x) of at least 1 value (y)");
   }
   const std::size_t columns = rows.front().values.size();
-  if (rows.size() > 16384 || columns > 16384 ||
-      rows.size() * columns > static_cast<std::size_t>(kMaxPixels)) {
+  if (!grid_shape_allowed(static_cast<std::int64_t>(rows.size()),
+                          static_cast<std::int64_t>(columns), 0, 0)) {
     bad_file(key, path, "holds more than 16384 rows or columns, or 2^25 values in all");
   }
   values.clear();

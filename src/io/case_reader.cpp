@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -243,6 +244,21 @@ class Section {
                        suggestion(*value, choices) + "allowed: " + join(choices));
     }
     return *value;
+  }
+
+  /// A pair of integers [nx, ny], each in [lo, hi]; `allowed` says so in the message.
+  std::array<std::int64_t, 2> integer_pair(std::string_view key, std::int64_t lo, std::int64_t hi,
+                                           const std::string& allowed) const {
+    const toml::node* n = node(key);
+    const auto* array = n->as_array();
+    if (array == nullptr || array->size() != 2 || !(*array)[0].is_integer() ||
+        !(*array)[1].is_integer())
+      throw InputError(dotted(key), node_text(*n), allowed);
+    const std::array<std::int64_t, 2> pair{(*array)[0].as_integer()->get(),
+                                           (*array)[1].as_integer()->get()};
+    for (const auto v : pair)
+      if (v < lo || v > hi) throw InputError(dotted(key), node_text(*n), allowed);
+    return pair;
   }
 
   /// Rejects any of `keys` that is present: they do not apply in this context.
@@ -664,24 +680,19 @@ LocalizationOptions read_solver(const Section& section, Json& resolved, std::str
                      "a [surface] height map is solved by the FFT method only: method = \"fft\"");
   }
   if (section.has("grid")) {
-    const toml::node* n = section.node("grid");
-    const auto* array = n->as_array();
     const std::string allowed =
         "must be [nx, ny], two integers in [2, 16384] (pixels along x and y)";
-    if (array == nullptr || array->size() != 2 || !(*array)[0].is_integer() ||
-        !(*array)[1].is_integer()) {
-      throw InputError("solver.grid", node_text(*n), allowed);
-    }
-    const auto nx = (*array)[0].as_integer()->get(), ny = (*array)[1].as_integer()->get();
-    if (nx < 2 || ny < 2 || nx > 16384 || ny > 16384 || nx * ny > (std::int64_t{1} << 25)) {
-      throw InputError("solver.grid", node_text(*n), allowed + ", at most 2^25 = 33554432 in all");
+    const auto [nx, ny] = section.integer_pair("grid", 2, kMaxGridSide, allowed);
+    if (!grid_shape_allowed(nx, ny)) {
+      throw InputError("solver.grid", section.text("grid"),
+                       allowed + ", at most 2^25 = 33554432 in all");
     }
     if (section.has("points_per_radius")) {
       throw InputError("solver.points_per_radius", section.text("points_per_radius"),
                        "give either solver.grid or solver.points_per_radius, not both");
     }
     if (surface) {
-      throw InputError("solver.grid", node_text(*n),
+      throw InputError("solver.grid", section.text("grid"),
                        "a [surface] height map defines its own grid (the array's shape)");
     }
     fft.nx = static_cast<int>(nx);
@@ -859,15 +870,8 @@ StressSettings read_stress(const Section& section, const Section& material_secti
     out.volume_depths = static_cast<int>(*n);
   }
   if (section.has("map_grid")) {
-    const toml::node* n = section.node("map_grid");
-    const auto* array = n->as_array();
-    const std::string allowed = "must be [nx, ny], two integers in [2, 4096]";
-    if (array == nullptr || array->size() != 2 || !(*array)[0].is_integer() ||
-        !(*array)[1].is_integer())
-      throw InputError("stress.map_grid", node_text(*n), allowed);
-    const auto nx = (*array)[0].as_integer()->get(), ny = (*array)[1].as_integer()->get();
-    if (nx < 2 || ny < 2 || nx > 4096 || ny > 4096)
-      throw InputError("stress.map_grid", node_text(*n), allowed);
+    const auto [nx, ny] =
+        section.integer_pair("map_grid", 2, 4096, "must be [nx, ny], two integers in [2, 4096]");
     out.map_nx = static_cast<int>(nx);
     out.map_ny = static_cast<int>(ny);
   }
