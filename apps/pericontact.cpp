@@ -232,9 +232,9 @@ void clear_progress(const Arguments& args) {
 std::vector<std::pair<std::string, std::string>> field_files(const pc::PeriodicResult& result) {
   const pc::FftSolution& f = result.field;
   std::vector<double> height = result.surface.height;
-  const double cap = 0.5 * pc::unreachable_height(f.grid);
   for (double& h : height) {
-    if (h > cap) h = std::numeric_limits<double>::quiet_NaN();  // outside a flat punch
+    if (!pc::reachable_height(f.grid, h))
+      h = std::numeric_limits<double>::quiet_NaN();  // off a punch
   }
   return {{"pressure.npy", pc::npy_bytes(f.grid, f.pressure)},
           {"gap.npy", pc::npy_bytes(f.grid, f.gap)},
@@ -420,12 +420,9 @@ int run_compare(const Arguments& args) {
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto quantity = [&](double l, double f, const char* err_key) {
-    const auto json_number = [](double v) {
-      return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-    };
-    return nlohmann::json{{"localization", json_number(local ? l : nan)},
-                          {"fft", json_number(f)},
-                          {"relative_difference", json_number(local ? relative_to(l, f) : nan)},
+    return nlohmann::json{{"localization", pc::json_number(local ? l : nan)},
+                          {"fft", pc::json_number(f)},
+                          {"relative_difference", pc::json_number(local ? relative_to(l, f) : nan)},
                           {"fft_discretisation_error",
                            error.contains(err_key) ? error[err_key] : nlohmann::json(nullptr)}};
   };

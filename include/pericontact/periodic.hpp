@@ -80,6 +80,10 @@ double interpolate_periodic(const PeriodicGrid& grid, const std::vector<double>&
 
 /// The height given to points no indenter reaches (outside a flat punch): 10 cell diagonals.
 double unreachable_height(const PeriodicGrid& grid);
+/// Whether a height belongs to the surface proper, not to the unreachable filler.
+inline bool reachable_height(const PeriodicGrid& grid, double height) {
+  return height < 0.5 * unreachable_height(grid);
+}
 
 /// The smallest integer >= n whose prime factors are 2, 3, 5 and 7 only (fast FFT sizes).
 int smooth_size(int n);

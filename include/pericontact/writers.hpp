@@ -13,6 +13,8 @@ namespace pericontact {
 /// load_per_indenter, nominal_pressure, max_pressure, contact_area_fraction, hertz, solver,
 /// dimensionless, input, ...).
 nlohmann::json summary_json(const Case& input, const SingleLevelSolution& solution);
+/// A JSON number, or null where the value is not finite (NaN, infinity).
+nlohmann::json json_number(double value);
 
 /// Column names of the sweep curve, in order.
 std::vector<std::string> curve_columns();

@@ -367,7 +367,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   double h_min = std::numeric_limits<double>::infinity(), h_max = -h_min;
   for (const double value : h) {
     h_min = std::min(h_min, value);
-    if (value < 0.5 * unreachable_height(surface_.grid)) h_max = std::max(h_max, value);
+    if (reachable_height(surface_.grid, value)) h_max = std::max(h_max, value);
   }
   // A surface with no height variation where it can touch (a flat punch) takes the elastic
   // displacement scale instead: p-bar L / E* (load control) or the approach (approach control).
@@ -418,8 +418,8 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
       int contacts = 0;
       for (std::size_t k = static_cast<std::size_t>(i) * cols;
            k < static_cast<std::size_t>(i + 1) * cols; ++k) {
-        const double vk = add_h ? v[k] + h[k] : v[k];
-        v[k] = vk;
+        if (add_h) v[k] += h[k];
+        const double vk = v[k];
         if (p[k] > 0.0) {
           ++contacts;
           count += 1.0;

@@ -16,8 +16,6 @@ using Json = nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = std::numbers::pi;
 
-Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
-
 /// The radius of a spot as reported: the sub-pixel radius where the spot is round, else the
 /// radius of the disc of the spot's pixel area.
 double best_radius(const Spot& spot) {
@@ -277,23 +275,23 @@ Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
   const FftSolution& field = result.field;
   const FftReport& report = field.report;
   const PeriodicGrid& g = field.grid;
-  j["approach"] = number(field.approach);
-  j["pixel_area_fraction"] = number(result.figures.pixel_area_fraction);
+  j["approach"] = json_number(field.approach);
+  j["pixel_area_fraction"] = json_number(result.figures.pixel_area_fraction);
   j["cell"] = {{"lx", g.lx}, {"ly", g.ly}, {"indenters", result.indenters_per_cell}};
   j["solver"] = {
       {"method", "fft"},
       {"kernel", to_string(input.fft.solver.kernel)},
       {"grid", {g.nx, g.ny}},
       {"pixel_size", {g.dx(), g.dy()}},
-      {"points_per_radius", number(result.figures.contact_radius / std::max(g.dx(), g.dy()))},
+      {"points_per_radius", json_number(result.figures.contact_radius / std::max(g.dx(), g.dy()))},
       {"iterations", report.iterations},
       {"convolutions", report.convolutions},
-      {"residual", number(report.residual)},
+      {"residual", json_number(report.residual)},
       {"tolerance", input.fft.solver.tolerance},
       {"converged", report.converged},
-      {"solve_seconds", number(report.seconds)},
-      {"setup_seconds", number(report.setup_seconds)},
-      {"total_seconds", number(result.total_seconds)},
+      {"solve_seconds", json_number(report.seconds)},
+      {"setup_seconds", json_number(report.setup_seconds)},
+      {"total_seconds", json_number(result.total_seconds)},
       {"threads", report.threads}};
   Json spots = Json::array();
   for (const Spot& spot : result.spots) {
@@ -302,7 +300,7 @@ Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
          {"equivalent_radius", best_radius(spot)},
          {"pixel_area", spot.area},
          {"pixel_radius", spot.equivalent_radius},
-         {"subpixel_radius", number(spot.subpixel_radius)},
+         {"subpixel_radius", json_number(spot.subpixel_radius)},
          {"pixels", spot.pixels},
          {"load", spot.load},
          {"max_pressure", spot.max_pressure},
@@ -323,10 +321,10 @@ Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
   if (result.coarse) {
     const DiscretisationError e = discretisation_error(input, result);
     error["coarse_grid"] = {result.coarse_grid.nx, result.coarse_grid.ny};
-    error["contact_radius"] = number(e.contact_radius);
-    error["contact_area_fraction"] = number(e.contact_area_fraction);
-    error["max_pressure"] = number(e.max_pressure);
-    error["nominal_pressure"] = number(e.nominal_pressure);
+    error["contact_radius"] = json_number(e.contact_radius);
+    error["contact_area_fraction"] = json_number(e.contact_area_fraction);
+    error["max_pressure"] = json_number(e.max_pressure);
+    error["nominal_pressure"] = json_number(e.nominal_pressure);
     error["coarse_spots_per_cell"] = result.coarse->spots;
     if (!input.surface) {
       error["coarse_spots_joined"] = joined(result.coarse->spots, result.indenters_per_cell);

@@ -32,9 +32,6 @@ using Json = nlohmann::json;
 namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// A JSON number, or null where the value is not finite.
-Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
-
 /// (isolated - periodic) / periodic; NaN where either is not finite or periodic is 0.
 double relative(double isolated, double periodic) {
   if (!std::isfinite(isolated) || !std::isfinite(periodic) || periodic == 0.0) return kNaN;
@@ -130,49 +127,49 @@ Json summary_json(const Case& input, const SingleLevelSolution& solution) {
   const IsolatedReference& iso = solution.isolated;
   const LocalizationReport& report = solution.report;
 
-  Json dimensionless = {{"a_over_l", number(g.a_over_l)},
-                        {"pbar_prime", number(g.pbar_prime)},
-                        {"p_max_prime", number(g.p_max_prime)}};
+  Json dimensionless = {{"a_over_l", json_number(g.a_over_l)},
+                        {"pbar_prime", json_number(g.pbar_prime)},
+                        {"p_max_prime", json_number(g.p_max_prime)}};
   if (has_indenters(input) && is_sphere(problem)) {
-    dimensionless["a_over_R"] = number(g.a_over_R);
-    dimensionless["l_over_R"] = number(g.l_over_R);
-    dimensionless["P_prime"] = number(g.P_prime);
-    dimensionless["hertz_a_over_R"] = number(g.hertz_a_over_R);
+    dimensionless["a_over_R"] = json_number(g.a_over_R);
+    dimensionless["l_over_R"] = json_number(g.l_over_R);
+    dimensionless["P_prime"] = json_number(g.P_prime);
+    dimensionless["hertz_a_over_R"] = json_number(g.hertz_a_over_R);
   }
 
   return {
       {"version", version},
       {"source", input.source},
-      {"contact_radius", number(solution.contact_radius)},
-      {"load_per_indenter", number(solution.load_per_indenter)},
-      {"nominal_pressure", number(solution.nominal_pressure)},
-      {"max_pressure", number(solution.max_pressure)},
-      {"centre_pressure", number(solution.centre_pressure)},
-      {"centre_pressure_spread", number(solution.centre_pressure_spread)},
-      {"mean_pressure", number(solution.mean_pressure)},
+      {"contact_radius", json_number(solution.contact_radius)},
+      {"load_per_indenter", json_number(solution.load_per_indenter)},
+      {"nominal_pressure", json_number(solution.nominal_pressure)},
+      {"max_pressure", json_number(solution.max_pressure)},
+      {"centre_pressure", json_number(solution.centre_pressure)},
+      {"centre_pressure_spread", json_number(solution.centre_pressure_spread)},
+      {"mean_pressure", json_number(solution.mean_pressure)},
       {"max_pressure_location",
-       {{"r", number(solution.max_pressure_radius)},
-        {"theta", number(solution.max_pressure_angle)}}},
-      {"contact_area_fraction", number(solution.contact_area_fraction)},
+       {{"r", json_number(solution.max_pressure_radius)},
+        {"theta", json_number(solution.max_pressure_angle)}}},
+      {"contact_area_fraction", json_number(solution.contact_area_fraction)},
       {"touching_radius",
-       number(has_indenters(input) ? 0.5 * problem.lattice.nearest_distance() : kNaN)},
+       json_number(has_indenters(input) ? 0.5 * problem.lattice.nearest_distance() : kNaN)},
       {"isolated_reference_name", iso.name},
       {"hertz",
        {{"name", iso.name},
-        {"contact_radius", number(iso.contact_radius)},
-        {"max_pressure", number(iso.max_pressure)},
-        {"mean_pressure", number(iso.mean_pressure)},
-        {"approach", number(iso.approach)}}},
+        {"contact_radius", json_number(iso.contact_radius)},
+        {"max_pressure", json_number(iso.max_pressure)},
+        {"mean_pressure", json_number(iso.mean_pressure)},
+        {"approach", json_number(iso.approach)}}},
       {"relative_difference",
        {{"convention", has_indenters(input)
                            ? "(isolated - periodic) / periodic at the same load per indenter; > "
                              "0 means the isolated indenter (" +
                                  iso.name + ") gives the larger value"
                            : std::string("no isolated reference for a height map")},
-        {"contact_radius", number(d.contact_radius)},
-        {"contact_area", number(d.contact_area)},
-        {"max_pressure", number(d.max_pressure)},
-        {"mean_pressure", number(d.mean_pressure)}}},
+        {"contact_radius", json_number(d.contact_radius)},
+        {"contact_area", json_number(d.contact_area)},
+        {"max_pressure", json_number(d.max_pressure)},
+        {"mean_pressure", json_number(d.mean_pressure)}}},
       {"solver",
        {{"method", "localization"},
         {"rings", report.rings},
@@ -181,9 +178,9 @@ Json summary_json(const Case& input, const SingleLevelSolution& solution) {
         {"unknowns", report.unknowns},
         {"symmetry_order", report.symmetry_order},
         {"neighbours", report.neighbours},
-        {"outer_radius", number(report.outer_radius)},
+        {"outer_radius", json_number(report.outer_radius)},
         {"iterations", report.iterations},
-        {"solve_seconds", number(report.seconds)}}},
+        {"solve_seconds", json_number(report.seconds)}}},
       {"dimensionless", dimensionless},
       {"input", input.resolved},
   };
@@ -331,5 +328,7 @@ std::string pressure_profile_csv(const Problem& problem, const SingleLevelSoluti
   }
   return out;
 }
+
+Json json_number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
 
 }  // namespace pericontact
