@@ -453,9 +453,8 @@ int run_compare(const Arguments& args) {
     const double reach = std::max(local->contact_radius, fft.contact_radius);
     for (int i = 0; i < g.nx; ++i) {
       for (int j = 0; j < g.ny; ++j) {
-        double dx = g.x(i) - centre[0], dy = g.y(j) - centre[1];
-        dx -= g.lx * std::round(dx / g.lx);
-        dy -= g.ly * std::round(dy / g.ly);
+        const double dx = pc::periodic_offset(g.x(i) - centre[0], g.lx);
+        const double dy = pc::periodic_offset(g.y(j) - centre[1], g.ly);
         const double r = std::hypot(dx, dy);
         if (r >= reach) continue;
         double theta = std::atan2(dy, dx);

@@ -120,8 +120,7 @@ Problem sphere_problem(const Lattice& lattice) {
 
 /// Periodic distance between two coordinates on a period `length`.
 double periodic_distance(double a, double b, double length) {
-  const double d = std::fmod(std::abs(a - b), length);
-  return std::min(d, length - d);
+  return std::abs(periodic_offset(a - b, length));
 }
 
 }  // namespace

@@ -73,6 +73,8 @@ HeightMap read_height_map(const std::string& path, double lx, double ly,
 
 /// x modulo the period, in [0, period).
 double periodic_coordinate(double x, double period);
+/// The offset d brought to its nearest periodic image, in [-period/2, period/2].
+double periodic_offset(double d, double period);
 
 /// Bilinear interpolation of a grid field (values at the pixel centres, periodic) at (x, y).
 double interpolate_periodic(const PeriodicGrid& grid, const std::vector<double>& field, double x,

@@ -233,18 +233,14 @@ SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& res
     const Vec2 at = result.spots.front().max_pressure_at;
     double best = std::numeric_limits<double>::infinity();
     for (const Vec2& c : cell.centres) {
-      for (int sx = -1; sx <= 1; ++sx) {
-        for (int sy = -1; sy <= 1; ++sy) {
-          const double dx = at[0] - (c[0] + sx * g.lx), dy = at[1] - (c[1] + sy * g.ly);
-          const double r = std::hypot(dx, dy);
-          if (r < best) {
-            best = r;
-            double theta = std::atan2(dy, dx);
-            if (theta < 0) theta += 2.0 * kPi;
-            s.max_pressure_radius = r;
-            s.max_pressure_angle = theta;
-          }
-        }
+      const double dx = periodic_offset(at[0] - c[0], g.lx);
+      const double dy = periodic_offset(at[1] - c[1], g.ly);
+      const double r = std::hypot(dx, dy);
+      if (r < best) {
+        best = r;
+        const double theta = std::atan2(dy, dx);
+        s.max_pressure_radius = r;
+        s.max_pressure_angle = theta < 0.0 ? theta + 2.0 * kPi : theta;
       }
     }
   }

@@ -199,6 +199,8 @@ double periodic_coordinate(double x, double period) {
   return r < 0.0 ? r + period : r;
 }
 
+double periodic_offset(double d, double period) { return d - period * std::round(d / period); }
+
 double interpolate_periodic(const PeriodicGrid& g, const std::vector<double>& f, double x,
                             double y) {
   const double u = x / g.dx() - 0.5, v = y / g.dy() - 0.5;
