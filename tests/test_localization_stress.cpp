@@ -293,7 +293,7 @@ TEST(LocalizationStress, TableCopyOfTheSpotPressure) {
         const double r = a * i / 40.0, theta = 2.0 * kPi * j / 37.0 + 0.01;
         worst = std::max(worst, std::abs(table(r, theta) - solution.pressure(r, theta)));
       }
-    // measured: 5.1e-7 (l' = 1), 1.9e-6 (l' = 0.5, a/l = 0.42)
+    // measured: 3.3e-7 (l' = 1), 1.9e-6 (l' = 0.5, a/l = 0.42)
     EXPECT_LT(worst / solution.max_pressure, 5e-6) << "l' = " << pitch;
   }
 }

@@ -161,7 +161,7 @@ SpotPressureTable::SpotPressureTable(const SpotPressure& pressure) : state_(pres
   // nt is a multiple of 24, hence of the rotation order k (2, 4 or 6): h has the lattice's
   // rotation symmetry, so one k-th of the angles is computed and the rest copied.
   nr_ = std::clamp(static_cast<int>(std::ceil(8.0 * a_ / gap)), 32, 160);
-  nt_ = 24 * std::clamp(static_cast<int>(std::ceil(2.0 * pi * 8.0 * a_ / gap / 24.0)), 3, 24);
+  nt_ = 24 * std::clamp(static_cast<int>(std::ceil(2.0 * pi * 8.0 * a_ / gap / 24.0)), 6, 24);
   h_.assign(static_cast<std::size_t>(nr_ + 3) * nt_, 0.0);
   if (s.neighbour_count > 0) {
     const int k = std::max(1, s.rotation_order);
