@@ -331,18 +331,27 @@ int run_solve_fft(const Arguments& args, const pc::Case& input) {
   return kExitOk;
 }
 
-int run_solve(const Arguments& args) {
+/// The case of a command that solves its [load] by one method (solve, stress): the load must
+/// be given (`why` says what for) and solver.method must not be "both".
+pc::Case load_one_method_case(const Arguments& args, const std::string& command,
+                              const std::string& why) {
   pc::Case input = load_case(args);
-  if (!input.load) {
-    throw pc::InputError("load", "(missing)",
-                         "`pericontact solve` needs a [load] table with one of load_per_indenter, "
-                         "nominal_pressure, contact_radius, P_prime, pbar_prime, approach");
-  }
+  if (!input.load)
+    throw pc::InputError("load", "(missing)", "`pericontact " + command + "` needs " + why);
   if (input.method == "both") {
     throw pc::InputError("solver.method", "\"both\"",
-                         "`solve` runs one method: \"localization\" or \"fft\"; to run both on "
-                         "one case use `pericontact compare`");
+                         "`" + command +
+                             "` runs one method: \"localization\" or \"fft\"; to run both on "
+                             "one case use `pericontact compare`");
   }
+  return input;
+}
+
+int run_solve(const Arguments& args) {
+  const pc::Case input =
+      load_one_method_case(args, "solve",
+                           "a [load] table with one of load_per_indenter, nominal_pressure, "
+                           "contact_radius, P_prime, pbar_prime, approach");
   if (input.method == "fft") return run_solve_fft(args, input);
   const std::string dir = output_folder(args);
   const pc::LocalizationSolver solver(input.problem, input.localization);
@@ -768,16 +777,8 @@ nlohmann::json point_json(const pc::StressPoint& p) {
 }
 
 int run_stress(const Arguments& args) {
-  pc::Case input = load_case(args);
-  if (!input.load) {
-    throw pc::InputError("load", "(missing)",
-                         "`pericontact stress` needs a [load] table: the stresses are those under "
-                         "that load");
-  }
-  if (input.method == "both") {
-    throw pc::InputError("solver.method", "\"both\"",
-                         "`stress` runs one method: \"localization\" or \"fft\"");
-  }
+  const pc::Case input = load_one_method_case(
+      args, "stress", "a [load] table: the stresses are those under that load");
   const pc::StressSettings& settings = input.stress;
   if (settings.yield_stress) pc::check_yield_onset_case(input);  // before any solve
   const std::string dir = output_folder(args);
