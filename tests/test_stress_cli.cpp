@@ -65,7 +65,7 @@ class StressCli : public CliTest {
       return criterion == "tresca" ? 2.0 * s["tau_max"]["max"].get<double>()
                                    : s["von_mises"]["max"].get<double>();
     };
-    // measured: 9e-7 (FFT), 3e-10 (localization); the search stops at 1e-6
+    // measured: 9e-7 (FFT), 3e-9 (localization); the search stops at 1e-6
     EXPECT_NEAR(measure_at(pstar, "at") / 0.05, 1.0, 1e-5) << method << " " << criterion;
     EXPECT_LT(measure_at(0.98 * pstar, "below"), 0.05) << method << " " << criterion;
   }
