@@ -32,22 +32,28 @@ add_library(pericontact_lib
   src/geometry/lattice.cpp
   src/geometry/indenter.cpp
   src/geometry/material.cpp
+  src/geometry/problem.cpp
+  src/geometry/periodic_grid.cpp
+  src/geometry/surface.cpp
   src/localization/quadrature.cpp
+  src/localization/spot_pressure.cpp
   src/localization/localization_solver.cpp
-  src/fft/periodic_surface.cpp
   src/fft/fft_solver.cpp
   src/fft/spots.cpp
   src/fft/periodic_method.cpp
+  src/stress/stress_tensor.cpp
   src/stress/periodic_stress.cpp
   src/stress/localization_stress.cpp
-  src/stress/stress_report.cpp
+  src/stress/stress_field.cpp
   src/io/case_reader.cpp
   src/io/writers.cpp
   src/io/field_io.cpp
+  src/io/height_map_reader.cpp
   src/io/numeric_table.cpp
 )
 add_library(pericontact::pericontact ALIAS pericontact_lib)
-set_target_properties(pericontact_lib PROPERTIES OUTPUT_NAME pericontact)
+# Position-independent, so that the library links into shared objects (the Python module).
+set_target_properties(pericontact_lib PROPERTIES OUTPUT_NAME pericontact POSITION_INDEPENDENT_CODE ON)
 target_include_directories(pericontact_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>

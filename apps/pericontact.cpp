@@ -21,14 +21,14 @@
 #include <utility>
 #include <vector>
 
-#include "pericontact/case.hpp"
+#include "pericontact/io/case_reader.hpp"
 #include "pericontact/error.hpp"
-#include "pericontact/field_io.hpp"
-#include "pericontact/localization.hpp"
-#include "pericontact/periodic_method.hpp"
-#include "pericontact/stress_report.hpp"
+#include "pericontact/io/field_io.hpp"
+#include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/fft/periodic_method.hpp"
+#include "pericontact/stress/stress_field.hpp"
 #include "pericontact/version.hpp"
-#include "pericontact/writers.hpp"
+#include "pericontact/io/writers.hpp"
 
 namespace {
 

@@ -30,8 +30,9 @@
 #include <numbers>
 #include <vector>
 
-#include "pericontact/fft_solver.hpp"
-#include "pericontact/periodic.hpp"
+#include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/geometry/periodic_grid.hpp"
+#include "pericontact/geometry/surface.hpp"
 
 using namespace pericontact;
 

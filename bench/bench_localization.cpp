@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "pericontact/localization.hpp"
+#include "pericontact/localization/localization_solver.hpp"
 
 using namespace pericontact;
 

@@ -12,10 +12,12 @@
 #include <numbers>
 #include <vector>
 
-#include "pericontact/fft_solver.hpp"
-#include "pericontact/localization.hpp"
-#include "pericontact/periodic.hpp"
-#include "pericontact/stress.hpp"
+#include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/geometry/periodic_grid.hpp"
+#include "pericontact/geometry/surface.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
+#include "pericontact/stress/localization_stress.hpp"
 
 using namespace pericontact;
 

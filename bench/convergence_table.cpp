@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "pericontact/localization.hpp"
+#include "pericontact/localization/localization_solver.hpp"
 using namespace pericontact;
 int main() {
   Problem pb{Material::from_contact_modulus(1.0), Lattice::hexagonal(0.25), Indenter::sphere(1.0)};

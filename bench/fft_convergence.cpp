@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "pericontact/fft_solver.hpp"
-#include "pericontact/spots.hpp"
+#include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/fft/spots.hpp"
 
 using namespace pericontact;
 

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "pericontact/case.hpp"
-#include "pericontact/periodic_method.hpp"
+#include "pericontact/io/case_reader.hpp"
+#include "pericontact/fft/periodic_method.hpp"
 
 using namespace pericontact;
 

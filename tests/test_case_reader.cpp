@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/case.hpp"
+#include "pericontact/io/case_reader.hpp"
 #include "pericontact/error.hpp"
 
 namespace pericontact {

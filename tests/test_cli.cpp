@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "cli_fixture.hpp"
-#include "pericontact/case.hpp"
-#include "pericontact/localization.hpp"
+#include "pericontact/io/case_reader.hpp"
+#include "pericontact/localization/localization_solver.hpp"
 #include "pericontact/version.hpp"
 
 namespace {

@@ -21,9 +21,11 @@
 #include <vector>
 
 #include "pericontact/error.hpp"
-#include "pericontact/fft_solver.hpp"
-#include "pericontact/periodic.hpp"
-#include "pericontact/spots.hpp"
+#include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/geometry/periodic_grid.hpp"
+#include "pericontact/geometry/surface.hpp"
+#include "pericontact/io/height_map_reader.hpp"
+#include "pericontact/fft/spots.hpp"
 
 using namespace pericontact;
 

@@ -18,8 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/field_io.hpp"
-#include "pericontact/periodic.hpp"
+#include "pericontact/io/field_io.hpp"
+#include "pericontact/geometry/periodic_grid.hpp"
+#include "pericontact/geometry/surface.hpp"
 
 namespace pericontact {
 namespace {

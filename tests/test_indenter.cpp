@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "pericontact/error.hpp"
-#include "pericontact/indenter.hpp"
-#include "pericontact/quadrature.hpp"
+#include "pericontact/geometry/indenter.hpp"
+#include "pericontact/localization/quadrature.hpp"
 
 using namespace pericontact;
 

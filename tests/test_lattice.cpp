@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "pericontact/error.hpp"
-#include "pericontact/lattice.hpp"
+#include "pericontact/geometry/lattice.hpp"
 
 using namespace pericontact;
 

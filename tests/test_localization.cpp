@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "pericontact/error.hpp"
-#include "pericontact/localization.hpp"
-#include "pericontact/quadrature.hpp"
+#include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/localization/quadrature.hpp"
 
 using namespace pericontact;
 

@@ -10,11 +10,12 @@
 #include <numbers>
 #include <vector>
 
-#include "pericontact/case.hpp"
-#include "pericontact/periodic_method.hpp"
-#include "pericontact/quadrature.hpp"
-#include "pericontact/stress.hpp"
-#include "pericontact/stress_report.hpp"
+#include "pericontact/io/case_reader.hpp"
+#include "pericontact/fft/periodic_method.hpp"
+#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
+#include "pericontact/stress/localization_stress.hpp"
+#include "pericontact/stress/stress_field.hpp"
 
 namespace {
 

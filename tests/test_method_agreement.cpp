@@ -9,8 +9,8 @@
 #include <numbers>
 #include <string>
 
-#include "pericontact/case.hpp"
-#include "pericontact/periodic_method.hpp"
+#include "pericontact/io/case_reader.hpp"
+#include "pericontact/fft/periodic_method.hpp"
 
 namespace {
 

@@ -8,7 +8,8 @@
 #include <numbers>
 #include <vector>
 
-#include "pericontact/stress.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
+#include "pericontact/stress/localization_stress.hpp"
 
 namespace {
 

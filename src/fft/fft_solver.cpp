@@ -15,7 +15,7 @@
 /// outside I (pressure added), p changes off t: a few such points are applied to v by direct
 /// summation with the influence column; many (while the contact set is still moving) by
 /// recomputing v from p, rescaled to the load (one more convolution).
-#include "pericontact/fft_solver.hpp"
+#include "pericontact/fft/fft_solver.hpp"
 
 #include <fftw3.h>
 #include <omp.h>

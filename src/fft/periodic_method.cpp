@@ -1,4 +1,4 @@
-#include "pericontact/periodic_method.hpp"
+#include "pericontact/fft/periodic_method.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,8 @@
 #include <numbers>
 
 #include "pericontact/error.hpp"
-#include "pericontact/writers.hpp"
+#include "pericontact/io/height_map_reader.hpp"
+#include "pericontact/io/writers.hpp"
 
 namespace pericontact {
 namespace {

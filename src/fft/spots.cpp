@@ -1,4 +1,4 @@
-#include "pericontact/spots.hpp"
+#include "pericontact/fft/spots.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "pericontact/indenter.hpp"
+#include "pericontact/geometry/indenter.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "pericontact/error.hpp"
-#include "pericontact/quadrature.hpp"
+#include "pericontact/localization/quadrature.hpp"
 
 namespace pericontact {
 

@@ -1,4 +1,4 @@
-#include "pericontact/lattice.hpp"
+#include "pericontact/geometry/lattice.hpp"
 
 #include <algorithm>
 #include <cmath>

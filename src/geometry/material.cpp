@@ -1,4 +1,4 @@
-#include "pericontact/material.hpp"
+#include "pericontact/geometry/material.hpp"
 
 #include <cmath>
 

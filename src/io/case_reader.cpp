@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "numeric_table.hpp"
-#include "pericontact/case.hpp"
+#include "pericontact/io/case_reader.hpp"
 #include "pericontact/error.hpp"
 
 namespace pericontact {

@@ -2,7 +2,7 @@
 ///
 /// Both writers produce the bytes explicitly (little-endian regardless of the host), so the
 /// output is the same on every platform.
-#include "pericontact/field_io.hpp"
+#include "pericontact/io/field_io.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 ///  - Relative differences compare the isolated indenter with the periodic array at the same
 ///    load per indenter: (isolated - periodic) / periodic. Positive means the isolated model
 ///    (Hertz for spheres) overestimates.
-#include "pericontact/writers.hpp"
+#include "pericontact/io/writers.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -21,8 +21,9 @@
 #include <numbers>
 
 #include "pericontact/error.hpp"
-#include "pericontact/localization.hpp"
-#include "pericontact/quadrature.hpp"
+#include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/localization/quadrature.hpp"
+#include "spot_pressure_state.hpp"
 
 namespace pericontact {
 
@@ -30,206 +31,6 @@ namespace {
 constexpr double pi = std::numbers::pi;
 const double nan = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
-
-struct SpotPressure::State {
-  double a = 0.0;
-  bool smooth = true;
-  double modulus = 1.0;
-  Indenter indenter = Indenter::sphere(1.0);
-  std::size_t neighbour_count = 0;  // m, spots treated exactly
-  int rotation_order = 1;           // of the lattice's point group (the solution's symmetry)
-  double nearest_distance = 0.0;    // l, to the nearest neighbour
-  double outer_radius = 0.0;        // A_n
-  double density = 0.0;             // N
-  double load = 0.0;                // P
-  double flat_coefficient = 0.0;
-  std::vector<double> r, theta, w, p;
-  std::vector<double> source_x, source_y,
-      source_L;  // y = x_j + x_l and sqrt(|y|^2 - a^2), per (l, j)
-
-  // Q(r, A) = (2/pi) arctan( sqrt(a^2 - r^2) / sqrt(A^2 - a^2) ), eq. (2.1)
-  double nominal_shape(double radius) const {
-    return 2.0 / pi *
-           std::atan(std::sqrt(a * a - radius * radius) /
-                     std::sqrt(outer_radius * outer_radius - a * a));
-  }
-
-  // sum_j K(x, x_l) / E(r) for a receiver at (radius, angle) and every source node l, into
-  // `out`: the kernel without its edge factor E(r) = sqrt(a^2 - r^2) (1/sqrt for the flat
-  // punch), so defined a little beyond r = a too. For the smooth kernel, with x = r e and
-  // x_a = a e, the bracket is 1/d_a^2 - 1/d^2 = (d^2 - d_a^2) / (d_a^2 d^2) and
-  // d^2 - d_a^2 = (a^2 - r^2)(2 e.y / (r + a) - 1), which removes E in closed form. The pairs
-  // (l, j) are stored contiguously so that the loop vectorises.
-  void node_factors(double radius, double angle, std::vector<double>& out,
-                    std::vector<double>& scratch) const {
-    const double c = std::cos(angle);
-    const double s = std::sin(angle);
-    const double x = radius * c, y = radius * s;
-    const double xa = a * c, ya = a * s;
-    const std::size_t m = neighbour_count;
-    const std::size_t n = r.size();
-    const std::size_t pairs = n * m;
-    scratch.resize(pairs);
-    const double* sx = source_x.data();
-    const double* sy = source_y.data();
-    const double* sL = source_L.data();
-    double* v = scratch.data();
-    if (smooth) {
-      const double to_edge = 2.0 / (radius + a);
-      for (std::size_t q = 0; q < pairs; ++q) {
-        const double dxa = xa - sx[q], dya = ya - sy[q];
-        const double dx = x - sx[q], dy = y - sy[q];
-        const double da2 = dxa * dxa + dya * dya;
-        const double d2 = dx * dx + dy * dy;
-        v[q] = sL[q] * (to_edge * (c * sx[q] + s * sy[q]) - 1.0) / (da2 * d2);
-      }
-    } else {
-      for (std::size_t q = 0; q < pairs; ++q) {
-        const double dx = x - sx[q], dy = y - sy[q];
-        const double d2 = dx * dx + dy * dy;
-        const double y2 = sx[q] * sx[q] + sy[q] * sy[q];
-        v[q] = sL[q] * (d2 - y2) / (d2 * y2);
-      }
-    }
-    out.resize(n);
-    for (std::size_t l = 0; l < n; ++l) {
-      double sum = 0.0;
-      for (std::size_t j = 0; j < m; ++j) sum += v[l * m + j];
-      out[l] = sum / (pi * pi);
-    }
-  }
-
-  // sum_j K(x, x_l) for every source node l (the kernel row of eq. (2.1)), into `out`.
-  void kernel_row(double radius, double angle, std::vector<double>& out,
-                  std::vector<double>& scratch) const {
-    node_factors(radius, angle, out, scratch);
-    const double e = std::sqrt(a * a - radius * radius);
-    const double edge = smooth ? e : 1.0 / e;
-    for (double& k : out) k *= edge;
-  }
-
-  // The direction-independent terms of the interpolant: the isolated (or flat-punch) pressure
-  // and the nominal pressure's share.
-  double radial_part(double radius) const {
-    const double pbar = density * load;
-    if (smooth)
-      return modulus * indenter.isolated_pressure(radius, a) + pbar * nominal_shape(radius);
-    return flat_coefficient / std::sqrt(a * a - radius * radius) + pbar * nominal_shape(radius);
-  }
-
-  // Nyström interpolant: the discretised equation evaluated at any point of the spot.
-  double evaluate(double radius, double angle) const {
-    if (radius >= a) return 0.0;
-    std::vector<double> k, scratch;
-    kernel_row(radius, angle, k, scratch);
-    double value = 0.0;
-    for (std::size_t l = 0; l < r.size(); ++l) value += w[l] * k[l] * p[l];
-    return value + radial_part(radius);
-  }
-
-  // The neighbours' share of the interpolant divided by its edge factor E(r): smooth in
-  // (r, theta) and defined a little beyond r = a.
-  double interaction_factor(double radius, double angle) const {
-    std::vector<double> f, scratch;
-    node_factors(radius, angle, f, scratch);
-    double total = 0.0;
-    for (std::size_t l = 0; l < r.size(); ++l) total += w[l] * p[l] * f[l];
-    return total;
-  }
-};
-
-double SpotPressure::operator()(double r, double theta) const { return state_->evaluate(r, theta); }
-
-namespace {
-/// Weights of the cubic Lagrange polynomial through the nodes 0, 1, 2, 3 at u.
-std::array<double, 4> cubic_weights(double u) {
-  return {-(u - 1.0) * (u - 2.0) * (u - 3.0) / 6.0, u * (u - 2.0) * (u - 3.0) / 2.0,
-          -u * (u - 1.0) * (u - 3.0) / 2.0, u * (u - 1.0) * (u - 2.0) / 6.0};
-}
-}  // namespace
-
-SpotPressureTable::SpotPressureTable(const SpotPressure& pressure) : state_(pressure.state_) {
-  const SpotPressure::State& s = *state_;
-  a_ = s.a;
-  smooth_ = s.smooth;
-  const ShapeKind kind = s.indenter.kind();
-  exact_radial_ = kind == ShapeKind::sphere || kind == ShapeKind::cone || kind == ShapeKind::flat;
-  // h varies on the scale of the gap g to the nearest neighbour spot (its kernel's sources sit
-  // there): intervals of about g / 8 in r and g / (8 a) in theta, cubic interpolation.
-  const double gap =
-      s.neighbour_count > 0 ? std::max(s.nearest_distance - 2.0 * a_, 1e-3 * a_) : a_;
-  // nt is a multiple of 24, hence of the rotation order k (2, 4 or 6): h has the lattice's
-  // rotation symmetry, so one k-th of the angles is computed and the rest copied.
-  nr_ = std::clamp(static_cast<int>(std::ceil(8.0 * a_ / gap)), 32, 160);
-  nt_ = 24 * std::clamp(static_cast<int>(std::ceil(2.0 * pi * 8.0 * a_ / gap / 24.0)), 6, 24);
-  h_.assign(static_cast<std::size_t>(nr_ + 3) * nt_, 0.0);
-  if (s.neighbour_count > 0) {
-    const int k = std::max(1, s.rotation_order);
-    const int sector = nt_ / k;
-#pragma omp parallel for schedule(dynamic)
-    for (int i = 0; i <= nr_ + 2; ++i) {
-      double* row = &h_[static_cast<std::size_t>(i) * nt_];
-      for (int j = 0; j < sector; ++j)
-        row[j] = s.interaction_factor(a_ * i / nr_, 2.0 * pi * j / nt_);
-      for (int j = sector; j < nt_; ++j) row[j] = row[j % sector];
-    }
-  }
-  if (!exact_radial_) {
-    // b / E as a function of t, r = a sin t: smooth for the power law with k > 1 and tables.
-    nb_ = 256;
-    b_over_e_.resize(nb_ + 1);
-    for (int i = 0; i <= nb_; ++i) {
-      const double t = std::min(0.5 * pi * i / nb_, 0.5 * pi * (1.0 - 1e-9));
-      const double r = a_ * std::sin(t);
-      const double e = a_ * std::cos(t);
-      b_over_e_[i] = s.radial_part(r) / e;
-    }
-  }
-}
-
-double SpotPressureTable::radial_part(double r) const {
-  if (exact_radial_) return state_->radial_part(r);
-  const double t = std::asin(std::min(r / a_, 1.0));
-  const double u = t / (0.5 * pi) * nb_;
-  const int i0 = std::clamp(static_cast<int>(u) - 1, 0, nb_ - 3);
-  const auto w = cubic_weights(u - i0);
-  double v = 0.0;
-  for (int k = 0; k < 4; ++k) v += w[k] * b_over_e_[i0 + k];
-  return v * a_ * std::cos(t);
-}
-
-double SpotPressureTable::operator()(double r, double theta) const {
-  if (r >= a_) return 0.0;
-  const double e2 = a_ * a_ - r * r;
-  const double edge = smooth_ ? std::sqrt(e2) : 1.0 / std::sqrt(e2);
-  double h = 0.0;
-  if (state_->neighbour_count > 0) {
-    const double u = r / a_ * nr_;
-    const int i0 = std::clamp(static_cast<int>(u) - 1, 0, nr_ - 1);
-    const auto wr = cubic_weights(u - i0);
-    double v = theta / (2.0 * pi) * nt_;
-    v -= std::floor(v / nt_) * nt_;
-    const int j = static_cast<int>(v);
-    const auto wt = cubic_weights(v - j + 1.0);
-    int column[4];
-    for (int m = 0; m < 4; ++m) {
-      column[m] = j - 1 + m;
-      if (column[m] < 0) column[m] += nt_;
-      if (column[m] >= nt_) column[m] -= nt_;
-    }
-    for (int k = 0; k < 4; ++k) {
-      const double* row = &h_[static_cast<std::size_t>(i0 + k) * nt_];
-      double along = 0.0;
-      for (int m = 0; m < 4; ++m) along += wt[m] * row[column[m]];
-      h += wr[k] * along;
-    }
-  }
-  return radial_part(r) + edge * h;
-}
-double SpotPressure::contact_radius() const { return state_->a; }
-const std::vector<double>& SpotPressure::node_radius() const { return state_->r; }
-const std::vector<double>& SpotPressure::node_angle() const { return state_->theta; }
-const std::vector<double>& SpotPressure::node_pressure() const { return state_->p; }
 
 namespace {
 
@@ -749,20 +550,6 @@ SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radiu
   report.iterations = iterations;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
-}
-
-std::string to_string(LoadKind kind) {
-  switch (kind) {
-    case LoadKind::load_per_indenter:
-      return "load_per_indenter";
-    case LoadKind::nominal_pressure:
-      return "nominal_pressure";
-    case LoadKind::contact_radius:
-      return "contact_radius";
-    case LoadKind::approach:
-      return "approach";
-  }
-  return "unknown";
 }
 
 }  // namespace pericontact

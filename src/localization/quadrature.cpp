@@ -1,4 +1,4 @@
-#include "pericontact/quadrature.hpp"
+#include "pericontact/localization/quadrature.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -28,9 +28,11 @@
 #include <numbers>
 
 #include "pericontact/error.hpp"
-#include "pericontact/periodic.hpp"
-#include "pericontact/quadrature.hpp"
-#include "pericontact/stress.hpp"
+#include "pericontact/geometry/periodic_grid.hpp"
+#include "pericontact/geometry/surface.hpp"
+#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
+#include "pericontact/stress/localization_stress.hpp"
 
 namespace pericontact {
 namespace {

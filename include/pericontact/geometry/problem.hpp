@@ -2,9 +2,9 @@
 /// One description of a periodic contact problem, shared by all methods.
 #include <string>
 
-#include "pericontact/indenter.hpp"
-#include "pericontact/lattice.hpp"
-#include "pericontact/material.hpp"
+#include "pericontact/geometry/indenter.hpp"
+#include "pericontact/geometry/lattice.hpp"
+#include "pericontact/geometry/material.hpp"
 
 namespace pericontact {
 

@@ -4,7 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include "pericontact/periodic.hpp"
+#include "pericontact/geometry/periodic_grid.hpp"
+#include "pericontact/geometry/surface.hpp"
 
 namespace pericontact {
 

@@ -7,9 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/case.hpp"
-#include "pericontact/periodic_method.hpp"
-#include "pericontact/stress.hpp"
+#include "pericontact/io/case_reader.hpp"
+#include "pericontact/fft/periodic_method.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
+#include "pericontact/stress/localization_stress.hpp"
 
 namespace pericontact {
 

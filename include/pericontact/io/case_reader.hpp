@@ -6,10 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/fft_solver.hpp"
-#include "pericontact/localization.hpp"
-#include "pericontact/problem.hpp"
-#include "pericontact/stress.hpp"
+#include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/geometry/problem.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
+#include "pericontact/stress/localization_stress.hpp"
 
 namespace pericontact {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/case.hpp"
-#include "pericontact/localization.hpp"
+#include "pericontact/io/case_reader.hpp"
+#include "pericontact/localization/localization_solver.hpp"
 
 namespace pericontact {
 

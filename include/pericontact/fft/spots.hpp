@@ -3,8 +3,8 @@
 /// wrap-around at the cell's edges.
 #include <vector>
 
-#include "pericontact/fft_solver.hpp"
-#include "pericontact/lattice.hpp"
+#include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/geometry/lattice.hpp"
 
 namespace pericontact {
 

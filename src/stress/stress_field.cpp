@@ -1,5 +1,5 @@
 /// The stress field of a solved case from either method, its maxima and the yield onset.
-#include "pericontact/stress_report.hpp"
+#include "pericontact/stress/stress_field.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,8 @@
 #include <numbers>
 
 #include "pericontact/error.hpp"
-#include "pericontact/periodic.hpp"
+#include "pericontact/geometry/periodic_grid.hpp"
+#include "pericontact/geometry/surface.hpp"
 
 namespace pericontact {
 namespace {

@@ -7,7 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/periodic.hpp"
+#include "pericontact/geometry/periodic_grid.hpp"
+#include "pericontact/geometry/surface.hpp"
 
 namespace pericontact {
 

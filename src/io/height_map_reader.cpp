@@ -1,3 +1,5 @@
+#include "pericontact/io/height_map_reader.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -8,32 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "../io/numeric_table.hpp"
+#include "numeric_table.hpp"
 #include "pericontact/error.hpp"
-#include "pericontact/periodic.hpp"
 
 namespace pericontact {
 namespace {
-
-/// The shortest lattice vector i a + j b along the axis (0 = x, 1 = y), or 0 if none with
-/// |i|, |j| <= reach.
-double axis_period(const Lattice& lattice, int axis, int reach) {
-  const Vec2& a = lattice.first();
-  const Vec2& b = lattice.second();
-  const double scale = std::max(std::hypot(a[0], a[1]), std::hypot(b[0], b[1]));
-  double best = 0.0;
-  for (int i = -reach; i <= reach; ++i) {
-    for (int j = -reach; j <= reach; ++j) {
-      if (i == 0 && j == 0) continue;
-      const double along = i * a[axis] + j * b[axis];
-      const double across = i * a[1 - axis] + j * b[1 - axis];
-      if (std::abs(across) > 1e-9 * scale || along <= 0.0) continue;
-      if (best == 0.0 || along < best) best = along;
-    }
-  }
-  return best;
-}
-
 [[noreturn]] void bad_file(const std::string& key, const std::string& path,
                            const std::string& why) {
   throw InputError(key, "\"" + path + "\"", why);
@@ -193,112 +174,6 @@ void read_csv(const std::string& path, const std::string& key, int& nx, int& ny,
 }
 
 }  // namespace
-
-double periodic_coordinate(double x, double period) {
-  const double r = std::fmod(x, period);
-  return r < 0.0 ? r + period : r;
-}
-
-double periodic_offset(double d, double period) { return d - period * std::round(d / period); }
-
-double interpolate_periodic(const PeriodicGrid& g, const std::vector<double>& f, double x,
-                            double y) {
-  const double u = x / g.dx() - 0.5, v = y / g.dy() - 0.5;
-  const double fu = std::floor(u), fv = std::floor(v);
-  const double wu = u - fu, wv = v - fv;
-  const auto at = [&](long i, long j) {
-    i = ((i % g.nx) + g.nx) % g.nx;
-    j = ((j % g.ny) + g.ny) % g.ny;
-    return f[static_cast<std::size_t>(i) * g.ny + static_cast<std::size_t>(j)];
-  };
-  const long i = static_cast<long>(fu), j = static_cast<long>(fv);
-  return (1 - wu) * (1 - wv) * at(i, j) + wu * (1 - wv) * at(i + 1, j) +
-         (1 - wu) * wv * at(i, j + 1) + wu * wv * at(i + 1, j + 1);
-}
-
-double unreachable_height(const PeriodicGrid& grid) { return 10.0 * std::hypot(grid.lx, grid.ly); }
-
-int smooth_size(int n) {
-  for (int m = std::max(n, 1);; ++m) {
-    int k = m;
-    for (const int f : {2, 3, 5, 7}) {
-      while (k % f == 0) k /= f;
-    }
-    if (k == 1) return m;
-  }
-}
-
-RectangularCell rectangular_cell(const Lattice& lattice) {
-  constexpr int kReach = 24;
-  const double lx = axis_period(lattice, 0, kReach);
-  const double ly = axis_period(lattice, 1, kReach);
-  if (lx == 0.0 || ly == 0.0) {
-    const Vec2& a = lattice.first();
-    const Vec2& b = lattice.second();
-    throw InputError(
-        "lattice.vectors",
-        "[[" + format_value(a[0]) + ", " + format_value(a[1]) + "], [" + format_value(b[0]) + ", " +
-            format_value(b[1]) + "]]",
-        std::string("the FFT method needs a rectangular periodic cell with sides along x and y, "
-                    "but no lattice vector within 24 steps lies along ") +
-            (lx == 0.0 ? "x" : "y") +
-            "; rotate the lattice so that one vector lies along x and a combination along y, "
-            "or use solver.method = \"localization\"");
-  }
-  RectangularCell cell{lx, ly, {}};
-  const Vec2& a = lattice.first();
-  const Vec2& b = lattice.second();
-  const double eps = 1e-9 * std::max(lx, ly);
-  const int reach = 2 * kReach + 2;
-  for (int i = -reach; i <= reach; ++i) {
-    for (int j = -reach; j <= reach; ++j) {
-      const double x = i * a[0] + j * b[0];
-      const double y = i * a[1] + j * b[1];
-      if (x > -eps && x < lx - eps && y > -eps && y < ly - eps) {
-        cell.centres.push_back({std::max(x, 0.0), std::max(y, 0.0)});
-      }
-    }
-  }
-  return cell;
-}
-
-HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
-  const RectangularCell cell = rectangular_cell(problem.lattice);
-  HeightMap map;
-  map.grid = {cell.lx, cell.ly, nx, ny};
-  const double cap = unreachable_height(map.grid);
-  const Indenter& indenter = problem.indenter;
-  // The shifted centres in the cell and their images in the eight cells around it.
-  std::vector<Vec2> centres;
-  for (const Vec2& c : cell.centres) {
-    const double x = periodic_coordinate(c[0] + origin[0], cell.lx);
-    const double y = periodic_coordinate(c[1] + origin[1], cell.ly);
-    for (int sx = -1; sx <= 1; ++sx) {
-      for (int sy = -1; sy <= 1; ++sy) centres.push_back({x + sx * cell.lx, y + sy * cell.ly});
-    }
-  }
-  map.height.resize(map.grid.size());
-  double farthest = 0.0;  // from a pixel to its nearest indenter: a table must reach that far
-  for (int i = 0; i < nx; ++i) {
-    for (int j = 0; j < ny; ++j) {
-      const double x = map.grid.x(i), y = map.grid.y(j);
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const Vec2& c : centres) nearest = std::min(nearest, std::hypot(x - c[0], y - c[1]));
-      farthest = std::max(farthest, nearest);
-      double h = nearest <= indenter.max_radius() ? indenter.height(nearest) : cap;
-      if (!std::isfinite(h) || h > cap) h = cap;
-      map.height[static_cast<std::size_t>(i) * ny + j] = h;
-    }
-  }
-  if (indenter.kind() == ShapeKind::table && farthest > indenter.max_radius()) {
-    throw InputError(
-        "indenter.file", format_value(indenter.max_radius()),
-        "the profile table ends at r = " + format_value(indenter.max_radius()) +
-            ", but the FFT method needs the height up to r = " + format_value(farthest) +
-            " (the point of the cell farthest from an indenter); extend the table");
-  }
-  return map;
-}
 
 HeightMap read_height_map(const std::string& path, double lx, double ly, const std::string& key) {
   HeightMap map;

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/case.hpp"
-#include "pericontact/fft_solver.hpp"
-#include "pericontact/localization.hpp"
-#include "pericontact/spots.hpp"
+#include "pericontact/io/case_reader.hpp"
+#include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/fft/spots.hpp"
 
 namespace pericontact {
 

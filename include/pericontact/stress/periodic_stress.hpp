@@ -1,0 +1,45 @@
+#pragma once
+/// Stresses inside the elastic half-space under a periodic surface pressure given on a grid.
+#include <array>
+#include <complex>
+#include <vector>
+
+#include "pericontact/geometry/periodic_grid.hpp"
+#include "pericontact/stress/stress_tensor.hpp"
+
+namespace pericontact {
+
+/// The stress field of a periodic pressure given on a grid, mode by mode: a Fourier mode of the
+/// surface pressure with wave vector q decays as exp(-|q| z) with closed-form polynomials in
+/// |q| z (the plane-strain solution for a pressure wave, rotated to the direction of q). The
+/// pressure is taken as band limited (the spectral interpretation of the grid values).
+class PeriodicStress {
+ public:
+  PeriodicStress(const PeriodicGrid& grid, const std::vector<double>& pressure, double poisson,
+                 MeanStress convention = MeanStress::seed);
+
+  /// The stress at (x, y) and depths z (>= 0), by direct summation over the modes.
+  std::vector<StressTensor> profile(double x, double y, const std::vector<double>& depths) const;
+  /// The six components on the grid's pixel centres at depth z (six inverse transforms):
+  /// index 0..5 = sxx, syy, szz, sxy, sxz, syz, each grid.size() values in the grid layout.
+  std::array<std::vector<double>, 6> plane(double z) const;
+
+  double nominal_pressure() const { return nominal_; }
+  double poisson() const { return poisson_; }
+  const PeriodicGrid& grid() const { return grid_; }
+
+ private:
+  struct Mode {
+    double k, qx, qy;                  ///< |q| and the wave vector
+    std::size_t at;                    ///< index of the mode's coefficient in the half spectrum
+    std::complex<double> coefficient;  ///< its share of P(q) / N (a split Nyquist mode: part)
+    double weight;  ///< 2 where the conjugate mode -q is implied (not in the half spectrum), else 1
+  };
+  PeriodicGrid grid_;
+  double poisson_;
+  double nominal_;
+  double mean_in_plane_;
+  std::vector<Mode> modes_;  ///< every non-zero mode of the half spectrum
+};
+
+}  // namespace pericontact
