@@ -32,6 +32,7 @@ add_library(pericontact_lib
   src/geometry/lattice.cpp
   src/geometry/indenter.cpp
   src/geometry/material.cpp
+  src/geometry/load.cpp
   src/geometry/problem.cpp
   src/geometry/periodic_grid.cpp
   src/geometry/surface.cpp

@@ -107,8 +107,8 @@ double column(const std::vector<double>& row, const std::string& name) {
 double largest_value(const pc::Case& input, const pc::LocalizationSolver& solver,
                      const std::string& key) {
   const pc::Problem& problem = solver.problem();
-  if (!problem.indenter.smooth()) return std::numeric_limits<double>::quiet_NaN();
-  const double a = std::min(solver.largest_radius(), problem.indenter.max_radius());
+  if (!problem.indenter().smooth()) return std::numeric_limits<double>::quiet_NaN();
+  const double a = std::min(solver.largest_radius(), problem.indenter().max_radius());
   try {
     return column(pc::curve_row(input, solver.solve({pc::LoadKind::contact_radius, a})), key);
   } catch (const std::exception&) {
@@ -140,7 +140,7 @@ void print_problem(const pc::Case& input) {
     std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
     return;
   }
-  std::printf("  indenter  %s\n", problem.indenter.describe().c_str());
+  std::printf("  indenter  %s\n", problem.indenter().describe().c_str());
   std::printf("  lattice   %s, nearest-neighbour distance l = %s, %s indenters per unit area\n",
               problem.lattice.kind().c_str(), show(problem.lattice.nearest_distance()).c_str(),
               show(problem.lattice.density(), "n/a", 4).c_str());
@@ -313,7 +313,8 @@ void warn_unconverged(const pc::PeriodicResult& result, const pc::Case& input) {
 
 int run_solve_fft(const Arguments& args, const pc::Case& input) {
   const std::string dir = output_folder(args);
-  const pc::PeriodicResult result = pc::solve_periodic(input, *input.load, fft_progress(args));
+  const pc::PeriodicResult result = pc::solve_periodic(
+      input.problem, *input.load, input.fft, fft_progress(args), pc::case_radius_hint(input, *input.load));
   clear_progress(args);
   const nlohmann::json summary = pc::periodic_summary_json(input, result);
   std::vector<std::pair<std::string, std::string>> files = {
@@ -420,7 +421,7 @@ int run_compare(const Arguments& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The grid is sized by the localization radius just found (or, beyond it, the touching one).
   const double hint = local ? local->contact_radius : solver.touching_radius();
-  const pc::PeriodicResult exact = pc::solve_periodic(input, *input.load, fft_progress(args), hint);
+  const pc::PeriodicResult exact = pc::solve_periodic(input.problem, *input.load, input.fft, fft_progress(args), hint);
   clear_progress(args);
   warn_unconverged(exact, input);
   const nlohmann::json fft_summary = pc::periodic_summary_json(input, exact);
@@ -585,10 +586,11 @@ std::pair<std::vector<double>, std::vector<double>> fft_point(const pc::Case& in
                                                               const pc::LoadSpec& load,
                                                               double localization_radius,
                                                               double radius_hint) {
-  const pc::PeriodicResult result = pc::solve_periodic(input, load, {}, radius_hint);
+  const pc::PeriodicResult result = pc::solve_periodic(
+      input.problem, load, input.fft, {}, radius_hint > 0.0 ? radius_hint : pc::case_radius_hint(input, load));
   warn_unconverged(result, input);
   const pc::SingleLevelSolution single = pc::as_single_level(input, result);
-  const pc::DiscretisationError error = pc::discretisation_error(input, result);
+  const pc::DiscretisationError error = pc::discretisation_error(input.problem, result);
   const pc::PeriodicFigures& f = result.figures;
   std::vector<double> extra = {
       f.contact_radius,
@@ -651,7 +653,8 @@ int run_sweep(const Arguments& args) {
     loads.push_back(pc::load_from_key(input.problem, sweep.quantity, value));
   }
   const std::string dir = output_folder(args);
-  const pc::LocalizationSolver solver(input.problem, input.localization);
+  std::optional<pc::LocalizationSolver> local_solver;
+  if (input.method != "fft") local_solver.emplace(input.problem, input.localization);
   const auto progress = progress_printer(args, "sweep ");
   const auto start = std::chrono::steady_clock::now();
   std::string isolated_name = input.surface ? "none" : "isolated";
@@ -674,20 +677,20 @@ int run_sweep(const Arguments& args) {
       if (input.method == "both") {
         // Beyond the localization method's limit its columns are NaN; the FFT columns go on.
         try {
-          const pc::SingleLevelSolution solution = solver.solve(loads[i], guess);
+          const pc::SingleLevelSolution solution = local_solver->solve(loads[i], guess);
           guess = solution.contact_radius;
           local_radius = solution.contact_radius;
           row = pc::curve_row(input, solution);
         } catch (const pc::ModelLimitError&) {
           row.assign(pc::curve_columns().size(), std::numeric_limits<double>::quiet_NaN());
         }
-        const double hint = std::isfinite(local_radius) ? local_radius : solver.touching_radius();
+        const double hint = std::isfinite(local_radius) ? local_radius : local_solver->touching_radius();
         const auto fft = fft_point(input, loads[i], local_radius, hint);
         row.insert(row.end(), fft.second.begin(), fft.second.end());
         rows.push_back(row);
         continue;
       }
-      const pc::SingleLevelSolution solution = solver.solve(loads[i], guess);
+      const pc::SingleLevelSolution solution = local_solver->solve(loads[i], guess);
       guess = solution.contact_radius;
       isolated_name = solution.isolated.name;
       rows.push_back(pc::curve_row(input, solution));
@@ -700,7 +703,8 @@ int run_sweep(const Arguments& args) {
         std::fprintf(stderr, "  points 1-%zu solved (%s up to %s).\n", i, sweep.quantity.c_str(),
                      show(sweep.values[i - 1]).c_str());
       }
-      const double largest = largest_value(input, solver, sweep.quantity);
+      const double largest =
+          local_solver ? largest_value(input, *local_solver, sweep.quantity) : std::nan("");
       if (std::isfinite(largest)) {
         std::fprintf(stderr,
                      "  the largest %s the model carries is about %s (near touching it depends "
@@ -787,7 +791,8 @@ int run_stress(const Arguments& args) {
   nlohmann::json summary;
   std::optional<pc::StressField> field;
   if (input.method == "fft") {
-    const pc::PeriodicResult result = pc::solve_periodic(input, *input.load, fft_progress(args));
+    const pc::PeriodicResult result = pc::solve_periodic(
+      input.problem, *input.load, input.fft, fft_progress(args), pc::case_radius_hint(input, *input.load));
     clear_progress(args);
     warn_unconverged(result, input);
     summary = pc::periodic_summary_json(input, result);
@@ -887,7 +892,7 @@ int run_stress(const Arguments& args) {
       {"cell", {grid.lx, grid.ly}}};
   // Unbounded pressures (flat punch edge, cone tip, power law k <= 1) make the stresses
   // unbounded there: the maxima found are those the search reached, not the field's.
-  const bool bounded = pc::pressure_bounded(input);
+  const bool bounded = pc::pressure_bounded(input.problem);
   stress["maxima_bounded"] = bounded;
   if (!bounded) {
     stress["maxima_note"] =
@@ -936,7 +941,7 @@ int run_stress(const Arguments& args) {
       std::printf(
           "  (the indenter, %s, has an unbounded pressure, and the stresses at the\n"
           "   surface are unbounded there: the maxima above are where the search stopped)\n",
-          input.problem.indenter.describe().c_str());
+          input.problem.indenter().describe().c_str());
     if (settings.yield_stress) {
       const auto& onset = stress["yield_onset"];
       if (onset["nominal_pressure"].is_null()) {

@@ -37,7 +37,7 @@ int main() {
       const FftSolution solution = solver.solve_nominal_pressure(load / (cell * cell));
       const Spot spot = find_spots(solution, modulus).front();
       std::printf("%-9s %6d %6.0f %+11.3f%% %+11.3f%% %+11.3f%% %6d\n", to_string(kernel).c_str(),
-                  n, a * n / cell, 100.0 * (spot.equivalent_radius / a - 1.0),
+                  n, a * n / cell, 100.0 * (spot.pixel_radius / a - 1.0),
                   100.0 * (spot.subpixel_radius / a - 1.0),
                   100.0 * (solution.max_pressure / p0 - 1.0), solution.report.iterations);
     }

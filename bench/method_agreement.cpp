@@ -27,13 +27,13 @@ int main() {
       const SingleLevelSolution local =
           LocalizationSolver(input.problem, input.localization).solve(*input.load);
       const PeriodicResult exact =
-          solve_periodic(input, {LoadKind::nominal_pressure, local.nominal_pressure});
+          solve_periodic(input.problem, {LoadKind::nominal_pressure, local.nominal_pressure}, input.fft);
       const double a = exact.figures.contact_radius;
       const std::string grid =
           std::to_string(exact.field.grid.nx) + "x" + std::to_string(exact.field.grid.ny);
       std::printf("%-9s %5.2f %10s %10.6f %10.6f %+9.3f%% %9.3f%% %+9.2f%%\n", kind, a_over_l,
                   grid.c_str(), local.contact_radius, a, 100.0 * (local.contact_radius / a - 1.0),
-                  100.0 * discretisation_error(input, exact).contact_radius,
+                  100.0 * discretisation_error(input.problem, exact).contact_radius,
                   100.0 * (local.max_pressure / exact.figures.max_pressure - 1.0));
     }
   }

@@ -41,7 +41,7 @@ void two_methods() {
     const Case fft = fig7_case(pitch, "fft");
     const auto solution = LocalizationSolver(loc.problem, loc.localization).solve(*loc.load);
     const StressField a(loc, solution);
-    const StressField b(fft, solve_periodic(fft, *fft.load));
+    const StressField b(fft, solve_periodic(fft.problem, *fft.load, fft.fft));
     const double pbar = a.nominal_pressure();
     std::vector<double> depths;
     for (int k = 0; k <= 300; ++k) depths.push_back(0.005 * k * pitch);

@@ -1,6 +1,10 @@
 #include "pericontact/error.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <limits>
+#include <string_view>
 
 namespace pericontact {
 
@@ -8,6 +12,60 @@ std::string format_value(double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.10g", value);
   return buffer;
+}
+
+namespace {
+
+std::string lower(std::string_view text) {
+  std::string out(text);
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+/// Levenshtein distance, case-insensitive (so "p_prime" is one step from "P_prime").
+std::size_t edit_distance(std::string_view a_text, std::string_view b_text) {
+  const std::string a = lower(a_text);
+  const std::string b = lower(b_text);
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+/// "did you mean 'x'? " when a candidate is close enough to be a plausible typo, else "".
+std::string did_you_mean(const std::string& given, const std::vector<std::string>& candidates) {
+  std::size_t best = std::numeric_limits<std::size_t>::max();
+  std::string best_name;
+  for (const auto& candidate : candidates) {
+    const std::size_t distance = edit_distance(given, candidate);
+    if (distance < best) {
+      best = distance;
+      best_name = candidate;
+    }
+  }
+  const std::size_t tolerance = std::max<std::size_t>(2, given.size() / 3);
+  if (best_name.empty() || best > tolerance) return "";
+  return "did you mean '" + best_name + "'? ";
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += separator;
+    out += items[i];
+  }
+  return out;
 }
 
 }  // namespace pericontact

@@ -308,7 +308,7 @@ TEST(CaseReader, ContactModulusAndDefaults) {
   EXPECT_DOUBLE_EQ(c.problem.lattice.nearest_distance(), 0.3);
   EXPECT_DOUBLE_EQ(c.resolved["lattice"]["pitch"].get<double>(), 0.3);
   EXPECT_EQ(c.resolved["lattice"]["vectors"].size(), 2u);
-  EXPECT_EQ(c.problem.indenter.kind(), ShapeKind::sphere);
+  EXPECT_EQ(c.problem.indenter().kind(), ShapeKind::sphere);
   ASSERT_TRUE(c.load.has_value());
   EXPECT_EQ(c.load->kind, LoadKind::load_per_indenter);
   EXPECT_DOUBLE_EQ(c.load->value, 0.0028);
@@ -427,9 +427,9 @@ TEST(CaseReader, TableProfileIsReadRelativeToTheCase) {
   fs::create_directories(folder.path() / "profiles");
   folder.write("profiles/parabola.csv", csv);
   const Case c = read_case_string(table_case("profiles/parabola.csv"), folder.path().string());
-  EXPECT_EQ(c.problem.indenter.kind(), ShapeKind::table);
-  EXPECT_NEAR(c.problem.indenter.max_radius(), 0.5, 1e-6);
-  EXPECT_NEAR(c.problem.indenter.height(0.25), 0.25 * 0.25 / 2.0, 1e-5);
+  EXPECT_EQ(c.problem.indenter().kind(), ShapeKind::table);
+  EXPECT_NEAR(c.problem.indenter().max_radius(), 0.5, 1e-6);
+  EXPECT_NEAR(c.problem.indenter().height(0.25), 0.25 * 0.25 / 2.0, 1e-5);
   EXPECT_EQ(c.resolved["indenter"]["rows"], 20);
 }
 

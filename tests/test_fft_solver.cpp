@@ -148,13 +148,13 @@ TEST_P(HertzInLargeCell, RadiusPeakPressureAndLoad) {
   ASSERT_EQ(spots.size(), 1u);
   const Spot& spot = spots.front();
   record("subpixel_radius_error", spot.subpixel_radius / a - 1.0);
-  record("equivalent_radius_error", spot.equivalent_radius / a - 1.0);
+  record("pixel_radius_error", spot.pixel_radius / a - 1.0);
   record("max_pressure_error", spot.max_pressure / p0 - 1.0);
   // Sub-pixel edge: measured -1.4e-4 (spectral), -5.8e-4 (pixel); 1.5e-3 is 0.05 pixel.
   EXPECT_NEAR(spot.subpixel_radius / a, 1.0, 1.5e-3);
   // Pixel count: the discrete contact set reaches a fraction of a pixel beyond the edge,
   // measured +0.54 % (spectral, 0.17 pixel), +0.42 % (pixel); 0.8 % is 0.25 pixel.
-  EXPECT_NEAR(spot.equivalent_radius / a, 1.0, 8e-3);
+  EXPECT_NEAR(spot.pixel_radius / a, 1.0, 8e-3);
   // The nearest pixel centres are dx / sqrt(2) from the axis, p = p0 (1 - 2.4e-4); measured
   // +0.6e-4 (spectral), +1.0e-4 (pixel).
   EXPECT_NEAR(spot.max_pressure / p0, 1.0, 1e-3);
@@ -489,16 +489,16 @@ TEST(LatticeSurface, EvenOddGridsAndOriginShifts) {
   // measured 0 (127), 0.38 % (129), 0.07 % (fractional shift); tolerance 0.6 % = 0.15 pixel.
   for (const Spot* other : {&odd, &odd2, &part}) {
     EXPECT_NEAR(other->subpixel_radius / even.subpixel_radius, 1.0, 1e-3);
-    EXPECT_NEAR(other->equivalent_radius / even.equivalent_radius, 1.0, 6e-3);
+    EXPECT_NEAR(other->pixel_radius / even.pixel_radius, 1.0, 6e-3);
     EXPECT_NEAR(other->load / P, 1.0, 1e-9);
   }
   record("odd_subpixel_radius_change", odd.subpixel_radius / even.subpixel_radius - 1);
   record("odd2_subpixel_radius_change", odd2.subpixel_radius / even.subpixel_radius - 1);
   record("fraction_shift_subpixel_radius_change", part.subpixel_radius / even.subpixel_radius - 1);
-  record("odd_equivalent_radius_change", odd.equivalent_radius / even.equivalent_radius - 1);
-  record("odd2_equivalent_radius_change", odd2.equivalent_radius / even.equivalent_radius - 1);
-  record("fraction_shift_equivalent_radius_change",
-         part.equivalent_radius / even.equivalent_radius - 1);
+  record("odd_pixel_radius_change", odd.pixel_radius / even.pixel_radius - 1);
+  record("odd2_pixel_radius_change", odd2.pixel_radius / even.pixel_radius - 1);
+  record("fraction_shift_pixel_radius_change",
+         part.pixel_radius / even.pixel_radius - 1);
   record("fraction_shift_centroid_offset_dx",
          std::hypot(periodic_distance(part.centroid[0], 0.37 * dx, 1.0),
                     periodic_distance(part.centroid[1], 0.61 * dx, 1.0)) /

@@ -204,7 +204,7 @@ TEST(StressMethods, SymmetryOfTheExactPeriodicField) {
   // x -> -x maps pixel centres onto pixel centres, so it holds to the solver's tolerance (1e-8);
   // the 60-degree rotation holds up to the pixelisation of the spots.
   const Case input = fig7_case(1.0, "fft");
-  const StressField field(input, solve_periodic(input, *input.load));
+  const StressField field(input, solve_periodic(input.problem, *input.load, input.fft));
   const double pbar = field.nominal_pressure();
   const double x = 0.23, y = 0.11;
   for (double z : {0.05, 0.2, 0.6}) {
@@ -308,7 +308,7 @@ TEST(StressMethods, TauMaxAlongOzAndOprimeZAgreeForTheSeedFig7Cases) {
     const Case fft = fig7_case(pitch, "fft");
     const auto solution = LocalizationSolver(loc.problem, loc.localization).solve(*loc.load);
     const StressField a(loc, solution);
-    const StressField b(fft, solve_periodic(fft, *fft.load));
+    const StressField b(fft, solve_periodic(fft.problem, *fft.load, fft.fft));
     std::vector<double> depths;
     for (int k = 0; k <= 300; ++k) depths.push_back(0.005 * k * pitch);
     for (const Vec2 point : {a.spot_centre(), a.gap_centre()}) {

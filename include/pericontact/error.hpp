@@ -2,6 +2,7 @@
 /// Errors raised by pericontact for invalid input.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace pericontact {
 
@@ -36,5 +37,12 @@ class ModelLimitError : public std::runtime_error {
 
 /// Formats a double for error messages with enough digits to be recognisable.
 std::string format_value(double value);
+
+/// "did you mean 'x'? " when one of `candidates` is close enough to `given` (case-insensitive
+/// edit distance) to be a plausible typo, else "".
+std::string did_you_mean(const std::string& given, const std::vector<std::string>& candidates);
+
+/// The items separated by ", ".
+std::string join(const std::vector<std::string>& items, const std::string& separator = ", ");
 
 }  // namespace pericontact

@@ -108,6 +108,19 @@ std::mutex& fftw_planner_mutex() {
   return mutex;
 }
 
+void FftOptions::validate() const {
+  if (!(tolerance >= 1e-12 && tolerance < 1.0))
+    throw InputError("tolerance", format_value(tolerance),
+                     "must lie in [1e-12, 1) (relative residual of the FFT solver; below 1e-12 "
+                     "it is rounding, not convergence, that decides)");
+  if (max_iterations < 1 || max_iterations > 1000000)
+    throw InputError("max_iterations", std::to_string(max_iterations),
+                     "must be an integer in [1, 1000000]");
+  if (threads < 0 || threads > 1024)
+    throw InputError("threads", std::to_string(threads),
+                     "must be an integer in [0, 1024] (0 = all cores)");
+}
+
 std::string to_string(FftKernel kernel) {
   return kernel == FftKernel::spectral ? "spectral" : "pixel";
 }

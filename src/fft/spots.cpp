@@ -95,14 +95,16 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
         }
       }
       spot.pixels = static_cast<int>(members.size());
-      spot.area = spot.pixels * dx * dy;
-      spot.equivalent_radius = std::sqrt(spot.area / std::numbers::pi);
+      spot.pixel_area = spot.pixels * dx * dy;
+      spot.pixel_radius = std::sqrt(spot.pixel_area / std::numbers::pi);
       spot.load *= dx * dy;
       const double cx = sx / spot.pixels, cy = sy / spot.pixels;
       spot.centroid = {periodic_coordinate(cx, grid.lx), periodic_coordinate(cy, grid.ly)};
       spot.subpixel_radius = kNaN;
       if (spot.wraps) {
         spot.roundness = 0.0;
+        spot.equivalent_radius = spot.pixel_radius;
+        spot.area = std::numbers::pi * spot.pixel_radius * spot.pixel_radius;
         spots.push_back(spot);
         continue;
       }
@@ -130,9 +132,16 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
           ++edge_count;
         }
       }
-      spot.roundness = spot.equivalent_radius / (far + 0.5 * std::min(dx, dy));
+      spot.roundness = spot.pixel_radius / (far + 0.5 * std::min(dx, dy));
       if (subpixel && spot.roundness > 0.95 && edge_count > 0) {
         spot.subpixel_radius = edge_sum / edge_count;
+      }
+      if (std::isfinite(spot.subpixel_radius)) {
+        spot.equivalent_radius = spot.subpixel_radius;
+        spot.area = std::numbers::pi * spot.equivalent_radius * spot.equivalent_radius;
+      } else {
+        spot.equivalent_radius = spot.pixel_radius;
+        spot.area = std::numbers::pi * spot.pixel_radius * spot.pixel_radius;
       }
       spots.push_back(spot);
     }

@@ -484,4 +484,10 @@ double galin_pressure_direct(const Indenter& indenter, double r, double a) {
   return total / (4.0 * pi * pi);
 }
 
+bool Indenter::same_profile(const Indenter& other) const {
+  const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+  return kind_ == other.kind_ && same(radius_, other.radius_) && same(slope_, other.slope_) &&
+         same(exponent_, other.exponent_) && spline_ == other.spline_;
+}
+
 }  // namespace pericontact

@@ -66,39 +66,72 @@ RectangularCell rectangular_cell(const Lattice& lattice) {
   return cell;
 }
 
+std::vector<CellIndenter> cell_indenters(const Problem& problem, const RectangularCell& cell) {
+  std::vector<CellIndenter> out;
+  for (const Vec2& c : cell.centres)
+    for (std::size_t s = 0; s < problem.basis.size(); ++s) {
+      const Vec2& offset = problem.basis[s].position;
+      out.push_back({{periodic_coordinate(c[0] + offset[0], cell.lx),
+                      periodic_coordinate(c[1] + offset[1], cell.ly)},
+                     static_cast<int>(s)});
+    }
+  return out;
+}
+
 HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
   const RectangularCell cell = rectangular_cell(problem.lattice);
   HeightMap map;
   map.grid = {cell.lx, cell.ly, nx, ny};
   const double cap = unreachable_height(map.grid);
-  const Indenter& indenter = problem.indenter;
-  // The shifted centres in the cell and their images in the eight cells around it.
-  std::vector<Vec2> centres;
-  for (const Vec2& c : cell.centres) {
-    const double x = periodic_coordinate(c[0] + origin[0], cell.lx);
-    const double y = periodic_coordinate(c[1] + origin[1], cell.ly);
+  const std::vector<Site>& basis = problem.basis;
+  const std::size_t sites = basis.size();
+  double top = -std::numeric_limits<double>::infinity();
+  for (const Site& site : basis) top = std::max(top, site.height);
+  // Each site's shifted centres in the cell and their images in the eight cells around it.
+  std::vector<std::vector<Vec2>> centres(sites);
+  for (const CellIndenter& indenter : cell_indenters(problem, cell)) {
+    const double x = periodic_coordinate(indenter.position[0] + origin[0], cell.lx);
+    const double y = periodic_coordinate(indenter.position[1] + origin[1], cell.ly);
     for (int sx = -1; sx <= 1; ++sx) {
-      for (int sy = -1; sy <= 1; ++sy) centres.push_back({x + sx * cell.lx, y + sy * cell.ly});
+      for (int sy = -1; sy <= 1; ++sy)
+        centres[indenter.site].push_back({x + sx * cell.lx, y + sy * cell.ly});
     }
   }
   map.height.resize(map.grid.size());
-  double farthest = 0.0;  // from a pixel to its nearest indenter: a table must reach that far
+  // A table must reach from a pixel to its nearest indenter wherever no other site covers the
+  // pixel: the farthest such distance, per site (0 where none is missing).
+  std::vector<double> missing(sites, 0.0), farthest(sites, 0.0);
+  std::vector<double> nearest(sites);
   for (int i = 0; i < nx; ++i) {
     for (int j = 0; j < ny; ++j) {
       const double x = map.grid.x(i), y = map.grid.y(j);
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const Vec2& c : centres) nearest = std::min(nearest, std::hypot(x - c[0], y - c[1]));
-      farthest = std::max(farthest, nearest);
-      double h = nearest <= indenter.max_radius() ? indenter.height(nearest) : cap;
-      if (!std::isfinite(h) || h > cap) h = cap;
+      double h = cap;
+      for (std::size_t s = 0; s < sites; ++s) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const Vec2& c : centres[s]) d = std::min(d, std::hypot(x - c[0], y - c[1]));
+        nearest[s] = d;
+        farthest[s] = std::max(farthest[s], d);
+        const Indenter& indenter = basis[s].indenter;
+        double hs = d <= indenter.max_radius() ? indenter.height(d) + (top - basis[s].height) : cap;
+        if (!std::isfinite(hs) || hs > cap) hs = cap;
+        h = std::min(h, hs);
+      }
+      if (h == cap) {
+        for (std::size_t s = 0; s < sites; ++s)
+          if (basis[s].indenter.kind() == ShapeKind::table &&
+              nearest[s] > basis[s].indenter.max_radius())
+            missing[s] = farthest[s];
+      }
       map.height[static_cast<std::size_t>(i) * ny + j] = h;
     }
   }
-  if (indenter.kind() == ShapeKind::table && farthest > indenter.max_radius()) {
+  for (std::size_t s = 0; s < sites; ++s) {
+    if (missing[s] == 0.0) continue;
+    const Indenter& indenter = basis[s].indenter;
     throw InputError(
         "indenter.file", format_value(indenter.max_radius()),
         "the profile table ends at r = " + format_value(indenter.max_radius()) +
-            ", but the FFT method needs the height up to r = " + format_value(farthest) +
+            ", but the FFT method needs the height up to r = " + format_value(farthest[s]) +
             " (the point of the cell farthest from an indenter); extend the table");
   }
   return map;

@@ -22,6 +22,7 @@
 
 #include "numeric_table.hpp"
 #include "pericontact/io/case_reader.hpp"
+#include "pericontact/io/height_map_reader.hpp"
 #include "pericontact/error.hpp"
 
 namespace pericontact {
@@ -63,15 +64,6 @@ const std::vector<std::string> kStressKeys = {
 const std::vector<std::string> kCriteria = {"von_mises", "tresca"};
 const std::vector<std::string> kMeanStress = {"seed", "uniaxial_strain", "zero"};
 
-std::string join(const std::vector<std::string>& items, std::string_view separator = ", ") {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) out += separator;
-    out += items[i];
-  }
-  return out;
-}
-
 std::string in_quotes(std::string_view text) {
   std::string out;
   out.reserve(text.size() + 2);
@@ -86,40 +78,6 @@ std::string lower(std::string_view text) {
   std::transform(out.begin(), out.end(), out.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return out;
-}
-
-/// Levenshtein distance, case-insensitive (so "p_prime" is one step from "P_prime").
-std::size_t edit_distance(std::string_view a_text, std::string_view b_text) {
-  const std::string a = lower(a_text);
-  const std::string b = lower(b_text);
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-/// "did you mean 'x'? " when a candidate is close enough to be a plausible typo, else "".
-std::string suggestion(std::string_view given, const std::vector<std::string>& candidates) {
-  std::size_t best = std::numeric_limits<std::size_t>::max();
-  std::string best_name;
-  for (const auto& candidate : candidates) {
-    const std::size_t distance = edit_distance(given, candidate);
-    if (distance < best) {
-      best = distance;
-      best_name = candidate;
-    }
-  }
-  const std::size_t tolerance = std::max<std::size_t>(2, given.size() / 3);
-  if (best_name.empty() || best > tolerance) return "";
-  return "did you mean '" + best_name + "'? ";
 }
 
 /// The value of a TOML node as the user wrote it, for error messages.
@@ -175,7 +133,7 @@ class Section {
       const std::string name(key.str());
       if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
       throw InputError(dotted(name), node_text(value),
-                       "unknown key in [" + name_ + "]; " + suggestion(name, allowed) +
+                       "unknown key in [" + name_ + "]; " + did_you_mean(name, allowed) +
                            "allowed keys: " + join(allowed));
     }
   }
@@ -241,7 +199,7 @@ class Section {
     }
     if (std::find(choices.begin(), choices.end(), *value) == choices.end()) {
       throw InputError(dotted(key), in_quotes(*value),
-                       suggestion(*value, choices) + "allowed: " + join(choices));
+                       did_you_mean(*value, choices) + "allowed: " + join(choices));
     }
     return *value;
   }
@@ -292,7 +250,7 @@ void check_top_level(const toml::table& root) {
     known.insert(known.end(), kTopLevelKeys.begin(), kTopLevelKeys.end());
     throw InputError(name, node_text(value),
                      std::string("unknown ") + (value.is_table() ? "table" : "key") +
-                         " at the top level; " + suggestion(name, known) + "allowed tables: " +
+                         " at the top level; " + did_you_mean(name, known) + "allowed tables: " +
                          join(kTables) + "; allowed keys: " + join(kTopLevelKeys));
   }
 }
@@ -586,58 +544,27 @@ Indenter read_indenter(const Section& section, const std::string& base_dir, Json
 // ---------------------------------------------------------------------------------------------
 // [load] and load quantities
 
-bool is_sphere(const Problem& problem) { return problem.indenter.kind() == ShapeKind::sphere; }
+/// Runs a library check; an InputError it raises is given the case file's `key` and `text`
+/// (the value as written) and keeps what is allowed.
+template <class Check>
+auto keyed(const std::string& key, const std::string& text, Check&& check) {
+  try {
+    return check();
+  } catch (const InputError& error) {
+    throw InputError(key, text, error.allowed());
+  }
+}
 
 /// Checks that `quantity` names a load and suits the problem; errors carry `key` and `value`.
 void check_quantity(const Problem& problem, const std::string& quantity, const std::string& key,
                     const std::string& value) {
-  if (std::find(kLoadKeys.begin(), kLoadKeys.end(), quantity) == kLoadKeys.end()) {
-    throw InputError(key, value,
-                     "unknown load quantity; " + suggestion(quantity, kLoadKeys) +
-                         "allowed: " + join(kLoadKeys));
-  }
-  if ((quantity == "P_prime" || quantity == "pbar_prime") && !is_sphere(problem)) {
-    throw InputError(key, value,
-                     quantity +
-                         " is one of the seed's groups for spheres (scaled with R); with "
-                         "indenter.shape = \"" +
-                         to_string(problem.indenter.kind()) +
-                         "\" give load_per_indenter, nominal_pressure or contact_radius");
-  }
-  if (quantity == "contact_radius" && !problem.indenter.smooth()) {
-    throw InputError(key, value,
-                     "the flat punch's contact radius is its own radius; give "
-                     "load_per_indenter or nominal_pressure");
-  }
+  keyed(key, value, [&] { check_load_quantity(problem, load_quantity(quantity)); });
 }
 
-/// The load of `quantity` = `value`, already checked.
-LoadSpec convert_load(const Problem& problem, const std::string& quantity, double value) {
-  const double modulus = problem.material.contact_modulus;
-  if (quantity == "load_per_indenter") return {LoadKind::load_per_indenter, value};
-  if (quantity == "nominal_pressure") return {LoadKind::nominal_pressure, value};
-  if (quantity == "contact_radius") return {LoadKind::contact_radius, value};
-  if (quantity == "approach") return {LoadKind::approach, value};
-  if (quantity == "P_prime") {  // P' = pi P / (2 E* R^2)
-    const double radius = problem.indenter.radius();
-    return {LoadKind::load_per_indenter,
-            2.0 * modulus * radius * radius * value / std::numbers::pi};
-  }
-  // pbar' = pi pbar / (2 E*)
-  return {LoadKind::nominal_pressure, 2.0 * modulus * value / std::numbers::pi};
-}
-
-/// A value of the load `quantity`, given under `key`: any finite approach (delta <= 0 is before
-/// the first touch), any other load finite and > 0.
+/// A value of the load `quantity`, given under `key`.
 void check_load_value(const std::string& quantity, const std::string& key, const std::string& text,
                       double value) {
-  if (quantity == "approach") {
-    if (!std::isfinite(value)) throw InputError(key, text, "the approach must be finite");
-    return;
-  }
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw InputError(key, text, "a load must be a finite number > 0");
-  }
+  keyed(key, text, [&] { check_load_value(load_quantity(quantity), value); });
 }
 
 std::optional<LoadSpec> read_load(const Section& section, const Problem& problem, Json& resolved) {
@@ -661,7 +588,7 @@ std::optional<LoadSpec> read_load(const Section& section, const Problem& problem
   const std::string key = section.dotted(*quantity);
   check_load_value(*quantity, key, section.text(*quantity), value);
   check_quantity(problem, *quantity, key, section.text(*quantity));
-  const LoadSpec spec = convert_load(problem, *quantity, value);
+  const LoadSpec spec = to_load(problem, load_quantity(*quantity), value);
   resolved = {
       {"given", {{*quantity, value}}}, {"kind", to_string(spec.kind)}, {"value", spec.value}};
   return spec;
@@ -671,7 +598,7 @@ std::optional<LoadSpec> read_load(const Section& section, const Problem& problem
 // [solver]
 
 LocalizationOptions read_solver(const Section& section, Json& resolved, std::string& method,
-                                FftCaseOptions& fft, bool surface) {
+                                FftMethodOptions& fft, bool surface) {
   section.check_keys(kSolverKeys);
   LocalizationOptions options;
   method = section.choice("method", kMethods, std::string(surface ? "fft" : "localization"));
@@ -1067,21 +994,20 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
       }
     }
     surface = read_surface(surface_section, base_dir, surface_json);
-    // The height map is periodic on its cell: the cell is its lattice. No indenter is used.
-    built = Problem{material, Lattice::custom({surface->lx, 0.0}, {0.0, surface->ly}),
-                    Indenter::sphere(1.0)};
+    // The height map is periodic on its cell: the cell is its lattice.
+    built = Problem(material, read_height_map(surface->path, surface->lx, surface->ly));
     lattice_json = nullptr;
     indenter_json = nullptr;
   } else {
     Lattice lattice = read_lattice(Section(sub_table(root, "lattice"), "lattice"), lattice_json);
     Indenter indenter =
         read_indenter(Section(sub_table(root, "indenter"), "indenter"), base_dir, indenter_json);
-    built = Problem{material, lattice, indenter};
-    indenter_json["description"] = built->indenter.describe();
+    built = Problem(material, lattice, indenter);
+    indenter_json["description"] = built->indenter().describe();
   }
   Problem problem = *built;
   std::string method;
-  FftCaseOptions fft;
+  FftMethodOptions fft;
   LocalizationOptions options = read_solver(Section(sub_table(root, "solver"), "solver"),
                                             solver_json, method, fft, surface.has_value());
   auto load = read_load(Section(sub_table(root, "load"), "load"), problem, load_json);
@@ -1147,11 +1073,12 @@ LoadSpec load_from_key(const Problem& problem, const std::string& key, double va
   const std::string dotted = "load." + key;
   check_quantity(problem, key, dotted, format_value(value));
   check_load_value(key, dotted, format_value(value), value);
-  return convert_load(problem, key, value);
+  return to_load(problem, load_quantity(key), value);
 }
 
-bool pressure_bounded(const Case& input) {
-  return input.surface || input.problem.indenter.bounded_pressure();
+double case_radius_hint(const Case& input, const LoadSpec& load) {
+  if (!input.problem.has_indenters() || input.fft.nx > 0) return 0.0;
+  return grid_radius_estimate(input.problem, load, input.localization);
 }
 
 Case read_case_file(const std::string& path) {

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "pericontact/geometry/surface.hpp"
 #include "pericontact/version.hpp"
 
 namespace pericontact {
@@ -39,12 +40,16 @@ double relative(double isolated, double periodic) {
 }
 
 bool is_sphere(const Problem& problem) {
-  return problem.indenter.kind() == ShapeKind::sphere && std::isfinite(problem.indenter.radius());
+  return problem.has_indenters() && problem.indenter().kind() == ShapeKind::sphere &&
+         std::isfinite(problem.indenter().radius());
 }
+
+/// Neighbouring spots have joined on the grid: fewer spots than indenters (and some contact).
+bool joined(int spots, int indenters) { return spots > 0 && spots < indenters; }
 
 /// Whether the case is a lattice of indenters (a height map has no pitch, radius or load per
 /// indenter to scale by).
-bool has_indenters(const Case& input) { return !input.surface.has_value(); }
+bool has_indenters(const Case& input) { return input.problem.has_indenters(); }
 
 /// The seed's dimensionless groups (section 4): a' = a/R, l' = l/R, P' = pi P/(2 E* R^2),
 /// pbar' = pi pbar/(2 E*), p' = pi p/(2 E*). R only exists for the sphere (NaN otherwise).
@@ -68,7 +73,7 @@ Groups groups(const Case& input, const SingleLevelSolution& solution) {
   if (!has_indenters(input)) return g;
   g.a_over_l = solution.contact_radius / pitch;
   if (is_sphere(problem)) {
-    const double radius = problem.indenter.radius();
+    const double radius = problem.indenter().radius();
     g.a_over_R = solution.contact_radius / radius;
     g.l_over_R = pitch / radius;
     g.P_prime = std::numbers::pi * solution.load_per_indenter / (2.0 * modulus * radius * radius);
@@ -317,12 +322,12 @@ std::string pressure_profile_csv(const Problem& problem, const SingleLevelSoluti
   const double extent = std::isfinite(a_iso) ? std::max(a, a_iso) : a;
   // isolated_pressure is per unit E* for smooth shapes, per unit load for the flat punch.
   const double scale =
-      problem.indenter.smooth() ? problem.material.contact_modulus : solution.load_per_indenter;
+      problem.indenter().smooth() ? problem.material.contact_modulus : solution.load_per_indenter;
   std::string out = "r,r_over_a,pressure_neighbour,pressure_gap,pressure_isolated\n";
   for (int k = 0; k < points; ++k) {
     const double r = extent * static_cast<double>(k) / static_cast<double>(points - 1);
     const double isolated =
-        std::isfinite(a_iso) ? scale * problem.indenter.isolated_pressure(r, a_iso) : kNaN;
+        std::isfinite(a_iso) ? scale * problem.indenter().isolated_pressure(r, a_iso) : kNaN;
     out +=
         csv_line({r, r / a, solution.pressure(r, neighbour), solution.pressure(r, gap), isolated});
   }
@@ -330,5 +335,129 @@ std::string pressure_profile_csv(const Problem& problem, const SingleLevelSoluti
 }
 
 Json json_number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& result) {
+  const Problem& problem = input.problem;
+  SingleLevelSolution s;
+  const PeriodicFigures& f = result.figures;
+  s.contact_radius = f.contact_radius;
+  s.nominal_pressure = f.nominal_pressure;
+  s.load_per_indenter = result.load_per_indenter;
+  // An unbounded peak (cone tip, punch edge): the largest pixel pressure only measures the
+  // pixel, and none is reported (as by the localization method).
+  s.max_pressure = pressure_bounded(input.problem) ? f.max_pressure : kNaN;
+  s.contact_area_fraction = f.contact_area_fraction;
+  s.centre_pressure = kNaN;
+  s.centre_pressure_spread = kNaN;
+  s.max_pressure_radius = kNaN;
+  s.max_pressure_angle = kNaN;
+  s.mean_pressure = kNaN;
+  s.isolated = IsolatedReference{"none", kNaN, kNaN, kNaN, kNaN};
+  s.report.iterations = result.field.report.iterations;
+  s.report.seconds = result.field.report.seconds;
+  if (!input.problem.has_indenters()) return s;
+  const PeriodicGrid& g = result.field.grid;
+  const RectangularCell cell = rectangular_cell(problem.lattice);
+  s.mean_pressure = s.load_per_indenter / (std::numbers::pi * s.contact_radius * s.contact_radius);
+  if (problem.indenter().bounded_pressure()) {
+    s.centre_pressure =
+        interpolate_periodic(g, result.field.pressure, cell.centres[0][0], cell.centres[0][1]);
+  }
+  // Where the pressure is largest, relative to the nearest indenter centre.
+  if (!result.spots.empty()) {
+    const Vec2 at = result.spots.front().max_pressure_at;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec2& c : cell.centres) {
+      const double dx = periodic_offset(at[0] - c[0], g.lx);
+      const double dy = periodic_offset(at[1] - c[1], g.ly);
+      const double r = std::hypot(dx, dy);
+      if (r < best) {
+        best = r;
+        const double theta = std::atan2(dy, dx);
+        s.max_pressure_radius = r;
+        s.max_pressure_angle = theta < 0.0 ? theta + 2.0 * std::numbers::pi : theta;
+      }
+    }
+  }
+  s.isolated = isolated_reference(problem, s.load_per_indenter);
+  return s;
+}
+
+
+Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
+  const SingleLevelSolution single = as_single_level(input, result);
+  Json j = summary_json(input, single);
+  const FftSolution& field = result.field;
+  const FftReport& report = field.report;
+  const PeriodicGrid& g = field.grid;
+  j["approach"] = json_number(field.approach);
+  j["pixel_area_fraction"] = json_number(result.figures.pixel_area_fraction);
+  j["cell"] = {{"lx", g.lx}, {"ly", g.ly}, {"indenters", result.indenters_per_cell}};
+  j["solver"] = {
+      {"method", "fft"},
+      {"kernel", to_string(input.fft.solver.kernel)},
+      {"grid", {g.nx, g.ny}},
+      {"pixel_size", {g.dx(), g.dy()}},
+      {"points_per_radius", json_number(result.figures.contact_radius / std::max(g.dx(), g.dy()))},
+      {"iterations", report.iterations},
+      {"convolutions", report.convolutions},
+      {"residual", json_number(report.residual)},
+      {"tolerance", input.fft.solver.tolerance},
+      {"converged", report.converged},
+      {"solve_seconds", json_number(report.seconds)},
+      {"setup_seconds", json_number(report.setup_seconds)},
+      {"total_seconds", json_number(result.total_seconds)},
+      {"threads", report.threads}};
+  Json spots = Json::array();
+  for (const Spot& spot : result.spots) {
+    spots.push_back(
+        {{"area", spot.area},
+         {"equivalent_radius", spot.equivalent_radius},
+         {"pixel_area", spot.pixel_area},
+         {"pixel_radius", spot.pixel_radius},
+         {"subpixel_radius", json_number(spot.subpixel_radius)},
+         {"pixels", spot.pixels},
+         {"load", spot.load},
+         {"max_pressure", spot.max_pressure},
+         {"max_pressure_at", {spot.max_pressure_at[0], spot.max_pressure_at[1]}},
+         {"centroid", spot.wraps ? Json(nullptr) : Json({spot.centroid[0], spot.centroid[1]})},
+         {"roundness", spot.roundness},
+         {"wraps", spot.wraps}});
+  }
+  j["spots"] = spots;
+  j["spots_per_cell"] = result.spots.size();
+  if (input.problem.has_indenters()) {
+    j["spots_joined"] = joined(static_cast<int>(result.spots.size()), result.indenters_per_cell);
+  }
+  Json error = {{"method",
+                 "relative difference from the same solve on a grid of half the resolution; "
+                 "for pixel-counted areas (first order) the fine grid's error is about this "
+                 "large, for sub-pixel radii and the peak pressure it is an upper bound"}};
+  if (result.coarse) {
+    const DiscretisationError e = discretisation_error(input.problem, result);
+    error["coarse_grid"] = {result.coarse_grid.nx, result.coarse_grid.ny};
+    error["contact_radius"] = json_number(e.contact_radius);
+    error["contact_area_fraction"] = json_number(e.contact_area_fraction);
+    error["max_pressure"] = json_number(e.max_pressure);
+    error["nominal_pressure"] = json_number(e.nominal_pressure);
+    error["coarse_spots_per_cell"] = result.coarse->spots;
+    if (input.problem.has_indenters()) {
+      error["coarse_spots_joined"] = joined(result.coarse->spots, result.indenters_per_cell);
+    }
+  } else {
+    for (const char* key : {"coarse_grid", "contact_radius", "contact_area_fraction",
+                            "max_pressure", "nominal_pressure", "coarse_spots_per_cell"}) {
+      error[key] = nullptr;
+    }
+    if (input.problem.has_indenters()) error["coarse_spots_joined"] = nullptr;
+    error["note"] = !input.fft.error_estimate
+                        ? "solver.error_estimate = false"
+                        : (!input.problem.has_indenters() ? "a height map needs even nx, ny >= 8 for the coarse grid"
+                                         : "the grid is too small (below 8 pixels) to halve");
+  }
+  j["discretisation_error"] = error;
+  return j;
+}
+
 
 }  // namespace pericontact

@@ -135,7 +135,7 @@ class SpotSystem {
   int unknowns() const {
     return res_.radial * static_cast<int>(representative_angle_.size()) + (smooth() ? 0 : 1);
   }
-  bool smooth() const { return problem_.indenter.smooth(); }
+  bool smooth() const { return problem_.indenter().smooth(); }
   const Problem& problem() const { return problem_; }
   const LocalizationOptions& options() const { return options_; }
   const Resolution& resolution() const { return res_; }
@@ -150,7 +150,7 @@ class SpotSystem {
     state->a = a;
     state->smooth = smooth();
     state->modulus = problem_.material.contact_modulus;
-    state->indenter = problem_.indenter;
+    state->indenter = problem_.indenter();
     state->neighbour_count = neighbours_.size();
     state->rotation_order = problem_.lattice.rotation_order();
     state->nearest_distance = problem_.lattice.nearest_distance();
@@ -206,7 +206,7 @@ class SpotSystem {
         const double nominal = smooth() ? density * q : 0.0;
         for (int l = 0; l < n; ++l) A(row, column_of_[l]) -= state->w[l] * (k[l] + nominal);
         if (smooth()) {
-          b(row) = state->modulus * problem_.indenter.isolated_pressure(radius, a);
+          b(row) = state->modulus * problem_.indenter().isolated_pressure(radius, a);
         } else {
           A(row, flat_column) = -1.0 / std::sqrt(a * a - radius * radius);
           b(row) = density * load * q;
@@ -254,16 +254,38 @@ Resolution choose_resolution(const LocalizationOptions& options, double a_over_d
 
 }  // namespace
 
+void LocalizationOptions::validate() const {
+  if (rings < 0 || rings > 1000)
+    throw InputError("rings", std::to_string(rings),
+                     "must be an integer in [0, 1000] (neighbour shells treated exactly)");
+  if (radial_nodes != 0 && (radial_nodes < 2 || radial_nodes > 1000))
+    throw InputError("radial_nodes", std::to_string(radial_nodes),
+                     "must be 0 (automatic) or an integer in [2, 1000]");
+  if (angular_nodes != 0 && (angular_nodes < 4 || angular_nodes > 10000))
+    throw InputError("angular_nodes", std::to_string(angular_nodes),
+                     "must be 0 (automatic) or an integer in [4, 10000]");
+  if (!(angular_clustering < 1.0) || std::isnan(angular_clustering))
+    throw InputError("angular_clustering", format_value(angular_clustering),
+                     "must be below 1 (negative = automatic)");
+  if (!(load_tolerance > 0.0 && load_tolerance < 1.0))
+    throw InputError("load_tolerance", format_value(load_tolerance),
+                     "must lie in (0, 1) (relative tolerance on the load)");
+  if (max_iterations < 1 || max_iterations > 10000)
+    throw InputError("max_iterations", std::to_string(max_iterations),
+                     "must be an integer in [1, 10000]");
+}
+
 LocalizationSolver::LocalizationSolver(Problem problem, LocalizationOptions options)
     : problem_(std::move(problem)), options_(options) {
-  if (options_.rings < 0)
-    throw InputError("solver.rings", std::to_string(options_.rings), "must be >= 0");
-  if (options_.radial_nodes < 0 || options_.radial_nodes == 1)
-    throw InputError("solver.radial_nodes", std::to_string(options_.radial_nodes),
-                     "must be 0 (automatic) or >= 2");
-  if (options_.angular_nodes < 0 || (options_.angular_nodes > 0 && options_.angular_nodes < 4))
-    throw InputError("solver.angular_nodes", std::to_string(options_.angular_nodes),
-                     "must be 0 (automatic) or >= 4");
+  if (!problem_.has_indenters())
+    throw InputError("surface", "(height map)",
+                     "the localization method needs a lattice of axisymmetric indenters; a "
+                     "height map is solved by the FFT method");
+  if (problem_.basis.size() > 1)
+    throw InputError("basis", std::to_string(problem_.basis.size()) + " sites",
+                     "the localization method solves one indenter per primitive cell; a basis "
+                     "of several sites is solved by the FFT method (solver.method = \"fft\")");
+  options_.validate();
 }
 
 double LocalizationSolver::touching_radius() const {
@@ -271,7 +293,7 @@ double LocalizationSolver::touching_radius() const {
 }
 
 IsolatedReference isolated_reference(const Problem& problem, double load) {
-  const Indenter& indenter = problem.indenter;
+  const Indenter& indenter = problem.indenter();
   const double E = problem.material.contact_modulus;
   IsolatedReference ref;
   switch (indenter.kind()) {
@@ -314,7 +336,7 @@ double nominal_model_load(const Problem& problem, double a) {
   const double A2 = 1.0 / (pi * density);
   const double b = std::sqrt(std::max(A2 - a * a, 0.0));
   const double integral = 2.0 * A2 * std::atan2(a, b) - 2.0 * a * b;
-  return problem.material.contact_modulus * problem.indenter.isolated_load(a) /
+  return problem.material.contact_modulus * problem.indenter().isolated_load(a) /
          (1.0 - density * integral);
 }
 
@@ -336,7 +358,7 @@ std::shared_ptr<SpotPressure::State> find_radius(const SpotSystem& system, doubl
                                                  double guess, double a_limit, int& iterations,
                                                  const LoadSpec& load, double a_touch) {
   const Problem& problem = system.problem();
-  const Indenter& indenter = problem.indenter;
+  const Indenter& indenter = problem.indenter();
   const double tolerance = system.options().load_tolerance;
   const std::string key = "load." + to_string(load.kind);
   auto residual = [&](double a, std::shared_ptr<SpotPressure::State>& s) {
@@ -414,7 +436,7 @@ double LocalizationSolver::largest_radius() const {
 
 SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radius_guess) const {
   const auto start = std::chrono::steady_clock::now();
-  const Indenter& indenter = problem_.indenter;
+  const Indenter& indenter = problem_.indenter();
   const double density = problem_.lattice.density();
   const double d = problem_.lattice.nearest_distance();
   const double a_touch = 0.5 * d;

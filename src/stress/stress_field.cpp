@@ -67,7 +67,7 @@ StressField::StressField(const Case& input, const PeriodicResult& result) {
   nominal_ = periodic_->nominal_pressure();
   contact_scale_ = result.figures.contact_radius;
   layer_scale_ = input.problem.lattice.nearest_distance();
-  if (input.surface) {
+  if (!input.problem.has_indenters()) {
     const auto peak = std::max_element(field.pressure.begin(), field.pressure.end());
     const auto gap = std::max_element(field.gap.begin(), field.gap.end());
     const auto at = [&](std::size_t k) {
@@ -271,9 +271,9 @@ void check_yield_onset_case(const Case& input) {
   const StressSettings& s = input.stress;
   if (!s.yield_stress)
     throw InputError("stress.yield_stress", "(missing)", "required for the yield onset");
-  if (!pressure_bounded(input))
+  if (!pressure_bounded(input.problem))
     throw InputError("stress.yield_stress", format_value(*s.yield_stress),
-                     "the indenter (" + input.problem.indenter.describe() +
+                     "the indenter (" + input.problem.indenter().describe() +
                          ") has an unbounded contact pressure (at the punch's edge, the cone's "
                          "tip, a power law with k <= 1), and so are the stresses there: yield "
                          "starts at any load. Remove yield_stress");
@@ -284,7 +284,8 @@ void check_yield_onset_case(const Case& input) {
 YieldOnset yield_onset(const Case& input, const std::function<void(const std::string&)>& progress) {
   check_yield_onset_case(input);
   if (input.method == "fft") {
-    const StressField field(input, solve_periodic(input, *input.load));
+    const StressField field(input, solve_periodic(input.problem, *input.load, input.fft, {},
+                                                   case_radius_hint(input, *input.load)));
     return yield_onset(input, field, stress_maxima(field, input.stress.max_depth), progress);
   }
   const SingleLevelSolution solution =
@@ -307,7 +308,7 @@ YieldOnset yield_onset(const Case& input, const StressField& at_case_load,
   YieldOnset out;
   out.solves = 1;  // the case's own load
   double guess = fft ? 0.0 : at_case_load.contact_scale();
-  if (fft && !input.surface) {
+  if (fft && input.problem.has_indenters()) {
     // Every further solve on the grid of the case's own load: one resolution throughout, and
     // no grid of millions of pixels for a tiny spot.
     quick.fft.nx = at_case_load.map_grid().nx;
@@ -319,15 +320,17 @@ YieldOnset yield_onset(const Case& input, const StressField& at_case_load,
   std::optional<StressMaxima> previous = maxima_at_case_load;
   bool warm = true;
   // The measure's maximum at a load; throws ModelLimitError beyond the localization model.
-  const LocalizationSolver solver(input.problem, input.localization);
+  std::optional<LocalizationSolver> solver;
+  if (!fft) solver.emplace(input.problem, input.localization);
   auto evaluate = [&](const LoadSpec& load, double& pbar) {
     ++out.solves;
     const StressMaxima* start = warm && previous ? &*previous : nullptr;
     std::optional<StressField> field;
     if (fft) {
-      field.emplace(quick, solve_periodic(quick, load));
+      field.emplace(quick, solve_periodic(quick.problem, load, quick.fft, {},
+                                           case_radius_hint(quick, load)));
     } else {
-      const SingleLevelSolution solution = solver.solve(load, guess);
+      const SingleLevelSolution solution = solver->solve(load, guess);
       guess = solution.contact_radius;
       field.emplace(input, solution);
     }
@@ -425,7 +428,7 @@ YieldOnset yield_onset(const Case& input, const StressField& at_case_load,
   }
   if (out.reached) {
     out.load_per_indenter =
-        input.surface ? std::numeric_limits<double>::quiet_NaN() : out.nominal_pressure / density;
+        !input.problem.has_indenters() ? std::numeric_limits<double>::quiet_NaN() : out.nominal_pressure / density;
   } else if (out.note.empty()) {
     out.note = "the search did not converge in " + std::to_string(out.solves) + " solves";
   }

@@ -25,10 +25,13 @@ std::string to_string(FftKernel kernel);
 /// Controls of the FFT solver.
 struct FftOptions {
   FftKernel kernel = FftKernel::spectral;
-  double tolerance = 1e-8;  ///< on the relative residual (see FftReport::residual)
-  int max_iterations = 20000;
-  int threads = 0;  ///< threads of the transforms and loops; 0 = all cores from 256 x 256 pixels
-                    ///< on, one below
+  double tolerance = 1e-8;     ///< on the relative residual (see FftReport::residual), 1e-12 ... 1
+  int max_iterations = 20000;  ///< conjugate-gradient iterations at most, 1 ... 10^6
+  int threads = 0;  ///< threads of the transforms and loops, 0 ... 1024; 0 = all cores from
+                    ///< 256 x 256 pixels on, one below
+  /// Throws InputError naming the field ("tolerance", "max_iterations", "threads") where a value
+  /// is outside its range.
+  void validate() const;
 };
 
 /// What the solver did.

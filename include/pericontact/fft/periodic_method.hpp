@@ -3,17 +3,29 @@
 /// estimate), spots, and the same summary as the localization method.
 #include <functional>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "pericontact/io/case_reader.hpp"
 #include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/geometry/load.hpp"
+#include "pericontact/geometry/problem.hpp"
 #include "pericontact/localization/localization_solver.hpp"
 #include "pericontact/fft/spots.hpp"
 
 namespace pericontact {
+
+/// Settings of the FFT method for a problem.
+struct FftMethodOptions {
+  int nx = 0;  ///< grid along x; 0 = chosen from points_per_radius (lattices)
+  int ny = 0;  ///< grid along y
+  double points_per_radius = 32.0;  ///< pixels per estimated contact radius (lattices), 2 ... 1024
+  FftOptions solver;                ///< the conjugate-gradient solver's controls
+  bool error_estimate = true;       ///< also solve on a grid of half the resolution
+  /// Throws InputError naming the field ("grid", "points_per_radius", or the solver's) where a
+  /// value is outside its range.
+  void validate() const;
+};
 
 /// Quantities of one grid solution that the summary reports and the error estimate compares.
 struct PeriodicFigures {
@@ -40,17 +52,25 @@ struct PeriodicResult {
   double total_seconds = 0.0;
 };
 
-/// Chooses the grid for a lattice case: points_per_radius pixels per estimated contact radius
-/// (from the localization method, or the touching radius where it does not apply), sizes with
-/// prime factors 2, 3, 5, 7 only, pixels as square as the cell allows.
-/// A grid given in the case (solver.grid) is returned as it is.
-PeriodicGrid choose_grid(const Case& input, double radius_estimate);
+/// The contact radius a lattice problem's grid is built for: the localization method's (with
+/// `localization`), else, beyond it or for a basis of several sites, half the nearest indenter
+/// distance (the isolated radius where smaller); for an approach, the geometric overlap; a flat
+/// punch's own radius.
+double grid_radius_estimate(const Problem& problem, const LoadSpec& load,
+                            const LocalizationOptions& localization = {});
 
-/// Solves the case by the FFT method at `load` (nominal_pressure, load_per_indenter or
+/// Chooses the grid for a lattice problem: points_per_radius pixels per estimated contact
+/// radius, sizes with prime factors 2, 3, 5, 7 only, pixels as square as the cell allows.
+/// A grid given in the options (nx, ny) is returned as it is.
+PeriodicGrid choose_grid(const Problem& problem, const FftMethodOptions& options,
+                         double radius_estimate);
+
+/// Solves the problem by the FFT method at `load` (nominal_pressure, load_per_indenter or
 /// approach). `progress`, if given, is called with a short message before each grid solve.
 /// `radius_hint` (> 0), the contact radius a caller has already found (the localization
-/// method's), sizes the grid instead of a localization solve of its own.
-PeriodicResult solve_periodic(const Case& input, const LoadSpec& load,
+/// method's), sizes the grid instead of grid_radius_estimate().
+PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
+                              const FftMethodOptions& options,
                               const std::function<void(const std::string&)>& progress = {},
                               double radius_hint = 0.0);
 
@@ -62,15 +82,6 @@ struct DiscretisationError {
   double max_pressure = std::numeric_limits<double>::quiet_NaN();
   double nominal_pressure = std::numeric_limits<double>::quiet_NaN();
 };
-DiscretisationError discretisation_error(const Case& input, const PeriodicResult& result);
-
-/// summary.json of an FFT solution: the keys of the localization summary (same meaning; the
-/// contact radius is the spots' mean equivalent radius), plus solver {method, iterations,
-/// residual, solve_seconds, grid, ...}, spots [...], discretisation_error {...}.
-nlohmann::json periodic_summary_json(const Case& input, const PeriodicResult& result);
-
-/// The localization figures in the form of SingleLevelSolution for an FFT result, so that the
-/// sweep curve and the comparison use one set of definitions.
-SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& result);
+DiscretisationError discretisation_error(const Problem& problem, const PeriodicResult& result);
 
 }  // namespace pericontact

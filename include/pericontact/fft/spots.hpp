@@ -11,18 +11,22 @@ namespace pericontact {
 /// One connected contact region (4-connected pixels with p > 0, periodic).
 struct Spot {
   int pixels = 0;
-  double area = 0.0;               ///< pixels x pixel area  [length^2]
-  double equivalent_radius = 0.0;  ///< sqrt(area / pi)  [length]
+  double pixel_area = 0.0;    ///< pixels x pixel area  [length^2]
+  double pixel_radius = 0.0;  ///< sqrt(pixel_area / pi)  [length]
   /// Sub-pixel estimate of the radius of a round spot (NaN for spots that are not round or that
   /// wrap around the cell): the edge is located between each boundary pixel and its outer
   /// neighbour from the local edge law p = C s^(1/2) inside, g = (4 C / 3 E*) s^(3/2) outside,
   /// and the radius is the mean distance of these edge points from the centroid  [length].
   double subpixel_radius = 0.0;
+  /// The spot's radius as reported: subpixel_radius where it is known, else pixel_radius
+  /// [length].
+  double equivalent_radius = 0.0;
+  double area = 0.0;  ///< pi equivalent_radius^2, the spot's area as reported  [length^2]
   double load = 0.0;               ///< integral of p over the spot  [force]
   double max_pressure = 0.0;       ///< [pressure]
   Vec2 max_pressure_at{0.0, 0.0};  ///< pixel centre of the maximum  [length]
   Vec2 centroid{0.0, 0.0};         ///< area centroid, in [0, lx) x [0, ly)  [length]
-  /// r_eq / (r_far + half a pixel), r_far the largest distance of a pixel centre from the
+  /// pixel_radius / (r_far + half a pixel), r_far the largest distance of a pixel centre from the
   /// centroid: 1 for a well-resolved disc, 0.909 for a regular hexagon, smaller for elongated
   /// or merged spots. 0 for a spot that wraps around the cell.
   double roundness = 0.0;

@@ -70,6 +70,9 @@ class Indenter {
   bool bounded_pressure() const;
   /// Human-readable description, e.g. "sphere R = 1".
   std::string describe() const;
+  /// Whether `other` has the same profile f(r) (same shape and parameters; a table: the same
+  /// table).
+  bool same_profile(const Indenter& other) const;
 
  private:
   Indenter() = default;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/fft/periodic_method.hpp"
 #include "pericontact/localization/localization_solver.hpp"
 #include "pericontact/geometry/problem.hpp"
 #include "pericontact/stress/periodic_stress.hpp"
@@ -18,15 +18,6 @@ namespace pericontact {
 struct SweepSpec {
   std::string quantity;        ///< one of the [load] keys, e.g. "pbar_prime"
   std::vector<double> values;  ///< the values of `quantity`, in input units, in order
-};
-
-/// Settings of the FFT method read from [solver].
-struct FftCaseOptions {
-  int nx = 0;  ///< grid; 0 = chosen from points_per_radius
-  int ny = 0;
-  double points_per_radius = 32.0;  ///< pixels per estimated contact radius (lattice input)
-  FftOptions solver;
-  bool error_estimate = true;  ///< also solve on a grid of half the resolution
 };
 
 /// A periodic height map given in [surface] instead of a lattice of indenters.
@@ -54,13 +45,12 @@ struct StressSettings {
 
 /// Everything a case file describes.
 struct Case {
-  /// The material, and the lattice and indenter. For a [surface] case the lattice is the cell's
-  /// own (vectors (lx, 0), (0, ly)) and the indenter is not used.
+  /// The material and the surface: a lattice of indenters, or the [surface] height map (read).
   Problem problem;
   std::optional<LoadSpec> load;         ///< from [load]; required by `solve`
   LocalizationOptions localization;     ///< from [solver]
   std::string method = "localization";  ///< solver.method: "localization", "fft" or "both"
-  FftCaseOptions fft;                   ///< from [solver]
+  FftMethodOptions fft;                   ///< from [solver]
   std::optional<SurfaceInput> surface;  ///< from [surface]
   std::optional<SweepSpec> sweep;       ///< from [sweep]; required by `sweep`
   StressSettings stress;                ///< from [stress] (defaults where it is absent)
@@ -72,9 +62,10 @@ struct Case {
 /// "contact_radius", "P_prime", "pbar_prime") into a LoadSpec. The primed keys need a sphere.
 LoadSpec load_from_key(const Problem& problem, const std::string& key, double value);
 
-/// Whether the contact pressure is bounded: always for a height map; not for the flat punch,
-/// the cone or a power law with k <= 1, whose peak (and stresses at the surface) are infinite.
-bool pressure_bounded(const Case& input);
+/// The contact radius the FFT method's grid is built for in this case (0 where the grid is
+/// given or the surface is a height map): grid_radius_estimate with the case's localization
+/// options.
+double case_radius_hint(const Case& input, const LoadSpec& load);
 
 /// Reads and validates a case file. Relative paths inside (a profile table) are taken relative
 /// to the file's folder. Throws InputError naming the key, the value and what is allowed.

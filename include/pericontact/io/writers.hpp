@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "pericontact/io/case_reader.hpp"
+#include "pericontact/fft/periodic_method.hpp"
 #include "pericontact/localization/localization_solver.hpp"
 
 namespace pericontact {
@@ -13,6 +14,15 @@ namespace pericontact {
 /// load_per_indenter, nominal_pressure, max_pressure, contact_area_fraction, hertz, solver,
 /// dimensionless, input, ...).
 nlohmann::json summary_json(const Case& input, const SingleLevelSolution& solution);
+/// summary.json of an FFT solution: the keys of the localization summary (same meaning; the
+/// contact radius is the spots' mean equivalent radius), plus solver {method, iterations,
+/// residual, solve_seconds, grid, ...}, spots [...], discretisation_error {...}.
+nlohmann::json periodic_summary_json(const Case& input, const PeriodicResult& result);
+
+/// The localization figures in the form of SingleLevelSolution for an FFT result, so that the
+/// sweep curve and the comparison use one set of definitions.
+SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& result);
+
 /// A JSON number, or null where the value is not finite (NaN, infinity).
 nlohmann::json json_number(double value);
 

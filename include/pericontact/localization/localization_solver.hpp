@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "pericontact/geometry/load.hpp"
 #include "pericontact/geometry/problem.hpp"
 #include "pericontact/localization/spot_pressure.hpp"
 
@@ -13,15 +14,20 @@ namespace pericontact {
 
 /// Discretisation and iteration controls of the localization solver.
 struct LocalizationOptions {
-  int rings = 1;          ///< n, neighbour shells treated exactly (0 = nominal pressure only)
-  int radial_nodes = 0;   ///< Gauss–Legendre nodes in r on [0, a]; 0 = chosen from a / d
-  int angular_nodes = 0;  ///< trapezoid nodes in theta on [0, 2 pi); 0 = chosen from a / d.
-                          ///< Rounded up to a multiple of the lattice's rotation order.
+  int rings = 1;          ///< n, neighbour shells treated exactly, 0 ... 1000 (0 = nominal
+                          ///< pressure only)
+  int radial_nodes = 0;   ///< Gauss–Legendre nodes in r on [0, a], 2 ... 1000; 0 = chosen from
+                          ///< a / d
+  int angular_nodes = 0;  ///< trapezoid nodes in theta on [0, 2 pi), 4 ... 10000; 0 = chosen
+                          ///< from a / d. Rounded up to a multiple of the lattice's rotation order.
   double angular_clustering = -1.0;  ///< c in [0, 1): node density 1/(1-c) toward the nearest
                                      ///< neighbours; negative = chosen from a / d
   bool use_symmetry = true;          ///< solve for one node per orbit of the lattice's point group
-  double load_tolerance = 1e-10;     ///< relative tolerance on P when the load is prescribed
-  int max_iterations = 60;           ///< root-finding iterations on the contact radius
+  double load_tolerance = 1e-10;     ///< relative tolerance on P when the load is prescribed,
+                                     ///< in (0, 1)
+  int max_iterations = 60;           ///< root-finding iterations on the contact radius, 1 ... 10000
+  /// Throws InputError naming the field (e.g. "rings") where a value is outside its range.
+  void validate() const;
 };
 
 /// The isolated indenter under the same load: Hertz (sphere), Sneddon (cone), Boussinesq (flat
@@ -71,6 +77,8 @@ struct SingleLevelSolution {
 /// Solver of eq. (2.1) for smooth indenters, and of its flat-punch counterpart.
 class LocalizationSolver {
  public:
+  /// Throws InputError for a problem the method does not take (a height map, a basis of several
+  /// sites) or options outside their ranges.
   explicit LocalizationSolver(Problem problem, LocalizationOptions options = {});
   /// Solves for the given load. `radius_guess` (> 0) starts the root search, e.g. from the
   /// previous point of a sweep. Throws InputError for a load that is not allowed for the shape,

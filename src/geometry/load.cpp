@@ -1,0 +1,111 @@
+#include "pericontact/geometry/load.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "pericontact/error.hpp"
+#include "pericontact/geometry/problem.hpp"
+
+namespace pericontact {
+
+std::string to_string(LoadKind kind) {
+  switch (kind) {
+    case LoadKind::load_per_indenter:
+      return "load_per_indenter";
+    case LoadKind::nominal_pressure:
+      return "nominal_pressure";
+    case LoadKind::contact_radius:
+      return "contact_radius";
+    case LoadKind::approach:
+      return "approach";
+  }
+  return "unknown";
+}
+
+const std::vector<std::string>& load_quantity_names() {
+  static const std::vector<std::string> names = {"load_per_indenter", "nominal_pressure",
+                                                 "contact_radius",    "P_prime",
+                                                 "pbar_prime",        "approach"};
+  return names;
+}
+
+std::string to_string(LoadQuantity quantity) {
+  return load_quantity_names()[static_cast<std::size_t>(quantity)];
+}
+
+LoadQuantity load_quantity(const std::string& name, const std::string& key) {
+  const auto& names = load_quantity_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end())
+    throw InputError(key, "\"" + name + "\"",
+                     "unknown load quantity; " + did_you_mean(name, names) +
+                         "allowed: " + join(names));
+  return static_cast<LoadQuantity>(it - names.begin());
+}
+
+void check_load_quantity(const Problem& problem, LoadQuantity quantity) {
+  const std::string key = to_string(quantity);
+  if (!problem.has_indenters()) {
+    if (quantity != LoadQuantity::nominal_pressure && quantity != LoadQuantity::approach)
+      throw InputError(key, "(given)",
+                       "a height map takes nominal_pressure or approach (there are no indenters "
+                       "to count or scale by)");
+    return;
+  }
+  const Indenter& indenter = problem.indenter();
+  if (quantity == LoadQuantity::P_prime || quantity == LoadQuantity::pbar_prime) {
+    if (indenter.kind() != ShapeKind::sphere)
+      throw InputError(key, "(given)",
+                       key +
+                           " is one of the seed's groups for spheres (scaled with R); with "
+                           "indenter.shape = \"" +
+                           to_string(indenter.kind()) +
+                           "\" give load_per_indenter, nominal_pressure or contact_radius");
+    if (!problem.uniform_indenters())
+      throw InputError(key, "(given)",
+                       key + " scales with the sphere's radius R, and the sites of this basis "
+                             "differ; give load_per_indenter or nominal_pressure");
+  }
+  if (quantity == LoadQuantity::contact_radius && !indenter.smooth())
+    throw InputError(key, "(given)",
+                     "the flat punch's contact radius is its own radius; give "
+                     "load_per_indenter or nominal_pressure");
+}
+
+void check_load_value(LoadQuantity quantity, double value) {
+  const std::string key = to_string(quantity);
+  if (quantity == LoadQuantity::approach) {
+    if (!std::isfinite(value))
+      throw InputError(key, format_value(value), "the approach must be finite");
+    return;
+  }
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw InputError(key, format_value(value), "a load must be a finite number > 0");
+}
+
+LoadSpec to_load(const Problem& problem, LoadQuantity quantity, double value) {
+  check_load_value(quantity, value);
+  check_load_quantity(problem, quantity);
+  const double modulus = problem.material.contact_modulus;
+  switch (quantity) {
+    case LoadQuantity::load_per_indenter:
+      return {LoadKind::load_per_indenter, value};
+    case LoadQuantity::nominal_pressure:
+      return {LoadKind::nominal_pressure, value};
+    case LoadQuantity::contact_radius:
+      return {LoadKind::contact_radius, value};
+    case LoadQuantity::approach:
+      return {LoadKind::approach, value};
+    case LoadQuantity::P_prime: {  // P' = pi P / (2 E* R^2)
+      const double radius = problem.indenter().radius();
+      return {LoadKind::load_per_indenter,
+              2.0 * modulus * radius * radius * value / std::numbers::pi};
+    }
+    case LoadQuantity::pbar_prime:  // pbar' = pi pbar / (2 E*)
+      return {LoadKind::nominal_pressure, 2.0 * modulus * value / std::numbers::pi};
+  }
+  return {LoadKind::load_per_indenter, value};
+}
+
+}  // namespace pericontact
