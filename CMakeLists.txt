@@ -46,6 +46,11 @@ add_library(pericontact_lib
   src/stress/periodic_stress.cpp
   src/stress/localization_stress.cpp
   src/stress/stress_field.cpp
+  src/results/solution.cpp
+  src/study/solve.cpp
+  src/study/compare.cpp
+  src/study/sweep.cpp
+  src/study/stress_report.cpp
   src/io/case_reader.cpp
   src/io/writers.cpp
   src/io/field_io.cpp

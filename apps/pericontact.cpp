@@ -1,34 +1,30 @@
-/// pericontact: the command line. It reads a case file, calls the library and writes the
-/// results; all physics lives in the library.
+/// pericontact: the command line. It parses the arguments, reads the case file, calls one study
+/// of the library, prints from its result and has the library write the files. All physics
+/// lives in the library.
 ///
 /// Exit codes: 0 success, 1 unexpected failure, 2 bad input (case file or command line),
-/// 3 the load is beyond the model's limit (the contact spots would touch).
+/// 3 the load is beyond the model's limit (the contact spots would touch), 4 a solver did not
+/// converge (the outputs are written, marked "converged": false).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
-#include <functional>
-#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
-#include "pericontact/io/case_reader.hpp"
 #include "pericontact/error.hpp"
-#include "pericontact/io/field_io.hpp"
-#include "pericontact/localization/localization_solver.hpp"
-#include "pericontact/fft/periodic_method.hpp"
-#include "pericontact/stress/stress_field.hpp"
-#include "pericontact/version.hpp"
+#include "pericontact/io/case_reader.hpp"
 #include "pericontact/io/writers.hpp"
+#include "pericontact/study/compare.hpp"
+#include "pericontact/study/solve.hpp"
+#include "pericontact/study/stress_report.hpp"
+#include "pericontact/study/sweep.hpp"
+#include "pericontact/version.hpp"
 
 namespace {
 
@@ -39,6 +35,7 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitInput = 2;
 constexpr int kExitModelLimit = 3;
+constexpr int kExitNotConverged = 4;
 
 const char* const kExitCodes =
     "Exit codes:\n"
@@ -48,6 +45,8 @@ const char* const kExitCodes =
     "     the value and what is allowed); nothing is written\n"
     "  3  model limit: the load would make the contact spots touch (a = l/2), where the\n"
     "     localization method does not apply; nothing is written\n"
+    "  4  not converged: a solver stopped at its iteration limit; the outputs are\n"
+    "     written and marked \"converged\": false\n"
     "\n"
     "The case file format, every key and the output columns: docs/input.md";
 
@@ -82,53 +81,50 @@ std::string output_folder(const Arguments& args) {
 pc::Case load_case(const Arguments& args) {
   pc::Case input = pc::read_case_file(args.case_file);
   if (args.rings) {
-    input.localization.rings = *args.rings;
+    input.solver.localization.rings = *args.rings;
     input.resolved["solver"]["rings"] = *args.rings;
     input.resolved["solver"]["rings_from_command_line"] = true;
   }
   return input;
 }
 
-/// A number of the summary JSON (null, i.e. unbounded or undefined, becomes NaN).
-double number(const nlohmann::json& json) {
-  return json.is_number() ? json.get<double>() : std::numeric_limits<double>::quiet_NaN();
-}
-
-/// The value of the curve column `name` (any [load] key is a column) in a curve row.
-double column(const std::vector<double>& row, const std::string& name) {
-  const std::vector<std::string> names = pc::curve_columns();
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) return std::numeric_limits<double>::quiet_NaN();
-  return row[static_cast<std::size_t>(it - names.begin())];
-}
-
-/// The largest value of load quantity `key` the model carries: the load at which the spots
-/// (nearly) touch. NaN if it cannot be found (e.g. the flat punch, whose radius is fixed).
-double largest_value(const pc::Case& input, const pc::LocalizationSolver& solver,
-                     const std::string& key) {
-  const pc::Problem& problem = solver.problem();
-  if (!problem.indenter().smooth()) return std::numeric_limits<double>::quiet_NaN();
-  const double a = std::min(solver.largest_radius(), problem.indenter().max_radius());
-  try {
-    return column(pc::curve_row(input, solver.solve({pc::LoadKind::contact_radius, a})), key);
-  } catch (const std::exception&) {
-    return std::numeric_limits<double>::quiet_NaN();
+/// The case of a command that solves its [load] by one method (solve, stress): the load must
+/// be given (`why` says what for) and solver.method must not be "both".
+pc::Case load_one_method_case(const Arguments& args, const std::string& command,
+                              const std::string& why) {
+  pc::Case input = load_case(args);
+  if (!input.load)
+    throw pc::InputError("load", "(missing)", "`pericontact " + command + "` needs " + why);
+  if (input.solver.method == pc::Method::both) {
+    throw pc::InputError("solver.method", "\"both\"",
+                         "`" + command +
+                             "` runs one method: \"localization\" or \"fft\"; to run both on "
+                             "one case use `pericontact compare`");
   }
+  return input;
 }
 
-/// A [load] beyond the localization model: the library's message, the largest value of the
-/// case's load key the model carries, and that nothing was written. Returns exit code 3.
-int report_model_limit(const pc::Case& input, const pc::LocalizationSolver& solver,
-                       const pc::ModelLimitError& error) {
+/// A load beyond the localization model: the library's message, the largest value of the load
+/// key the model carries, and that nothing was written. Returns exit code 3.
+int report_model_limit(const pc::Case& input, const pc::ModelLimitError& error) {
   std::fprintf(stderr, "pericontact: model limit: %s\n", error.what());
-  const std::string key = input.resolved["load"]["given"].begin().key();
-  const double largest = largest_value(input, solver, key);
+  const pc::LoadQuantity quantity = input.load->quantity;
+  const double largest = pc::largest_load(input.problem, input.solver.localization, quantity);
   if (std::isfinite(largest)) {
-    std::fprintf(stderr, "  the largest load.%s the model carries is about %s.\n", key.c_str(),
-                 show(largest, "n/a", 3).c_str());
+    std::fprintf(stderr, "  the largest load.%s the model carries is about %s.\n",
+                 pc::to_string(quantity).c_str(), show(largest, "n/a", 3).c_str());
   }
   std::fprintf(stderr, "  nothing was written.\n");
   return kExitModelLimit;
+}
+
+/// A solve that did not converge: a warning, and exit code 4 for the command.
+int converged_or_warn(const pc::Solution& solution) {
+  if (solution.converged()) return kExitOk;
+  const bool fft = solution.method == pc::Method::fft;
+  std::fprintf(stderr, "pericontact: warning: not converged: %s; raise solver.%s\n",
+               solution.message.c_str(), fft ? "fft_max_iterations" : "max_iterations");
+  return kExitNotConverged;
 }
 
 void print_problem(const pc::Case& input) {
@@ -143,73 +139,126 @@ void print_problem(const pc::Case& input) {
   std::printf("  indenter  %s\n", problem.indenter().describe().c_str());
   std::printf("  lattice   %s, nearest-neighbour distance l = %s, %s indenters per unit area\n",
               problem.lattice.kind().c_str(), show(problem.lattice.nearest_distance()).c_str(),
-              show(problem.lattice.density(), "n/a", 4).c_str());
+              show(problem.indenter_density(), "n/a", 4).c_str());
+  if (problem.basis.size() > 1) {
+    for (std::size_t k = 0; k < problem.basis.size(); ++k) {
+      const pc::Site& site = problem.basis[k];
+      std::printf("  site %-4zu %s at (%s, %s), height %s\n", k + 1,
+                  site.indenter.describe().c_str(), show(site.position[0]).c_str(),
+                  show(site.position[1]).c_str(), show(site.height).c_str());
+    }
+  }
   std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
 }
 
-/// Prints the numbers of summary.json (so the terminal and the file always agree).
-void print_solution(const pc::Case& input, const nlohmann::json& summary) {
-  const auto& iso = summary["hertz"];
-  const auto& diff = summary["relative_difference"];
-  const auto& groups = summary["dimensionless"];
-  const auto& solver = summary["solver"];
-  const auto value = [&](const char* key) { return show(number(summary[key])); };
-  const auto unbounded = [](const nlohmann::json& json) { return show(number(json), "unbounded"); };
-  const auto group = [&](const char* key) {
-    return show(number(groups[key]), groups.contains(key) ? "unbounded" : "n/a", 4);
-  };
-  print_problem(input);
-  std::printf("\nperiodic array (localization method, rings = %d)\n", solver["rings"].get<int>());
-  std::printf("  contact radius           a     = %-12s a/l = %s\n",
-              value("contact_radius").c_str(), group("a_over_l").c_str());
-  std::printf("  load per indenter        P     = %s\n", value("load_per_indenter").c_str());
-  std::printf("  nominal pressure         pbar  = %s\n", value("nominal_pressure").c_str());
-  std::printf("  max pressure             p_max = %-12s at r = %s, theta = %s\n",
-              unbounded(summary["max_pressure"]).c_str(),
-              show(number(summary["max_pressure_location"]["r"])).c_str(),
-              show(number(summary["max_pressure_location"]["theta"])).c_str());
-  std::printf("  centre pressure          p(0)  = %s   (spread over directions %s)\n",
-              unbounded(summary["centre_pressure"]).c_str(),
-              show(number(summary["centre_pressure_spread"])).c_str());
-  std::printf("  mean pressure      P/(pi a^2)  = %s\n", value("mean_pressure").c_str());
-  std::printf("  contact area fraction N pi a^2 = %s\n", value("contact_area_fraction").c_str());
-
-  std::printf("\nisolated indenter under the same load (%s)\n",
-              iso["name"].get<std::string>().c_str());
-  const double a_iso = number(iso["contact_radius"]);
-  std::printf("  contact radius           a_iso = %-12s %s\n", show(a_iso).c_str(),
-              percent(number(diff["contact_radius"])).c_str());
-  std::printf("  spot area          pi a_iso^2  = %-12s %s\n",
-              show(std::numbers::pi * a_iso * a_iso).c_str(),
-              percent(number(diff["contact_area"])).c_str());
-  std::printf("  max pressure             p_iso = %-12s %s\n",
-              unbounded(iso["max_pressure"]).c_str(),
-              percent(number(diff["max_pressure"])).c_str());
-  std::printf("  (percentages: (isolated - periodic) / periodic)\n");
-
+/// The dimensionless groups line (the sphere-only groups where they are defined).
+void print_groups(const pc::DimensionlessGroups& g) {
+  const auto group = [](double value) { return show(value, "unbounded", 4); };
   std::printf("\ndimensionless groups (seed, section 4)\n  ");
-  if (groups.contains("a_over_R")) {
-    std::printf("a/R = %s, l/R = %s, P' = %s, ", group("a_over_R").c_str(),
-                group("l_over_R").c_str(), group("P_prime").c_str());
+  if (g.sphere) {
+    std::printf("a/R = %s, l/R = %s, P' = %s, ", group(g.a_over_R).c_str(),
+                group(g.l_over_R).c_str(), group(g.P_prime).c_str());
   }
-  std::printf("a/l = %s, pbar' = %s, p'_max = %s\n", group("a_over_l").c_str(),
-              group("pbar_prime").c_str(), group("p_max_prime").c_str());
+  std::printf("a/l = %s, pbar' = %s, p'_max = %s\n", group(g.a_over_l).c_str(),
+              group(g.pbar_prime).c_str(), group(g.p_max_prime).c_str());
+}
 
+void print_localization(const pc::Case& input, const pc::Solution& s) {
+  const pc::LocalizationReport& report = s.localization->report;
+  const auto unbounded = [](double value) { return show(value, "unbounded"); };
+  print_problem(input);
+  std::printf("\nperiodic array (localization method, rings = %d)\n", report.rings);
+  std::printf("  contact radius           a     = %-12s a/l = %s\n", show(s.contact_radius).c_str(),
+              show(s.dimensionless.a_over_l, "unbounded", 4).c_str());
+  std::printf("  load per indenter        P     = %s\n", show(s.load_per_indenter).c_str());
+  std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
+  std::printf("  max pressure             p_max = %-12s at r = %s, theta = %s\n",
+              unbounded(s.max_pressure).c_str(), show(s.max_pressure_radius).c_str(),
+              show(s.max_pressure_angle).c_str());
+  std::printf("  centre pressure          p(0)  = %s   (spread over directions %s)\n",
+              unbounded(s.centre_pressure).c_str(),
+              show(s.centre_pressure_spread.value_or(NAN)).c_str());
+  std::printf("  mean pressure      P/(pi a^2)  = %s\n", show(s.mean_pressure).c_str());
+  std::printf("  contact area fraction N pi a^2 = %s\n", show(s.contact_area_fraction).c_str());
+
+  const pc::IsolatedReference iso = s.isolated.value_or(pc::IsolatedReference{"none", NAN, NAN, NAN, NAN});
+  std::printf("\nisolated indenter under the same load (%s)\n", iso.name.c_str());
+  std::printf("  contact radius           a_iso = %-12s %s\n", show(iso.contact_radius).c_str(),
+              percent(s.relative_difference.contact_radius).c_str());
+  std::printf("  spot area          pi a_iso^2  = %-12s %s\n",
+              show(std::numbers::pi * iso.contact_radius * iso.contact_radius).c_str(),
+              percent(s.relative_difference.contact_area).c_str());
+  std::printf("  max pressure             p_iso = %-12s %s\n", unbounded(iso.max_pressure).c_str(),
+              percent(s.relative_difference.max_pressure).c_str());
+  std::printf("  (percentages: (isolated - periodic) / periodic)\n");
+  print_groups(s.dimensionless);
   std::printf(
       "\nsolver: %d x %d nodes, %d unknowns (symmetry order %d), %d neighbours exact inside "
       "A_n = %s, %d iterations, %s s\n",
-      solver["radial_nodes"].get<int>(), solver["angular_nodes"].get<int>(),
-      solver["unknowns"].get<int>(), solver["symmetry_order"].get<int>(),
-      solver["neighbours"].get<int>(), show(number(solver["outer_radius"]), "n/a", 4).c_str(),
-      solver["iterations"].get<int>(), show(number(solver["solve_seconds"]), "n/a", 3).c_str());
+      report.radial_nodes, report.angular_nodes, report.unknowns, report.symmetry_order,
+      report.neighbours, show(report.outer_radius, "n/a", 4).c_str(), report.iterations,
+      show(report.seconds, "n/a", 3).c_str());
+}
+
+void print_fft(const pc::Case& input, const pc::Solution& s) {
+  const pc::PeriodicResult& result = *s.fft;
+  const pc::FftReport& report = result.field.report;
+  const pc::PeriodicGrid& g = result.field.grid;
+  const bool lattice = input.problem.has_indenters();
+  const pc::DiscretisationError error = s.discretisation_error.value_or(pc::DiscretisationError{});
+  print_problem(input);
+  if (lattice) {
+    std::printf("  cell      %s x %s with %d indenters\n", show(g.lx).c_str(), show(g.ly).c_str(),
+                result.indenters_per_cell);
+  }
+  const auto err = [](double e) {
+    return std::isfinite(e) ? "(+- " + show(100.0 * e, "n/a", 2) + " %)" : std::string();
+  };
+  const bool joined = lattice && !result.spots.empty() &&
+                      static_cast<int>(result.spots.size()) < result.indenters_per_cell;
+  std::printf("\nperiodic contact (FFT method, %s kernel, grid %d x %d)\n",
+              pc::to_string(input.solver.fft.solver.kernel).c_str(), g.nx, g.ny);
+  std::printf("  contact spots per cell          %zu%s\n", result.spots.size(),
+              joined ? "  (neighbouring spots have joined on this grid)" : "");
+  std::printf("  contact radius (mean)    a     = %-12s %s\n", show(s.contact_radius).c_str(),
+              err(error.contact_radius).c_str());
+  if (lattice) std::printf("  load per indenter        P     = %s\n", show(s.load_per_indenter).c_str());
+  std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
+  std::printf("  rigid approach           delta = %s\n", show(s.approach.value_or(NAN)).c_str());
+  std::printf("  max pressure             p_max = %-12s %s\n",
+              show(s.max_pressure, "unbounded").c_str(), err(error.max_pressure).c_str());
+  std::printf("  real contact area fraction     = %-12s %s\n",
+              show(s.contact_area_fraction).c_str(), err(error.contact_area_fraction).c_str());
+  if (lattice) {
+    std::printf("  isolated (%s) radius at the same P = %s  (%s)\n",
+                s.isolated ? s.isolated->name.c_str() : "none",
+                show(s.isolated ? s.isolated->contact_radius : NAN).c_str(),
+                percent(s.relative_difference.contact_radius).c_str());
+  }
+  if (input.problem.basis.size() > 1) {
+    for (const pc::SiteSolution& site : s.sites) {
+      std::printf("  site %-4d a = %-12s P = %-12s p_max = %-12s %d spots on %d indenters\n",
+                  site.site + 1, show(site.contact_radius).c_str(),
+                  show(site.load_per_indenter).c_str(), show(site.max_pressure, "unbounded").c_str(),
+                  site.spots, site.indenters);
+    }
+  }
+  std::printf(
+      "  (+-: difference from a grid of half the resolution, the discretisation error "
+      "estimate)\n");
+  std::printf(
+      "\nsolver: %d iterations, %d convolutions, residual %s%s, %s s (setup %s s), %d "
+      "threads\n",
+      report.iterations, report.convolutions, show(report.residual, "n/a", 2).c_str(),
+      report.converged ? "" : " (NOT CONVERGED)", show(report.seconds, "n/a", 3).c_str(),
+      show(report.setup_seconds, "n/a", 3).c_str(), report.threads);
 }
 
 constexpr int kProgressWidth = 78;
 
 /// Progress on a terminal (stderr), one line rewritten in place: `prefix` + message + " ...";
 /// empty (no output) with --quiet or when stderr is not a terminal.
-std::function<void(const std::string&)> progress_printer(const Arguments& args,
-                                                         const std::string& prefix) {
+pc::Progress progress_printer(const Arguments& args, const std::string& prefix) {
   if (args.quiet || isatty(fileno(stderr)) == 0) return {};
   return [prefix](const std::string& message) {
     std::fprintf(stderr, "\r%-*.*s", kProgressWidth, kProgressWidth,
@@ -218,134 +267,9 @@ std::function<void(const std::string&)> progress_printer(const Arguments& args,
   };
 }
 
-/// Progress of the FFT method.
-std::function<void(const std::string&)> fft_progress(const Arguments& args) {
-  return progress_printer(args, "fft: solving on the ");
-}
-
 void clear_progress(const Arguments& args) {
   if (!args.quiet && isatty(fileno(stderr)) != 0)
     std::fprintf(stderr, "\r%*s\r", kProgressWidth, "");
-}
-
-/// The grid fields of an FFT solution as .npy files and one .vti file.
-std::vector<std::pair<std::string, std::string>> field_files(const pc::PeriodicResult& result) {
-  const pc::FftSolution& f = result.field;
-  std::vector<double> height = result.surface.height;
-  for (double& h : height) {
-    if (!pc::reachable_height(f.grid, h))
-      h = std::numeric_limits<double>::quiet_NaN();  // off a punch
-  }
-  return {{"pressure.npy", pc::npy_bytes(f.grid, f.pressure)},
-          {"gap.npy", pc::npy_bytes(f.grid, f.gap)},
-          {"displacement.npy", pc::npy_bytes(f.grid, f.displacement)},
-          {"height.npy", pc::npy_bytes(f.grid, height)},
-          {"fields.vti", pc::vti_text(f.grid, {{"pressure", &f.pressure},
-                                               {"gap", &f.gap},
-                                               {"displacement", &f.displacement},
-                                               {"height", &height}})}};
-}
-
-void print_fft_solution(const pc::Case& input, const nlohmann::json& summary) {
-  const auto value = [&](const char* key) { return show(number(summary[key])); };
-  const auto& solver = summary["solver"];
-  const auto& error = summary["discretisation_error"];
-  print_problem(input);
-  if (!input.surface) {
-    std::printf(
-        "  cell      %s x %s with %d indenters\n", show(number(summary["cell"]["lx"])).c_str(),
-        show(number(summary["cell"]["ly"])).c_str(), summary["cell"]["indenters"].get<int>());
-  }
-  const auto err = [&](const char* key) {
-    return error.contains(key) && error[key].is_number()
-               ? "(+- " + show(100.0 * error[key].get<double>(), "n/a", 2) + " %)"
-               : std::string();
-  };
-  std::printf("\nperiodic contact (FFT method, %s kernel, grid %d x %d)\n",
-              solver["kernel"].get<std::string>().c_str(), solver["grid"][0].get<int>(),
-              solver["grid"][1].get<int>());
-  std::printf("  contact spots per cell          %zu%s\n", summary["spots"].size(),
-              summary.contains("spots_joined") && summary["spots_joined"].get<bool>()
-                  ? "  (neighbouring spots have joined on this grid)"
-                  : "");
-  std::printf("  contact radius (mean)    a     = %-12s %s\n", value("contact_radius").c_str(),
-              err("contact_radius").c_str());
-  if (!input.surface) {
-    std::printf("  load per indenter        P     = %s\n", value("load_per_indenter").c_str());
-  }
-  std::printf("  nominal pressure         pbar  = %s\n", value("nominal_pressure").c_str());
-  std::printf("  rigid approach           delta = %s\n", value("approach").c_str());
-  std::printf("  max pressure             p_max = %-12s %s\n",
-              show(number(summary["max_pressure"]), "unbounded").c_str(),
-              err("max_pressure").c_str());
-  std::printf("  real contact area fraction     = %-12s %s\n",
-              value("contact_area_fraction").c_str(), err("contact_area_fraction").c_str());
-  if (!input.surface) {
-    const auto& iso = summary["hertz"];
-    std::printf("  isolated (%s) radius at the same P = %s  (%s)\n",
-                iso["name"].get<std::string>().c_str(), show(number(iso["contact_radius"])).c_str(),
-                percent(number(summary["relative_difference"]["contact_radius"])).c_str());
-  }
-  std::printf(
-      "  (+-: difference from a grid of half the resolution, the discretisation error "
-      "estimate)\n");
-  std::printf(
-      "\nsolver: %d iterations, %d convolutions, residual %s%s, %s s (setup %s s), %d "
-      "threads\n",
-      solver["iterations"].get<int>(), solver["convolutions"].get<int>(),
-      show(number(solver["residual"]), "n/a", 2).c_str(),
-      solver["converged"].get<bool>() ? "" : " (NOT CONVERGED)",
-      show(number(solver["solve_seconds"]), "n/a", 3).c_str(),
-      show(number(solver["setup_seconds"]), "n/a", 3).c_str(), solver["threads"].get<int>());
-}
-
-void warn_unconverged(const pc::PeriodicResult& result, const pc::Case& input) {
-  if (result.field.report.converged) return;
-  const pc::FftReport& report = result.field.report;
-  std::fprintf(stderr,
-               "pericontact: warning: the FFT solver stopped after %d iterations with the "
-               "residual %.3g above solver.tolerance = %.3g%s\n",
-               report.iterations, report.residual, input.fft.solver.tolerance,
-               report.iterations >= input.fft.solver.max_iterations
-                   ? "; raise solver.fft_max_iterations"
-                   : " (the iteration broke down; the results are not a solution)");
-}
-
-int run_solve_fft(const Arguments& args, const pc::Case& input) {
-  const std::string dir = output_folder(args);
-  const pc::PeriodicResult result = pc::solve_periodic(
-      input.problem, *input.load, input.fft, fft_progress(args), pc::case_radius_hint(input, *input.load));
-  clear_progress(args);
-  const nlohmann::json summary = pc::periodic_summary_json(input, result);
-  std::vector<std::pair<std::string, std::string>> files = {
-      {"summary.json", summary.dump(2) + "\n"}};
-  for (auto& file : field_files(result)) files.push_back(std::move(file));
-  pc::write_files_atomically(dir, files);
-  warn_unconverged(result, input);
-  if (!args.quiet) {
-    print_fft_solution(input, summary);
-    std::printf(
-        "wrote %s: summary.json, pressure.npy, gap.npy, displacement.npy, height.npy, "
-        "fields.vti\n",
-        dir.c_str());
-  }
-  return kExitOk;
-}
-
-/// The case of a command that solves its [load] by one method (solve, stress): the load must
-/// be given (`why` says what for) and solver.method must not be "both".
-pc::Case load_one_method_case(const Arguments& args, const std::string& command,
-                              const std::string& why) {
-  pc::Case input = load_case(args);
-  if (!input.load)
-    throw pc::InputError("load", "(missing)", "`pericontact " + command + "` needs " + why);
-  if (input.method == "both") {
-    throw pc::InputError("solver.method", "\"both\"",
-                         "`" + command +
-                             "` runs one method: \"localization\" or \"fft\"; to run both on "
-                             "one case use `pericontact compare`");
-  }
-  return input;
 }
 
 int run_solve(const Arguments& args) {
@@ -353,258 +277,83 @@ int run_solve(const Arguments& args) {
       load_one_method_case(args, "solve",
                            "a [load] table with one of load_per_indenter, nominal_pressure, "
                            "contact_radius, P_prime, pbar_prime, approach");
-  if (input.method == "fft") return run_solve_fft(args, input);
   const std::string dir = output_folder(args);
-  const pc::LocalizationSolver solver(input.problem, input.localization);
-  pc::SingleLevelSolution solution;
+  std::optional<pc::Solution> solution;
   try {
-    solution = solver.solve(*input.load);
+    solution = pc::solve(input.problem, input.load->spec, input.solver,
+                         progress_printer(args, "fft: solving on the "));
   } catch (const pc::ModelLimitError& error) {
-    return report_model_limit(input, solver, error);
+    return report_model_limit(input, error);
   }
-  const nlohmann::json summary = pc::summary_json(input, solution);
-  pc::write_files_atomically(
-      dir, {{"summary.json", summary.dump(2) + "\n"},
-            {"pressure.csv", pc::pressure_grid_csv(solution)},
-            {"pressure_profile.csv", pc::pressure_profile_csv(input.problem, solution)}});
+  clear_progress(args);
+  const std::vector<pc::OutputFile> files = pc::solution_files(input, *solution);
+  pc::write_files_atomically(dir, files);
+  const int code = converged_or_warn(*solution);
   if (!args.quiet) {
-    print_solution(input, summary);
-    std::printf("wrote %s: summary.json, pressure.csv, pressure_profile.csv\n", dir.c_str());
+    if (solution->localization) print_localization(input, *solution);
+    if (solution->fft) print_fft(input, *solution);
+    std::printf("wrote %s:", dir.c_str());
+    for (std::size_t k = 0; k < files.size(); ++k)
+      std::printf("%s %s", k > 0 ? "," : "", files[k].first.c_str());
+    std::printf("\n");
   }
-  return kExitOk;
-}
-
-/// (localization - fft) / fft, or NaN.
-double relative_to(double localization, double fft) {
-  if (!std::isfinite(localization) || !std::isfinite(fft) || fft == 0.0) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  return (localization - fft) / fft;
-}
-
-/// Checks that the case suits both methods (a lattice, a load both take).
-void check_both_methods(const pc::Case& input, const std::string& command) {
-  if (input.surface) {
-    throw pc::InputError("surface", "(given)",
-                         command +
-                             " needs a lattice of axisymmetric indenters ([lattice] and "
-                             "[indenter]): the localization method does not apply to a "
-                             "height map");
-  }
+  return code;
 }
 
 int run_compare(const Arguments& args) {
-  pc::Case input = load_case(args);
-  check_both_methods(input, "`compare`");
+  const pc::Case input = load_case(args);
   if (!input.load) {
     throw pc::InputError("load", "(missing)",
                          "`pericontact compare` needs a [load] table with load_per_indenter, "
                          "nominal_pressure, P_prime or pbar_prime");
   }
-  const std::string given = input.resolved["load"]["given"].begin().key();
-  if (given == "contact_radius" || given == "approach") {
-    throw pc::InputError("load." + given, pc::format_value(input.load->value),
+  if (!input.problem.has_indenters())
+    throw pc::InputError("surface", "(given)",
+                         "`compare` needs a lattice of axisymmetric indenters ([lattice] and "
+                         "[indenter]): the localization method does not apply to a height map");
+  const pc::LoadQuantity given = input.load->quantity;
+  if (given == pc::LoadQuantity::contact_radius || given == pc::LoadQuantity::approach) {
+    throw pc::InputError("load." + pc::to_string(given), pc::format_value(input.load->value),
                          "`compare` needs a load both methods take: load_per_indenter, "
                          "nominal_pressure, P_prime or pbar_prime");
   }
   const std::string dir = output_folder(args);
-  const pc::LocalizationSolver solver(input.problem, input.localization);
-  std::optional<pc::SingleLevelSolution> local;
-  std::string local_note;
-  const auto t0 = std::chrono::steady_clock::now();
-  try {
-    local = solver.solve(*input.load);
-  } catch (const pc::ModelLimitError& error) {
-    local_note = error.what();
-  }
-  const double local_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // The grid is sized by the localization radius just found (or, beyond it, the touching one).
-  const double hint = local ? local->contact_radius : solver.touching_radius();
-  const pc::PeriodicResult exact = pc::solve_periodic(input.problem, *input.load, input.fft, fft_progress(args), hint);
+  const pc::Comparison c = pc::compare(input.problem, input.load->spec, input.solver,
+                                       progress_printer(args, "fft: solving on the "));
   clear_progress(args);
-  warn_unconverged(exact, input);
-  const nlohmann::json fft_summary = pc::periodic_summary_json(input, exact);
-  const pc::SingleLevelSolution fft = pc::as_single_level(input, exact);
-  const nlohmann::json& error = fft_summary["discretisation_error"];
-
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto quantity = [&](double l, double f, const char* err_key) {
-    return nlohmann::json{{"localization", pc::json_number(local ? l : nan)},
-                          {"fft", pc::json_number(f)},
-                          {"relative_difference", pc::json_number(local ? relative_to(l, f) : nan)},
-                          {"fft_discretisation_error",
-                           error.contains(err_key) ? error[err_key] : nlohmann::json(nullptr)}};
-  };
-  nlohmann::json comparison = {
-      {"version", pc::version},
-      {"source", input.source},
-      {"convention",
-       "relative_difference = (localization - fft) / fft: the error of the localization method "
-       "for this case, the FFT solution taken as exact"},
-      {"contact_radius",
-       quantity(local ? local->contact_radius : nan, fft.contact_radius, "contact_radius")},
-      {"contact_area_fraction", quantity(local ? local->contact_area_fraction : nan,
-                                         fft.contact_area_fraction, "contact_area_fraction")},
-      {"max_pressure",
-       quantity(local ? local->max_pressure : nan, fft.max_pressure, "max_pressure")},
-      {"load_per_indenter",
-       quantity(local ? local->load_per_indenter : nan, fft.load_per_indenter, "")},
-  };
-
-  // The pressure on the spot of the first indenter of the cell: both solutions at the FFT
-  // grid's pixel centres within the larger of the two radii.
-  std::vector<std::vector<double>> profile_rows;
-  double l2_diff = 0.0, l2_ref = 0.0, max_diff = 0.0;
-  const pc::PeriodicGrid& g = exact.field.grid;
-  const pc::RectangularCell cell = pc::rectangular_cell(input.problem.lattice);
-  const pc::Vec2 centre = cell.centres.front();
-  if (local) {
-    const double reach = std::max(local->contact_radius, fft.contact_radius);
-    for (int i = 0; i < g.nx; ++i) {
-      for (int j = 0; j < g.ny; ++j) {
-        const double dx = pc::periodic_offset(g.x(i) - centre[0], g.lx);
-        const double dy = pc::periodic_offset(g.y(j) - centre[1], g.ly);
-        const double r = std::hypot(dx, dy);
-        if (r >= reach) continue;
-        double theta = std::atan2(dy, dx);
-        if (theta < 0) theta += 2 * std::numbers::pi;
-        const double pl = local->pressure(r, theta);
-        const double pf = exact.field.pressure[static_cast<std::size_t>(i) * g.ny + j];
-        if (!std::isfinite(pl)) continue;
-        l2_diff += (pl - pf) * (pl - pf);
-        l2_ref += pf * pf;
-        max_diff = std::max(max_diff, std::abs(pl - pf));
-      }
-    }
-    // Two radial lines: toward the nearest neighbour and toward the gap between neighbours.
-    for (const double th : input.problem.lattice.neighbour_and_gap_angles()) {
-      for (int k = 0; k <= 100; ++k) {
-        const double r = 1.1 * reach * k / 100.0;
-        const double pf = pc::interpolate_periodic(
-            g, exact.field.pressure, centre[0] + r * std::cos(th), centre[1] + r * std::sin(th));
-        profile_rows.push_back({r, th, local->pressure(r, th), pf});
-      }
-    }
+  pc::write_files_atomically(dir, pc::comparison_files(input, c));
+  int code = converged_or_warn(c.fft);
+  if (c.localization && converged_or_warn(*c.localization) != kExitOk) code = kExitNotConverged;
+  if (args.quiet) return code;
+  print_problem(input);
+  std::printf("\n%-24s %14s %14s %12s %12s\n", "", "localization", "fft (exact)", "difference",
+              "fft error");
+  const std::pair<const char*, const pc::ComparedQuantity*> rows[] = {
+      {"contact_radius", &c.contact_radius},
+      {"contact_area_fraction", &c.contact_area_fraction},
+      {"max_pressure", &c.max_pressure},
+      {"load_per_indenter", &c.load_per_indenter}};
+  for (const auto& [key, q] : rows) {
+    const std::string err = std::isfinite(q->fft_discretisation_error)
+                                ? "+-" + show(100 * q->fft_discretisation_error, "n/a", 2) + " %"
+                                : "";
+    std::printf("%-24s %14s %14s %12s %12s\n", key, show(q->localization).c_str(),
+                show(q->fft).c_str(), percent(q->relative_difference).c_str(), err.c_str());
   }
-  const double peak = exact.field.max_pressure;
-  comparison["pressure_profile"] = {
-      {"relative_l2_difference",
-       local && l2_ref > 0 ? nlohmann::json(std::sqrt(l2_diff / l2_ref)) : nlohmann::json()},
-      {"max_difference_over_fft_peak",
-       local && peak > 0 ? nlohmann::json(max_diff / peak) : nlohmann::json()},
-      {"note",
-       "both pressures at the FFT pixel centres on the first indenter's spot; "
-       "profile_comparison.csv holds two radial lines (toward a neighbour, toward the gap)"}};
-
-  // Which method to trust: the localization method where it applies and its radius and peak
-  // pressure agree with the exact solution to 0.5 % and 2 %; the FFT solution otherwise.
-  std::string trust = "fft";
-  std::string reason;
-  if (!local) {
-    reason = "the localization method does not apply at this load (" + local_note + ")";
-  } else {
-    const double dr = std::abs(relative_to(local->contact_radius, fft.contact_radius));
-    const double dp = std::abs(relative_to(local->max_pressure, fft.max_pressure));
-    if (dr <= 0.005 && (!std::isfinite(dp) || dp <= 0.02)) {
-      trust = "localization";
-      reason =
-          "it agrees with the exact solution within 0.5 % in contact radius and 2 % in peak "
-          "pressure, and took " +
-          show(local_seconds, "n/a", 2) + " s against " + show(exact.total_seconds, "n/a", 2) +
-          " s";
-    } else {
-      reason = "the localization method differs from the exact solution by " +
-               show(100 * dr, "n/a", 2) + " % in contact radius and " + show(100 * dp, "n/a", 2) +
-               " % in peak pressure";
-    }
+  if (c.localization) {
+    std::printf(
+        "pressure on the spot: relative L2 difference %s, largest difference %s of the peak\n",
+        show(c.pressure_relative_l2_difference, "n/a", 3).c_str(),
+        show(c.pressure_max_difference_over_fft_peak, "n/a", 3).c_str());
   }
-  comparison["recommendation"] = {{"method", trust}, {"reason", reason}};
-  comparison["seconds"] = {{"localization", local_seconds}, {"fft", exact.total_seconds}};
-  comparison["fft_grid"] = {g.nx, g.ny};
-  comparison["input"] = input.resolved;
-
-  std::vector<std::pair<std::string, std::string>> files = {
-      {"comparison.json", comparison.dump(2) + "\n"},
-      {"summary_fft.json", fft_summary.dump(2) + "\n"},
-      {"profile_comparison.csv",
-       pc::curve_csv(profile_rows, {"r", "theta", "pressure_localization", "pressure_fft"})}};
-  if (local) {
-    files.push_back({"summary_localization.json", pc::summary_json(input, *local).dump(2) + "\n"});
-  }
-  pc::write_files_atomically(dir, files);
-  if (!args.quiet) {
-    print_problem(input);
-    std::printf("\n%-24s %14s %14s %12s %12s\n", "", "localization", "fft (exact)", "difference",
-                "fft error");
-    for (const char* key :
-         {"contact_radius", "contact_area_fraction", "max_pressure", "load_per_indenter"}) {
-      const auto& q = comparison[key];
-      const std::string err =
-          q["fft_discretisation_error"].is_number()
-              ? "+-" + show(100 * q["fft_discretisation_error"].get<double>(), "n/a", 2) + " %"
-              : "";
-      std::printf("%-24s %14s %14s %12s %12s\n", key, show(number(q["localization"])).c_str(),
-                  show(number(q["fft"])).c_str(), percent(number(q["relative_difference"])).c_str(),
-                  err.c_str());
-    }
-    if (local) {
-      std::printf(
-          "pressure on the spot: relative L2 difference %s, largest difference %s of the peak\n",
-          show(number(comparison["pressure_profile"]["relative_l2_difference"]), "n/a", 3).c_str(),
-          show(number(comparison["pressure_profile"]["max_difference_over_fft_peak"]), "n/a", 3)
-              .c_str());
-    }
-    std::printf("\ntrust: %s - %s\n", trust.c_str(), reason.c_str());
-    std::printf("time: localization %s s, fft %s s (grid %d x %d)\n",
-                show(local_seconds, "n/a", 3).c_str(), show(exact.total_seconds, "n/a", 3).c_str(),
-                g.nx, g.ny);
-    std::printf("wrote %s: comparison.json, summary_fft.json, %sprofile_comparison.csv\n",
-                dir.c_str(), local ? "summary_localization.json, " : "");
-  }
-  return kExitOk;
-}
-
-/// The columns the FFT method adds to a sweep with method = "both".
-const std::vector<std::string> kFftColumns = {
-    "fft_contact_radius",
-    "fft_contact_area_fraction",
-    "fft_max_pressure",
-    "fft_load_per_indenter",
-    "fft_nominal_pressure",
-    "fft_approach",
-    "fft_spots_per_cell",
-    "fft_error_contact_radius",
-    "fft_error_max_pressure",
-    "fft_iterations",
-    "relative_difference_localization_fft_contact_radius"};
-
-/// A sweep point of the FFT method: the curve row (same columns as the localization method)
-/// and the extra columns of kFftColumns.
-/// `radius_hint`, where positive, sizes the grid (see solve_periodic).
-std::pair<std::vector<double>, std::vector<double>> fft_point(const pc::Case& input,
-                                                              const pc::LoadSpec& load,
-                                                              double localization_radius,
-                                                              double radius_hint) {
-  const pc::PeriodicResult result = pc::solve_periodic(
-      input.problem, load, input.fft, {}, radius_hint > 0.0 ? radius_hint : pc::case_radius_hint(input, load));
-  warn_unconverged(result, input);
-  const pc::SingleLevelSolution single = pc::as_single_level(input, result);
-  const pc::DiscretisationError error = pc::discretisation_error(input.problem, result);
-  const pc::PeriodicFigures& f = result.figures;
-  std::vector<double> extra = {
-      f.contact_radius,
-      f.contact_area_fraction,
-      single.max_pressure,  // NaN where the peak is unbounded (cone tip, punch edge)
-      result.load_per_indenter,
-      f.nominal_pressure,
-      f.approach,
-      static_cast<double>(f.spots),
-      error.contact_radius,
-      error.max_pressure,
-      static_cast<double>(result.field.report.iterations),
-      relative_to(localization_radius, f.contact_radius)};
-  return {pc::curve_row(input, single), extra};
+  const pc::PeriodicGrid& g = c.fft.fft->field.grid;
+  std::printf("\ntrust: %s - %s\n", pc::to_string(c.recommendation).c_str(), c.reason.c_str());
+  std::printf("time: localization %s s, fft %s s (grid %d x %d)\n",
+              show(c.localization_seconds, "n/a", 3).c_str(), show(c.fft_seconds, "n/a", 3).c_str(),
+              g.nx, g.ny);
+  std::printf("wrote %s: comparison.json, summary_fft.json, %sprofile_comparison.csv\n",
+              dir.c_str(), c.localization ? "summary_localization.json, " : "");
+  return code;
 }
 
 /// Up to `count` row indices spread evenly over `size` rows, first and last included.
@@ -618,348 +367,123 @@ std::vector<std::size_t> sample_rows(std::size_t size, std::size_t count) {
   return rows;
 }
 
-/// Prints a sample of the curve rows (the numbers of curve.csv).
-void print_sweep(const pc::Case& input, const std::vector<std::vector<double>>& rows,
-                 const std::string& isolated_name, double seconds, const std::string& dir) {
-  const pc::SweepSpec& sweep = *input.sweep;
+/// Prints a sample of the curve's rows (the numbers of curve.csv).
+void print_sweep(const pc::Case& input, const pc::Sweep& sweep, const std::string& dir) {
+  const pc::CurveTable table = pc::curve_table(sweep);
+  const auto column = [&](std::size_t row, const std::string& name) {
+    for (std::size_t k = 0; k < table.columns.size(); ++k)
+      if (table.columns[k] == name) return table.rows[row][k];
+    return static_cast<double>(NAN);
+  };
+  // The isolated reference's name: the localization method's own, else "isolated".
+  std::string isolated = input.problem.has_indenters() ? "isolated" : "none";
+  if (sweep.method == pc::Method::localization)
+    for (const pc::SweepPoint& p : sweep.points)
+      if (p.localization && p.localization->isolated) isolated = p.localization->isolated->name;
   print_problem(input);
-  std::printf("\n%14s %12s %8s %12s %10s %12s %12s\n", sweep.quantity.c_str(), "a", "a/l", "p_max",
-              "N pi a^2", ("a_" + isolated_name).c_str(), "d_area");
-  for (const std::size_t i : sample_rows(rows.size(), 12)) {
-    const std::vector<double>& row = rows[i];
-    std::printf("%14s %12s %8s %12s %10s %12s %12s\n", show(sweep.values[i]).c_str(),
-                show(column(row, "contact_radius")).c_str(),
-                show(column(row, "a_over_l"), "n/a", 4).c_str(),
-                show(column(row, "max_pressure"), "unbounded").c_str(),
-                show(column(row, "contact_area_fraction"), "n/a", 4).c_str(),
-                show(column(row, "hertz_contact_radius")).c_str(),
-                percent(column(row, "relative_difference_contact_area")).c_str());
+  std::printf("\n%14s %12s %8s %12s %10s %12s %12s\n", pc::to_string(sweep.quantity).c_str(), "a",
+              "a/l", "p_max", "N pi a^2", ("a_" + isolated).c_str(), "d_area");
+  for (const std::size_t i : sample_rows(sweep.points.size(), 12)) {
+    const pc::PointStatus status = sweep.points[i].status;
+    const bool beyond = status == pc::PointStatus::beyond_model;
+    std::printf("%14s %12s %8s %12s %10s %12s %12s%s\n", show(sweep.points[i].value).c_str(),
+                show(column(i, "contact_radius")).c_str(),
+                show(column(i, "a_over_l"), "n/a", 4).c_str(),
+                show(column(i, "max_pressure"), beyond ? "n/a" : "unbounded").c_str(),
+                show(column(i, "contact_area_fraction"), "n/a", 4).c_str(),
+                show(column(i, "hertz_contact_radius")).c_str(),
+                percent(column(i, "relative_difference_contact_area")).c_str(),
+                status == pc::PointStatus::ok ? "" : ("  " + pc::to_string(status)).c_str());
   }
   std::printf("(d_area = (isolated - periodic) / periodic contact area; %zu points, %s s)\n",
-              rows.size(), show(seconds, "n/a", 3).c_str());
+              sweep.points.size(), show(sweep.seconds, "n/a", 3).c_str());
   std::printf("wrote %s: curve.csv, sweep.json\n", dir.c_str());
 }
 
 int run_sweep(const Arguments& args) {
-  pc::Case input = load_case(args);
+  const pc::Case input = load_case(args);
   if (!input.sweep) {
     throw pc::InputError("sweep", "(missing)",
                          "`pericontact sweep` needs a [sweep] table: quantity and either from, "
                          "to, points (spacing) or values");
   }
-  const pc::SweepSpec& sweep = *input.sweep;
-  std::vector<pc::LoadSpec> loads;  // converted (and checked) before anything is solved
-  for (const double value : sweep.values) {
-    loads.push_back(pc::load_from_key(input.problem, sweep.quantity, value));
-  }
+  const pc::SweepSpec& spec = *input.sweep;
   const std::string dir = output_folder(args);
-  std::optional<pc::LocalizationSolver> local_solver;
-  if (input.method != "fft") local_solver.emplace(input.problem, input.localization);
-  const auto progress = progress_printer(args, "sweep ");
-  const auto start = std::chrono::steady_clock::now();
-  std::string isolated_name = input.surface ? "none" : "isolated";
-  std::vector<std::vector<double>> rows;
-  std::vector<std::string> columns = pc::curve_columns();
-  if (input.method == "both") columns.insert(columns.end(), kFftColumns.begin(), kFftColumns.end());
-  double guess = 0.0;  // each point starts from the previous point's contact radius
-  for (std::size_t i = 0; i < loads.size(); ++i) {
-    if (progress)
-      progress(std::to_string(i + 1) + "/" + std::to_string(loads.size()) + "  " + sweep.quantity +
-               " = " + show(sweep.values[i]));
-    try {
-      if (input.method == "fft") {
-        rows.push_back(
-            fft_point(input, loads[i], std::numeric_limits<double>::quiet_NaN(), 0.0).first);
-        continue;
-      }
-      std::vector<double> row;
-      double local_radius = std::numeric_limits<double>::quiet_NaN();
-      if (input.method == "both") {
-        // Beyond the localization method's limit its columns are NaN; the FFT columns go on.
-        try {
-          const pc::SingleLevelSolution solution = local_solver->solve(loads[i], guess);
-          guess = solution.contact_radius;
-          local_radius = solution.contact_radius;
-          row = pc::curve_row(input, solution);
-        } catch (const pc::ModelLimitError&) {
-          row.assign(pc::curve_columns().size(), std::numeric_limits<double>::quiet_NaN());
-        }
-        const double hint = std::isfinite(local_radius) ? local_radius : local_solver->touching_radius();
-        const auto fft = fft_point(input, loads[i], local_radius, hint);
-        row.insert(row.end(), fft.second.begin(), fft.second.end());
-        rows.push_back(row);
-        continue;
-      }
-      const pc::SingleLevelSolution solution = local_solver->solve(loads[i], guess);
-      guess = solution.contact_radius;
-      isolated_name = solution.isolated.name;
-      rows.push_back(pc::curve_row(input, solution));
-    } catch (const pc::ModelLimitError& error) {
-      if (progress) std::fprintf(stderr, "\n");
-      std::fprintf(stderr, "pericontact: model limit at sweep point %zu of %zu (%s = %s): %s\n",
-                   i + 1, loads.size(), sweep.quantity.c_str(), show(sweep.values[i]).c_str(),
-                   error.what());
-      if (i > 0) {
-        std::fprintf(stderr, "  points 1-%zu solved (%s up to %s).\n", i, sweep.quantity.c_str(),
-                     show(sweep.values[i - 1]).c_str());
-      }
-      const double largest =
-          local_solver ? largest_value(input, *local_solver, sweep.quantity) : std::nan("");
-      if (std::isfinite(largest)) {
-        std::fprintf(stderr,
-                     "  the largest %s the model carries is about %s (near touching it depends "
-                     "on the discretisation): keep sweep.to, or every sweep.values entry, below "
-                     "it.\n",
-                     sweep.quantity.c_str(), show(largest, "n/a", 3).c_str());
-      }
-      std::fprintf(stderr, "  nothing was written.\n");
-      return kExitModelLimit;
-    } catch (const pc::InputError& error) {
-      if (progress) std::fprintf(stderr, "\n");
-      std::fprintf(stderr,
-                   "pericontact: input error at sweep point %zu of %zu (%s = %s): %s\n"
-                   "  nothing was written. (keys and allowed values: docs/input.md)\n",
-                   i + 1, loads.size(), sweep.quantity.c_str(), show(sweep.values[i]).c_str(),
-                   error.what());
-      return kExitInput;
-    }
-  }
+  const pc::Sweep sweep = pc::sweep(input.problem, spec.quantity, spec.values, input.solver,
+                                    progress_printer(args, "sweep "));
   clear_progress(args);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::json summary = {{"version", pc::version},   {"source", input.source},
-                                  {"method", input.method},   {"quantity", sweep.quantity},
-                                  {"points", rows.size()},    {"columns", columns},
-                                  {"solve_seconds", seconds}, {"input", input.resolved}};
-  pc::write_files_atomically(
-      dir, {{"curve.csv", pc::curve_csv(rows, columns)}, {"sweep.json", summary.dump(2) + "\n"}});
-  if (!args.quiet) {
-    print_sweep(input, rows, isolated_name, seconds, dir);
+  pc::write_files_atomically(dir, pc::sweep_files(input, sweep));
+  const std::string name = pc::to_string(spec.quantity);
+  if (const int beyond = sweep.beyond_model(); beyond > 0) {
+    const double largest = pc::largest_load(input.problem, input.solver.localization, spec.quantity);
+    std::fprintf(stderr,
+                 "pericontact: warning: %d of %zu points are beyond the localization model (the "
+                 "spots would touch; the largest %s it carries is about %s): status "
+                 "beyond_model, nan in curve.csv\n",
+                 beyond, sweep.points.size(), name.c_str(), show(largest, "n/a", 3).c_str());
   }
-  return kExitOk;
-}
-
-// ---------------------------------------------------------------------------------------------
-// stress
-
-/// A depth profile as CSV: z and the stress columns (without the hydrostatic stress).
-std::string profile_csv(const std::vector<double>& depths,
-                        const std::vector<pc::StressTensor>& stresses) {
-  const auto& names = pc::stress_field_names();
-  std::vector<std::string> columns = {"z"};
-  columns.insert(columns.end(), names.begin(), names.end() - 1);
-  std::vector<std::vector<double>> rows;
-  for (std::size_t k = 0; k < depths.size(); ++k) {
-    const auto record = pc::stress_record(stresses[k]);
-    std::vector<double> row = {depths[k]};
-    row.insert(row.end(), record.begin(), record.end() - 1);
-    rows.push_back(std::move(row));
+  int code = kExitOk;
+  if (const int failed = sweep.not_converged(); failed > 0) {
+    std::fprintf(stderr,
+                 "pericontact: warning: %d solves did not converge (status not_converged in "
+                 "curve.csv); raise solver.max_iterations or solver.fft_max_iterations\n",
+                 failed);
+    code = kExitNotConverged;
   }
-  return pc::curve_csv(rows, columns);
-}
-
-/// The twelve stress fields of a set of points, one vector per field.
-std::vector<std::vector<double>> field_columns(const std::vector<pc::StressTensor>& stresses) {
-  std::vector<std::vector<double>> columns(pc::stress_field_names().size(),
-                                           std::vector<double>(stresses.size()));
-  for (std::size_t k = 0; k < stresses.size(); ++k) {
-    const auto record = pc::stress_record(stresses[k]);
-    for (std::size_t c = 0; c < record.size(); ++c) columns[c][k] = record[c];
-  }
-  return columns;
-}
-
-std::vector<pc::NamedField> named(const std::vector<std::vector<double>>& columns) {
-  std::vector<pc::NamedField> fields;
-  for (std::size_t c = 0; c < columns.size(); ++c)
-    fields.push_back({pc::stress_field_names()[c], &columns[c]});
-  return fields;
-}
-
-nlohmann::json point_json(const pc::StressPoint& p) {
-  return {{"max", p.value}, {"x", p.x}, {"y", p.y}, {"z", p.z}};
+  if (!args.quiet) print_sweep(input, sweep, dir);
+  return code;
 }
 
 int run_stress(const Arguments& args) {
   const pc::Case input = load_one_method_case(
       args, "stress", "a [load] table: the stresses are those under that load");
-  const pc::StressSettings& settings = input.stress;
-  if (settings.yield_stress) pc::check_yield_onset_case(input);  // before any solve
   const std::string dir = output_folder(args);
-  const auto start = std::chrono::steady_clock::now();
-  const auto progress = progress_printer(args, "stress: ");
-  nlohmann::json summary;
-  std::optional<pc::StressField> field;
-  if (input.method == "fft") {
-    const pc::PeriodicResult result = pc::solve_periodic(
-      input.problem, *input.load, input.fft, fft_progress(args), pc::case_radius_hint(input, *input.load));
+  std::optional<pc::StressReport> report;
+  try {
+    report = pc::stress_report(input.problem, input.load->spec, input.solver, input.stress,
+                               progress_printer(args, "stress: "));
+  } catch (const pc::ModelLimitError& error) {
     clear_progress(args);
-    warn_unconverged(result, input);
-    summary = pc::periodic_summary_json(input, result);
-    field.emplace(input, result);
-  } else {
-    const pc::LocalizationSolver solver(input.problem, input.localization);
-    pc::SingleLevelSolution solution;
-    try {
-      solution = solver.solve(*input.load);
-    } catch (const pc::ModelLimitError& error) {
-      return report_model_limit(input, solver, error);
-    }
-    summary = pc::summary_json(input, solution);
-    field.emplace(input, solution);
-  }
-
-  const pc::PeriodicGrid& grid = field->map_grid();
-  const auto nx = static_cast<std::size_t>(grid.nx), ny = static_cast<std::size_t>(grid.ny);
-  if (settings.volume) {  // before any stress is computed
-    const auto points = nx * ny * static_cast<std::size_t>(settings.volume_depths);
-    constexpr std::size_t kMaxVolumePoints = std::size_t{1} << 24;  // 12 fields: 1.6 GB
-    if (points > kMaxVolumePoints)
-      throw pc::InputError("stress.volume_depths", std::to_string(settings.volume_depths),
-                           "the volume would hold " + std::to_string(points) + " points (" +
-                               std::to_string(nx) + " x " + std::to_string(ny) + " x " +
-                               std::to_string(settings.volume_depths) +
-                               "), more than 2^24 = 16777216; use fewer depths or a coarser "
-                               "map grid");
-  }
-
-  std::vector<double> depths(settings.points);
-  for (int k = 0; k < settings.points; ++k)
-    depths[k] = settings.max_depth * k / (settings.points - 1);
-  std::vector<std::pair<std::string, std::string>> files;
-  nlohmann::json profiles = nlohmann::json::array();
-  auto add_profile = [&](const std::string& name, pc::Vec2 point) {
-    files.push_back({name, profile_csv(depths, field->profile(point[0], point[1], depths))});
-    profiles.push_back({{"file", name}, {"x", point[0]}, {"y", point[1]}});
-  };
-  add_profile("profile_spot_centre.csv", field->spot_centre());
-  add_profile("profile_gap_centre.csv", field->gap_centre());
-  for (std::size_t k = 0; k < settings.profile_points.size(); ++k)
-    add_profile("profile_point_" + std::to_string(k + 1) + ".csv", settings.profile_points[k]);
-
-  const std::size_t nf = pc::stress_field_names().size();
-  nlohmann::json planes = nlohmann::json::array();
-  for (std::size_t k = 0; k < settings.planes.size(); ++k) {
-    if (progress)
-      progress("map " + std::to_string(k + 1) + " of " + std::to_string(settings.planes.size()));
-    const auto columns = field_columns(field->plane(settings.planes[k]));
-    std::vector<double> stacked;
-    for (const auto& c : columns) stacked.insert(stacked.end(), c.begin(), c.end());
-    const std::string stem = "plane_" + std::to_string(k + 1);
-    files.push_back({stem + ".vti", pc::vti_text(grid, named(columns), settings.planes[k])});
-    files.push_back({stem + ".npy", pc::npy_array_bytes({nf, nx, ny}, stacked)});
-    planes.push_back({{"z", settings.planes[k]}, {"vti", stem + ".vti"}, {"npy", stem + ".npy"}});
-  }
-  nlohmann::json volume = nullptr;
-  if (settings.volume) {
-    const int nz = settings.volume_depths;
-    const double dz = settings.max_depth / (nz - 1);
-    std::vector<std::vector<double>> columns(nf, std::vector<double>(nx * ny * nz));
-    for (int k = 0; k < nz; ++k) {
-      if (progress)
-        progress("volume, plane " + std::to_string(k + 1) + " of " + std::to_string(nz));
-      const auto plane = field_columns(field->plane(k * dz));
-      for (std::size_t c = 0; c < nf; ++c)
-        for (std::size_t p = 0; p < nx * ny; ++p) columns[c][p * nz + k] = plane[c][p];
-    }
-    std::vector<double> stacked;
-    for (const auto& c : columns) stacked.insert(stacked.end(), c.begin(), c.end());
-    files.push_back({"volume.vti", pc::vti_volume_text(grid, nz, dz, named(columns))});
-    files.push_back(
-        {"volume.npy", pc::npy_array_bytes({nf, nx, ny, static_cast<std::size_t>(nz)}, stacked)});
-    volume = {{"vti", "volume.vti"}, {"npy", "volume.npy"}, {"depths", nz}, {"dz", dz}};
-  }
-  if (progress) progress("searching the cell for the maxima");
-  const pc::StressMaxima maxima = pc::stress_maxima(*field, settings.max_depth);
-
-  nlohmann::json stress = {
-      {"method", field->method()},
-      {"poisson_ratio", settings.poisson_ratio},
-      {"mean_stress", pc::to_string(settings.mean_stress)},
-      {"mean_in_plane_stress",
-       pc::mean_in_plane_stress(settings.mean_stress, field->nominal_pressure(),
-                                settings.poisson_ratio)},
-      {"nominal_pressure", field->nominal_pressure()},
-      {"max_depth", settings.max_depth},
-      {"criterion", settings.criterion},
-      {"tau_max", point_json(maxima.tau_max)},
-      {"von_mises", point_json(maxima.von_mises)},
-      {"fields", pc::stress_field_names()},
-      {"profiles", profiles},
-      {"planes", planes},
-      {"volume", volume},
-      {"map_grid", {grid.nx, grid.ny}},
-      {"cell", {grid.lx, grid.ly}}};
-  // Unbounded pressures (flat punch edge, cone tip, power law k <= 1) make the stresses
-  // unbounded there: the maxima found are those the search reached, not the field's.
-  const bool bounded = pc::pressure_bounded(input.problem);
-  stress["maxima_bounded"] = bounded;
-  if (!bounded) {
-    stress["maxima_note"] =
-        "the contact pressure of this indenter is unbounded, and so are the stresses at the "
-        "surface there; tau_max and von_mises are the largest values the search reached and "
-        "depend on its resolution";
-  }
-  stress["yield_stress"] = settings.yield_stress ? nlohmann::json(*settings.yield_stress) : nullptr;
-  if (settings.yield_stress) {
-    const pc::YieldOnset onset = pc::yield_onset(input, *field, maxima, progress);
-    if (onset.reached) {
-      stress["yield_onset"] = {{"nominal_pressure", onset.nominal_pressure},
-                               {"load_per_indenter", onset.load_per_indenter},
-                               {"x", onset.where.x},
-                               {"y", onset.where.y},
-                               {"z", onset.where.z},
-                               {"measure", onset.where.value},
-                               {"solves", onset.solves}};
-    } else {
-      stress["yield_onset"] = {
-          {"nominal_pressure", nullptr}, {"note", onset.note}, {"solves", onset.solves}};
-    }
+    return report_model_limit(input, error);
   }
   clear_progress(args);
-  stress["seconds"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  summary["stress"] = stress;
-  files.insert(files.begin(), {"summary.json", summary.dump(2) + "\n"});
+  const std::vector<pc::OutputFile> files = pc::stress_files(input, *report);
   pc::write_files_atomically(dir, files);
-
-  if (!args.quiet) {
-    print_problem(input);
-    const double pbar = field->nominal_pressure();
-    std::printf("  stresses  %s method, nu = %s, mean in-plane stress \"%s\", depth 0 .. %s\n",
-                field->method().c_str(), show(settings.poisson_ratio).c_str(),
-                pc::to_string(settings.mean_stress).c_str(), show(settings.max_depth).c_str());
-    std::printf("nominal pressure      pbar = %s\n", show(pbar).c_str());
-    const auto line = [&](const char* name, const pc::StressPoint& p) {
-      std::printf("%-21s %s = %s pbar at x = %s, y = %s, z = %s\n", name, show(p.value).c_str(),
-                  show(p.value / pbar, "n/a", 4).c_str(), show(p.x, "n/a", 4).c_str(),
-                  show(p.y, "n/a", 4).c_str(), show(p.z, "n/a", 4).c_str());
-    };
-    line("max tau_max", maxima.tau_max);
-    line("max von Mises", maxima.von_mises);
-    if (!bounded)
-      std::printf(
-          "  (the indenter, %s, has an unbounded pressure, and the stresses at the\n"
-          "   surface are unbounded there: the maxima above are where the search stopped)\n",
-          input.problem.indenter().describe().c_str());
-    if (settings.yield_stress) {
-      const auto& onset = stress["yield_onset"];
-      if (onset["nominal_pressure"].is_null()) {
-        std::printf("yield onset           not found: %s\n",
-                    onset["note"].get<std::string>().c_str());
-      } else {
-        std::printf("yield onset (%s)  pbar = %s at x = %s, y = %s, z = %s (%d solves)\n",
-                    settings.criterion == "tresca" ? "Tresca" : "von Mises",
-                    show(number(onset["nominal_pressure"])).c_str(),
-                    show(number(onset["x"]), "n/a", 4).c_str(),
-                    show(number(onset["y"]), "n/a", 4).c_str(),
-                    show(number(onset["z"]), "n/a", 4).c_str(), onset["solves"].get<int>());
-      }
+  const int code = converged_or_warn(report->solution);
+  if (args.quiet) return code;
+  print_problem(input);
+  const double pbar = report->nominal_pressure;
+  std::printf("  stresses  %s method, nu = %s, mean in-plane stress \"%s\", depth 0 .. %s\n",
+              pc::to_string(report->solution.method).c_str(), show(report->poisson_ratio).c_str(),
+              pc::to_string(report->mean_stress).c_str(), show(report->max_depth).c_str());
+  std::printf("nominal pressure      pbar = %s\n", show(pbar).c_str());
+  const auto line = [&](const char* name, const pc::StressPoint& p) {
+    std::printf("%-21s %s = %s pbar at x = %s, y = %s, z = %s\n", name, show(p.value).c_str(),
+                show(p.value / pbar, "n/a", 4).c_str(), show(p.x, "n/a", 4).c_str(),
+                show(p.y, "n/a", 4).c_str(), show(p.z, "n/a", 4).c_str());
+  };
+  line("max tau_max", report->maxima.tau_max);
+  line("max von Mises", report->maxima.von_mises);
+  if (!report->maxima_bounded)
+    std::printf(
+        "  (the indenter, %s, has an unbounded pressure, and the stresses at the\n"
+        "   surface are unbounded there: the maxima above are where the search stopped)\n",
+        input.problem.indenter().describe().c_str());
+  if (report->yield_onset) {
+    const pc::YieldOnset& onset = *report->yield_onset;
+    if (!onset.reached) {
+      std::printf("yield onset           not found: %s\n", onset.note.c_str());
+    } else {
+      std::printf("yield onset (%s)  pbar = %s at x = %s, y = %s, z = %s (%d solves)\n",
+                  input.stress.criterion == pc::YieldCriterion::tresca ? "Tresca" : "von Mises",
+                  show(onset.nominal_pressure).c_str(), show(onset.where.x, "n/a", 4).c_str(),
+                  show(onset.where.y, "n/a", 4).c_str(), show(onset.where.z, "n/a", 4).c_str(),
+                  onset.solves);
     }
-    std::printf("wrote %s: summary.json, %zu profiles, %zu maps%s\n", dir.c_str(), profiles.size(),
-                planes.size(), settings.volume ? ", volume" : "");
   }
-  return kExitOk;
+  std::printf("wrote %s: summary.json, %zu profiles, %zu maps%s\n", dir.c_str(),
+              report->profiles.size(), report->planes.size(), report->volume ? ", volume" : "");
+  return code;
 }
 
 void add_common_options(CLI::App& command, Arguments& args) {
@@ -972,7 +496,7 @@ void add_common_options(CLI::App& command, Arguments& args) {
       ->type_name("DIR");
   command
       .add_option("--rings", args.rings,
-                  "Override solver.rings: neighbour shells treated exactly (>= 0)")
+                  "Override solver.rings: neighbour shells treated exactly (0 ... 1000)")
       ->check(CLI::NonNegativeNumber)
       ->type_name("N");
   command.add_flag("-q,--quiet", args.quiet,
@@ -1007,7 +531,7 @@ int run_cli(int argc, char** argv) {
           "for spheres, Sneddon for cones, Boussinesq for flat punches). Prints a summary.\n"
           "\n"
           "Files written in DIR (default out/<case file name>):\n"
-          "  summary.json          results, isolated reference (key \"hertz\"), relative\n"
+          "  summary.json          results, isolated reference (key \"isolated\"), relative\n"
           "                        differences, dimensionless groups, solver report and\n"
           "                        the resolved input\n"
           "  pressure.csv          pressure on a polar grid: r,theta,x,y,pressure\n"
@@ -1032,9 +556,12 @@ int run_cli(int argc, char** argv) {
                   "  curve.csv   one row per sweep value: contact_radius, load_per_indenter,\n"
                   "              nominal_pressure, max_pressure, ..., hertz_contact_radius, ...\n"
                   "              (every column is listed in docs/input.md)\n"
+                  "              and status (ok, beyond_model, not_converged)\n"
                   "  sweep.json  the resolved input and the column names\n"
-                  "A point beyond the model limit stops the sweep with exit code 3 and writes\n"
-                  "nothing; the message names the point and the largest value allowed.\n"
+                  "Points beyond the localization model's limit (the spots would touch) keep\n"
+                  "their row with status beyond_model and nan values but for the swept\n"
+                  "quantity; the sweep goes on (method = \"both\" solves them by the FFT\n"
+                  "method) and a warning says how many there were.\n"
                   "\n"
                   "Example: pericontact sweep examples/seed_fig5_sweep.toml\n\n") +
       kExitCodes);
@@ -1095,6 +622,7 @@ int run_cli(int argc, char** argv) {
           "Example: pericontact stress examples/stress_fig7.toml\n\n") +
       kExitCodes);
 
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -1107,7 +635,8 @@ int run_cli(int argc, char** argv) {
     if (compare->parsed()) return run_compare(compare_args);
     if (stress->parsed()) return run_stress(stress_args);
     return run_sweep(sweep_args);
-  } catch (const pc::InputError& error) {
+  } catch (const pc::InputError& library_error) {
+    const pc::InputError error = pc::in_case_terms(library_error);
     std::fprintf(stderr,
                  "pericontact: input error: %s\n  (keys and allowed values: docs/input.md)\n",
                  error.what());

@@ -25,9 +25,9 @@ int main() {
           std::to_string(a_over_l) + "\n[solver]\npoints_per_radius = 32\n";
       const Case input = read_case_string(text);
       const SingleLevelSolution local =
-          LocalizationSolver(input.problem, input.localization).solve(*input.load);
+          LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
       const PeriodicResult exact =
-          solve_periodic(input.problem, {LoadKind::nominal_pressure, local.nominal_pressure}, input.fft);
+          solve_periodic(input.problem, {LoadKind::nominal_pressure, local.nominal_pressure}, input.solver.fft);
       const double a = exact.figures.contact_radius;
       const std::string grid =
           std::to_string(exact.field.grid.nx) + "x" + std::to_string(exact.field.grid.ny);

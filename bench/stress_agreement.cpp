@@ -16,6 +16,7 @@
 #include "pericontact/stress/periodic_stress.hpp"
 #include "pericontact/stress/localization_stress.hpp"
 #include "pericontact/stress/stress_field.hpp"
+#include "pericontact/study/solve.hpp"
 
 using namespace pericontact;
 
@@ -39,9 +40,9 @@ void two_methods() {
   for (double pitch : {1.0, 0.5}) {
     const Case loc = fig7_case(pitch, "localization");
     const Case fft = fig7_case(pitch, "fft");
-    const auto solution = LocalizationSolver(loc.problem, loc.localization).solve(*loc.load);
-    const StressField a(loc, solution);
-    const StressField b(fft, solve_periodic(fft.problem, *fft.load, fft.fft));
+    const Solution solution = solve(loc.problem, loc.load->spec, loc.solver);
+    const StressField a(loc.problem, solution);
+    const StressField b(fft.problem, solve(fft.problem, fft.load->spec, fft.solver));
     const double pbar = a.nominal_pressure();
     std::vector<double> depths;
     for (int k = 0; k <= 300; ++k) depths.push_back(0.005 * k * pitch);
@@ -74,7 +75,7 @@ void two_methods() {
 void blend_widths() {
   const double l = 0.5;
   const Case input = fig7_case(l, "localization");
-  const auto solution = LocalizationSolver(input.problem, input.localization).solve(*input.load);
+  const auto solution = LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
   const PeriodicGrid grid{l, l * std::sqrt(3.0), 128, 222};
   const std::vector<double> p = localization_pressure_map(input.problem.lattice, solution, grid);
   const PeriodicStress exact(grid, p, 0.3);

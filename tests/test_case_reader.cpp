@@ -310,12 +310,12 @@ TEST(CaseReader, ContactModulusAndDefaults) {
   EXPECT_EQ(c.resolved["lattice"]["vectors"].size(), 2u);
   EXPECT_EQ(c.problem.indenter().kind(), ShapeKind::sphere);
   ASSERT_TRUE(c.load.has_value());
-  EXPECT_EQ(c.load->kind, LoadKind::load_per_indenter);
-  EXPECT_DOUBLE_EQ(c.load->value, 0.0028);
+  EXPECT_EQ(c.load->spec.kind, LoadKind::load_per_indenter);
+  EXPECT_DOUBLE_EQ(c.load->spec.value, 0.0028);
   EXPECT_FALSE(c.sweep.has_value());
-  EXPECT_EQ(c.localization.rings, 1);
-  EXPECT_EQ(c.localization.radial_nodes, 0);
-  EXPECT_TRUE(c.localization.use_symmetry);
+  EXPECT_EQ(c.solver.localization.rings, 1);
+  EXPECT_EQ(c.solver.localization.radial_nodes, 0);
+  EXPECT_TRUE(c.solver.localization.use_symmetry);
   EXPECT_EQ(c.resolved["solver"]["method"], "localization");
   EXPECT_EQ(c.source, "<string>");
 }
@@ -349,8 +349,8 @@ TEST(CaseReader, PPrimeBecomesTheLoadPerIndenter) {
   text.indenter = "[indenter]\nshape = \"sphere\"\nradius = 2.0\n";
   const Case c = read_case_string(text.text());
   ASSERT_TRUE(c.load.has_value());
-  EXPECT_EQ(c.load->kind, LoadKind::load_per_indenter);
-  EXPECT_DOUBLE_EQ(c.load->value, 2.0 * 3.0 * 4.0 * 0.01 / std::numbers::pi);
+  EXPECT_EQ(c.load->spec.kind, LoadKind::load_per_indenter);
+  EXPECT_DOUBLE_EQ(c.load->spec.value, 2.0 * 3.0 * 4.0 * 0.01 / std::numbers::pi);
 }
 
 TEST(CaseReader, PbarPrimeBecomesTheNominalPressure) {
@@ -359,8 +359,8 @@ TEST(CaseReader, PbarPrimeBecomesTheNominalPressure) {
   text.material = "[material]\ncontact_modulus = 2.5\n";
   const Case c = read_case_string(text.text());
   ASSERT_TRUE(c.load.has_value());
-  EXPECT_EQ(c.load->kind, LoadKind::nominal_pressure);
-  EXPECT_DOUBLE_EQ(c.load->value, 2.0 * 2.5 * 0.12 / std::numbers::pi);
+  EXPECT_EQ(c.load->spec.kind, LoadKind::nominal_pressure);
+  EXPECT_DOUBLE_EQ(c.load->spec.value, 2.0 * 2.5 * 0.12 / std::numbers::pi);
 }
 
 TEST(CaseReader, CustomLatticeKeepsItsVectors) {
@@ -377,7 +377,7 @@ TEST(CaseReader, LinearSweepIsEvenlySpaced) {
           .text());
   ASSERT_TRUE(c.sweep.has_value());
   const auto& v = c.sweep->values;
-  EXPECT_EQ(c.sweep->quantity, "pbar_prime");
+  EXPECT_EQ(c.sweep->quantity, LoadQuantity::pbar_prime);
   ASSERT_EQ(v.size(), 100u);
   EXPECT_DOUBLE_EQ(v.front(), 0.005);
   EXPECT_DOUBLE_EQ(v.back(), 0.15);

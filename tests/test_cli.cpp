@@ -128,7 +128,7 @@ TEST_F(CliTest, SolveWritesWhatTheLibraryComputes) {
   const auto summary = nlohmann::json::parse(read_text(folder() / "results/summary.json"));
   const pericontact::Case input = pericontact::read_case_file(example("seed_fig4.toml"));
   const auto s =
-      pericontact::LocalizationSolver(input.problem, input.localization).solve(*input.load);
+      pericontact::LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
   EXPECT_NEAR(summary["contact_radius"].get<double>(), s.contact_radius, 1e-15);
   EXPECT_NEAR(summary["load_per_indenter"].get<double>(), s.load_per_indenter, 1e-15);
   EXPECT_NEAR(summary["max_pressure"].get<double>(), s.max_pressure, 1e-15);
@@ -178,16 +178,46 @@ TEST_F(CliTest, SweepWritesOneRowPerValue) {
   EXPECT_EQ(rows, 7);
 }
 
-TEST_F(CliTest, SweepBeyondTouchingExitsThreeAndWritesNothing) {
-  // A load per indenter of 1 would need a contact radius far beyond l/2 = 0.25.
+TEST_F(CliTest, SweepBeyondTouchingKeepsTheSolvedPointsAndMarksTheRest) {
+  // A load per indenter of 1 would need a contact radius far beyond l/2 = 0.25: that row keeps
+  // its load, nan elsewhere and the status beyond_model; the points below are solved, and the
+  // command succeeds with a warning that counts the points beyond the model.
   write("touching.toml", std::string(kSphereCase) +
                              "[sweep]\nquantity = \"load_per_indenter\"\n"
                              "values = [0.001, 0.002, 1.0]\n");
   const Outcome r = run("sweep touching.toml --output results");
-  EXPECT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_NE(r.err.find("point 3"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("load_per_indenter"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(folder() / "results"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 of 3 points are beyond the localization model"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
+  std::istringstream lines(read_text(folder() / "results/curve.csv"));
+  std::string line;
+  std::getline(lines, line);
+  std::vector<std::string> header;
+  for (std::istringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
+  ASSERT_EQ(header.back(), "status");
+  const auto at = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    for (std::istringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
+    ASSERT_EQ(cells.size(), header.size());
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 3u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(rows[k][at("status")], "ok");
+    const double a = std::stod(rows[k][at("contact_radius")]);
+    EXPECT_GT(a, 0.0);
+    EXPECT_LT(a, 0.25);  // below touching, l/2
+  }
+  EXPECT_DOUBLE_EQ(std::stod(rows[0][at("load_per_indenter")]), 0.001);  // the load asked for
+  EXPECT_EQ(rows[2][at("status")], "beyond_model");
+  EXPECT_EQ(rows[2][at("load_per_indenter")], "1");  // the swept quantity is always filled
+  EXPECT_EQ(rows[2][at("contact_radius")], "nan");
+  EXPECT_EQ(rows[2][at("nominal_pressure")], "nan");
 }
 
 TEST_F(CliTest, SolveBeyondTouchingExitsThree) {

@@ -16,6 +16,8 @@
 #include "pericontact/stress/periodic_stress.hpp"
 #include "pericontact/stress/localization_stress.hpp"
 #include "pericontact/stress/stress_field.hpp"
+#include "pericontact/study/solve.hpp"
+#include "pericontact/study/stress_report.hpp"
 
 namespace {
 
@@ -174,7 +176,7 @@ StressTensor rotated(const StressTensor& s, double angle) {
 
 TEST(LocalizationStress, HexagonalSymmetryOfTheField) {
   const Case input = fig7_case(1.0, "localization");
-  const auto solution = LocalizationSolver(input.problem, input.localization).solve(*input.load);
+  const auto solution = LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
   const LocalizationStress field(input.problem.lattice, solution, kNu);
   const double pbar = field.nominal_pressure();
   const double x = 0.23, y = 0.11;
@@ -204,7 +206,8 @@ TEST(StressMethods, SymmetryOfTheExactPeriodicField) {
   // x -> -x maps pixel centres onto pixel centres, so it holds to the solver's tolerance (1e-8);
   // the 60-degree rotation holds up to the pixelisation of the spots.
   const Case input = fig7_case(1.0, "fft");
-  const StressField field(input, solve_periodic(input.problem, *input.load, input.fft));
+  const StressField field(input.problem, solve(input.problem, input.load->spec, input.solver),
+                          input.stress.field);
   const double pbar = field.nominal_pressure();
   const double x = 0.23, y = 0.11;
   for (double z : {0.05, 0.2, 0.6}) {
@@ -232,7 +235,7 @@ TEST(LocalizationStress, SolutionOfASparseArrayGivesHertzStresses) {
   const Case input = read_case_string(
       "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 4.0\n"
       "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\ncontact_radius = 0.1\n");
-  const auto solution = LocalizationSolver(input.problem, input.localization).solve(*input.load);
+  const auto solution = LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
   const LocalizationStress field(input.problem.lattice, solution, kNu);
   const double a = solution.contact_radius, p0 = solution.max_pressure;
   for (double z : {0.0, 0.1, 0.48, 1.0, 2.0}) {
@@ -257,7 +260,7 @@ TEST(LocalizationStress, SameFieldAsTheFourierModesOfTheSamePressure) {
   // spot integration and the blend into the nominal pressure must reproduce it.
   const double l = 0.5;
   const Case input = fig7_case(l, "localization");
-  const auto solution = LocalizationSolver(input.problem, input.localization).solve(*input.load);
+  const auto solution = LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
   const PeriodicGrid grid{l, l * std::sqrt(3.0), 128, 222};
   const std::vector<double> p = localization_pressure_map(input.problem.lattice, solution, grid);
   const PeriodicStress exact(grid, p, kNu);
@@ -285,7 +288,7 @@ TEST(LocalizationStress, SameFieldAsTheFourierModesOfTheSamePressure) {
 TEST(LocalizationStress, TableCopyOfTheSpotPressure) {
   for (double pitch : {1.0, 0.5}) {
     const Case input = fig7_case(pitch, "localization");
-    const auto solution = LocalizationSolver(input.problem, input.localization).solve(*input.load);
+    const auto solution = LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
     const SpotPressureTable table(solution.pressure);
     const double a = solution.contact_radius;
     double worst = 0.0;
@@ -306,9 +309,8 @@ TEST(StressMethods, TauMaxAlongOzAndOprimeZAgreeForTheSeedFig7Cases) {
   for (double pitch : {1.0, 0.5}) {
     const Case loc = fig7_case(pitch, "localization");
     const Case fft = fig7_case(pitch, "fft");
-    const auto solution = LocalizationSolver(loc.problem, loc.localization).solve(*loc.load);
-    const StressField a(loc, solution);
-    const StressField b(fft, solve_periodic(fft.problem, *fft.load, fft.fft));
+    const StressField a(loc.problem, solve(loc.problem, loc.load->spec, loc.solver));
+    const StressField b(fft.problem, solve(fft.problem, fft.load->spec, fft.solver));
     std::vector<double> depths;
     for (int k = 0; k <= 300; ++k) depths.push_back(0.005 * k * pitch);
     for (const Vec2 point : {a.spot_centre(), a.gap_centre()}) {
@@ -344,7 +346,8 @@ TEST(StressMethods, YieldOnsetOfASparseArrayIsHertzs) {
         "kind = \"square\"\npitch = 1.0\n[indenter]\nshape = \"sphere\"\nradius = 1.0\n"
         "[load]\nnominal_pressure = 1e-6\n[stress]\nmax_depth = 0.2\ncriterion = \"" +
         criterion + "\"\nyield_stress = 0.01\n");
-    const YieldOnset onset = yield_onset(input);
+    const YieldOnset onset =
+        yield_onset(input.problem, input.load->spec, input.solver, input.stress);
     ASSERT_TRUE(onset.reached) << onset.note;
     // measured: 8.6e-5 (the other spots' share at a/l = 0.02)
     EXPECT_NEAR(onset.nominal_pressure / (P * input.problem.lattice.density()), 1.0, 1e-3)

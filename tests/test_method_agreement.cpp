@@ -35,9 +35,9 @@ TEST_P(MethodsAgree, ContactRadiusWithinHalfAPercent) {
   const Agreement c = GetParam();
   const Case input = sphere_case(c.lattice, c.a_over_l, 32);
   const SingleLevelSolution local =
-      LocalizationSolver(input.problem, input.localization).solve(*input.load);
+      LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
   const PeriodicResult exact =
-      solve_periodic(input.problem, {LoadKind::nominal_pressure, local.nominal_pressure}, input.fft);
+      solve_periodic(input.problem, {LoadKind::nominal_pressure, local.nominal_pressure}, input.solver.fft);
   ASSERT_TRUE(exact.field.report.converged);
   ASSERT_EQ(static_cast<int>(exact.spots.size()), exact.indenters_per_cell);
   const double a = exact.figures.contact_radius;
@@ -59,7 +59,7 @@ TEST(BeyondTouching, DenseHexagonalArrayCoversMoreThanTouchingCircles) {
       "[material]\ncontact_modulus = 1\n[lattice]\nkind = \"hexagonal\"\npitch = 0.2\n"
       "[indenter]\nshape = \"sphere\"\nradius = 1\n[load]\nP_prime = 0.0044\n"
       "[solver]\nmethod = \"fft\"\ngrid = [120, 210]\n");
-  const PeriodicResult exact = solve_periodic(input.problem, *input.load, input.fft);
+  const PeriodicResult exact = solve_periodic(input.problem, input.load->spec, input.solver.fft);
   ASSERT_TRUE(exact.field.report.converged);
   const double touching = std::numbers::pi / (2.0 * std::sqrt(3.0));
   EXPECT_GT(exact.figures.contact_area_fraction, touching);

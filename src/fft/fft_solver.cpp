@@ -375,6 +375,8 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   const int threads = m.threads;
   FftReport report;
   report.threads = threads;
+  report.tolerance = options_.tolerance;
+  report.max_iterations = options_.max_iterations;
 
   // Scale of the residual: the height variation over the part of the surface that can touch.
   double h_min = std::numeric_limits<double>::infinity(), h_max = -h_min;

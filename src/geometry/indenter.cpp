@@ -490,4 +490,33 @@ bool Indenter::same_profile(const Indenter& other) const {
          same(exponent_, other.exponent_) && spline_ == other.spline_;
 }
 
+IsolatedReference isolated_reference(const Indenter& indenter, double E, double load) {
+  IsolatedReference ref;
+  switch (indenter.kind()) {
+    case ShapeKind::sphere:
+      ref.name = "Hertz";
+      break;
+    case ShapeKind::cone:
+      ref.name = "Sneddon";
+      break;
+    case ShapeKind::flat:
+      ref.name = "Boussinesq";
+      break;
+    default:
+      ref.name = "axisymmetric";
+      break;
+  }
+  const double a = indenter.isolated_contact_radius(load / E);
+  ref.contact_radius = a;
+  ref.mean_pressure = load / (pi * a * a);
+  if (indenter.kind() == ShapeKind::flat) {
+    ref.max_pressure = nan;
+    ref.approach = load / (2.0 * E * a);  // Boussinesq: P = 2 E* a delta
+  } else {
+    ref.approach = indenter.isolated_approach(a);
+    ref.max_pressure = indenter.bounded_pressure() ? E * indenter.isolated_pressure(0.0, a) : nan;
+  }
+  return ref;
+}
+
 }  // namespace pericontact

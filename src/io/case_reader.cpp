@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -263,6 +264,26 @@ auto with_prefix(const std::string& table, Factory&& factory) {
   } catch (const InputError& error) {
     if (error.key().rfind(table + ".", 0) == 0) throw;
     throw InputError(table + "." + error.key(), error.value(), error.allowed());
+  }
+}
+
+/// An integer of the file as an int, saturated (so that a range check still rejects it).
+int clamped(std::int64_t value) {
+  return static_cast<int>(std::clamp<std::int64_t>(value, std::numeric_limits<int>::min(),
+                                                   std::numeric_limits<int>::max()));
+}
+
+/// Runs an options struct's own check; its InputError, which names a field, is given the key of
+/// the section (`key_of` maps a field to its key where the two differ) and the value as written.
+template <class Validate>
+void validated(const Section& section, Validate&& validate,
+               const std::function<std::string(const std::string&)>& key_of = {}) {
+  try {
+    validate();
+  } catch (const InputError& error) {
+    const std::string key = key_of ? key_of(error.key()) : error.key();
+    throw InputError(section.dotted(key), section.has(key) ? section.text(key) : error.value(),
+                     error.allowed());
   }
 }
 
@@ -567,7 +588,7 @@ void check_load_value(const std::string& quantity, const std::string& key, const
   keyed(key, text, [&] { check_load_value(load_quantity(quantity), value); });
 }
 
-std::optional<LoadSpec> read_load(const Section& section, const Problem& problem, Json& resolved) {
+std::optional<CaseLoad> read_load(const Section& section, const Problem& problem, Json& resolved) {
   if (!section.present()) return std::nullopt;
   section.check_keys(kLoadKeys);
   std::optional<std::string> quantity;
@@ -591,17 +612,20 @@ std::optional<LoadSpec> read_load(const Section& section, const Problem& problem
   const LoadSpec spec = to_load(problem, load_quantity(*quantity), value);
   resolved = {
       {"given", {{*quantity, value}}}, {"kind", to_string(spec.kind)}, {"value", spec.value}};
-  return spec;
+  return CaseLoad{load_quantity(*quantity), value, spec};
 }
 
 // ---------------------------------------------------------------------------------------------
 // [solver]
 
-LocalizationOptions read_solver(const Section& section, Json& resolved, std::string& method,
-                                FftMethodOptions& fft, bool surface) {
+SolverOptions read_solver(const Section& section, Json& resolved, bool surface) {
   section.check_keys(kSolverKeys);
-  LocalizationOptions options;
-  method = section.choice("method", kMethods, std::string(surface ? "fft" : "localization"));
+  SolverOptions solver;
+  LocalizationOptions& options = solver.localization;
+  FftMethodOptions& fft = solver.fft;
+  const std::string method =
+      section.choice("method", kMethods, std::string(surface ? "fft" : "localization"));
+  solver.method = method_from_string(method);
   if (surface && method != "fft") {
     throw InputError("solver.method", in_quotes(method),
                      "a [surface] height map is solved by the FFT method only: method = \"fft\"");
@@ -626,10 +650,6 @@ LocalizationOptions read_solver(const Section& section, Json& resolved, std::str
     fft.ny = static_cast<int>(ny);
   }
   if (auto ppr = section.number("points_per_radius")) {
-    if (!(*ppr >= 2.0 && *ppr <= 1024.0)) {
-      throw InputError("solver.points_per_radius", section.text("points_per_radius"),
-                       "must lie in [2, 1024] (pixels per contact radius)");
-    }
     if (surface) {
       throw InputError("solver.points_per_radius", section.text("points_per_radius"),
                        "a [surface] height map defines its own grid (the array's shape)");
@@ -639,65 +659,22 @@ LocalizationOptions read_solver(const Section& section, Json& resolved, std::str
   const std::string kernel =
       section.choice("kernel", {"spectral", "pixel"}, std::string("spectral"));
   fft.solver.kernel = kernel == "pixel" ? FftKernel::pixel : FftKernel::spectral;
-  if (auto tolerance = section.number("tolerance")) {
-    if (!(*tolerance >= 1e-12 && *tolerance < 1.0)) {
-      throw InputError("solver.tolerance", section.text("tolerance"),
-                       "must lie in [1e-12, 1) (relative residual of the FFT solver; below 1e-12 "
-                       "it is rounding, not convergence, that decides)");
-    }
-    fft.solver.tolerance = *tolerance;
-  }
-  if (auto iterations = section.integer("fft_max_iterations")) {
-    if (*iterations < 1 || *iterations > 1000000) {
-      throw InputError("solver.fft_max_iterations", section.text("fft_max_iterations"),
-                       "must be an integer in [1, 1000000]");
-    }
-    fft.solver.max_iterations = static_cast<int>(*iterations);
-  }
-  if (auto threads = section.integer("threads")) {
-    if (*threads < 0 || *threads > 1024) {
-      throw InputError("solver.threads", section.text("threads"),
-                       "must be an integer in [0, 1024] (0 = all cores)");
-    }
-    fft.solver.threads = static_cast<int>(*threads);
-  }
+  if (auto tolerance = section.number("tolerance")) fft.solver.tolerance = *tolerance;
+  if (auto n = section.integer("fft_max_iterations")) fft.solver.max_iterations = clamped(*n);
+  if (auto n = section.integer("threads")) fft.solver.threads = clamped(*n);
   if (auto estimate = section.boolean("error_estimate")) fft.error_estimate = *estimate;
-  if (auto rings = section.integer("rings")) {
-    if (*rings < 0 || *rings > 1000) {
-      throw InputError("solver.rings", section.text("rings"),
-                       "must be an integer in [0, 1000] (neighbour shells treated exactly)");
-    }
-    options.rings = static_cast<int>(*rings);
-  }
-  if (auto nodes = section.integer("radial_nodes")) {
-    if (*nodes != 0 && (*nodes < 2 || *nodes > 1000)) {
-      throw InputError("solver.radial_nodes", section.text("radial_nodes"),
-                       "must be 0 (automatic) or an integer in [2, 1000]");
-    }
-    options.radial_nodes = static_cast<int>(*nodes);
-  }
-  if (auto nodes = section.integer("angular_nodes")) {
-    if (*nodes != 0 && (*nodes < 4 || *nodes > 10000)) {
-      throw InputError("solver.angular_nodes", section.text("angular_nodes"),
-                       "must be 0 (automatic) or an integer in [4, 10000]");
-    }
-    options.angular_nodes = static_cast<int>(*nodes);
-  }
+  if (auto n = section.integer("rings")) options.rings = clamped(*n);
+  if (auto n = section.integer("radial_nodes")) options.radial_nodes = clamped(*n);
+  if (auto n = section.integer("angular_nodes")) options.angular_nodes = clamped(*n);
   if (auto symmetry = section.boolean("use_symmetry")) options.use_symmetry = *symmetry;
-  if (auto tolerance = section.number("load_tolerance")) {
-    if (!(*tolerance > 0.0 && *tolerance < 1.0)) {
-      throw InputError("solver.load_tolerance", section.text("load_tolerance"),
-                       "must lie in (0, 1) (relative tolerance on the load)");
-    }
-    options.load_tolerance = *tolerance;
-  }
-  if (auto iterations = section.integer("max_iterations")) {
-    if (*iterations < 1 || *iterations > 10000) {
-      throw InputError("solver.max_iterations", section.text("max_iterations"),
-                       "must be an integer in [1, 10000]");
-    }
-    options.max_iterations = static_cast<int>(*iterations);
-  }
+  if (auto tolerance = section.number("load_tolerance")) options.load_tolerance = *tolerance;
+  if (auto n = section.integer("max_iterations")) options.max_iterations = clamped(*n);
+  // The ranges are the options' own: their errors name the field, given here the key.
+  validated(section, [&] { options.validate(); });
+  validated(section, [&] { fft.validate(); },
+            [](const std::string& field) {
+              return field == "max_iterations" ? std::string("fft_max_iterations") : field;
+            });
   resolved = {
       {"method", method},
       {"rings", options.rings},
@@ -713,7 +690,7 @@ LocalizationOptions read_solver(const Section& section, Json& resolved, std::str
       {"fft_max_iterations", fft.solver.max_iterations},
       {"threads", fft.solver.threads},
       {"error_estimate", fft.error_estimate}};
-  return options;
+  return solver;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -727,39 +704,32 @@ double array_number(const toml::node& element, const std::string& key, const std
   throw InputError(key, whole, allowed + "; " + node_text(element) + " is not a finite number");
 }
 
-StressSettings read_stress(const Section& section, const Section& material_section,
-                           const Problem& problem, Json& resolved) {
+/// [stress]; `poisson_ratio` receives the half-space's Poisson ratio (the material's by default).
+StressReportOptions read_stress(const Section& section, const Section& material_section,
+                                const Problem& problem, double& poisson_ratio, Json& resolved) {
   section.check_keys(kStressKeys);
-  StressSettings out;
+  StressReportOptions out;
   const double material_nu = problem.material.halfspace_poisson;
   const bool material_gives_nu =
       material_section.has("halfspace_poisson") || material_section.has("halfspace_nu");
-  out.poisson_ratio = poisson(section, "poisson_ratio", material_nu);
+  poisson_ratio = poisson(section, "poisson_ratio", material_nu);
   if (section.has("poisson_ratio") && material_gives_nu &&
-      std::abs(out.poisson_ratio - material_nu) > 1e-12)
+      std::abs(poisson_ratio - material_nu) > 1e-12)
     throw InputError("stress.poisson_ratio", section.text("poisson_ratio"),
                      "differs from the material's half-space Poisson ratio " +
                          format_value(material_nu) +
                          "; the stresses are the half-space's own: give it once");
-  const double scale = problem.lattice.nearest_distance();
-  if (section.has("max_depth")) {
+  if (section.has("max_depth"))
     out.max_depth = section.positive("max_depth", "the depth the profiles reach");
-  } else {
-    out.max_depth = 1.5 * scale;
-  }
-  if (const auto n = section.integer("points")) {
-    if (*n < 2 || *n > 100000)
-      throw InputError("stress.points", section.text("points"),
-                       "must be an integer in [2, 100000] (depths per profile)");
-    out.points = static_cast<int>(*n);
-  }
-  out.criterion = section.choice("criterion", kCriteria, std::string("von_mises"));
+  if (const auto n = section.integer("points")) out.points = clamped(*n);
+  const std::string criterion = section.choice("criterion", kCriteria, std::string("von_mises"));
+  out.criterion = criterion == "tresca" ? YieldCriterion::tresca : YieldCriterion::von_mises;
   if (section.has("yield_stress"))
     out.yield_stress = section.positive("yield_stress", "the yield stress Y");
   const std::string mean = section.choice("mean_stress", kMeanStress, std::string("seed"));
-  out.mean_stress = mean == "seed"              ? MeanStress::seed
-                    : mean == "uniaxial_strain" ? MeanStress::uniaxial_strain
-                                                : MeanStress::zero;
+  out.field.mean_stress = mean == "seed"              ? MeanStress::seed
+                          : mean == "uniaxial_strain" ? MeanStress::uniaxial_strain
+                                                      : MeanStress::zero;
   if (section.has("planes")) {
     const toml::node* n = section.node("planes");
     const std::string allowed = "must be a list of depths >= 0, e.g. planes = [0.0, 0.08]";
@@ -790,31 +760,28 @@ StressSettings read_stress(const Section& section, const Section& material_secti
     }
   }
   if (const auto v = section.boolean("volume")) out.volume = *v;
-  if (const auto n = section.integer("volume_depths")) {
-    if (*n < 2 || *n > 4096)
-      throw InputError("stress.volume_depths", section.text("volume_depths"),
-                       "must be an integer in [2, 4096] (planes of the volume, 0 .. max_depth)");
-    out.volume_depths = static_cast<int>(*n);
-  }
+  if (const auto n = section.integer("volume_depths")) out.volume_depths = clamped(*n);
   if (section.has("map_grid")) {
     const auto [nx, ny] =
         section.integer_pair("map_grid", 2, 4096, "must be [nx, ny], two integers in [2, 4096]");
-    out.map_nx = static_cast<int>(nx);
-    out.map_ny = static_cast<int>(ny);
+    out.field.map_nx = static_cast<int>(nx);
+    out.field.map_ny = static_cast<int>(ny);
   }
   if (section.has("near_radius"))
-    out.spot.near_radius = section.positive("near_radius", "the exact spots' radius");
+    out.field.spot.near_radius = section.positive("near_radius", "the exact spots' radius");
   if (const auto w = section.number("blend_width")) {
     if (*w < 0.0)
       throw InputError("stress.blend_width", section.text("blend_width"),
                        "must be >= 0 (0 = the seed's sharp circle)");
-    out.spot.blend_width = *w;
+    out.field.spot.blend_width = *w;
   }
-  const SpotStressOptions spot = resolve_spot_options(problem.lattice, out.spot);
-  resolved = {{"poisson_ratio", out.poisson_ratio},
-              {"max_depth", out.max_depth},
+  validated(section, [&] { out.validate(); });
+  SpotStressOptions spot;
+  validated(section, [&] { spot = resolve_spot_options(problem.lattice, out.field.spot); });
+  resolved = {{"poisson_ratio", poisson_ratio},
+              {"max_depth", report_max_depth(problem, out)},
               {"points", out.points},
-              {"criterion", out.criterion},
+              {"criterion", criterion},
               {"mean_stress", mean},
               {"planes", out.planes},
               {"volume", out.volume},
@@ -825,7 +792,7 @@ StressSettings read_stress(const Section& section, const Section& material_secti
   Json points = Json::array();
   for (const auto& p : out.profile_points) points.push_back({p[0], p[1]});
   resolved["profile_points"] = points;
-  if (out.map_nx > 0) resolved["map_grid"] = {out.map_nx, out.map_ny};
+  if (out.field.map_nx > 0) resolved["map_grid"] = {out.field.map_nx, out.field.map_ny};
   return out;
 }
 
@@ -841,9 +808,10 @@ std::optional<SweepSpec> read_sweep(const Section& section, const Problem& probl
   if (!quantity) {
     throw InputError("sweep.quantity", "(missing)", "required: one of " + join(kLoadKeys));
   }
-  sweep.quantity = *quantity;
-  check_quantity(problem, sweep.quantity, "sweep.quantity", in_quotes(sweep.quantity));
-  resolved = {{"quantity", sweep.quantity}};
+  check_quantity(problem, *quantity, "sweep.quantity", in_quotes(*quantity));
+  sweep.quantity = load_quantity(*quantity);
+  const std::string name = *quantity;
+  resolved = {{"quantity", name}};
 
   if (section.has("values")) {
     for (const auto& key : {"from", "to", "points", "spacing"}) {
@@ -861,7 +829,7 @@ std::optional<SweepSpec> read_sweep(const Section& section, const Problem& probl
       const toml::node& item = *array->get(i);
       const std::string allowed = "value " + std::to_string(i + 1) + " is " + node_text(item);
       const double value = array_number(item, "sweep.values", node_text(*n), allowed);
-      check_load_value(sweep.quantity, "sweep.values", node_text(*n), value);
+      check_load_value(name, "sweep.values", node_text(*n), value);
       sweep.values.push_back(value);
     }
     resolved["values"] = sweep.values;
@@ -888,7 +856,7 @@ std::optional<SweepSpec> read_sweep(const Section& section, const Problem& probl
     const double value = *section.number(key);
     if (spacing == "log" && !(value > 0.0))
       throw InputError(section.dotted(key), section.text(key), "log spacing needs bounds > 0");
-    check_load_value(sweep.quantity, section.dotted(key), section.text(key), value);
+    check_load_value(name, section.dotted(key), section.text(key), value);
   }
   const auto n = static_cast<std::size_t>(*points);
   sweep.values.resize(n);
@@ -1006,30 +974,30 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
     indenter_json["description"] = built->indenter().describe();
   }
   Problem problem = *built;
-  std::string method;
-  FftMethodOptions fft;
-  LocalizationOptions options = read_solver(Section(sub_table(root, "solver"), "solver"),
-                                            solver_json, method, fft, surface.has_value());
+  const SolverOptions solver =
+      read_solver(Section(sub_table(root, "solver"), "solver"), solver_json, surface.has_value());
+  const std::string method = to_string(solver.method);
   auto load = read_load(Section(sub_table(root, "load"), "load"), problem, load_json);
   if (load) {
-    const std::string quantity = load_json["given"].begin().key();
+    const std::string quantity = to_string(load->quantity);
     check_method_load(method, surface.has_value(), quantity, "load." + quantity,
-                      format_value(load_json["given"].begin().value().get<double>()));
+                      format_value(load->value));
   }
   auto sweep = read_sweep(Section(sub_table(root, "sweep"), "sweep"), problem, sweep_json);
   if (sweep) {
-    check_method_load(method, surface.has_value(), sweep->quantity, "sweep.quantity",
-                      in_quotes(sweep->quantity));
+    const std::string quantity = to_string(sweep->quantity);
+    check_method_load(method, surface.has_value(), quantity, "sweep.quantity", in_quotes(quantity));
   }
 
   Json stress_json;
-  StressSettings stress =
-      read_stress(Section(sub_table(root, "stress"), "stress"),
-                  Section(sub_table(root, "material"), "material"), problem, stress_json);
+  double poisson_ratio = 0.0;
+  StressReportOptions stress = read_stress(Section(sub_table(root, "stress"), "stress"),
+                                           Section(sub_table(root, "material"), "material"),
+                                           problem, poisson_ratio, stress_json);
   // One Poisson ratio for the half-space: a [stress] value stands for the material's default.
-  problem.material.halfspace_poisson = stress.poisson_ratio;
+  problem.material.halfspace_poisson = poisson_ratio;
   if (material_json.contains("halfspace_poisson"))
-    material_json["halfspace_poisson"] = stress.poisson_ratio;
+    material_json["halfspace_poisson"] = poisson_ratio;
 
   resolved["material"] = material_json;
   resolved["lattice"] = lattice_json;
@@ -1040,16 +1008,9 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   resolved["sweep"] = sweep_json;
   if (sub_table(root, "stress") != nullptr) resolved["stress"] = stress_json;
   resolved["source"] = source;
-  Case result{std::move(problem),
-              load,
-              options,
-              method,
-              fft,
-              surface,
-              std::move(sweep),
-              std::move(stress),
-              std::move(resolved),
-              std::move(source)};
+  Case result{std::move(problem), load,          solver,
+              surface,           std::move(sweep), std::move(stress),
+              std::move(resolved), std::move(source)};
   return result;
 }
 
@@ -1076,9 +1037,20 @@ LoadSpec load_from_key(const Problem& problem, const std::string& key, double va
   return to_load(problem, load_quantity(key), value);
 }
 
-double case_radius_hint(const Case& input, const LoadSpec& load) {
-  if (!input.problem.has_indenters() || input.fft.nx > 0) return 0.0;
-  return grid_radius_estimate(input.problem, load, input.localization);
+InputError in_case_terms(const InputError& error) {
+  const std::string& key = error.key();
+  if (key.find('.') != std::string::npos) return error;
+  static const std::vector<std::string> solver_fields = {
+      "method",       "rings",          "radial_nodes",   "angular_nodes",     "use_symmetry",
+      "load_tolerance", "max_iterations", "grid",         "points_per_radius", "kernel",
+      "tolerance",    "threads",        "error_estimate"};
+  const auto in = [&](const std::vector<std::string>& keys) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+  };
+  if (in(solver_fields)) return InputError("solver." + key, error.value(), error.allowed());
+  if (in(kStressKeys)) return InputError("stress." + key, error.value(), error.allowed());
+  if (in(kLoadKeys)) return InputError("load." + key, error.value(), error.allowed());
+  return error;
 }
 
 Case read_case_file(const std::string& path) {

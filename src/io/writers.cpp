@@ -1,4 +1,4 @@
-/// Output files of pericontact: summary.json, the pressure CSV files and the sweep curve.
+/// Output files of pericontact: the studies' structs as JSON, CSV, .npy and .vti.
 ///
 /// Conventions (also in docs/input.md):
 ///  - JSON: a number that is NaN or infinite (an unbounded pressure) is written as null.
@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "pericontact/io/field_io.hpp"
 #include "pericontact/geometry/surface.hpp"
 #include "pericontact/version.hpp"
 
@@ -32,70 +33,6 @@ namespace {
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-/// (isolated - periodic) / periodic; NaN where either is not finite or periodic is 0.
-double relative(double isolated, double periodic) {
-  if (!std::isfinite(isolated) || !std::isfinite(periodic) || periodic == 0.0) return kNaN;
-  return (isolated - periodic) / periodic;
-}
-
-bool is_sphere(const Problem& problem) {
-  return problem.has_indenters() && problem.indenter().kind() == ShapeKind::sphere &&
-         std::isfinite(problem.indenter().radius());
-}
-
-/// Neighbouring spots have joined on the grid: fewer spots than indenters (and some contact).
-bool joined(int spots, int indenters) { return spots > 0 && spots < indenters; }
-
-/// Whether the case is a lattice of indenters (a height map has no pitch, radius or load per
-/// indenter to scale by).
-bool has_indenters(const Case& input) { return input.problem.has_indenters(); }
-
-/// The seed's dimensionless groups (section 4): a' = a/R, l' = l/R, P' = pi P/(2 E* R^2),
-/// pbar' = pi pbar/(2 E*), p' = pi p/(2 E*). R only exists for the sphere (NaN otherwise).
-struct Groups {
-  double a_over_R = kNaN;
-  double l_over_R = kNaN;
-  double P_prime = kNaN;
-  double hertz_a_over_R = kNaN;
-  double a_over_l = kNaN;
-  double pbar_prime = kNaN;
-  double p_max_prime = kNaN;
-};
-
-Groups groups(const Case& input, const SingleLevelSolution& solution) {
-  const Problem& problem = input.problem;
-  Groups g;
-  const double modulus = problem.material.contact_modulus;
-  const double pitch = problem.lattice.nearest_distance();
-  g.pbar_prime = std::numbers::pi * solution.nominal_pressure / (2.0 * modulus);
-  g.p_max_prime = std::numbers::pi * solution.max_pressure / (2.0 * modulus);
-  if (!has_indenters(input)) return g;
-  g.a_over_l = solution.contact_radius / pitch;
-  if (is_sphere(problem)) {
-    const double radius = problem.indenter().radius();
-    g.a_over_R = solution.contact_radius / radius;
-    g.l_over_R = pitch / radius;
-    g.P_prime = std::numbers::pi * solution.load_per_indenter / (2.0 * modulus * radius * radius);
-    g.hertz_a_over_R = solution.isolated.contact_radius / radius;
-  }
-  return g;
-}
-
-struct Differences {
-  double contact_radius = kNaN;
-  double contact_area = kNaN;
-  double max_pressure = kNaN;
-  double mean_pressure = kNaN;
-};
-
-Differences differences(const SingleLevelSolution& solution) {
-  const double a = solution.contact_radius;
-  const double a_iso = solution.isolated.contact_radius;
-  return {relative(a_iso, a), relative(a_iso * a_iso, a * a),
-          relative(solution.isolated.max_pressure, solution.max_pressure),
-          relative(solution.isolated.mean_pressure, solution.mean_pressure)};
-}
 
 std::string csv_number(double value) {
   if (std::isnan(value)) return "nan";
@@ -114,6 +51,15 @@ std::string csv_line(const std::vector<double>& values) {
   return line + '\n';
 }
 
+std::string csv_header(const std::vector<std::string>& columns) {
+  std::string out;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i > 0) out += ',';
+    out += columns[i];
+  }
+  return out + '\n';
+}
+
 std::string random_suffix() {
   static std::mt19937_64 engine{std::random_device{}()};
   static const char* digits = "0123456789abcdef";
@@ -123,140 +69,430 @@ std::string random_suffix() {
   return suffix;
 }
 
+/// Neighbouring spots have joined on the grid: fewer spots than indenters (and some contact).
+bool joined(int spots, int indenters) { return spots > 0 && spots < indenters; }
+
+Json isolated_json(const std::optional<IsolatedReference>& iso) {
+  if (!iso)
+    return {{"name", "none"},
+            {"contact_radius", nullptr},
+            {"max_pressure", nullptr},
+            {"mean_pressure", nullptr},
+            {"approach", nullptr}};
+  return {{"name", iso->name},
+          {"contact_radius", json_number(iso->contact_radius)},
+          {"max_pressure", json_number(iso->max_pressure)},
+          {"mean_pressure", json_number(iso->mean_pressure)},
+          {"approach", json_number(iso->approach)}};
+}
+
+Json differences_json(const RelativeDifferences& d) {
+  return {{"contact_radius", json_number(d.contact_radius)},
+          {"contact_area", json_number(d.contact_area)},
+          {"max_pressure", json_number(d.max_pressure)},
+          {"mean_pressure", json_number(d.mean_pressure)}};
+}
+
+Json localization_solver_json(const LocalizationReport& report) {
+  return {{"method", "localization"},
+          {"rings", report.rings},
+          {"radial_nodes", report.radial_nodes},
+          {"angular_nodes", report.angular_nodes},
+          {"unknowns", report.unknowns},
+          {"symmetry_order", report.symmetry_order},
+          {"neighbours", report.neighbours},
+          {"outer_radius", json_number(report.outer_radius)},
+          {"iterations", report.iterations},
+          {"converged", report.converged},
+          {"solve_seconds", json_number(report.seconds)}};
+}
+
+/// The FFT method's own keys of summary.json.
+void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
+  const PeriodicResult& result = *solution.fft;
+  const FftSolution& field = result.field;
+  const FftReport& report = field.report;
+  const PeriodicGrid& g = field.grid;
+  const bool lattice = input.problem.has_indenters();
+  j["approach"] = json_number(field.approach);
+  j["pixel_area_fraction"] = json_number(result.figures.pixel_area_fraction);
+  j["cell"] = {{"lx", g.lx}, {"ly", g.ly}, {"indenters", result.indenters_per_cell}};
+  j["solver"] = {
+      {"method", "fft"},
+      {"kernel", to_string(input.solver.fft.solver.kernel)},
+      {"grid", {g.nx, g.ny}},
+      {"pixel_size", {g.dx(), g.dy()}},
+      {"points_per_radius", json_number(result.figures.contact_radius / std::max(g.dx(), g.dy()))},
+      {"iterations", report.iterations},
+      {"convolutions", report.convolutions},
+      {"residual", json_number(report.residual)},
+      {"tolerance", report.tolerance},
+      {"converged", report.converged},
+      {"solve_seconds", json_number(report.seconds)},
+      {"setup_seconds", json_number(report.setup_seconds)},
+      {"total_seconds", json_number(result.total_seconds)},
+      {"threads", report.threads}};
+  Json spots = Json::array();
+  for (const Spot& spot : result.spots) {
+    spots.push_back(
+        {{"area", spot.area},
+         {"equivalent_radius", spot.equivalent_radius},
+         {"pixel_area", spot.pixel_area},
+         {"pixel_radius", spot.pixel_radius},
+         {"subpixel_radius", json_number(spot.subpixel_radius)},
+         {"pixels", spot.pixels},
+         {"load", spot.load},
+         {"max_pressure", spot.max_pressure},
+         {"max_pressure_at", {spot.max_pressure_at[0], spot.max_pressure_at[1]}},
+         {"centroid", spot.wraps ? Json(nullptr) : Json({spot.centroid[0], spot.centroid[1]})},
+         {"roundness", spot.roundness},
+         {"wraps", spot.wraps}});
+  }
+  j["spots"] = spots;
+  j["spots_per_cell"] = result.spots.size();
+  if (lattice) {
+    j["spots_joined"] = joined(static_cast<int>(result.spots.size()), result.indenters_per_cell);
+  }
+  Json error = {{"method",
+                 "relative difference from the same solve on a grid of half the resolution; "
+                 "for pixel-counted areas (first order) the fine grid's error is about this "
+                 "large, for sub-pixel radii and the peak pressure it is an upper bound"}};
+  if (result.coarse && solution.discretisation_error) {
+    const DiscretisationError& e = *solution.discretisation_error;
+    error["coarse_grid"] = {result.coarse_grid.nx, result.coarse_grid.ny};
+    error["contact_radius"] = json_number(e.contact_radius);
+    error["contact_area_fraction"] = json_number(e.contact_area_fraction);
+    error["max_pressure"] = json_number(e.max_pressure);
+    error["nominal_pressure"] = json_number(e.nominal_pressure);
+    error["coarse_spots_per_cell"] = result.coarse->spots;
+    if (lattice) error["coarse_spots_joined"] = joined(result.coarse->spots, result.indenters_per_cell);
+  } else {
+    for (const char* key : {"coarse_grid", "contact_radius", "contact_area_fraction",
+                            "max_pressure", "nominal_pressure", "coarse_spots_per_cell"}) {
+      error[key] = nullptr;
+    }
+    if (lattice) error["coarse_spots_joined"] = nullptr;
+    error["note"] = !input.solver.fft.error_estimate
+                        ? "solver.error_estimate = false"
+                        : (!lattice ? "a height map needs even nx, ny >= 8 for the coarse grid"
+                                    : "the grid is too small (below 8 pixels) to halve");
+  }
+  j["discretisation_error"] = error;
+}
+
+/// The grid fields of an FFT solution as .npy files and one .vti file.
+std::vector<OutputFile> field_files(const PeriodicResult& result) {
+  const FftSolution& f = result.field;
+  std::vector<double> height = result.surface.height;
+  for (double& h : height) {
+    if (!reachable_height(f.grid, h)) h = kNaN;  // off a punch
+  }
+  return {{"pressure.npy", npy_bytes(f.grid, f.pressure)},
+          {"gap.npy", npy_bytes(f.grid, f.gap)},
+          {"displacement.npy", npy_bytes(f.grid, f.displacement)},
+          {"height.npy", npy_bytes(f.grid, height)},
+          {"fields.vti", vti_text(f.grid, {{"pressure", &f.pressure},
+                                           {"gap", &f.gap},
+                                           {"displacement", &f.displacement},
+                                           {"height", &height}})}};
+}
+
 }  // namespace
 
-Json summary_json(const Case& input, const SingleLevelSolution& solution) {
-  const Problem& problem = input.problem;
-  const Groups g = groups(input, solution);
-  const Differences d = differences(solution);
-  const IsolatedReference& iso = solution.isolated;
-  const LocalizationReport& report = solution.report;
+Json json_number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
 
+Json summary_json(const Case& input, const Solution& solution) {
+  const Problem& problem = input.problem;
+  const DimensionlessGroups& g = solution.dimensionless;
   Json dimensionless = {{"a_over_l", json_number(g.a_over_l)},
                         {"pbar_prime", json_number(g.pbar_prime)},
                         {"p_max_prime", json_number(g.p_max_prime)}};
-  if (has_indenters(input) && is_sphere(problem)) {
+  if (g.sphere) {
     dimensionless["a_over_R"] = json_number(g.a_over_R);
     dimensionless["l_over_R"] = json_number(g.l_over_R);
     dimensionless["P_prime"] = json_number(g.P_prime);
     dimensionless["hertz_a_over_R"] = json_number(g.hertz_a_over_R);
   }
-
-  return {
+  const std::string iso_name = solution.isolated ? solution.isolated->name : "none";
+  Json differences = differences_json(solution.relative_difference);
+  differences["convention"] =
+      !problem.has_indenters()
+          ? std::string("no isolated reference for a height map")
+          : !solution.isolated
+                ? std::string("no single isolated reference: the sites of the basis differ "
+                              "(each site's is under \"sites\")")
+                : "(isolated - periodic) / periodic at the same load per indenter; > 0 means "
+                  "the isolated indenter (" +
+                      iso_name + ") gives the larger value";
+  Json sites = Json::array();
+  for (const SiteSolution& site : solution.sites) {
+    const Site& s = problem.basis[static_cast<std::size_t>(site.site)];
+    sites.push_back({{"site", site.site + 1},
+                     {"position", {s.position[0], s.position[1]}},
+                     {"height", s.height},
+                     {"indenter", s.indenter.describe()},
+                     {"contact_radius", json_number(site.contact_radius)},
+                     {"load_per_indenter", json_number(site.load_per_indenter)},
+                     {"max_pressure", json_number(site.max_pressure)},
+                     {"spots", site.spots},
+                     {"indenters", site.indenters},
+                     {"isolated", isolated_json(site.isolated)},
+                     {"relative_difference", differences_json(site.relative_difference)}});
+  }
+  Json j = {
       {"version", version},
       {"source", input.source},
+      {"converged", solution.converged()},
+      {"status", to_string(solution.status)},
       {"contact_radius", json_number(solution.contact_radius)},
       {"load_per_indenter", json_number(solution.load_per_indenter)},
       {"nominal_pressure", json_number(solution.nominal_pressure)},
       {"max_pressure", json_number(solution.max_pressure)},
       {"centre_pressure", json_number(solution.centre_pressure)},
-      {"centre_pressure_spread", json_number(solution.centre_pressure_spread)},
+      {"centre_pressure_spread", json_number(solution.centre_pressure_spread.value_or(kNaN))},
       {"mean_pressure", json_number(solution.mean_pressure)},
       {"max_pressure_location",
        {{"r", json_number(solution.max_pressure_radius)},
         {"theta", json_number(solution.max_pressure_angle)}}},
       {"contact_area_fraction", json_number(solution.contact_area_fraction)},
-      {"touching_radius",
-       json_number(has_indenters(input) ? 0.5 * problem.lattice.nearest_distance() : kNaN)},
-      {"isolated_reference_name", iso.name},
-      {"hertz",
-       {{"name", iso.name},
-        {"contact_radius", json_number(iso.contact_radius)},
-        {"max_pressure", json_number(iso.max_pressure)},
-        {"mean_pressure", json_number(iso.mean_pressure)},
-        {"approach", json_number(iso.approach)}}},
-      {"relative_difference",
-       {{"convention", has_indenters(input)
-                           ? "(isolated - periodic) / periodic at the same load per indenter; > "
-                             "0 means the isolated indenter (" +
-                                 iso.name + ") gives the larger value"
-                           : std::string("no isolated reference for a height map")},
-        {"contact_radius", json_number(d.contact_radius)},
-        {"contact_area", json_number(d.contact_area)},
-        {"max_pressure", json_number(d.max_pressure)},
-        {"mean_pressure", json_number(d.mean_pressure)}}},
-      {"solver",
-       {{"method", "localization"},
-        {"rings", report.rings},
-        {"radial_nodes", report.radial_nodes},
-        {"angular_nodes", report.angular_nodes},
-        {"unknowns", report.unknowns},
-        {"symmetry_order", report.symmetry_order},
-        {"neighbours", report.neighbours},
-        {"outer_radius", json_number(report.outer_radius)},
-        {"iterations", report.iterations},
-        {"solve_seconds", json_number(report.seconds)}}},
+      {"touching_radius", json_number(solution.touching_radius)},
+      {"isolated_reference_name", iso_name},
+      {"isolated", isolated_json(solution.isolated)},
+      {"hertz", isolated_json(solution.isolated)},
+      {"relative_difference", differences},
       {"dimensionless", dimensionless},
+      {"sites", sites},
       {"input", input.resolved},
   };
+  if (!solution.converged()) j["message"] = solution.message;
+  if (solution.localization) j["solver"] = localization_solver_json(solution.localization->report);
+  if (solution.fft) add_fft_keys(input, solution, j);
+  return j;
 }
 
-std::vector<std::string> curve_columns() {
-  return {"contact_radius",
-          "load_per_indenter",
-          "nominal_pressure",
-          "max_pressure",
-          "centre_pressure",
-          "mean_pressure",
-          "contact_area_fraction",
-          "hertz_contact_radius",
-          "hertz_max_pressure",
-          "hertz_mean_pressure",
-          "relative_difference_contact_radius",
-          "relative_difference_contact_area",
-          "relative_difference_max_pressure",
-          "a_over_l",
-          "pbar_prime",
-          "p_max_prime",
-          "a_over_R",
-          "P_prime",
-          "hertz_a_over_R",
-          "iterations"};
-}
-
-std::vector<double> curve_row(const Case& input, const SingleLevelSolution& solution) {
-  const Groups g = groups(input, solution);
-  const Differences d = differences(solution);
-  return {solution.contact_radius,
-          solution.load_per_indenter,
-          solution.nominal_pressure,
-          solution.max_pressure,
-          solution.centre_pressure,
-          solution.mean_pressure,
-          solution.contact_area_fraction,
-          solution.isolated.contact_radius,
-          solution.isolated.max_pressure,
-          solution.isolated.mean_pressure,
-          d.contact_radius,
-          d.contact_area,
-          d.max_pressure,
-          g.a_over_l,
-          g.pbar_prime,
-          g.p_max_prime,
-          g.a_over_R,
-          g.P_prime,
-          g.hertz_a_over_R,
-          static_cast<double>(solution.report.iterations)};
-}
-
-std::string curve_csv(const std::vector<std::vector<double>>& rows) {
-  return curve_csv(rows, curve_columns());
-}
-
-std::string curve_csv(const std::vector<std::vector<double>>& rows,
-                      const std::vector<std::string>& columns) {
-  std::string out;
-  for (std::size_t i = 0; i < columns.size(); ++i) {
-    if (i > 0) out += ',';
-    out += columns[i];
+std::vector<OutputFile> solution_files(const Case& input, const Solution& solution) {
+  std::vector<OutputFile> files = {{"summary.json", summary_json(input, solution).dump(2) + "\n"}};
+  if (solution.localization) {
+    files.push_back({"pressure.csv", pressure_grid_csv(*solution.localization)});
+    files.push_back(
+        {"pressure_profile.csv", pressure_profile_csv(input.problem, *solution.localization)});
   }
-  out += '\n';
+  if (solution.fft) {
+    for (auto& file : field_files(*solution.fft)) files.push_back(std::move(file));
+  }
+  return files;
+}
+
+std::string table_csv(const std::vector<std::vector<double>>& rows,
+                      const std::vector<std::string>& columns) {
+  std::string out = csv_header(columns);
   for (const auto& row : rows) out += csv_line(row);
   return out;
 }
 
-void write_files_atomically(const std::string& dir,
-                            const std::vector<std::pair<std::string, std::string>>& files) {
+std::string curve_csv(const CurveTable& table) {
+  std::vector<std::string> columns = table.columns;
+  columns.push_back("status");
+  const bool both = !table.fft_status.empty();
+  if (both) columns.push_back("fft_status");
+  std::string out = csv_header(columns);
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    std::string line = csv_line(table.rows[i]);
+    line.pop_back();
+    line += ',' + table.status[i];
+    if (both) line += ',' + table.fft_status[i];
+    out += line + '\n';
+  }
+  return out;
+}
+
+std::vector<OutputFile> sweep_files(const Case& input, const Sweep& sweep) {
+  const CurveTable table = curve_table(sweep);
+  std::vector<std::string> columns = table.columns;
+  columns.push_back("status");
+  if (!table.fft_status.empty()) columns.push_back("fft_status");
+  const Json summary = {{"version", version},
+                        {"source", input.source},
+                        {"method", to_string(sweep.method)},
+                        {"quantity", to_string(sweep.quantity)},
+                        {"points", sweep.points.size()},
+                        {"beyond_model", sweep.beyond_model()},
+                        {"not_converged", sweep.not_converged()},
+                        {"columns", columns},
+                        {"solve_seconds", sweep.seconds},
+                        {"input", input.resolved}};
+  return {{"curve.csv", curve_csv(table)}, {"sweep.json", summary.dump(2) + "\n"}};
+}
+
+Json comparison_json(const Case& input, const Comparison& c) {
+  const auto quantity = [](const ComparedQuantity& q) {
+    return Json{{"localization", json_number(q.localization)},
+                {"fft", json_number(q.fft)},
+                {"relative_difference", json_number(q.relative_difference)},
+                {"fft_discretisation_error", json_number(q.fft_discretisation_error)}};
+  };
+  const PeriodicGrid& g = c.fft.fft->field.grid;
+  return {
+      {"version", version},
+      {"source", input.source},
+      {"convention",
+       "relative_difference = (localization - fft) / fft: the error of the localization method "
+       "for this case, the FFT solution taken as exact"},
+      {"contact_radius", quantity(c.contact_radius)},
+      {"contact_area_fraction", quantity(c.contact_area_fraction)},
+      {"max_pressure", quantity(c.max_pressure)},
+      {"load_per_indenter", quantity(c.load_per_indenter)},
+      {"pressure_profile",
+       {{"relative_l2_difference", json_number(c.pressure_relative_l2_difference)},
+        {"max_difference_over_fft_peak", json_number(c.pressure_max_difference_over_fft_peak)},
+        {"note",
+         "both pressures at the FFT pixel centres on the first indenter's spot; "
+         "profile_comparison.csv holds two radial lines (toward a neighbour, toward the gap)"}}},
+      {"recommendation", {{"method", to_string(c.recommendation)}, {"reason", c.reason}}},
+      {"seconds", {{"localization", c.localization_seconds}, {"fft", c.fft_seconds}}},
+      {"fft_grid", {g.nx, g.ny}},
+      {"input", input.resolved}};
+}
+
+std::vector<OutputFile> comparison_files(const Case& input, const Comparison& c) {
+  std::vector<std::vector<double>> rows;
+  for (const PressureLinePoint& p : c.pressure_lines)
+    rows.push_back({p.r, p.theta, p.localization, p.fft});
+  std::vector<OutputFile> files = {
+      {"comparison.json", comparison_json(input, c).dump(2) + "\n"},
+      {"summary_fft.json", summary_json(input, c.fft).dump(2) + "\n"},
+      {"profile_comparison.csv",
+       table_csv(rows, {"r", "theta", "pressure_localization", "pressure_fft"})}};
+  if (c.localization) {
+    files.push_back(
+        {"summary_localization.json", summary_json(input, *c.localization).dump(2) + "\n"});
+  }
+  return files;
+}
+
+namespace {
+
+/// A depth profile as CSV: z and the stress columns (without the hydrostatic stress).
+std::string profile_csv(const StressProfile& profile) {
+  const auto& names = stress_field_names();
+  std::vector<std::string> columns = {"z"};
+  columns.insert(columns.end(), names.begin(), names.end() - 1);
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k < profile.depths.size(); ++k) {
+    const auto record = stress_record(profile.stress[k]);
+    std::vector<double> row = {profile.depths[k]};
+    row.insert(row.end(), record.begin(), record.end() - 1);
+    rows.push_back(std::move(row));
+  }
+  return table_csv(rows, columns);
+}
+
+std::vector<NamedField> named(const std::vector<std::vector<double>>& columns) {
+  std::vector<NamedField> fields;
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    fields.push_back({stress_field_names()[c], &columns[c]});
+  return fields;
+}
+
+std::vector<double> stacked(const std::vector<std::vector<double>>& columns) {
+  std::vector<double> out;
+  std::size_t size = 0;
+  for (const auto& c : columns) size += c.size();
+  out.reserve(size);
+  for (const auto& c : columns) out.insert(out.end(), c.begin(), c.end());
+  return out;
+}
+
+Json point_json(const StressPoint& p) {
+  return {{"max", p.value}, {"x", p.x}, {"y", p.y}, {"z", p.z}};
+}
+
+}  // namespace
+
+Json stress_json(const Case& input, const StressReport& report) {
+  const StressReportOptions& settings = input.stress;
+  Json profiles = Json::array();
+  for (const StressProfile& p : report.profiles)
+    profiles.push_back({{"file", "profile_" + p.name + ".csv"}, {"x", p.at[0]}, {"y", p.at[1]}});
+  Json planes = Json::array();
+  for (std::size_t k = 0; k < report.planes.size(); ++k) {
+    const std::string stem = "plane_" + std::to_string(k + 1);
+    planes.push_back({{"z", report.planes[k].z}, {"vti", stem + ".vti"}, {"npy", stem + ".npy"}});
+  }
+  Json volume = nullptr;
+  if (report.volume)
+    volume = {{"vti", "volume.vti"},
+              {"npy", "volume.npy"},
+              {"depths", report.volume->depths},
+              {"dz", report.volume->dz}};
+  const PeriodicGrid& grid = report.map_grid;
+  Json stress = {{"method", to_string(report.solution.method)},
+                 {"poisson_ratio", report.poisson_ratio},
+                 {"mean_stress", to_string(report.mean_stress)},
+                 {"mean_in_plane_stress", report.mean_in_plane_stress},
+                 {"nominal_pressure", report.nominal_pressure},
+                 {"max_depth", report.max_depth},
+                 {"criterion", to_string(settings.criterion)},
+                 {"tau_max", point_json(report.maxima.tau_max)},
+                 {"von_mises", point_json(report.maxima.von_mises)},
+                 {"fields", stress_field_names()},
+                 {"profiles", profiles},
+                 {"planes", planes},
+                 {"volume", volume},
+                 {"map_grid", {grid.nx, grid.ny}},
+                 {"cell", {grid.lx, grid.ly}},
+                 {"maxima_bounded", report.maxima_bounded}};
+  if (!report.maxima_bounded) {
+    stress["maxima_note"] =
+        "the contact pressure of this indenter is unbounded, and so are the stresses at the "
+        "surface there; tau_max and von_mises are the largest values the search reached and "
+        "depend on its resolution";
+  }
+  stress["yield_stress"] = settings.yield_stress ? Json(*settings.yield_stress) : Json(nullptr);
+  if (report.yield_onset) {
+    const YieldOnset& onset = *report.yield_onset;
+    if (onset.reached) {
+      stress["yield_onset"] = {{"nominal_pressure", onset.nominal_pressure},
+                               {"load_per_indenter", json_number(onset.load_per_indenter)},
+                               {"x", onset.where.x},
+                               {"y", onset.where.y},
+                               {"z", onset.where.z},
+                               {"measure", onset.where.value},
+                               {"solves", onset.solves}};
+    } else {
+      stress["yield_onset"] = {
+          {"nominal_pressure", nullptr}, {"note", onset.note}, {"solves", onset.solves}};
+    }
+  }
+  stress["seconds"] = report.seconds;
+  return stress;
+}
+
+std::vector<OutputFile> stress_files(const Case& input, const StressReport& report) {
+  Json summary = summary_json(input, report.solution);
+  summary["stress"] = stress_json(input, report);
+  std::vector<OutputFile> files = {{"summary.json", summary.dump(2) + "\n"}};
+  for (const StressProfile& p : report.profiles)
+    files.push_back({"profile_" + p.name + ".csv", profile_csv(p)});
+  const PeriodicGrid& grid = report.map_grid;
+  const auto nx = static_cast<std::size_t>(grid.nx), ny = static_cast<std::size_t>(grid.ny);
+  const std::size_t nf = stress_field_names().size();
+  for (std::size_t k = 0; k < report.planes.size(); ++k) {
+    const StressMap& map = report.planes[k];
+    const std::string stem = "plane_" + std::to_string(k + 1);
+    files.push_back({stem + ".vti", vti_text(grid, named(map.fields), map.z)});
+    files.push_back({stem + ".npy", npy_array_bytes({nf, nx, ny}, stacked(map.fields))});
+  }
+  if (report.volume) {
+    const StressVolume& v = *report.volume;
+    files.push_back({"volume.vti", vti_volume_text(grid, v.depths, v.dz, named(v.fields))});
+    files.push_back({"volume.npy", npy_array_bytes({nf, nx, ny, static_cast<std::size_t>(v.depths)},
+                                                   stacked(v.fields))});
+  }
+  return files;
+}
+
+void write_files_atomically(const std::string& dir, const std::vector<OutputFile>& files) {
   const fs::path folder(dir);
   std::error_code error;
   const bool existed = fs::exists(folder, error);
@@ -333,131 +569,5 @@ std::string pressure_profile_csv(const Problem& problem, const SingleLevelSoluti
   }
   return out;
 }
-
-Json json_number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
-
-SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& result) {
-  const Problem& problem = input.problem;
-  SingleLevelSolution s;
-  const PeriodicFigures& f = result.figures;
-  s.contact_radius = f.contact_radius;
-  s.nominal_pressure = f.nominal_pressure;
-  s.load_per_indenter = result.load_per_indenter;
-  // An unbounded peak (cone tip, punch edge): the largest pixel pressure only measures the
-  // pixel, and none is reported (as by the localization method).
-  s.max_pressure = pressure_bounded(input.problem) ? f.max_pressure : kNaN;
-  s.contact_area_fraction = f.contact_area_fraction;
-  s.centre_pressure = kNaN;
-  s.centre_pressure_spread = kNaN;
-  s.max_pressure_radius = kNaN;
-  s.max_pressure_angle = kNaN;
-  s.mean_pressure = kNaN;
-  s.isolated = IsolatedReference{"none", kNaN, kNaN, kNaN, kNaN};
-  s.report.iterations = result.field.report.iterations;
-  s.report.seconds = result.field.report.seconds;
-  if (!input.problem.has_indenters()) return s;
-  const PeriodicGrid& g = result.field.grid;
-  const RectangularCell cell = rectangular_cell(problem.lattice);
-  s.mean_pressure = s.load_per_indenter / (std::numbers::pi * s.contact_radius * s.contact_radius);
-  if (problem.indenter().bounded_pressure()) {
-    s.centre_pressure =
-        interpolate_periodic(g, result.field.pressure, cell.centres[0][0], cell.centres[0][1]);
-  }
-  // Where the pressure is largest, relative to the nearest indenter centre.
-  if (!result.spots.empty()) {
-    const Vec2 at = result.spots.front().max_pressure_at;
-    double best = std::numeric_limits<double>::infinity();
-    for (const Vec2& c : cell.centres) {
-      const double dx = periodic_offset(at[0] - c[0], g.lx);
-      const double dy = periodic_offset(at[1] - c[1], g.ly);
-      const double r = std::hypot(dx, dy);
-      if (r < best) {
-        best = r;
-        const double theta = std::atan2(dy, dx);
-        s.max_pressure_radius = r;
-        s.max_pressure_angle = theta < 0.0 ? theta + 2.0 * std::numbers::pi : theta;
-      }
-    }
-  }
-  s.isolated = isolated_reference(problem, s.load_per_indenter);
-  return s;
-}
-
-
-Json periodic_summary_json(const Case& input, const PeriodicResult& result) {
-  const SingleLevelSolution single = as_single_level(input, result);
-  Json j = summary_json(input, single);
-  const FftSolution& field = result.field;
-  const FftReport& report = field.report;
-  const PeriodicGrid& g = field.grid;
-  j["approach"] = json_number(field.approach);
-  j["pixel_area_fraction"] = json_number(result.figures.pixel_area_fraction);
-  j["cell"] = {{"lx", g.lx}, {"ly", g.ly}, {"indenters", result.indenters_per_cell}};
-  j["solver"] = {
-      {"method", "fft"},
-      {"kernel", to_string(input.fft.solver.kernel)},
-      {"grid", {g.nx, g.ny}},
-      {"pixel_size", {g.dx(), g.dy()}},
-      {"points_per_radius", json_number(result.figures.contact_radius / std::max(g.dx(), g.dy()))},
-      {"iterations", report.iterations},
-      {"convolutions", report.convolutions},
-      {"residual", json_number(report.residual)},
-      {"tolerance", input.fft.solver.tolerance},
-      {"converged", report.converged},
-      {"solve_seconds", json_number(report.seconds)},
-      {"setup_seconds", json_number(report.setup_seconds)},
-      {"total_seconds", json_number(result.total_seconds)},
-      {"threads", report.threads}};
-  Json spots = Json::array();
-  for (const Spot& spot : result.spots) {
-    spots.push_back(
-        {{"area", spot.area},
-         {"equivalent_radius", spot.equivalent_radius},
-         {"pixel_area", spot.pixel_area},
-         {"pixel_radius", spot.pixel_radius},
-         {"subpixel_radius", json_number(spot.subpixel_radius)},
-         {"pixels", spot.pixels},
-         {"load", spot.load},
-         {"max_pressure", spot.max_pressure},
-         {"max_pressure_at", {spot.max_pressure_at[0], spot.max_pressure_at[1]}},
-         {"centroid", spot.wraps ? Json(nullptr) : Json({spot.centroid[0], spot.centroid[1]})},
-         {"roundness", spot.roundness},
-         {"wraps", spot.wraps}});
-  }
-  j["spots"] = spots;
-  j["spots_per_cell"] = result.spots.size();
-  if (input.problem.has_indenters()) {
-    j["spots_joined"] = joined(static_cast<int>(result.spots.size()), result.indenters_per_cell);
-  }
-  Json error = {{"method",
-                 "relative difference from the same solve on a grid of half the resolution; "
-                 "for pixel-counted areas (first order) the fine grid's error is about this "
-                 "large, for sub-pixel radii and the peak pressure it is an upper bound"}};
-  if (result.coarse) {
-    const DiscretisationError e = discretisation_error(input.problem, result);
-    error["coarse_grid"] = {result.coarse_grid.nx, result.coarse_grid.ny};
-    error["contact_radius"] = json_number(e.contact_radius);
-    error["contact_area_fraction"] = json_number(e.contact_area_fraction);
-    error["max_pressure"] = json_number(e.max_pressure);
-    error["nominal_pressure"] = json_number(e.nominal_pressure);
-    error["coarse_spots_per_cell"] = result.coarse->spots;
-    if (input.problem.has_indenters()) {
-      error["coarse_spots_joined"] = joined(result.coarse->spots, result.indenters_per_cell);
-    }
-  } else {
-    for (const char* key : {"coarse_grid", "contact_radius", "contact_area_fraction",
-                            "max_pressure", "nominal_pressure", "coarse_spots_per_cell"}) {
-      error[key] = nullptr;
-    }
-    if (input.problem.has_indenters()) error["coarse_spots_joined"] = nullptr;
-    error["note"] = !input.fft.error_estimate
-                        ? "solver.error_estimate = false"
-                        : (!input.problem.has_indenters() ? "a height map needs even nx, ny >= 8 for the coarse grid"
-                                         : "the grid is too small (below 8 pixels) to halve");
-  }
-  j["discretisation_error"] = error;
-  return j;
-}
-
 
 }  // namespace pericontact

@@ -292,37 +292,6 @@ double LocalizationSolver::touching_radius() const {
   return 0.5 * problem_.lattice.nearest_distance();
 }
 
-IsolatedReference isolated_reference(const Problem& problem, double load) {
-  const Indenter& indenter = problem.indenter();
-  const double E = problem.material.contact_modulus;
-  IsolatedReference ref;
-  switch (indenter.kind()) {
-    case ShapeKind::sphere:
-      ref.name = "Hertz";
-      break;
-    case ShapeKind::cone:
-      ref.name = "Sneddon";
-      break;
-    case ShapeKind::flat:
-      ref.name = "Boussinesq";
-      break;
-    default:
-      ref.name = "axisymmetric";
-      break;
-  }
-  const double a = indenter.isolated_contact_radius(load / E);
-  ref.contact_radius = a;
-  ref.mean_pressure = load / (pi * a * a);
-  if (indenter.kind() == ShapeKind::flat) {
-    ref.max_pressure = nan;
-    ref.approach = load / (2.0 * E * a);  // Boussinesq: P = 2 E* a delta
-  } else {
-    ref.approach = indenter.isolated_approach(a);
-    ref.max_pressure = indenter.bounded_pressure() ? E * indenter.isolated_pressure(0.0, a) : nan;
-  }
-  return ref;
-}
-
 namespace {
 
 // Ratio of the gap to the spot diameter below which the localization method refuses a load:
@@ -354,9 +323,12 @@ double nominal_model_radius(const Problem& problem, double load, double upper) {
 
 // Root of ln P(a) = ln P* on (0, a_limit] for a smooth indenter: secant iteration in
 // (ln a, ln P), safeguarded by a bracket [lo, hi] with h(lo) < 0 <= h(hi).
+// Where the load is not met within max_iterations linear solves, `converged` is set to false and
+// the last iterate returned.
 std::shared_ptr<SpotPressure::State> find_radius(const SpotSystem& system, double target,
                                                  double guess, double a_limit, int& iterations,
-                                                 const LoadSpec& load, double a_touch) {
+                                                 const LoadSpec& load, double a_touch,
+                                                 bool& converged) {
   const Problem& problem = system.problem();
   const Indenter& indenter = problem.indenter();
   const double tolerance = system.options().load_tolerance;
@@ -384,9 +356,10 @@ std::shared_ptr<SpotPressure::State> find_radius(const SpotSystem& system, doubl
   double h1 = residual(a1, s1);
   update_bracket(a1, h1);
   while (std::abs(h1) > tolerance) {
-    if (iterations >= system.options().max_iterations)
-      throw std::runtime_error("localization: the contact radius did not converge in " +
-                               std::to_string(iterations) + " linear solves");
+    if (iterations >= system.options().max_iterations) {
+      converged = false;
+      break;
+    }
     double a2 = std::exp(std::log(a1) - h1 * (std::log(a1) - std::log(a0)) / (h1 - h0));
     if (!std::isfinite(a2) || a2 <= lo || a2 >= hi) {
       if (!bracketed) {
@@ -451,6 +424,7 @@ SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radiu
                      "contact_radius");
   std::shared_ptr<SpotPressure::State> state;
   int iterations = 0;
+  bool converged = true;
   std::unique_ptr<SpotSystem> system;
 
   if (!indenter.smooth()) {
@@ -499,8 +473,9 @@ SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radiu
       if (system && res == used) break;
       used = res;
       system = std::make_unique<SpotSystem>(problem_, options_, res);
-      state = find_radius(*system, target, a, a_limit, iterations, load, a_touch);
+      state = find_radius(*system, target, a, a_limit, iterations, load, a_touch, converged);
       a = state->a;
+      if (!converged) break;
     }
   }
 
@@ -559,7 +534,7 @@ SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radiu
     if (indenter.kind() == ShapeKind::power && indenter.exponent() <= 1.0)
       out.centre_pressure = nan;
   }
-  out.isolated = isolated_reference(problem_, state->load);
+  out.isolated = isolated_reference(indenter, problem_.material.contact_modulus, state->load);
 
   auto& report = out.report;
   report.rings = options_.rings;
@@ -570,6 +545,7 @@ SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radiu
   report.neighbours = system->neighbour_count();
   report.outer_radius = system->outer_radius();
   report.iterations = iterations;
+  report.converged = converged;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

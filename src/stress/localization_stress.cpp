@@ -177,7 +177,7 @@ SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions
   if (options.near_radius <= 0.0) options.near_radius = 2.0 * l;
   if (options.near_radius < 1.5 * l)
     throw InputError(
-        "stress.near_radius", format_value(options.near_radius),
+        "near_radius", format_value(options.near_radius),
         "must be at least 1.5 times the nearest-neighbour distance, " + format_value(1.5 * l));
   if (options.blend_width < 0.0) options.blend_width = 2.0 * l;
   return options;

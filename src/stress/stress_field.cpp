@@ -1,10 +1,11 @@
-/// The stress field of a solved case from either method, its maxima and the yield onset.
+/// The stress field of a solved problem from either method, and its maxima.
 #include "pericontact/stress/stress_field.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
@@ -20,7 +21,7 @@ constexpr int kDefaultMapPoints = 48;
 
 /// The map grid of the localization method: the lattice's rectangular cell, or (for a lattice
 /// without one) a box over the primitive cell.
-PeriodicGrid localization_map_grid(const Lattice& lattice, const StressSettings& settings) {
+PeriodicGrid localization_map_grid(const Lattice& lattice, const StressFieldOptions& settings) {
   double lx = 0.0, ly = 0.0;
   try {
     const RectangularCell cell = rectangular_cell(lattice);
@@ -44,47 +45,64 @@ StressTensor tensor_of(const std::array<std::vector<double>, 6>& c, std::size_t 
 
 }  // namespace
 
-StressField::StressField(const Case& input, const SingleLevelSolution& solution) {
-  const StressSettings& s = input.stress;
-  const Lattice& lattice = input.problem.lattice;
-  localization_ = std::make_unique<LocalizationStress>(lattice, solution, s.poisson_ratio,
-                                                       s.mean_stress, s.spot);
-  grid_ = localization_map_grid(lattice, s);
-  gap_ = lattice.deepest_hole();
-  first_ = lattice.first();
-  second_ = lattice.second();
+void StressFieldOptions::validate() const {
+  if (map_nx != 0 || map_ny != 0) {
+    if (map_nx < 2 || map_nx > 4096 || map_ny < 2 || map_ny > 4096)
+      throw InputError("map_grid", "[" + std::to_string(map_nx) + ", " + std::to_string(map_ny) + "]",
+                       "must be [nx, ny], two integers in [2, 4096]");
+  }
+  if (spot.near_radius < 0.0 || !std::isfinite(spot.near_radius))
+    throw InputError("near_radius", format_value(spot.near_radius),
+                     "must be > 0 (the exact spots' radius), or 0 for the default");
+  if (!std::isfinite(spot.blend_width))
+    throw InputError("blend_width", format_value(spot.blend_width),
+                     "must be >= 0 (0 = the seed's sharp circle)");
+}
+
+StressField::StressField(const Problem& problem, const Solution& solution,
+                         const StressFieldOptions& options) {
+  const double nu = problem.material.halfspace_poisson;
+  const Lattice& lattice = problem.lattice;
   nominal_ = solution.nominal_pressure;
   contact_scale_ = solution.contact_radius;
   layer_scale_ = lattice.nearest_distance();
-}
-
-StressField::StressField(const Case& input, const PeriodicResult& result) {
-  const StressSettings& s = input.stress;
-  const FftSolution& field = result.field;
-  periodic_ =
-      std::make_unique<PeriodicStress>(field.grid, field.pressure, s.poisson_ratio, s.mean_stress);
-  grid_ = field.grid;
-  nominal_ = periodic_->nominal_pressure();
-  contact_scale_ = result.figures.contact_radius;
-  layer_scale_ = input.problem.lattice.nearest_distance();
-  if (!input.problem.has_indenters()) {
-    const auto peak = std::max_element(field.pressure.begin(), field.pressure.end());
-    const auto gap = std::max_element(field.gap.begin(), field.gap.end());
-    const auto at = [&](std::size_t k) {
-      const int i = static_cast<int>(k / static_cast<std::size_t>(grid_.ny));
-      const int j = static_cast<int>(k % static_cast<std::size_t>(grid_.ny));
-      return Vec2{grid_.x(i), grid_.y(j)};
-    };
-    spot_ = at(static_cast<std::size_t>(peak - field.pressure.begin()));
-    gap_ = at(static_cast<std::size_t>(gap - field.gap.begin()));
-    first_ = {grid_.lx, 0.0};
-    second_ = {0.0, grid_.ly};
-  } else {
-    const Lattice& lattice = input.problem.lattice;
+  if (solution.localization) {
+    localization_ = std::make_unique<LocalizationStress>(lattice, *solution.localization, nu,
+                                                         options.mean_stress, options.spot);
+    grid_ = localization_map_grid(lattice, options);
     gap_ = lattice.deepest_hole();
     first_ = lattice.first();
     second_ = lattice.second();
+    return;
   }
+  if (!solution.fft)
+    throw std::invalid_argument("StressField: the solution holds neither method's result");
+  const FftSolution& field = solution.fft->field;
+  periodic_ =
+      std::make_unique<PeriodicStress>(field.grid, field.pressure, nu, options.mean_stress);
+  grid_ = field.grid;
+  nominal_ = periodic_->nominal_pressure();
+  const auto at = [&](std::size_t k) {
+    const int i = static_cast<int>(k / static_cast<std::size_t>(grid_.ny));
+    const int j = static_cast<int>(k % static_cast<std::size_t>(grid_.ny));
+    return Vec2{grid_.x(i), grid_.y(j)};
+  };
+  const auto largest_gap = [&] {
+    const auto gap = std::max_element(field.gap.begin(), field.gap.end());
+    return at(static_cast<std::size_t>(gap - field.gap.begin()));
+  };
+  if (!problem.has_indenters()) {
+    const auto peak = std::max_element(field.pressure.begin(), field.pressure.end());
+    spot_ = at(static_cast<std::size_t>(peak - field.pressure.begin()));
+    gap_ = largest_gap();
+    first_ = {grid_.lx, 0.0};
+    second_ = {0.0, grid_.ly};
+    return;
+  }
+  spot_ = problem.basis.front().position;
+  gap_ = problem.basis.size() == 1 ? lattice.deepest_hole() : largest_gap();
+  first_ = lattice.first();
+  second_ = lattice.second();
 }
 
 StressField::~StressField() = default;
@@ -254,185 +272,19 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
   return {refine(false), refine(true)};
 }
 
-double yield_measure(const StressMaxima& maxima, const std::string& criterion) {
-  return criterion == "tresca" ? 2.0 * maxima.tau_max.value : maxima.von_mises.value;
+std::string to_string(YieldCriterion criterion) {
+  return criterion == YieldCriterion::tresca ? "tresca" : "von_mises";
 }
 
-namespace {
-/// The criterion's maximum and where it is (value = the yield measure).
-StressPoint criterion_point(const StressMaxima& maxima, const std::string& criterion) {
-  StressPoint where = criterion == "tresca" ? maxima.tau_max : maxima.von_mises;
+double yield_measure(const StressMaxima& maxima, YieldCriterion criterion) {
+  return criterion == YieldCriterion::tresca ? 2.0 * maxima.tau_max.value
+                                             : maxima.von_mises.value;
+}
+
+StressPoint criterion_point(const StressMaxima& maxima, YieldCriterion criterion) {
+  StressPoint where = criterion == YieldCriterion::tresca ? maxima.tau_max : maxima.von_mises;
   where.value = yield_measure(maxima, criterion);
   return where;
-}
-}  // namespace
-
-void check_yield_onset_case(const Case& input) {
-  const StressSettings& s = input.stress;
-  if (!s.yield_stress)
-    throw InputError("stress.yield_stress", "(missing)", "required for the yield onset");
-  if (!pressure_bounded(input.problem))
-    throw InputError("stress.yield_stress", format_value(*s.yield_stress),
-                     "the indenter (" + input.problem.indenter().describe() +
-                         ") has an unbounded contact pressure (at the punch's edge, the cone's "
-                         "tip, a power law with k <= 1), and so are the stresses there: yield "
-                         "starts at any load. Remove yield_stress");
-  if (!input.load)
-    throw InputError("load", "(missing)", "the yield search starts from the case's [load]");
-}
-
-YieldOnset yield_onset(const Case& input, const std::function<void(const std::string&)>& progress) {
-  check_yield_onset_case(input);
-  if (input.method == "fft") {
-    const StressField field(input, solve_periodic(input.problem, *input.load, input.fft, {},
-                                                   case_radius_hint(input, *input.load)));
-    return yield_onset(input, field, stress_maxima(field, input.stress.max_depth), progress);
-  }
-  const SingleLevelSolution solution =
-      LocalizationSolver(input.problem, input.localization).solve(*input.load);
-  const StressField field(input, solution);
-  return yield_onset(input, field, stress_maxima(field, input.stress.max_depth), progress);
-}
-
-YieldOnset yield_onset(const Case& input, const StressField& at_case_load,
-                       const StressMaxima& maxima_at_case_load,
-                       const std::function<void(const std::string&)>& progress) {
-  check_yield_onset_case(input);
-  const StressSettings& s = input.stress;
-  const double Y = *s.yield_stress;
-  const bool fft = input.method == "fft";
-  Case quick = input;
-  quick.fft.error_estimate = false;  // the iterations need the field, not its error estimate
-  const double density = input.problem.lattice.density();
-
-  YieldOnset out;
-  out.solves = 1;  // the case's own load
-  double guess = fft ? 0.0 : at_case_load.contact_scale();
-  if (fft && input.problem.has_indenters()) {
-    // Every further solve on the grid of the case's own load: one resolution throughout, and
-    // no grid of millions of pixels for a tiny spot.
-    quick.fft.nx = at_case_load.map_grid().nx;
-    quick.fft.ny = at_case_load.map_grid().ny;
-  }
-  // The search for the maximum starts, after the first solve, from the previous maximum's
-  // location (the field changes little between the iterations); the converged load is checked
-  // with a full search, and the iteration goes on with full searches if that finds more.
-  std::optional<StressMaxima> previous = maxima_at_case_load;
-  bool warm = true;
-  // The measure's maximum at a load; throws ModelLimitError beyond the localization model.
-  std::optional<LocalizationSolver> solver;
-  if (!fft) solver.emplace(input.problem, input.localization);
-  auto evaluate = [&](const LoadSpec& load, double& pbar) {
-    ++out.solves;
-    const StressMaxima* start = warm && previous ? &*previous : nullptr;
-    std::optional<StressField> field;
-    if (fft) {
-      field.emplace(quick, solve_periodic(quick.problem, load, quick.fft, {},
-                                           case_radius_hint(quick, load)));
-    } else {
-      const SingleLevelSolution solution = solver->solve(load, guess);
-      guess = solution.contact_radius;
-      field.emplace(input, solution);
-    }
-    pbar = field->nominal_pressure();
-    const StressMaxima maxima = stress_maxima(*field, s.max_depth, start);
-    previous = maxima;
-    const StressPoint where = criterion_point(maxima, s.criterion);
-    if (progress) {
-      char line[160];
-      std::snprintf(line, sizeof line, "yield onset: solve %d, pbar = %.5g, max %s %.5g, Y = %.5g",
-                    out.solves, pbar, s.criterion == "tresca" ? "s1-s3" : "vM", where.value, Y);
-      progress(line);
-    }
-    return where;
-  };
-
-  double p = at_case_load.nominal_pressure();
-  StressPoint at = criterion_point(maxima_at_case_load, s.criterion);
-  double lo = 0.0, hi = std::numeric_limits<double>::infinity();  // measure < Y / > Y
-  double limit = std::numeric_limits<double>::infinity();         // model limit (localization)
-  StressPoint at_lo{};
-  double prev_p = 0.0, prev_m = 0.0;
-  int stalled = 0;  // load increases in a row that did not raise the measure
-  for (int iteration = 0; iteration < 80; ++iteration) {
-    const double m = at.value;
-    if (m < Y) {
-      lo = p, at_lo = at;
-    } else {
-      hi = p;
-    }
-    if (std::abs(m / Y - 1.0) < 1e-6 || (std::isfinite(hi) && hi / lo < 1.0 + 1e-9)) {
-      if (warm) {
-        // Confirm with a full search at this load; a larger maximum elsewhere reopens the
-        // iteration (with full searches from now on).
-        warm = false;
-        double check = 0.0;
-        const StressPoint full = evaluate({LoadKind::nominal_pressure, p}, check);
-        if (full.value > m * (1.0 + 1e-9)) {
-          at = full;
-          hi = std::numeric_limits<double>::infinity();
-          lo = 0.0;
-          prev_p = 0.0;
-          continue;
-        }
-      }
-      out.reached = true;
-      out.nominal_pressure = p;
-      out.where = at;
-      break;
-    }
-    if (!std::isfinite(hi) && prev_p > 0.0 && p > 1.5 * prev_p) {
-      stalled = m <= prev_m * (1.0 + 1e-6) ? stalled + 1 : 0;
-      if (stalled >= 2) {
-        out.note =
-            "the yield stress is not reached: the criterion's maximum stops growing with "
-            "the load (" +
-            format_value(m) + " at pbar = " + format_value(p) +
-            "), as under complete contact, where it is proportional to pbar and may vanish";
-        break;
-      }
-    }
-    // Secant in log-log (a Hertz contact has m ~ pbar^(1/3) to start with), kept in the
-    // bracket, and at most a factor 10 per step.
-    double slope = 1.0 / 3.0;
-    if (prev_p > 0.0 && prev_p != p && prev_m > 0.0 && m > 0.0)
-      slope = std::clamp(std::log(m / prev_m) / std::log(p / prev_p), 0.1, 2.0);
-    double next = m > 0.0 ? p * std::pow(Y / m, 1.0 / slope) : 10.0 * p;
-    next = std::clamp(next, 0.1 * p, 10.0 * p);
-    const double upper = std::min(hi, limit);
-    if (lo > 0.0 && std::isfinite(upper)) {
-      if (!(next > lo && next < upper)) next = std::sqrt(lo * upper);
-    } else if (!(next < upper)) {
-      next = std::isfinite(upper) ? 0.5 * (p + upper) : next;
-    }
-    if (std::isfinite(limit) && !std::isfinite(hi) && limit / std::max(lo, 1e-300) < 1.0 + 1e-6) {
-      out.note =
-          "the yield stress is not reached below the localization model's limit (the "
-          "spots touch at about pbar = " +
-          format_value(limit) + ", where the maximum is " + format_value(at_lo.value) +
-          "); use solver.method = \"fft\"";
-      break;
-    }
-    prev_p = p, prev_m = m;
-    try {
-      at = evaluate({LoadKind::nominal_pressure, next}, p);
-    } catch (const ModelLimitError&) {
-      limit = next;
-      p = lo, at = at_lo;
-      prev_p = 0.0;
-      continue;
-    } catch (const std::exception& error) {
-      out.note = "the search stopped at pbar = " + format_value(next) + ": " + error.what();
-      break;
-    }
-  }
-  if (out.reached) {
-    out.load_per_indenter =
-        !input.problem.has_indenters() ? std::numeric_limits<double>::quiet_NaN() : out.nominal_pressure / density;
-  } else if (out.note.empty()) {
-    out.note = "the search did not converge in " + std::to_string(out.solves) + " solves";
-  }
-  return out;
 }
 
 }  // namespace pericontact

@@ -85,6 +85,20 @@ class Indenter {
   std::shared_ptr<const Spline> spline_;
 };
 
+/// The isolated indenter under the same load: Hertz (sphere), Sneddon (cone), Boussinesq (flat
+/// punch) or the numerical axisymmetric solution (power law, table).
+struct IsolatedReference {
+  std::string name;             ///< "Hertz", "Sneddon", "Boussinesq" or "axisymmetric"
+  double contact_radius = 0.0;  ///< [length]
+  double max_pressure = 0.0;    ///< [pressure]; NaN where the pressure is unbounded
+  double mean_pressure = 0.0;   ///< P / (pi a^2)  [pressure]
+  double approach = 0.0;        ///< rigid approach of the isolated indenter  [length]
+};
+
+/// The isolated indenter under the load P (contact modulus E*).
+IsolatedReference isolated_reference(const Indenter& indenter, double contact_modulus,
+                                     double load);
+
 /// Eq. (1.2) of the seed evaluated literally by adaptive quadrature of the double integral
 /// (Laplacian times Galin's kernel H1). Slow; used to validate Indenter::isolated_pressure.
 /// Returns G(r) per unit E*.

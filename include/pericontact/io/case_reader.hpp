@@ -1,74 +1,65 @@
 #pragma once
-/// A case file (TOML) read into a problem, a load, solver options and an optional sweep.
-/// The one reader used by the command line and every other front end.
+/// A case file (TOML) read into a problem, a load, the solver's and the stress report's options
+/// and an optional sweep: the one reader of every front end.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "pericontact/fft/periodic_method.hpp"
-#include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/error.hpp"
+#include "pericontact/geometry/load.hpp"
 #include "pericontact/geometry/problem.hpp"
-#include "pericontact/stress/periodic_stress.hpp"
-#include "pericontact/stress/localization_stress.hpp"
+#include "pericontact/study/solve.hpp"
+#include "pericontact/study/stress_report.hpp"
 
 namespace pericontact {
 
+/// The [load] as written: the quantity and its value, and the load the solvers take.
+struct CaseLoad {
+  LoadQuantity quantity = LoadQuantity::load_per_indenter;
+  double value = 0.0;  ///< in the quantity's own units
+  LoadSpec spec;       ///< converted (P' to P, pbar' to pbar)
+};
+
 /// A range or list of load values, read from [sweep].
 struct SweepSpec {
-  std::string quantity;        ///< one of the [load] keys, e.g. "pbar_prime"
+  LoadQuantity quantity = LoadQuantity::load_per_indenter;  ///< one of the [load] keys
   std::vector<double> values;  ///< the values of `quantity`, in input units, in order
 };
 
-/// A periodic height map given in [surface] instead of a lattice of indenters.
+/// Where a [surface] height map came from.
 struct SurfaceInput {
   std::string path;  ///< resolved path of the .npy or CSV file
   double lx = 0.0;   ///< cell size  [length]
   double ly = 0.0;
 };
 
-/// Settings of `pericontact stress`, read from [stress].
-struct StressSettings {
-  double poisson_ratio = 0.3;           ///< nu of the half-space (default: the material's)
-  double max_depth = 0.0;               ///< profiles run from z = 0 to max_depth  [length]
-  int points = 201;                     ///< depths per profile
-  std::string criterion = "von_mises";  ///< "von_mises" or "tresca"
-  std::optional<double> yield_stress;   ///< Y: yield when sigma_vM = Y, or sigma_1 - sigma_3 = Y
-  MeanStress mean_stress = MeanStress::seed;
-  std::vector<double> planes;        ///< depths of the maps z = const  [length]
-  std::vector<Vec2> profile_points;  ///< more profiles, at these (x, y)
-  bool volume = false;               ///< write the field on a volume grid
-  int volume_depths = 32;            ///< depths of the volume, 0 .. max_depth
-  int map_nx = 0, map_ny = 0;        ///< map grid of the localization method; 0 = chosen
-  SpotStressOptions spot;            ///< the localization method's near region
-};
-
 /// Everything a case file describes.
 struct Case {
   /// The material and the surface: a lattice of indenters, or the [surface] height map (read).
   Problem problem;
-  std::optional<LoadSpec> load;         ///< from [load]; required by `solve`
-  LocalizationOptions localization;     ///< from [solver]
-  std::string method = "localization";  ///< solver.method: "localization", "fft" or "both"
-  FftMethodOptions fft;                   ///< from [solver]
+  std::optional<CaseLoad> load;         ///< from [load]; required by `solve`
+  SolverOptions solver;                 ///< from [solver]
   std::optional<SurfaceInput> surface;  ///< from [surface]
   std::optional<SweepSpec> sweep;       ///< from [sweep]; required by `sweep`
-  StressSettings stress;                ///< from [stress] (defaults where it is absent)
+  StressReportOptions stress;           ///< from [stress] (defaults where it is absent)
   nlohmann::json resolved;              ///< the input with defaults filled in, for the output
   std::string source;                   ///< file name, or "<string>"
 };
 
 /// Converts a value of one of the [load] keys ("load_per_indenter", "nominal_pressure",
-/// "contact_radius", "P_prime", "pbar_prime") into a LoadSpec. The primed keys need a sphere.
+/// "contact_radius", "P_prime", "pbar_prime", "approach") into a LoadSpec; errors name
+/// "load.<key>". The primed keys need a sphere.
 LoadSpec load_from_key(const Problem& problem, const std::string& key, double value);
 
-/// The contact radius the FFT method's grid is built for in this case (0 where the grid is
-/// given or the surface is a height map): grid_radius_estimate with the case's localization
-/// options.
-double case_radius_hint(const Case& input, const LoadSpec& load);
+/// A library error in the case file's terms: an option field the library names ("rings",
+/// "points_per_radius", "volume_depths", ...) becomes its key ("solver.rings", ...); keys that
+/// are already dotted ("lattice.vectors", "load.contact_radius") stay as they are.
+InputError in_case_terms(const InputError& error);
 
-/// Reads and validates a case file. Relative paths inside (a profile table) are taken relative
-/// to the file's folder. Throws InputError naming the key, the value and what is allowed.
+/// Reads and validates a case file. Relative paths inside (a profile table, a height map) are
+/// taken relative to the file's folder. Throws InputError naming the key, the value and what is
+/// allowed.
 Case read_case_file(const std::string& path);
 /// The same for TOML text; `base_dir` resolves relative paths.
 Case read_case_string(const std::string& text, const std::string& base_dir = ".");

@@ -1,52 +1,63 @@
 #pragma once
-/// Output of solutions: summary.json, pressure CSV files, the sweep curve.
+/// Output files of pericontact: the results of the studies as JSON, CSV, .npy and .vti.
+/// Nothing here computes physics; every number comes from the study's structs.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pericontact/io/case_reader.hpp"
-#include "pericontact/fft/periodic_method.hpp"
-#include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/results/solution.hpp"
+#include "pericontact/study/compare.hpp"
+#include "pericontact/study/stress_report.hpp"
+#include "pericontact/study/sweep.hpp"
 
 namespace pericontact {
 
-/// The summary of one solution: the keys of the output contract (contact_radius,
-/// load_per_indenter, nominal_pressure, max_pressure, contact_area_fraction, hertz, solver,
-/// dimensionless, input, ...).
-nlohmann::json summary_json(const Case& input, const SingleLevelSolution& solution);
-/// summary.json of an FFT solution: the keys of the localization summary (same meaning; the
-/// contact radius is the spots' mean equivalent radius), plus solver {method, iterations,
-/// residual, solve_seconds, grid, ...}, spots [...], discretisation_error {...}.
-nlohmann::json periodic_summary_json(const Case& input, const PeriodicResult& result);
-
-/// The localization figures in the form of SingleLevelSolution for an FFT result, so that the
-/// sweep curve and the comparison use one set of definitions.
-SingleLevelSolution as_single_level(const Case& input, const PeriodicResult& result);
+/// A file to write: its name in the output folder and its content.
+using OutputFile = std::pair<std::string, std::string>;
 
 /// A JSON number, or null where the value is not finite (NaN, infinity).
 nlohmann::json json_number(double value);
 
-/// Column names of the sweep curve, in order.
-std::vector<std::string> curve_columns();
-/// One row of the sweep curve, in the order of curve_columns().
-/// For a height map the columns that need indenters (pitch, radius, load per indenter) are NaN.
-std::vector<double> curve_row(const Case& input, const SingleLevelSolution& solution);
-/// The sweep curve as CSV text: a header of curve_columns(), then one line per row (%.10g;
-/// NaN written "nan", e.g. the sphere-only columns for other shapes).
-std::string curve_csv(const std::vector<std::vector<double>>& rows);
-/// The same with the given header (rows as long as `columns`).
-std::string curve_csv(const std::vector<std::vector<double>>& rows,
-                      const std::vector<std::string>& columns);
+/// summary.json of a solution, either method: the keys of the output contract (contact_radius,
+/// load_per_indenter, nominal_pressure, max_pressure, contact_area_fraction, isolated (and its
+/// alias hertz), relative_difference, dimensionless, sites, converged, solver, input, ...; the
+/// FFT method adds approach, spots, cell, discretisation_error, ...). docs/input.md lists them.
+nlohmann::json summary_json(const Case& input, const Solution& solution);
 
-/// Writes `files` (name -> content) into `dir`, creating it. Every file is first written to a
-/// temporary name and renamed, so a failure leaves no half-written file behind.
-void write_files_atomically(const std::string& dir,
-                            const std::vector<std::pair<std::string, std::string>>& files);
+/// The files of `pericontact solve`: summary.json, and the localization method's pressure CSV
+/// files or the FFT method's grid fields (.npy and fields.vti).
+std::vector<OutputFile> solution_files(const Case& input, const Solution& solution);
+
+/// Numbers as CSV text: a header of `columns`, then one line per row (%.10g; NaN written "nan").
+std::string table_csv(const std::vector<std::vector<double>>& rows,
+                      const std::vector<std::string>& columns);
+/// curve.csv: the curve's columns, then `status` (and `fft_status` for method both).
+std::string curve_csv(const CurveTable& table);
+/// The files of `pericontact sweep`: curve.csv and sweep.json.
+std::vector<OutputFile> sweep_files(const Case& input, const Sweep& sweep);
+
+/// comparison.json of `pericontact compare`.
+nlohmann::json comparison_json(const Case& input, const Comparison& comparison);
+/// The files of `pericontact compare`: comparison.json, summary_fft.json,
+/// summary_localization.json (where the load is within the model), profile_comparison.csv.
+std::vector<OutputFile> comparison_files(const Case& input, const Comparison& comparison);
+
+/// The files of `pericontact stress`: summary.json with its "stress" object, the profiles'
+/// CSV files, the maps and the volume (.vti and .npy).
+std::vector<OutputFile> stress_files(const Case& input, const StressReport& report);
+/// The "stress" object of that summary.json.
+nlohmann::json stress_json(const Case& input, const StressReport& report);
+
+/// Writes `files` into `dir`, creating it. Every file is first written to a temporary name and
+/// renamed, so a failure leaves no half-written file behind.
+void write_files_atomically(const std::string& dir, const std::vector<OutputFile>& files);
 
 /// Pressure on the spot on a polar grid: columns r, theta, x, y, pressure.
 std::string pressure_grid_csv(const SingleLevelSolution& solution, int radii = 41, int angles = 72);
 /// Radial pressure profiles toward the nearest neighbour and toward the gap between neighbours,
-/// with the isolated (Hertz) profile at the same load: columns r, r_over_a, pressure_neighbour,
+/// with the isolated profile at the same load: columns r, r_over_a, pressure_neighbour,
 /// pressure_gap, pressure_isolated.
 std::string pressure_profile_csv(const Problem& problem, const SingleLevelSolution& solution,
                                  int points = 101);

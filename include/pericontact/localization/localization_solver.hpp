@@ -30,16 +30,6 @@ struct LocalizationOptions {
   void validate() const;
 };
 
-/// The isolated indenter under the same load: Hertz (sphere), Sneddon (cone), Boussinesq (flat
-/// punch) or the numerical axisymmetric solution (power law, table).
-struct IsolatedReference {
-  std::string name;             ///< "Hertz", "Sneddon", "Boussinesq" or "axisymmetric"
-  double contact_radius = 0.0;  ///< [length]
-  double max_pressure = 0.0;    ///< [pressure]; NaN where the pressure is unbounded
-  double mean_pressure = 0.0;   ///< P / (pi a^2)  [pressure]
-  double approach = 0.0;        ///< rigid approach of the isolated indenter  [length]
-};
-
 /// What the solver did.
 struct LocalizationReport {
   int rings = 0;
@@ -51,6 +41,9 @@ struct LocalizationReport {
   double outer_radius = 0.0;  ///< A_n, inside which the spots are exact  [length]
   int iterations = 0;         ///< linear solves (one per trial contact radius)
   double seconds = 0.0;
+  /// Whether the load was met to load_tolerance within max_iterations linear solves (a
+  /// prescribed contact radius always is); the solution is the last iterate where not.
+  bool converged = true;
 };
 
 /// Solution of the single-level periodic problem.
@@ -96,8 +89,5 @@ class LocalizationSolver {
   Problem problem_;
   LocalizationOptions options_;
 };
-
-/// Reference solution for the isolated indenter at the load P.
-IsolatedReference isolated_reference(const Problem& problem, double load_per_indenter);
 
 }  // namespace pericontact

@@ -42,7 +42,7 @@ struct SpotStressOptions {
 };
 
 /// The options with their defaults filled in for the lattice (near_radius > 0, blend_width >= 0).
-/// Throws InputError (key stress.near_radius) for a near radius below 1.5 nearest-neighbour
+/// Throws InputError (key near_radius) for a near radius below 1.5 nearest-neighbour
 /// distances.
 SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions options);
 

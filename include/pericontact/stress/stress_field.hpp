@@ -1,27 +1,39 @@
 #pragma once
-/// What `pericontact stress` reports: the stress field of a solved case from either method, its
-/// profiles, maps and maxima, and the nominal pressure at which yield starts.
+/// The stress field under a solved problem, from either method's solution, and its maxima.
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "pericontact/io/case_reader.hpp"
-#include "pericontact/fft/periodic_method.hpp"
-#include "pericontact/stress/periodic_stress.hpp"
+#include "pericontact/geometry/problem.hpp"
+#include "pericontact/results/solution.hpp"
 #include "pericontact/stress/localization_stress.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
 
 namespace pericontact {
 
-/// The stress field under a solved case, from the localization solution or the FFT solution,
-/// with the same mean-stress convention and Poisson ratio (StressSettings) for both.
+/// How the stress field is built.
+struct StressFieldOptions {
+  MeanStress mean_stress = MeanStress::seed;  ///< the uniform in-plane stress (a convention)
+  SpotStressOptions spot;                     ///< the localization method's near region
+  int map_nx = 0;  ///< the localization method's map grid, 2 ... 4096; 0 = 48 points along x
+  int map_ny = 0;  ///< and square pixels
+  /// Throws InputError naming the field ("map_grid", "near_radius", "blend_width") where a value
+  /// is outside its range.
+  void validate() const;
+};
+
+/// The stress field under a solved problem, from the localization solution or the FFT solution,
+/// with the same mean-stress convention for both and the half-space's own Poisson ratio
+/// (Material::halfspace_poisson).
 class StressField {
  public:
-  /// From the localization solution (lattice cases).
-  StressField(const Case& input, const SingleLevelSolution& solution);
-  /// From the FFT solution (lattice or height-map cases).
-  StressField(const Case& input, const PeriodicResult& result);
+  /// From the solution's own method: the localization method's spot pressure (lattices of one
+  /// site), or the FFT method's pressure on its grid. Throws InputError (key "near_radius") for
+  /// a near region below 1.5 nearest-neighbour distances.
+  StressField(const Problem& problem, const Solution& solution,
+              const StressFieldOptions& options = {});
   ~StressField();
   StressField(StressField&&) noexcept;
   StressField& operator=(StressField&&) noexcept;
@@ -33,12 +45,12 @@ class StressField {
   /// The stress on map_grid()'s points at depth z (layout of PeriodicGrid).
   std::vector<StressTensor> plane(double z) const;
   /// The grid of the maps: the FFT solution's, or the lattice's rectangular cell at
-  /// stress.map_grid (default 48 points along x) for the localization method.
+  /// StressFieldOptions::map_nx x map_ny (default 48 points along x) for the localization method.
   const PeriodicGrid& map_grid() const { return grid_; }
-  /// Oz: a spot centre (an indenter's axis; for a height map, the highest pressure).
+  /// Oz: a spot centre (the first site's indenter axis; for a height map, the highest pressure).
   Vec2 spot_centre() const { return spot_; }
-  /// O'z: the centre of the unloaded zone (the lattice's deepest hole; for a height map, the
-  /// largest gap).
+  /// O'z: the centre of the unloaded zone (the lattice's deepest hole; for a height map or a
+  /// basis of several sites, the largest gap).
   Vec2 gap_centre() const { return gap_; }
   double nominal_pressure() const { return nominal_; }
   /// The contact spots' radius (the FFT method: their mean equivalent radius)  [length].
@@ -82,32 +94,17 @@ struct StressMaxima {
 StressMaxima stress_maxima(const StressField& field, double max_depth,
                            const StressMaxima* start = nullptr);
 
-/// The yield measure of a criterion: sigma_vM ("von_mises") or sigma_1 - sigma_3 ("tresca").
-double yield_measure(const StressMaxima& maxima, const std::string& criterion);
-
-/// The first yield under increasing load.
-struct YieldOnset {
-  bool reached = false;
-  double nominal_pressure = 0.0;   ///< p-bar at which the measure's maximum reaches Y
-  double load_per_indenter = 0.0;  ///< p-bar / N (NaN for a height map)
-  StressPoint where;               ///< the maximum at that load (value = the measure)
-  int solves = 0;
-  std::string note;  ///< why it was not reached, where it was not
+/// The yield criteria.
+enum class YieldCriterion {
+  von_mises,  ///< yield where sigma_vM = Y
+  tresca      ///< yield where sigma_1 - sigma_3 = 2 tau_max = Y
 };
-/// Throws InputError where the case cannot have a yield onset: no stress.yield_stress, no
-/// [load], or an indenter with an unbounded pressure (yield at any load).
-void check_yield_onset_case(const Case& input);
+/// "von_mises", "tresca".
+std::string to_string(YieldCriterion criterion);
 
-/// Solves the case at increasing nominal pressure (the method of solver.method) until the
-/// criterion's maximum equals stress.yield_stress, to a relative 1e-6; `progress` is told of
-/// each solve. The FFT method solves every load on the grid of the case's own load. Where the
-/// yield stress is not reached (the localization model's limit first, a maximum that stops
-/// growing, a failed solve) the result says why in `note`.
-YieldOnset yield_onset(const Case& input,
-                       const std::function<void(const std::string&)>& progress = {});
-/// The same from a field already solved at the case's load, with its maxima (no second solve).
-YieldOnset yield_onset(const Case& input, const StressField& at_case_load,
-                       const StressMaxima& maxima_at_case_load,
-                       const std::function<void(const std::string&)>& progress = {});
+/// The yield measure of a criterion at the maxima: sigma_vM or sigma_1 - sigma_3.
+double yield_measure(const StressMaxima& maxima, YieldCriterion criterion);
+/// The criterion's maximum and where it is (value = the yield measure).
+StressPoint criterion_point(const StressMaxima& maxima, YieldCriterion criterion);
 
 }  // namespace pericontact

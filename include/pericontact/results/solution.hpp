@@ -1,0 +1,128 @@
+#pragma once
+/// The results stage: one result type for both methods. Whatever solved the problem, a Solution
+/// holds the contact radius and the spots of every site of the basis, the loads and pressures,
+/// the real contact area, the isolated indenter under the same load, the seed's dimensionless
+/// groups, the relative differences from the isolated indenter, the discretisation error where
+/// there is one, and how the solve ended. The method's own solution (the spot pressure of the
+/// localization method, the grid fields and spots of the FFT method) stays attached.
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pericontact/fft/periodic_method.hpp"
+#include "pericontact/geometry/indenter.hpp"
+#include "pericontact/geometry/load.hpp"
+#include "pericontact/geometry/problem.hpp"
+#include "pericontact/localization/localization_solver.hpp"
+
+namespace pericontact {
+
+/// The methods: the localization method, the exact periodic FFT solver, or both side by side
+/// (sweeps; a Solution is always of one of the first two).
+enum class Method { localization, fft, both };
+/// "localization", "fft", "both".
+std::string to_string(Method method);
+/// The method called `name`. Throws InputError("method", ...) for another name.
+Method method_from_string(const std::string& name);
+
+/// How a solve ended.
+enum class SolveStatus {
+  converged,     ///< the load is met and the solver's tolerance reached
+  not_converged  ///< the iteration limit was reached first: the last iterate is reported
+};
+/// "converged", "not_converged".
+std::string to_string(SolveStatus status);
+
+/// The seed's dimensionless groups (section 4); NaN where they do not apply. l is the lattice's
+/// nearest-neighbour distance (the seed's pitch), R the sphere's radius.
+struct DimensionlessGroups {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double a_over_l = kNaN;     ///< a / l, the contact density (spots touch at 0.5 on one site)
+  double pbar_prime = kNaN;   ///< pi pbar / (2 E*)
+  double p_max_prime = kNaN;  ///< pi p_max / (2 E*); NaN where the peak is unbounded
+  bool sphere = false;        ///< spheres of one radius: the groups below are defined
+  double a_over_R = kNaN;     ///< a' = a / R
+  double l_over_R = kNaN;     ///< l' = l / R
+  double P_prime = kNaN;      ///< P' = pi P / (2 E* R^2)
+  double hertz_a_over_R = kNaN;  ///< Hertz's a / R at the same P
+};
+
+/// (isolated - periodic) / periodic at the same load per indenter: > 0 where the isolated
+/// indenter (Hertz for spheres) gives the larger value. NaN without an isolated reference.
+struct RelativeDifferences {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double contact_radius = kNaN;
+  double contact_area = kNaN;  ///< of the spot areas, pi a^2
+  double max_pressure = kNaN;
+  double mean_pressure = kNaN;
+};
+
+/// The contact of one site of the basis.
+struct SiteSolution {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  int site = 0;                    ///< index into Problem::basis
+  double contact_radius = kNaN;    ///< mean radius of the site's spots (0 out of contact) [length]
+  double load_per_indenter = kNaN;  ///< P of each of the site's indenters  [force]
+  double max_pressure = kNaN;       ///< [pressure]; NaN where unbounded
+  int spots = 0;      ///< the site's contact spots in the rectangular cell (the FFT method; a
+                      ///< spot joined across sites counts for the site nearest its centroid);
+                      ///< the localization method: 1
+  int indenters = 0;  ///< the site's indenters in that cell (the localization method: 1)
+  std::optional<IsolatedReference> isolated;  ///< the site's indenter under its own P
+  RelativeDifferences relative_difference;
+};
+
+/// The result of solving a problem at one load, by either method.
+struct Solution {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  Method method = Method::localization;
+  SolveStatus status = SolveStatus::converged;
+  std::string message;  ///< why the solve did not converge (empty where it did)
+
+  double contact_radius = kNaN;     ///< a; the FFT method: the spots' mean equivalent radius
+  double load_per_indenter = kNaN;  ///< P (the mean over the basis); NaN for a height map
+  double nominal_pressure = kNaN;   ///< pbar = N P  [pressure]
+  double max_pressure = kNaN;       ///< [pressure]; NaN where unbounded (cone tip, punch edge)
+  /// Where p is largest, in polar coordinates about the nearest indenter's centre; NaN for a map.
+  double max_pressure_radius = kNaN;
+  double max_pressure_angle = kNaN;  ///< [rad]
+  double centre_pressure = kNaN;     ///< p at an indenter's centre; NaN where unbounded
+  /// The localization method only: (max - min) / mean of p at r -> 0 over the direction, a
+  /// measure of the model's own error (docs/theory.md).
+  std::optional<double> centre_pressure_spread;
+  double mean_pressure = kNaN;          ///< P / (pi a^2); NaN for a map  [pressure]
+  double contact_area_fraction = kNaN;  ///< real contact area / nominal area  [-]
+  std::optional<double> pixel_area_fraction;  ///< the FFT method: contact pixels / all pixels
+  std::optional<double> approach;             ///< the FFT method: the rigid approach  [length]
+  std::optional<int> spots_per_cell;  ///< the FFT method: contact spots in the rectangular cell
+  double touching_radius = kNaN;  ///< half the nearest indenter distance; NaN for a map
+  /// The isolated indenter under the same P; none for a height map or a basis whose sites
+  /// differ (each site has its own, in `sites`).
+  std::optional<IsolatedReference> isolated;
+  RelativeDifferences relative_difference;
+  DimensionlessGroups dimensionless;
+  /// The FFT method with its coarse grid solved: the relative change from it.
+  std::optional<DiscretisationError> discretisation_error;
+  std::vector<SiteSolution> sites;  ///< one per site of the basis; empty for a height map
+  int iterations = 0;    ///< linear solves (localization) or conjugate-gradient iterations (FFT)
+  double seconds = 0.0;  ///< the solve's time
+
+  /// The method's own solution (one of the two is set).
+  std::shared_ptr<const SingleLevelSolution> localization;
+  std::shared_ptr<const PeriodicResult> fft;
+
+  bool converged() const { return status == SolveStatus::converged; }
+};
+
+/// The localization method's solution as a Solution.
+Solution localization_solution(const Problem& problem, SingleLevelSolution solution);
+/// The FFT method's solution as a Solution.
+Solution fft_solution(const Problem& problem, PeriodicResult result);
+
+/// The value of `quantity` in a solution (P' and pbar' from the dimensionless groups; the
+/// approach of the FFT method); NaN where it has none.
+double load_quantity_value(const Solution& solution, LoadQuantity quantity);
+
+}  // namespace pericontact

@@ -1,0 +1,67 @@
+#pragma once
+/// A series of loads: the curve of contact radius, pressures and the isolated reference
+/// against the load (the seed's Fig. 5), by one method or both side by side.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pericontact/study/solve.hpp"
+
+namespace pericontact {
+
+/// How a point of a sweep ended.
+enum class PointStatus {
+  ok,             ///< solved
+  beyond_model,   ///< beyond the localization model's limit (the spots would touch)
+  not_converged   ///< solved, but the solver did not converge
+};
+/// "ok", "beyond_model", "not_converged".
+std::string to_string(PointStatus status);
+
+/// One point of a sweep. The solutions keep their numbers but not the method's own solution
+/// (grid fields, spot pressure), so that long sweeps stay small.
+struct SweepPoint {
+  double value = 0.0;                    ///< the swept quantity's value
+  PointStatus status = PointStatus::ok;  ///< of the localization method (method both) or the one
+  std::optional<Solution> localization;  ///< none for method fft, and beyond the model
+  std::optional<Solution> fft;           ///< method fft or both
+  PointStatus fft_status = PointStatus::ok;  ///< method both: the FFT solve's
+};
+
+struct Sweep {
+  LoadQuantity quantity = LoadQuantity::load_per_indenter;
+  Method method = Method::localization;
+  std::vector<SweepPoint> points;
+  double seconds = 0.0;
+  /// Points beyond the localization model, and points whose solve did not converge.
+  int beyond_model() const;
+  int not_converged() const;
+};
+
+/// Solves `problem` at every value of `quantity` in order, each point of the localization
+/// method starting from the previous contact radius. Points beyond the localization model are
+/// kept as beyond_model (for a load above one found beyond it, without a solve); method both
+/// solves them by the FFT method still. Every value is checked before anything is solved
+/// (InputError naming the quantity and the point). `progress` is told of each point.
+Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<double>& values,
+            const SolverOptions& options, const Progress& progress = {});
+
+/// The curve of a sweep as columns of numbers (curve.csv): one row per point, the column names
+/// in `columns`, the status of each row in `status` (and `fft_status` for method both).
+struct CurveTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  std::vector<std::string> status;
+  std::vector<std::string> fft_status;  ///< method both only
+};
+/// The columns of a single-method curve, in order (the swept quantity, if not among them, is
+/// added by curve_table).
+const std::vector<std::string>& curve_columns();
+/// The columns that method both adds after the localization method's.
+const std::vector<std::string>& curve_fft_columns();
+/// One row of curve_columns() for a solution; every value NaN without one.
+std::vector<double> curve_row(const Solution* solution);
+/// The whole table. Rows beyond the model hold NaN but for the swept quantity's own column.
+CurveTable curve_table(const Sweep& sweep);
+
+}  // namespace pericontact

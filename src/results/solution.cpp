@@ -1,0 +1,249 @@
+/// The results stage: both methods' solutions in one form. The definitions of the derived
+/// quantities (dimensionless groups, relative differences, per-site figures) live here only.
+#include "pericontact/results/solution.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "pericontact/error.hpp"
+#include "pericontact/geometry/surface.hpp"
+
+namespace pericontact {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = std::numbers::pi;
+
+/// (isolated - periodic) / periodic; NaN where either is not finite or periodic is 0.
+double relative(double isolated, double periodic) {
+  if (!std::isfinite(isolated) || !std::isfinite(periodic) || periodic == 0.0) return kNaN;
+  return (isolated - periodic) / periodic;
+}
+
+RelativeDifferences differences(double a, double max_pressure, double mean_pressure,
+                                const std::optional<IsolatedReference>& isolated) {
+  if (!isolated) return {};
+  const double a_iso = isolated->contact_radius;
+  return {relative(a_iso, a), relative(a_iso * a_iso, a * a),
+          relative(isolated->max_pressure, max_pressure),
+          relative(isolated->mean_pressure, mean_pressure)};
+}
+
+/// Spheres of one radius on every site.
+bool spheres_of_one_radius(const Problem& problem) {
+  if (!problem.has_indenters()) return false;
+  const Indenter& first = problem.indenter();
+  if (first.kind() != ShapeKind::sphere || !std::isfinite(first.radius())) return false;
+  return std::all_of(problem.basis.begin(), problem.basis.end(), [&](const Site& s) {
+    return s.indenter.kind() == ShapeKind::sphere && s.indenter.radius() == first.radius();
+  });
+}
+
+/// The seed's groups (section 4): a' = a/R, l' = l/R, P' = pi P/(2 E* R^2), pbar' = pi pbar/(2
+/// E*), p' = pi p/(2 E*).
+DimensionlessGroups groups(const Problem& problem, const Solution& s) {
+  DimensionlessGroups g;
+  const double modulus = problem.material.contact_modulus;
+  g.pbar_prime = kPi * s.nominal_pressure / (2.0 * modulus);
+  g.p_max_prime = kPi * s.max_pressure / (2.0 * modulus);
+  if (!problem.has_indenters()) return g;
+  const double pitch = problem.lattice.nearest_distance();
+  g.a_over_l = s.contact_radius / pitch;
+  if (spheres_of_one_radius(problem)) {
+    const double radius = problem.indenter().radius();
+    g.sphere = true;
+    g.a_over_R = s.contact_radius / radius;
+    g.l_over_R = pitch / radius;
+    g.P_prime = kPi * s.load_per_indenter / (2.0 * modulus * radius * radius);
+    g.hertz_a_over_R = s.isolated ? s.isolated->contact_radius / radius : kNaN;
+  }
+  return g;
+}
+
+/// The quantities every method derives the same way.
+void derive(const Problem& problem, Solution& s) {
+  s.relative_difference = differences(s.contact_radius, s.max_pressure, s.mean_pressure, s.isolated);
+  s.dimensionless = groups(problem, s);
+  for (SiteSolution& site : s.sites) {
+    double mean = kNaN;
+    if (site.contact_radius > 0.0)
+      mean = site.load_per_indenter / (kPi * site.contact_radius * site.contact_radius);
+    site.relative_difference =
+        differences(site.contact_radius, site.max_pressure, mean, site.isolated);
+  }
+}
+
+}  // namespace
+
+std::string to_string(Method method) {
+  switch (method) {
+    case Method::localization:
+      return "localization";
+    case Method::fft:
+      return "fft";
+    case Method::both:
+      return "both";
+  }
+  return "localization";
+}
+
+Method method_from_string(const std::string& name) {
+  if (name == "localization") return Method::localization;
+  if (name == "fft") return Method::fft;
+  if (name == "both") return Method::both;
+  throw InputError("method", "\"" + name + "\"",
+                   did_you_mean(name, {"localization", "fft", "both"}) +
+                       "allowed: localization, fft, both");
+}
+
+std::string to_string(SolveStatus status) {
+  return status == SolveStatus::converged ? "converged" : "not_converged";
+}
+
+Solution localization_solution(const Problem& problem, SingleLevelSolution solution) {
+  Solution s;
+  s.method = Method::localization;
+  const LocalizationReport& report = solution.report;
+  if (!report.converged) {
+    s.status = SolveStatus::not_converged;
+    s.message = "the contact radius did not meet the load to the load tolerance within " +
+                std::to_string(report.iterations) + " linear solves (the iteration limit)";
+  }
+  s.contact_radius = solution.contact_radius;
+  s.load_per_indenter = solution.load_per_indenter;
+  s.nominal_pressure = solution.nominal_pressure;
+  s.max_pressure = solution.max_pressure;
+  s.max_pressure_radius = solution.max_pressure_radius;
+  s.max_pressure_angle = solution.max_pressure_angle;
+  s.centre_pressure = solution.centre_pressure;
+  s.centre_pressure_spread = solution.centre_pressure_spread;
+  s.mean_pressure = solution.mean_pressure;
+  s.contact_area_fraction = solution.contact_area_fraction;
+  s.touching_radius = 0.5 * problem.nearest_indenter_distance();
+  s.isolated = solution.isolated;
+  SiteSolution site;
+  site.contact_radius = solution.contact_radius;
+  site.load_per_indenter = solution.load_per_indenter;
+  site.max_pressure = solution.max_pressure;
+  site.spots = 1;
+  site.indenters = 1;
+  site.isolated = solution.isolated;
+  s.sites = {site};
+  s.iterations = report.iterations;
+  s.seconds = report.seconds;
+  s.localization = std::make_shared<const SingleLevelSolution>(std::move(solution));
+  derive(problem, s);
+  return s;
+}
+
+Solution fft_solution(const Problem& problem, PeriodicResult result) {
+  Solution s;
+  s.method = Method::fft;
+  const FftReport& report = result.field.report;
+  if (!report.converged) {
+    s.status = SolveStatus::not_converged;
+    s.message = "the FFT solver stopped after " + std::to_string(report.iterations) +
+                " iterations with the residual " + format_value(report.residual) +
+                " above the tolerance " + format_value(report.tolerance) +
+                (report.iterations >= report.max_iterations
+                     ? " (the iteration limit)"
+                     : " (the iteration broke down; the results are not a solution)");
+  }
+  const PeriodicFigures& f = result.figures;
+  const bool bounded = pressure_bounded(problem);
+  s.contact_radius = f.contact_radius;
+  s.nominal_pressure = f.nominal_pressure;
+  s.load_per_indenter = result.load_per_indenter;
+  // An unbounded peak (cone tip, punch edge): the largest pixel pressure only measures the
+  // pixel, and none is reported (as by the localization method).
+  s.max_pressure = bounded ? f.max_pressure : kNaN;
+  s.contact_area_fraction = f.contact_area_fraction;
+  s.pixel_area_fraction = f.pixel_area_fraction;
+  s.approach = f.approach;
+  s.spots_per_cell = static_cast<int>(result.spots.size());
+  s.iterations = report.iterations;
+  s.seconds = report.seconds;
+  if (result.coarse) s.discretisation_error = discretisation_error(problem, result);
+  if (problem.has_indenters()) {
+    const PeriodicGrid& g = result.field.grid;
+    const RectangularCell cell = rectangular_cell(problem.lattice);
+    const std::vector<CellIndenter> indenters = cell_indenters(problem, cell);
+    s.touching_radius = 0.5 * problem.nearest_indenter_distance();
+    s.mean_pressure = s.load_per_indenter / (kPi * s.contact_radius * s.contact_radius);
+    if (bounded) {
+      const Vec2 centre = indenters.front().position;
+      s.centre_pressure = interpolate_periodic(g, result.field.pressure, centre[0], centre[1]);
+    }
+    // The nearest indenter of the cell to a point, and the offset from it.
+    const auto nearest = [&](Vec2 at, double& dx, double& dy) {
+      double best = std::numeric_limits<double>::infinity();
+      std::size_t which = 0;
+      for (std::size_t k = 0; k < indenters.size(); ++k) {
+        const Vec2& c = indenters[k].position;
+        const double ox = periodic_offset(at[0] - c[0], g.lx);
+        const double oy = periodic_offset(at[1] - c[1], g.ly);
+        const double r = std::hypot(ox, oy);
+        if (r < best) best = r, which = k, dx = ox, dy = oy;
+      }
+      return which;
+    };
+    // Where the pressure is largest, relative to the nearest indenter centre.
+    if (!result.spots.empty()) {
+      double dx = 0.0, dy = 0.0;
+      nearest(result.spots.front().max_pressure_at, dx, dy);
+      const double theta = std::atan2(dy, dx);
+      s.max_pressure_radius = std::hypot(dx, dy);
+      s.max_pressure_angle = theta < 0.0 ? theta + 2.0 * kPi : theta;
+    }
+    if (problem.uniform_indenters())
+      s.isolated = isolated_reference(problem.indenter(), problem.material.contact_modulus,
+                                      s.load_per_indenter);
+    // Each spot counts for the site of the indenter nearest its centroid.
+    s.sites.resize(problem.basis.size());
+    std::vector<double> radius_sum(problem.basis.size(), 0.0), load(problem.basis.size(), 0.0);
+    for (std::size_t k = 0; k < problem.basis.size(); ++k) s.sites[k].site = static_cast<int>(k);
+    for (const CellIndenter& c : indenters) ++s.sites[c.site].indenters;
+    for (const Spot& spot : result.spots) {
+      double dx = 0.0, dy = 0.0;
+      const int site = indenters[nearest(spot.wraps ? spot.max_pressure_at : spot.centroid, dx, dy)].site;
+      SiteSolution& to = s.sites[site];
+      ++to.spots;
+      radius_sum[site] += spot.equivalent_radius;
+      load[site] += spot.load;
+      if (!(to.max_pressure >= spot.max_pressure)) to.max_pressure = spot.max_pressure;
+    }
+    for (std::size_t k = 0; k < s.sites.size(); ++k) {
+      SiteSolution& site = s.sites[k];
+      site.contact_radius = site.spots > 0 ? radius_sum[k] / site.spots : 0.0;
+      site.load_per_indenter = load[k] / site.indenters;
+      if (site.spots == 0) site.max_pressure = 0.0;
+      if (!problem.basis[k].indenter.bounded_pressure()) site.max_pressure = kNaN;
+      site.isolated = isolated_reference(problem.basis[k].indenter,
+                                         problem.material.contact_modulus, site.load_per_indenter);
+    }
+  }
+  s.fft = std::make_shared<const PeriodicResult>(std::move(result));
+  derive(problem, s);
+  return s;
+}
+
+double load_quantity_value(const Solution& solution, LoadQuantity quantity) {
+  switch (quantity) {
+    case LoadQuantity::load_per_indenter:
+      return solution.load_per_indenter;
+    case LoadQuantity::nominal_pressure:
+      return solution.nominal_pressure;
+    case LoadQuantity::contact_radius:
+      return solution.contact_radius;
+    case LoadQuantity::P_prime:
+      return solution.dimensionless.P_prime;
+    case LoadQuantity::pbar_prime:
+      return solution.dimensionless.pbar_prime;
+    case LoadQuantity::approach:
+      return solution.approach.value_or(kNaN);
+  }
+  return kNaN;
+}
+
+}  // namespace pericontact

@@ -1,0 +1,292 @@
+/// The stress report of a solved problem: profiles, maps, volume, maxima and the yield onset.
+#include "pericontact/study/stress_report.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "pericontact/error.hpp"
+
+namespace pericontact {
+
+void StressReportOptions::validate() const {
+  if (max_depth < 0.0 || !std::isfinite(max_depth))
+    throw InputError("max_depth", format_value(max_depth),
+                     "must be > 0 (the depth the profiles reach), or 0 for the default");
+  if (points < 2 || points > 100000)
+    throw InputError("points", std::to_string(points),
+                     "must be an integer in [2, 100000] (depths per profile)");
+  if (yield_stress && (!(*yield_stress > 0.0) || !std::isfinite(*yield_stress)))
+    throw InputError("yield_stress", format_value(*yield_stress), "must be > 0 (the yield stress Y)");
+  if (planes.size() > 1000)
+    throw InputError("planes", std::to_string(planes.size()) + " depths", "at most 1000 planes");
+  for (const double z : planes)
+    if (!(z >= 0.0) || !std::isfinite(z))
+      throw InputError("planes", format_value(z), "must be a list of depths >= 0");
+  if (profile_points.size() > 1000)
+    throw InputError("profile_points", std::to_string(profile_points.size()) + " points",
+                     "at most 1000 points");
+  for (const Vec2& p : profile_points)
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+      throw InputError("profile_points", "[" + format_value(p[0]) + ", " + format_value(p[1]) + "]",
+                       "must be finite [x, y] points");
+  if (volume_depths < 2 || volume_depths > 4096)
+    throw InputError("volume_depths", std::to_string(volume_depths),
+                     "must be an integer in [2, 4096] (planes of the volume, 0 .. max_depth)");
+  field.validate();
+}
+
+double report_max_depth(const Problem& problem, const StressReportOptions& options) {
+  return options.max_depth > 0.0 ? options.max_depth : 1.5 * problem.lattice.nearest_distance();
+}
+
+void check_yield_onset(const Problem& problem, const StressReportOptions& options) {
+  if (!options.yield_stress)
+    throw InputError("yield_stress", "(missing)", "required for the yield onset");
+  if (!pressure_bounded(problem))
+    throw InputError("yield_stress", format_value(*options.yield_stress),
+                     "the indenter (" + problem.indenter().describe() +
+                         ") has an unbounded contact pressure (at the punch's edge, the cone's "
+                         "tip, a power law with k <= 1), and so are the stresses there: yield "
+                         "starts at any load. Remove yield_stress");
+}
+
+YieldOnset yield_onset(const Problem& problem, const LoadSpec& load, const SolverOptions& options,
+                       const StressReportOptions& stress, const Progress& progress) {
+  check_yield_onset(problem, stress);
+  const StressField field(problem, solve(problem, load, options), stress.field);
+  return yield_onset(problem, options, stress, field,
+                     stress_maxima(field, report_max_depth(problem, stress)), progress);
+}
+
+YieldOnset yield_onset(const Problem& problem, const SolverOptions& options,
+                       const StressReportOptions& s, const StressField& at_case_load,
+                       const StressMaxima& maxima_at_case_load, const Progress& progress) {
+  check_yield_onset(problem, s);
+  const double Y = *s.yield_stress;
+  const bool fft = options.method == Method::fft;
+  SolverOptions quick = options;
+  quick.fft.error_estimate = false;  // the iterations need the field, not its error estimate
+  const double density = problem.indenter_density();
+  const double max_depth = report_max_depth(problem, s);
+
+  YieldOnset out;
+  out.solves = 1;  // the case's own load
+  double guess = fft ? 0.0 : at_case_load.contact_scale();
+  if (fft && problem.has_indenters()) {
+    // Every further solve on the grid of the case's own load: one resolution throughout, and
+    // no grid of millions of pixels for a tiny spot.
+    quick.fft.nx = at_case_load.map_grid().nx;
+    quick.fft.ny = at_case_load.map_grid().ny;
+  }
+  // The search for the maximum starts, after the first solve, from the previous maximum's
+  // location (the field changes little between the iterations); the converged load is checked
+  // with a full search, and the iteration goes on with full searches if that finds more.
+  std::optional<StressMaxima> previous = maxima_at_case_load;
+  bool warm = true;
+  // The measure's maximum at a load; throws ModelLimitError beyond the localization model.
+  std::optional<LocalizationSolver> solver;
+  if (!fft) solver.emplace(problem, options.localization);
+  auto evaluate = [&](const LoadSpec& load, double& pbar) {
+    ++out.solves;
+    const StressMaxima* start = warm && previous ? &*previous : nullptr;
+    std::optional<StressField> field;
+    if (fft) {
+      field.emplace(problem, fft_solution(problem, solve_periodic(problem, load, quick.fft)),
+                    s.field);
+    } else {
+      const Solution solution = localization_solution(problem, solver->solve(load, guess));
+      guess = solution.contact_radius;
+      field.emplace(problem, solution, s.field);
+    }
+    pbar = field->nominal_pressure();
+    const StressMaxima maxima = stress_maxima(*field, max_depth, start);
+    previous = maxima;
+    const StressPoint where = criterion_point(maxima, s.criterion);
+    if (progress) {
+      char line[160];
+      std::snprintf(line, sizeof line, "yield onset: solve %d, pbar = %.5g, max %s %.5g, Y = %.5g",
+                    out.solves, pbar, s.criterion == YieldCriterion::tresca ? "s1-s3" : "vM", where.value, Y);
+      progress(line);
+    }
+    return where;
+  };
+
+  double p = at_case_load.nominal_pressure();
+  StressPoint at = criterion_point(maxima_at_case_load, s.criterion);
+  double lo = 0.0, hi = std::numeric_limits<double>::infinity();  // measure < Y / > Y
+  double limit = std::numeric_limits<double>::infinity();         // model limit (localization)
+  StressPoint at_lo{};
+  double prev_p = 0.0, prev_m = 0.0;
+  int stalled = 0;  // load increases in a row that did not raise the measure
+  for (int iteration = 0; iteration < 80; ++iteration) {
+    const double m = at.value;
+    if (m < Y) {
+      lo = p, at_lo = at;
+    } else {
+      hi = p;
+    }
+    if (std::abs(m / Y - 1.0) < 1e-6 || (std::isfinite(hi) && hi / lo < 1.0 + 1e-9)) {
+      if (warm) {
+        // Confirm with a full search at this load; a larger maximum elsewhere reopens the
+        // iteration (with full searches from now on).
+        warm = false;
+        double check = 0.0;
+        const StressPoint full = evaluate({LoadKind::nominal_pressure, p}, check);
+        if (full.value > m * (1.0 + 1e-9)) {
+          at = full;
+          hi = std::numeric_limits<double>::infinity();
+          lo = 0.0;
+          prev_p = 0.0;
+          continue;
+        }
+      }
+      out.reached = true;
+      out.nominal_pressure = p;
+      out.where = at;
+      break;
+    }
+    if (!std::isfinite(hi) && prev_p > 0.0 && p > 1.5 * prev_p) {
+      stalled = m <= prev_m * (1.0 + 1e-6) ? stalled + 1 : 0;
+      if (stalled >= 2) {
+        out.note =
+            "the yield stress is not reached: the criterion's maximum stops growing with "
+            "the load (" +
+            format_value(m) + " at pbar = " + format_value(p) +
+            "), as under complete contact, where it is proportional to pbar and may vanish";
+        break;
+      }
+    }
+    // Secant in log-log (a Hertz contact has m ~ pbar^(1/3) to start with), kept in the
+    // bracket, and at most a factor 10 per step.
+    double slope = 1.0 / 3.0;
+    if (prev_p > 0.0 && prev_p != p && prev_m > 0.0 && m > 0.0)
+      slope = std::clamp(std::log(m / prev_m) / std::log(p / prev_p), 0.1, 2.0);
+    double next = m > 0.0 ? p * std::pow(Y / m, 1.0 / slope) : 10.0 * p;
+    next = std::clamp(next, 0.1 * p, 10.0 * p);
+    const double upper = std::min(hi, limit);
+    if (lo > 0.0 && std::isfinite(upper)) {
+      if (!(next > lo && next < upper)) next = std::sqrt(lo * upper);
+    } else if (!(next < upper)) {
+      next = std::isfinite(upper) ? 0.5 * (p + upper) : next;
+    }
+    if (std::isfinite(limit) && !std::isfinite(hi) && limit / std::max(lo, 1e-300) < 1.0 + 1e-6) {
+      out.note =
+          "the yield stress is not reached below the localization model's limit (the "
+          "spots touch at about pbar = " +
+          format_value(limit) + ", where the maximum is " + format_value(at_lo.value) +
+          "); use solver.method = \"fft\"";
+      break;
+    }
+    prev_p = p, prev_m = m;
+    try {
+      at = evaluate({LoadKind::nominal_pressure, next}, p);
+    } catch (const ModelLimitError&) {
+      limit = next;
+      p = lo, at = at_lo;
+      prev_p = 0.0;
+      continue;
+    } catch (const std::exception& error) {
+      out.note = "the search stopped at pbar = " + format_value(next) + ": " + error.what();
+      break;
+    }
+  }
+  if (out.reached) {
+    out.load_per_indenter = !problem.has_indenters() ? std::numeric_limits<double>::quiet_NaN()
+                                                     : out.nominal_pressure / density;
+  } else if (out.note.empty()) {
+    out.note = "the search did not converge in " + std::to_string(out.solves) + " solves";
+  }
+  return out;
+}
+
+namespace {
+
+/// The twelve stress fields of a set of points, one vector per field.
+std::vector<std::vector<double>> field_columns(const std::vector<StressTensor>& stresses) {
+  std::vector<std::vector<double>> columns(stress_field_names().size(),
+                                           std::vector<double>(stresses.size()));
+  for (std::size_t k = 0; k < stresses.size(); ++k) {
+    const auto record = stress_record(stresses[k]);
+    for (std::size_t c = 0; c < record.size(); ++c) columns[c][k] = record[c];
+  }
+  return columns;
+}
+
+}  // namespace
+
+StressReport stress_report(const Problem& problem, const LoadSpec& load,
+                           const SolverOptions& options, const StressReportOptions& stress,
+                           const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  if (stress.yield_stress) check_yield_onset(problem, stress);  // before any solve
+  StressReport report;
+  const Progress solving = progress ? Progress([&](const std::string& m) {
+    progress("solving on the " + m);
+  })
+                                    : Progress();
+  report.solution = solve(problem, load, options, solving);
+  const StressField field(problem, report.solution, stress.field);
+  report.poisson_ratio = problem.material.halfspace_poisson;
+  report.mean_stress = stress.field.mean_stress;
+  report.nominal_pressure = field.nominal_pressure();
+  report.mean_in_plane_stress =
+      mean_in_plane_stress(report.mean_stress, report.nominal_pressure, report.poisson_ratio);
+  report.max_depth = report_max_depth(problem, stress);
+  report.map_grid = field.map_grid();
+  const PeriodicGrid& grid = report.map_grid;
+  const auto nx = static_cast<std::size_t>(grid.nx), ny = static_cast<std::size_t>(grid.ny);
+  if (stress.volume) {  // before any stress is computed
+    const auto points = nx * ny * static_cast<std::size_t>(stress.volume_depths);
+    if (points > kMaxVolumePoints)
+      throw InputError("volume_depths", std::to_string(stress.volume_depths),
+                       "the volume would hold " + std::to_string(points) + " points (" +
+                           std::to_string(nx) + " x " + std::to_string(ny) + " x " +
+                           std::to_string(stress.volume_depths) +
+                           "), more than 2^24 = 16777216; use fewer depths or a coarser "
+                           "map grid");
+  }
+
+  std::vector<double> depths(stress.points);
+  for (int k = 0; k < stress.points; ++k)
+    depths[k] = report.max_depth * k / (stress.points - 1);
+  const auto add_profile = [&](const std::string& name, Vec2 point) {
+    report.profiles.push_back({name, point, depths, field.profile(point[0], point[1], depths)});
+  };
+  add_profile("spot_centre", field.spot_centre());
+  add_profile("gap_centre", field.gap_centre());
+  for (std::size_t k = 0; k < stress.profile_points.size(); ++k)
+    add_profile("point_" + std::to_string(k + 1), stress.profile_points[k]);
+
+  for (std::size_t k = 0; k < stress.planes.size(); ++k) {
+    if (progress)
+      progress("map " + std::to_string(k + 1) + " of " + std::to_string(stress.planes.size()));
+    report.planes.push_back({stress.planes[k], field_columns(field.plane(stress.planes[k]))});
+  }
+  if (stress.volume) {
+    StressVolume volume;
+    volume.depths = stress.volume_depths;
+    volume.dz = report.max_depth / (volume.depths - 1);
+    const auto nz = static_cast<std::size_t>(volume.depths);
+    volume.fields.assign(stress_field_names().size(), std::vector<double>(nx * ny * nz));
+    for (int k = 0; k < volume.depths; ++k) {
+      if (progress)
+        progress("volume, plane " + std::to_string(k + 1) + " of " + std::to_string(nz));
+      const auto plane = field_columns(field.plane(k * volume.dz));
+      for (std::size_t c = 0; c < volume.fields.size(); ++c)
+        for (std::size_t p = 0; p < nx * ny; ++p) volume.fields[c][p * nz + k] = plane[c][p];
+    }
+    report.volume = std::move(volume);
+  }
+  if (progress) progress("searching the cell for the maxima");
+  report.maxima = stress_maxima(field, report.max_depth);
+  report.maxima_bounded = pressure_bounded(problem);
+  if (stress.yield_stress)
+    report.yield_onset = yield_onset(problem, options, stress, field, report.maxima, progress);
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace pericontact

@@ -1,0 +1,251 @@
+#include "pericontact/study/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "pericontact/error.hpp"
+
+namespace pericontact {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// (localization - fft) / fft, or NaN.
+double relative_to(double localization, double fft) {
+  if (!std::isfinite(localization) || !std::isfinite(fft) || fft == 0.0) return kNaN;
+  return (localization - fft) / fft;
+}
+
+std::string six_digits(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+/// The solution's numbers without the method's own (large) solution.
+Solution light(Solution solution) {
+  solution.localization.reset();
+  solution.fft.reset();
+  return solution;
+}
+
+PointStatus status_of(const Solution& solution) {
+  return solution.converged() ? PointStatus::ok : PointStatus::not_converged;
+}
+
+}  // namespace
+
+std::string to_string(PointStatus status) {
+  switch (status) {
+    case PointStatus::ok:
+      return "ok";
+    case PointStatus::beyond_model:
+      return "beyond_model";
+    case PointStatus::not_converged:
+      return "not_converged";
+  }
+  return "ok";
+}
+
+int Sweep::beyond_model() const {
+  int n = 0;
+  for (const SweepPoint& p : points) n += p.status == PointStatus::beyond_model ? 1 : 0;
+  return n;
+}
+
+int Sweep::not_converged() const {
+  int n = 0;
+  for (const SweepPoint& p : points)
+    n += (p.status == PointStatus::not_converged ? 1 : 0) +
+         (p.fft_status == PointStatus::not_converged ? 1 : 0);
+  return n;
+}
+
+Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<double>& values,
+            const SolverOptions& options, const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  Sweep out;
+  out.quantity = quantity;
+  out.method = options.method;
+  const std::string name = to_string(quantity);
+  const auto at_point = [&](std::size_t i) {
+    return " (sweep point " + std::to_string(i + 1) + " of " + std::to_string(values.size()) +
+           ", " + name + " = " + format_value(values[i]) + ")";
+  };
+  std::vector<LoadSpec> loads;  // converted (and checked) before anything is solved
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    try {
+      loads.push_back(to_load(problem, quantity, values[i]));
+    } catch (const InputError& error) {
+      throw InputError(error.key(), error.value(), error.allowed() + at_point(i));
+    }
+  }
+  const bool local = options.method != Method::fft;
+  const bool exact = options.method != Method::localization;
+  std::optional<LocalizationSolver> solver;
+  if (local) solver.emplace(problem, options.localization);
+  SolverOptions fft_options = options;
+  fft_options.method = Method::fft;
+  double guess = 0.0;                  // each point starts from the previous contact radius
+  double beyond = std::numeric_limits<double>::infinity();  // the least value found beyond
+  for (std::size_t i = 0; i < loads.size(); ++i) {
+    if (progress)
+      progress(std::to_string(i + 1) + "/" + std::to_string(loads.size()) + "  " + name + " = " +
+               six_digits(values[i]));
+    SweepPoint point;
+    point.value = values[i];
+    try {
+      if (local) {
+        if (values[i] >= beyond) {
+          // Every load quantity grows with the contact radius: a larger value is beyond too.
+          point.status = PointStatus::beyond_model;
+        } else {
+          try {
+            Solution s = localization_solution(problem, solver->solve(loads[i], guess));
+            guess = s.contact_radius;
+            point.status = status_of(s);
+            point.localization = light(std::move(s));
+          } catch (const ModelLimitError&) {
+            point.status = PointStatus::beyond_model;
+            beyond = values[i];
+          }
+        }
+      }
+      if (exact) {
+        double hint = 0.0;
+        if (local) {
+          hint = point.localization ? point.localization->contact_radius : solver->touching_radius();
+        }
+        Solution s = solve(problem, loads[i], fft_options, {}, hint);
+        (local ? point.fft_status : point.status) = status_of(s);
+        point.fft = light(std::move(s));
+      }
+    } catch (const InputError& error) {
+      throw InputError(error.key(), error.value(), error.allowed() + at_point(i));
+    }
+    out.points.push_back(std::move(point));
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+const std::vector<std::string>& curve_columns() {
+  static const std::vector<std::string> names = {"contact_radius",
+                                                 "load_per_indenter",
+                                                 "nominal_pressure",
+                                                 "max_pressure",
+                                                 "centre_pressure",
+                                                 "mean_pressure",
+                                                 "contact_area_fraction",
+                                                 "hertz_contact_radius",
+                                                 "hertz_max_pressure",
+                                                 "hertz_mean_pressure",
+                                                 "relative_difference_contact_radius",
+                                                 "relative_difference_contact_area",
+                                                 "relative_difference_max_pressure",
+                                                 "a_over_l",
+                                                 "pbar_prime",
+                                                 "p_max_prime",
+                                                 "a_over_R",
+                                                 "P_prime",
+                                                 "hertz_a_over_R",
+                                                 "iterations"};
+  return names;
+}
+
+const std::vector<std::string>& curve_fft_columns() {
+  static const std::vector<std::string> names = {
+      "fft_contact_radius",
+      "fft_contact_area_fraction",
+      "fft_max_pressure",
+      "fft_load_per_indenter",
+      "fft_nominal_pressure",
+      "fft_approach",
+      "fft_spots_per_cell",
+      "fft_error_contact_radius",
+      "fft_error_max_pressure",
+      "fft_iterations",
+      "relative_difference_localization_fft_contact_radius"};
+  return names;
+}
+
+std::vector<double> curve_row(const Solution* s) {
+  if (s == nullptr) return std::vector<double>(curve_columns().size(), kNaN);
+  const double iso_radius = s->isolated ? s->isolated->contact_radius : kNaN;
+  const double iso_max = s->isolated ? s->isolated->max_pressure : kNaN;
+  const double iso_mean = s->isolated ? s->isolated->mean_pressure : kNaN;
+  const DimensionlessGroups& g = s->dimensionless;
+  const RelativeDifferences& d = s->relative_difference;
+  return {s->contact_radius,
+          s->load_per_indenter,
+          s->nominal_pressure,
+          s->max_pressure,
+          s->centre_pressure,
+          s->mean_pressure,
+          s->contact_area_fraction,
+          iso_radius,
+          iso_max,
+          iso_mean,
+          d.contact_radius,
+          d.contact_area,
+          d.max_pressure,
+          g.a_over_l,
+          g.pbar_prime,
+          g.p_max_prime,
+          g.a_over_R,
+          g.P_prime,
+          g.hertz_a_over_R,
+          static_cast<double>(s->iterations)};
+}
+
+CurveTable curve_table(const Sweep& sweep) {
+  CurveTable table;
+  table.columns = curve_columns();
+  const bool both = sweep.method == Method::both;
+  if (both)
+    table.columns.insert(table.columns.end(), curve_fft_columns().begin(),
+                         curve_fft_columns().end());
+  const std::string name = to_string(sweep.quantity);
+  auto own = std::find(table.columns.begin(), table.columns.end(), name);
+  if (own == table.columns.end()) {
+    table.columns.push_back(name);  // the approach: not a column of its own otherwise
+    own = table.columns.end() - 1;
+  }
+  const auto own_index = static_cast<std::size_t>(own - table.columns.begin());
+  for (const SweepPoint& p : sweep.points) {
+    const Solution* first =
+        sweep.method == Method::fft ? (p.fft ? &*p.fft : nullptr)
+                                    : (p.localization ? &*p.localization : nullptr);
+    std::vector<double> row = curve_row(first);
+    if (both) {
+      const Solution* f = p.fft ? &*p.fft : nullptr;
+      const DiscretisationError e =
+          f && f->discretisation_error ? *f->discretisation_error : DiscretisationError{};
+      const double local_radius = first ? first->contact_radius : kNaN;
+      const std::vector<double> extra = {
+          f ? f->contact_radius : kNaN,
+          f ? f->contact_area_fraction : kNaN,
+          f ? f->max_pressure : kNaN,  // NaN where the peak is unbounded
+          f ? f->load_per_indenter : kNaN,
+          f ? f->nominal_pressure : kNaN,
+          f ? f->approach.value_or(kNaN) : kNaN,
+          f && f->spots_per_cell ? static_cast<double>(*f->spots_per_cell) : kNaN,
+          e.contact_radius,
+          e.max_pressure,
+          f ? static_cast<double>(f->iterations) : kNaN,
+          relative_to(local_radius, f ? f->contact_radius : kNaN)};
+      row.insert(row.end(), extra.begin(), extra.end());
+    }
+    while (row.size() < table.columns.size()) row.push_back(kNaN);
+    if (!std::isfinite(row[own_index]) || p.status == PointStatus::beyond_model)
+      row[own_index] = p.value;
+    table.rows.push_back(std::move(row));
+    table.status.push_back(to_string(p.status));
+    if (both) table.fft_status.push_back(to_string(p.fft_status));
+  }
+  return table;
+}
+
+}  // namespace pericontact
