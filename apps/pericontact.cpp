@@ -391,7 +391,7 @@ void print_sweep(const pc::Case& input, const pc::Sweep& sweep, const std::strin
                 show(column(i, "a_over_l"), "n/a", 4).c_str(),
                 show(column(i, "max_pressure"), beyond ? "n/a" : "unbounded").c_str(),
                 show(column(i, "contact_area_fraction"), "n/a", 4).c_str(),
-                show(column(i, "hertz_contact_radius")).c_str(),
+                show(column(i, "isolated_contact_radius")).c_str(),
                 percent(column(i, "relative_difference_contact_area")).c_str(),
                 status == pc::PointStatus::ok ? "" : ("  " + pc::to_string(status)).c_str());
   }
@@ -454,7 +454,7 @@ int run_stress(const Arguments& args) {
   print_problem(input);
   const double pbar = report->nominal_pressure;
   std::printf("  stresses  %s method, nu = %s, mean in-plane stress \"%s\", depth 0 .. %s\n",
-              pc::to_string(report->solution.method).c_str(), show(report->poisson_ratio).c_str(),
+              pc::to_string(report->solution.method).c_str(), show(report->halfspace_nu).c_str(),
               pc::to_string(report->mean_stress).c_str(), show(report->max_depth).c_str());
   std::printf("nominal pressure      pbar = %s\n", show(pbar).c_str());
   const auto line = [&](const char* name, const pc::StressPoint& p) {
@@ -554,7 +554,7 @@ int run_cli(int argc, char** argv) {
                   "\n"
                   "Files written in DIR (default out/<case file name>):\n"
                   "  curve.csv   one row per sweep value: contact_radius, load_per_indenter,\n"
-                  "              nominal_pressure, max_pressure, ..., hertz_contact_radius, ...\n"
+                  "              nominal_pressure, max_pressure, ..., isolated_contact_radius, ...\n"
                   "              (every column is listed in docs/input.md)\n"
                   "              and status (ok, beyond_model, not_converged)\n"
                   "  sweep.json  the resolved input and the column names\n"

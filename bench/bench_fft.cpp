@@ -132,7 +132,7 @@ void BM_SolverIteration(benchmark::State& state) {
   state.counters["doubles_per_point"] =
       static_cast<double>(solver.memory_bytes()) / (sizeof(double) * n2);
   state.counters["a_over_l"] =
-      std::sqrt(s.contact_fraction * kSquarePitch * kSquarePitch / kPi) / kSquarePitch;
+      std::sqrt(s.pixel_area_fraction * kSquarePitch * kSquarePitch / kPi) / kSquarePitch;
   state.counters["solve_s"] = seconds / state.iterations();
   state.counters["threads"] = s.report.threads;
 }
@@ -199,9 +199,9 @@ void BM_SeedCase(benchmark::State& state) {
   state.counters["cg_iterations"] = s.report.iterations;
   state.counters["convolutions"] = s.report.convolutions;
   state.counters["solve_s"] = seconds / state.iterations();
-  state.counters["contact_fraction"] = s.contact_fraction;
+  state.counters["pixel_area_fraction"] = s.pixel_area_fraction;
   // Equivalent radius of one spot, sqrt(area per indenter in contact / pi), over l.
-  state.counters["a_over_l"] = std::sqrt(s.contact_fraction / (lattice.density() * kPi)) / l;
+  state.counters["a_over_l"] = std::sqrt(s.pixel_area_fraction / (lattice.density() * kPi)) / l;
   state.counters["a_hertz_over_l"] = a_hertz / l;
   state.counters["residual"] = s.report.residual;
   state.counters["threads"] = s.report.threads;

@@ -112,8 +112,9 @@ const BadInput kBadInputs[] = {
     {"BadIndenterModulusWord",
      with_material("indenter_E = \"soft\"\nhalfspace_E = 1\nhalfspace_nu = 0.3\n"),
      "material.indenter_E", "\"soft\""},
-    {"HalfspaceNuWithContactModulus", with_material("contact_modulus = 1\nhalfspace_nu = 0.3\n"),
-     "material.halfspace_nu", "0.3", "halfspace_poisson"},
+    {"PoissonRatioUnderBothNames",
+     with_material("contact_modulus = 1\nhalfspace_nu = 0.3\nhalfspace_poisson = 0.3\n"),
+     "material.halfspace_poisson", "0.3", "halfspace_nu"},
     {"ModulusTwice", with_material("contact_modulus = 1\nhalfspace_E = 2\n"),
      "material.halfspace_E", "2", "contact_modulus"},
     // lattice
@@ -286,7 +287,7 @@ TEST(CaseReader, YoungModuliGiveTheContactModulus) {
       with_material("indenter_E = 1\nindenter_nu = 0\nhalfspace_E = 1\nhalfspace_nu = 0\n").text());
   EXPECT_DOUBLE_EQ(c.problem.material.contact_modulus, 0.5);
   EXPECT_DOUBLE_EQ(c.resolved["material"]["contact_modulus"].get<double>(), 0.5);
-  EXPECT_DOUBLE_EQ(c.problem.material.halfspace_poisson, 0.0);
+  EXPECT_DOUBLE_EQ(c.problem.material.halfspace_nu, 0.0);
 }
 
 TEST(CaseReader, OmittedIndenterModulusMeansRigid) {
@@ -303,7 +304,7 @@ TEST(CaseReader, OmittedIndenterModulusMeansRigid) {
 TEST(CaseReader, ContactModulusAndDefaults) {
   const Case c = read_case_string(CaseText{}.text());
   EXPECT_DOUBLE_EQ(c.problem.material.contact_modulus, 1.0);
-  EXPECT_DOUBLE_EQ(c.problem.material.halfspace_poisson, 0.3);  // documented default
+  EXPECT_DOUBLE_EQ(c.problem.material.halfspace_nu, 0.3);  // documented default
   EXPECT_EQ(c.problem.lattice.kind(), "hexagonal");
   EXPECT_DOUBLE_EQ(c.problem.lattice.nearest_distance(), 0.3);
   EXPECT_DOUBLE_EQ(c.resolved["lattice"]["pitch"].get<double>(), 0.3);

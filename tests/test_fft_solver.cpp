@@ -267,7 +267,7 @@ TEST(Bisinusoid, CompleteContactStartsAtPStar) {
     const double pbar = 1.02 * p_star;
     const FftSolution s = solver.solve_nominal_pressure(pbar);
     ASSERT_TRUE(s.report.converged);
-    EXPECT_EQ(s.contact_fraction, 1.0);
+    EXPECT_EQ(s.pixel_area_fraction, 1.0);
     double error = 0.0;
     for (int i = 0; i < grid.nx; ++i) {
       for (int j = 0; j < grid.ny; ++j) {
@@ -285,7 +285,7 @@ TEST(Bisinusoid, CompleteContactStartsAtPStar) {
   for (const double ratio : {0.98, 0.95}) {
     const FftSolution s = solver.solve_nominal_pressure(ratio * p_star);
     ASSERT_TRUE(s.report.converged);
-    const double open = 1.0 - s.contact_fraction;
+    const double open = 1.0 - s.pixel_area_fraction;
     EXPECT_GT(open, 0.0) << ratio;
     EXPECT_GT(open, previous_open) << ratio;
     previous_open = open;
@@ -315,7 +315,7 @@ TEST(CompleteContact, ArbitrarySurfaceMatchesTheLinearSolution) {
     PeriodicContactSolver solver(map, E, options(kernel, 1e-12));
     const FftSolution s = solver.solve_nominal_pressure(pbar);
     ASSERT_TRUE(s.report.converged);
-    EXPECT_EQ(s.contact_fraction, 1.0);
+    EXPECT_EQ(s.pixel_area_fraction, 1.0);
     std::vector<double> stiffness;  // pressure amplitude per unit amplitude of -h
     double deviation = 0.0;         // of the multiplier from the continuum 2 / |q|
     for (const Mode& m : modes) {
@@ -397,8 +397,8 @@ TEST(Equilibrium, LoadAndApproachControlAgree) {
   PeriodicContactSolver solver(map, E, options(FftKernel::spectral, 1e-10));
   const FftSolution s = solver.solve_nominal_pressure(pbar);
   ASSERT_TRUE(s.report.converged);
-  ASSERT_GT(s.contact_fraction, 0.1);
-  ASSERT_LT(s.contact_fraction, 0.9);
+  ASSERT_GT(s.pixel_area_fraction, 0.1);
+  ASSERT_LT(s.pixel_area_fraction, 0.9);
   const std::size_t n = grid.size();
   double mean = 0.0;
   for (const double p : s.pressure) mean += p;
@@ -426,7 +426,7 @@ TEST(Equilibrium, LoadAndApproachControlAgree) {
       EXPECT_NEAR(s.gap[k], g, 1e-12 * h_scale);  // the same sum; measured 0
     }
   }
-  EXPECT_NEAR(s.contact_fraction, in_contact / static_cast<double>(n), 1e-15);
+  EXPECT_NEAR(s.pixel_area_fraction, in_contact / static_cast<double>(n), 1e-15);
   // w = K p with zero mean (round-off).
   EXPECT_LT(std::abs(w_mean) / static_cast<double>(n), 1e-14 * h_scale);
   EXPECT_LT(w_error, 1e-14 * h_scale);

@@ -649,7 +649,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   }
   out.nominal_pressure = p_sum / static_cast<double>(m.n);
   out.approach = delta;
-  out.contact_fraction = sums.count / static_cast<double>(m.n);
+  out.pixel_area_fraction = sums.count / static_cast<double>(m.n);
   out.max_pressure = p_max;
   report.residual = residual;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -26,7 +26,7 @@ PeriodicFigures figures_of(const FftSolution& field, const std::vector<Spot>& sp
   f.spots = static_cast<int>(spots.size());
   f.contact_radius = spots.empty() ? 0.0 : radius_sum / static_cast<double>(spots.size());
   f.contact_area_fraction = area / cell;
-  f.pixel_area_fraction = field.contact_fraction;
+  f.pixel_area_fraction = field.pixel_area_fraction;
   f.max_pressure = field.max_pressure;
   f.nominal_pressure = field.nominal_pressure;
   f.approach = field.approach;

@@ -31,7 +31,7 @@ Material Material::from_contact_modulus(double contact_modulus, double halfspace
   if (!(contact_modulus > 0.0) || std::isinf(contact_modulus))
     throw InputError("material.contact_modulus", format_value(contact_modulus),
                      "must be finite and > 0");
-  check_poisson("material.halfspace_poisson", halfspace_nu);
+  check_poisson("material.halfspace_nu", halfspace_nu);
   return Material{contact_modulus, halfspace_nu};
 }
 

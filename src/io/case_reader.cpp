@@ -35,7 +35,8 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kTables = {"material", "lattice", "indenter", "surface",
                                           "load",     "solver",  "sweep",    "stress"};
 const std::vector<std::string> kTopLevelKeys = {"title"};
-const std::vector<std::string> kMaterialKeys = {"contact_modulus", "halfspace_poisson",
+const std::vector<std::string> kMaterialKeys = {"contact_modulus", "halfspace_nu",
+                                                "halfspace_poisson",
                                                 "indenter_E",      "indenter_nu",
                                                 "halfspace_E",     "halfspace_nu"};
 const std::vector<std::string> kYoungKeys = {"indenter_E", "indenter_nu", "halfspace_E",
@@ -332,39 +333,38 @@ Material read_material(const Section& section, Json& resolved) {
   section.check_keys(kMaterialKeys);
   const bool young = std::any_of(kYoungKeys.begin(), kYoungKeys.end(),
                                  [&](const std::string& key) { return section.has(key); });
+  // The half-space's Poisson ratio is halfspace_nu; halfspace_poisson is its old name.
+  if (section.has("halfspace_nu") && section.has("halfspace_poisson"))
+    throw InputError("material.halfspace_poisson", section.text("halfspace_poisson"),
+                     "is the old name of material.halfspace_nu, which is also given: give the "
+                     "half-space's Poisson ratio once");
+  const std::string nu_key = section.has("halfspace_poisson") ? "halfspace_poisson" : "halfspace_nu";
   if (section.has("contact_modulus")) {
     section.forbid({"indenter_E", "indenter_nu", "halfspace_E"},
                    "give either material.contact_modulus or the Young moduli and Poisson ratios "
                    "(indenter_E, indenter_nu, halfspace_E, halfspace_nu), not both; "
                    "contact_modulus is also given");
-    section.forbid({"halfspace_nu"},
-                   "with contact_modulus the half-space Poisson ratio (used for stresses) is "
-                   "material.halfspace_poisson; halfspace_nu goes with halfspace_E");
     const double modulus = section.positive("contact_modulus", "the contact modulus E*");
-    const double nu = poisson(section, "halfspace_poisson", 0.3);
-    resolved = {{"contact_modulus", modulus}, {"halfspace_poisson", nu}};
+    const double nu = poisson(section, nu_key, 0.3);
+    resolved = {{"contact_modulus", modulus}, {"halfspace_nu", nu}};
     return with_prefix("material", [&] { return Material::from_contact_modulus(modulus, nu); });
   }
-  if (!young) {
+  if (!young && !section.has("halfspace_poisson")) {
     throw InputError("material.contact_modulus", "(missing)",
                      "required: contact_modulus, or halfspace_E and halfspace_nu (with indenter_E "
                      "and indenter_nu for an elastic indenter)");
   }
-  section.forbid({"halfspace_poisson"},
-                 "with the Young moduli the half-space Poisson ratio is material.halfspace_nu; "
-                 "halfspace_poisson goes only with contact_modulus");
   const double indenter_E = indenter_modulus(section);
   const bool rigid = std::isinf(indenter_E);
   // A rigid indenter's Poisson ratio does not enter E*; it is checked if given, else 0.
   const double indenter_nu =
       poisson(section, "indenter_nu", rigid ? std::optional<double>(0.0) : std::nullopt);
   const double halfspace_E = section.positive("halfspace_E", "Young's modulus of the half-space");
-  const double halfspace_nu = poisson(section, "halfspace_nu", std::nullopt);
+  const double halfspace_nu = poisson(section, nu_key, std::nullopt);
   Material material = with_prefix("material", [&] {
     return Material::from_young(indenter_E, indenter_nu, halfspace_E, halfspace_nu);
   });
   resolved = {{"contact_modulus", material.contact_modulus},
-              {"halfspace_poisson", material.halfspace_poisson},
               {"indenter_E", rigid ? Json("inf") : Json(indenter_E)},
               {"indenter_nu", indenter_nu},
               {"rigid_indenter", rigid},
@@ -704,12 +704,13 @@ double array_number(const toml::node& element, const std::string& key, const std
   throw InputError(key, whole, allowed + "; " + node_text(element) + " is not a finite number");
 }
 
-/// [stress]; `poisson_ratio` receives the half-space's Poisson ratio (the material's by default).
+/// [stress]; `poisson_ratio` receives the half-space's Poisson ratio: the material's, or
+/// stress.poisson_ratio (the old name of material.halfspace_nu), which must then agree with it.
 StressReportOptions read_stress(const Section& section, const Section& material_section,
                                 const Problem& problem, double& poisson_ratio, Json& resolved) {
   section.check_keys(kStressKeys);
   StressReportOptions out;
-  const double material_nu = problem.material.halfspace_poisson;
+  const double material_nu = problem.material.halfspace_nu;
   const bool material_gives_nu =
       material_section.has("halfspace_poisson") || material_section.has("halfspace_nu");
   poisson_ratio = poisson(section, "poisson_ratio", material_nu);
@@ -778,8 +779,7 @@ StressReportOptions read_stress(const Section& section, const Section& material_
   validated(section, [&] { out.validate(); });
   SpotStressOptions spot;
   validated(section, [&] { spot = resolve_spot_options(problem.lattice, out.field.spot); });
-  resolved = {{"poisson_ratio", poisson_ratio},
-              {"max_depth", report_max_depth(problem, out)},
+  resolved = {{"max_depth", report_max_depth(problem, out)},
               {"points", out.points},
               {"criterion", criterion},
               {"mean_stress", mean},
@@ -995,9 +995,8 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
                                            Section(sub_table(root, "material"), "material"),
                                            problem, poisson_ratio, stress_json);
   // One Poisson ratio for the half-space: a [stress] value stands for the material's default.
-  problem.material.halfspace_poisson = poisson_ratio;
-  if (material_json.contains("halfspace_poisson"))
-    material_json["halfspace_poisson"] = poisson_ratio;
+  problem.material.halfspace_nu = poisson_ratio;
+  material_json["halfspace_nu"] = poisson_ratio;
 
   resolved["material"] = material_json;
   resolved["lattice"] = lattice_json;

@@ -427,7 +427,7 @@ Json stress_json(const Case& input, const StressReport& report) {
               {"dz", report.volume->dz}};
   const PeriodicGrid& grid = report.map_grid;
   Json stress = {{"method", to_string(report.solution.method)},
-                 {"poisson_ratio", report.poisson_ratio},
+                 {"halfspace_nu", report.halfspace_nu},
                  {"mean_stress", to_string(report.mean_stress)},
                  {"mean_in_plane_stress", report.mean_in_plane_stress},
                  {"nominal_pressure", report.nominal_pressure},

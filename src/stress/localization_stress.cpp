@@ -204,7 +204,7 @@ LocalizationStress::LocalizationStress(const Lattice& lattice, double contact_ra
       pressure_(std::move(pressure)),
       poisson_(poisson) {
   if (!(poisson > -1.0 && poisson <= 0.5))
-    throw InputError("stress.poisson_ratio", format_value(poisson), "must lie in (-1, 0.5]");
+    throw InputError("material.halfspace_nu", format_value(poisson), "must lie in (-1, 0.5]");
   const double l = lattice.nearest_distance();
   if (!(a_ > 0.0) || !(a_ < 0.5 * l))
     throw InputError(

@@ -52,7 +52,7 @@ PeriodicStress::PeriodicStress(const PeriodicGrid& grid, const std::vector<doubl
     throw std::invalid_argument("PeriodicStress: pressure field size does not match the grid");
   }
   if (!(poisson > -1.0 && poisson <= 0.5)) {
-    throw InputError("stress.poisson_ratio", format_value(poisson), "must lie in (-1, 0.5]");
+    throw InputError("material.halfspace_nu", format_value(poisson), "must lie in (-1, 0.5]");
   }
   const int nx = grid.nx, ny = grid.ny, nyh = ny / 2 + 1;
   const std::size_t n = grid.size();

@@ -61,7 +61,7 @@ void StressFieldOptions::validate() const {
 
 StressField::StressField(const Problem& problem, const Solution& solution,
                          const StressFieldOptions& options) {
-  const double nu = problem.material.halfspace_poisson;
+  const double nu = problem.material.halfspace_nu;
   const Lattice& lattice = problem.lattice;
   nominal_ = solution.nominal_pressure;
   contact_scale_ = solution.contact_radius;

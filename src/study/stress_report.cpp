@@ -229,11 +229,11 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
                                     : Progress();
   report.solution = solve(problem, load, options, solving);
   const StressField field(problem, report.solution, stress.field);
-  report.poisson_ratio = problem.material.halfspace_poisson;
+  report.halfspace_nu = problem.material.halfspace_nu;
   report.mean_stress = stress.field.mean_stress;
   report.nominal_pressure = field.nominal_pressure();
   report.mean_in_plane_stress =
-      mean_in_plane_stress(report.mean_stress, report.nominal_pressure, report.poisson_ratio);
+      mean_in_plane_stress(report.mean_stress, report.nominal_pressure, report.halfspace_nu);
   report.max_depth = report_max_depth(problem, stress);
   report.map_grid = field.map_grid();
   const PeriodicGrid& grid = report.map_grid;

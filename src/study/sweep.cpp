@@ -139,9 +139,9 @@ const std::vector<std::string>& curve_columns() {
                                                  "centre_pressure",
                                                  "mean_pressure",
                                                  "contact_area_fraction",
-                                                 "hertz_contact_radius",
-                                                 "hertz_max_pressure",
-                                                 "hertz_mean_pressure",
+                                                 "isolated_contact_radius",
+                                                 "isolated_max_pressure",
+                                                 "isolated_mean_pressure",
                                                  "relative_difference_contact_radius",
                                                  "relative_difference_contact_area",
                                                  "relative_difference_max_pressure",
@@ -214,6 +214,12 @@ CurveTable curve_table(const Sweep& sweep) {
     own = table.columns.end() - 1;
   }
   const auto own_index = static_cast<std::size_t>(own - table.columns.begin());
+  // The isolated reference's columns under their old names, last (aliases, as "hertz" in JSON).
+  const auto isolated_index = static_cast<std::size_t>(
+      std::find(table.columns.begin(), table.columns.end(), "isolated_contact_radius") -
+      table.columns.begin());
+  for (const char* alias : {"hertz_contact_radius", "hertz_max_pressure", "hertz_mean_pressure"})
+    table.columns.push_back(alias);
   for (const SweepPoint& p : sweep.points) {
     const Solution* first =
         sweep.method == Method::fft ? (p.fft ? &*p.fft : nullptr)
@@ -238,9 +244,10 @@ CurveTable curve_table(const Sweep& sweep) {
           relative_to(local_radius, f ? f->contact_radius : kNaN)};
       row.insert(row.end(), extra.begin(), extra.end());
     }
-    while (row.size() < table.columns.size()) row.push_back(kNaN);
+    while (row.size() < table.columns.size() - 3) row.push_back(kNaN);
     if (!std::isfinite(row[own_index]) || p.status == PointStatus::beyond_model)
       row[own_index] = p.value;
+    for (std::size_t k = 0; k < 3; ++k) row.push_back(row[isolated_index + k]);
     table.rows.push_back(std::move(row));
     table.status.push_back(to_string(p.status));
     if (both) table.fft_status.push_back(to_string(p.fft_status));

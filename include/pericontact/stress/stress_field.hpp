@@ -26,7 +26,7 @@ struct StressFieldOptions {
 
 /// The stress field under a solved problem, from the localization solution or the FFT solution,
 /// with the same mean-stress convention for both and the half-space's own Poisson ratio
-/// (Material::halfspace_poisson).
+/// (Material::halfspace_nu).
 class StressField {
  public:
   /// From the solution's own method: the localization method's spot pressure (lattices of one

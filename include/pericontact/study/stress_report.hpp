@@ -81,7 +81,7 @@ struct StressVolume {
 
 struct StressReport {
   Solution solution;  ///< the solve at the load
-  double poisson_ratio = 0.0;
+  double halfspace_nu = 0.0;  ///< the half-space's Poisson ratio
   MeanStress mean_stress = MeanStress::seed;
   double mean_in_plane_stress = 0.0;  ///< of the convention at the nominal pressure
   double nominal_pressure = 0.0;
