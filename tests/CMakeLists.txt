@@ -20,6 +20,8 @@ set(PERICONTACT_TESTS
   test_stress
   test_localization_stress
   test_stress_cli
+  test_problem
+  test_studies
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)

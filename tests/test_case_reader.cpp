@@ -443,6 +443,46 @@ TEST(CaseReader, ReadsAFileAndNamesIt) {
   EXPECT_THROW(read_case_file((folder.path() / "missing.toml").string()), InputError);
 }
 
+TEST(CaseReader, TheHalfspacePoissonRatioHasOneNameAndTwoOldOnes) {
+  // halfspace_nu with either form of the material; halfspace_poisson and stress.poisson_ratio
+  // are read as its old names, and the resolved input says halfspace_nu.
+  for (const std::string material : {"contact_modulus = 1\nhalfspace_nu = 0.25\n",
+                                     "contact_modulus = 1\nhalfspace_poisson = 0.25\n",
+                                     "halfspace_E = 1\nhalfspace_nu = 0.25\n"}) {
+    const Case c = read_case_string(with_material(material).text());
+    EXPECT_DOUBLE_EQ(c.problem.material.halfspace_nu, 0.25) << material;
+    EXPECT_DOUBLE_EQ(c.resolved["material"]["halfspace_nu"].get<double>(), 0.25) << material;
+    EXPECT_FALSE(c.resolved["material"].contains("halfspace_poisson")) << material;
+  }
+  CaseText text;
+  text.rest = "[stress]\npoisson_ratio = 0.2\n";
+  EXPECT_DOUBLE_EQ(read_case_string(text.text()).problem.material.halfspace_nu, 0.2);
+}
+
+TEST(CaseReader, LibraryErrorsAreGivenTheCaseFilesKeys) {
+  // The options name their fields; in the case file's terms they are keys of their tables.
+  const auto key = [](const std::string& field) {
+    return in_case_terms(InputError(field, "1", "range")).key();
+  };
+  EXPECT_EQ(key("rings"), "solver.rings");
+  EXPECT_EQ(key("points_per_radius"), "solver.points_per_radius");
+  EXPECT_EQ(key("volume_depths"), "stress.volume_depths");
+  EXPECT_EQ(key("yield_stress"), "stress.yield_stress");
+  EXPECT_EQ(key("P_prime"), "load.P_prime");
+  EXPECT_EQ(key("lattice.vectors"), "lattice.vectors");  // already the file's key
+  EXPECT_EQ(key("basis"), "basis");
+  // The reader checks ranges with the options' own rules and names the key it read.
+  CaseText text;
+  text.rest = "[solver]\nfft_max_iterations = 0\n";
+  try {
+    read_case_string(text.text());
+    FAIL() << "fft_max_iterations = 0 accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.key(), "solver.fft_max_iterations");
+    EXPECT_EQ(error.value(), "0");
+  }
+}
+
 // Every shipped example stays valid.
 class ExampleTest : public ::testing::TestWithParam<std::string> {};
 
@@ -454,7 +494,8 @@ TEST_P(ExampleTest, Reads) {
 INSTANTIATE_TEST_SUITE_P(CaseReader, ExampleTest,
                          ::testing::Values("hertz_isolated.toml", "seed_fig4.toml",
                                            "seed_fig5_sweep.toml", "cone_square.toml",
-                                           "flat_punch.toml", "table_profile.toml"),
+                                           "flat_punch.toml", "table_profile.toml",
+                                           "stress_fig7.toml", "stress_fig8.toml"),
                          [](const auto& info) {
                            std::string name = info.param.substr(0, info.param.find('.'));
                            return name;

@@ -384,6 +384,30 @@ TEST_F(CliTest, SmallGridsMalformedMapsAndHeightMapSweeps) {
 
 namespace {
 
+TEST_F(CliTest, ASolveThatDoesNotConvergeExitsFourAndSaysSoInItsOutputs) {
+  // Two conjugate-gradient iterations cannot solve this contact: the outputs are written,
+  // marked as not converged, and the exit code is 4.
+  write("short.toml",
+        "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 1.0\n"
+        "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\nnominal_pressure = 0.05\n"
+        "[solver]\nmethod = \"fft\"\nfft_max_iterations = 2\n");
+  const Outcome r = run("solve short.toml -o short");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("not converged"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("solver.fft_max_iterations"), std::string::npos) << r.err;
+  const Json summary = read_json(folder() / "short" / "summary.json");
+  EXPECT_FALSE(summary["converged"].get<bool>());
+  EXPECT_EQ(summary["status"], "not_converged");
+  EXPECT_FALSE(summary["solver"]["converged"].get<bool>());
+  EXPECT_EQ(summary["solver"]["iterations"].get<int>(), 2);
+  EXPECT_TRUE(fs::exists(folder() / "short" / "pressure.npy"));
+  // The same through compare and stress: exit 4 with their files written.
+  EXPECT_EQ(run("compare short.toml -o cmp -q").exit_code, 4);
+  EXPECT_TRUE(fs::exists(folder() / "cmp" / "comparison.json"));
+  EXPECT_EQ(run("stress short.toml -o st -q").exit_code, 4);
+  EXPECT_FALSE(read_json(folder() / "st" / "summary.json")["converged"].get<bool>());
+}
+
 TEST_F(CliTest, EveryExampleRuns) {
   // Each case file in examples/ with the command its header names: sweep for a [sweep],
   // compare for compare_*.toml, stress for stress_*.toml, solve otherwise.

@@ -1,0 +1,199 @@
+/// One problem description for every method: a lattice with a basis of indenter sites. A basis
+/// of one site is today's single-level array whatever its position and height (translation and
+/// a shift of the reference height change nothing), and three sites of equal height on a
+/// hexagonal lattice of pitch l sqrt(3) (the seed's Fig. 2a arrangement) are the single-level
+/// hexagonal lattice of pitch l, so the exact periodic solutions must agree.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "pericontact/error.hpp"
+#include "pericontact/geometry/surface.hpp"
+#include "pericontact/study/compare.hpp"
+#include "pericontact/study/solve.hpp"
+#include "pericontact/study/stress_report.hpp"
+
+namespace {
+
+using namespace pericontact;
+
+const Material kMaterial = Material::from_contact_modulus(1.0);
+
+/// The seed's Fig. 2a: three sites at 0, (a1 + a2) / 3 and 2 (a1 + a2) / 3 of the hexagonal
+/// lattice of pitch L = l sqrt(3); together they form a triangular lattice of pitch l.
+std::vector<Site> fig2a_basis(double l, const Indenter& indenter, double h2 = 0.0,
+                              double h3 = 0.0) {
+  const double L = l * std::sqrt(3.0);
+  const Vec2 third{(L + 0.5 * L) / 3.0, (0.5 * std::sqrt(3.0) * L) / 3.0};
+  return {Site{{0.0, 0.0}, indenter, 0.0}, Site{third, indenter, h2},
+          Site{{2.0 * third[0], 2.0 * third[1]}, indenter, h3}};
+}
+
+/// Every number of two solutions agrees to `tolerance` (relative; absolute below 1e-300).
+void expect_same(const Solution& a, const Solution& b, double tolerance) {
+  const auto near = [&](double x, double y, const char* what) {
+    if (std::isnan(x) && std::isnan(y)) return;
+    EXPECT_NEAR(x, y, tolerance * std::max(std::abs(x), std::abs(y))) << what;
+  };
+  near(a.contact_radius, b.contact_radius, "contact_radius");
+  near(a.load_per_indenter, b.load_per_indenter, "load_per_indenter");
+  near(a.nominal_pressure, b.nominal_pressure, "nominal_pressure");
+  near(a.max_pressure, b.max_pressure, "max_pressure");
+  near(a.mean_pressure, b.mean_pressure, "mean_pressure");
+  near(a.contact_area_fraction, b.contact_area_fraction, "contact_area_fraction");
+  near(a.approach.value_or(NAN), b.approach.value_or(NAN), "approach");
+  ASSERT_TRUE(a.isolated && b.isolated);
+  near(a.isolated->contact_radius, b.isolated->contact_radius, "isolated.contact_radius");
+  near(a.relative_difference.contact_area, b.relative_difference.contact_area,
+       "relative_difference.contact_area");
+}
+
+TEST(Problem, OneSiteAnywhereAtAnyHeightIsTheSingleLevelArray) {
+  // Identical arithmetic: the site's height is measured from the highest apex, and a position
+  // one lattice vector away wraps onto the same indenters.
+  const Lattice lattice = Lattice::hexagonal(0.5);
+  const Indenter sphere = Indenter::sphere(1.0);
+  const Problem plain(kMaterial, lattice, sphere);
+  const Problem site(kMaterial, lattice, std::vector<Site>{Site{{0.5, 0.0}, sphere, -0.02}});
+  const LoadSpec load{LoadKind::nominal_pressure, 0.05};
+  for (const Method method : {Method::localization, Method::fft}) {
+    SolverOptions options;
+    options.method = method;
+    options.fft.nx = 64;
+    options.fft.ny = 110;
+    // measured: equal to the last bit
+    expect_same(solve(plain, load, options), solve(site, load, options), 1e-12);
+  }
+}
+
+TEST(Problem, ThreeSitesOfEqualHeightAreTheSingleLevelLatticeOfTheirSpacing) {
+  // The single-level lattice of pitch l on its cell l x l sqrt(3) (nx x ny pixels) and the
+  // three-site basis on the cell l sqrt(3) x 3l (ny x 3 nx pixels) sample the same surface,
+  // mirrored in the diagonal and repeated three times: the heights agree pixel by pixel and the
+  // two exact solutions must be one.
+  const double l = 0.25;
+  const Indenter sphere = Indenter::sphere(1.0);
+  const Problem single(kMaterial, Lattice::hexagonal(l), sphere);
+  const Problem basis(kMaterial, Lattice::hexagonal(l * std::sqrt(3.0)), fig2a_basis(l, sphere));
+  EXPECT_NEAR(basis.nearest_indenter_distance(), l, 1e-12);
+  EXPECT_NEAR(basis.indenter_density(), single.indenter_density(), 1e-9);
+  const int nx = 48, ny = 84;
+  const HeightMap a = lattice_surface(single, nx, ny);
+  const HeightMap b = lattice_surface(basis, ny, 3 * nx);
+  ASSERT_NEAR(b.grid.lx, a.grid.ly, 1e-12);
+  ASSERT_NEAR(b.grid.ly, 3.0 * a.grid.lx, 1e-12);
+  double worst = 0.0;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int copy = 0; copy < 3; ++copy)
+        worst = std::max(worst, std::abs(a.height[static_cast<std::size_t>(i) * ny + j] -
+                                         b.height[static_cast<std::size_t>(j) * 3 * nx +
+                                                  copy * nx + i]));
+  EXPECT_LT(worst, 1e-14);  // measured: 2.8e-17 (the sites' rounded positions)
+
+  const LoadSpec load{LoadKind::load_per_indenter, 2.0 * 0.0044 / M_PI};  // P' = 0.0044
+  SolverOptions options;
+  options.method = Method::fft;
+  options.fft.nx = nx;
+  options.fft.ny = ny;
+  options.fft.solver.tolerance = 1e-12;  // both iterations to the same discrete solution
+  const Solution s = solve(single, load, options);
+  options.fft.nx = ny;
+  options.fft.ny = 3 * nx;
+  const Solution t = solve(basis, load, options);
+  ASSERT_TRUE(s.converged() && t.converged());
+  // Both converge to the one discrete solution; the residual tolerance bounds how far apart the
+  // iterations stop (at 1e-12: differences of 1e-18 ... 2e-12, at most 1e-10 relative; at the
+  // default 1e-8: 2e-7 in the peak pressure).
+  expect_same(s, t, 1e-9);
+  ASSERT_EQ(t.sites.size(), 3u);
+  for (const SiteSolution& site : t.sites) {
+    EXPECT_EQ(site.indenters, 2);  // six indenters in the cell, two per site
+    EXPECT_EQ(site.spots, 2);
+    // every site carries the same load (measured: 1e-10 apart)
+    EXPECT_NEAR(site.load_per_indenter / t.load_per_indenter, 1.0, 1e-7);
+    EXPECT_NEAR(site.contact_radius / t.contact_radius, 1.0, 1e-7);
+  }
+  // The seed's Fig. 4, curve 2 (a/l = 0.45 at l' = 0.25): the basis reproduces it.
+  EXPECT_NEAR(t.contact_radius / l, 0.453, 0.005);
+}
+
+TEST(Problem, TheLocalizationMethodRefusesABasisForNow) {
+  const Indenter sphere = Indenter::sphere(1.0);
+  const Problem basis(kMaterial, Lattice::hexagonal(0.25 * std::sqrt(3.0)),
+                      fig2a_basis(0.25, sphere));
+  const LoadSpec load{LoadKind::nominal_pressure, 0.05};
+  try {
+    solve(basis, load, SolverOptions{});
+    FAIL() << "a basis of three sites was solved by the localization method";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.key(), "basis");
+    EXPECT_NE(std::string(error.what()).find("FFT"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(compare(basis, load, SolverOptions{}), InputError);
+}
+
+TEST(Problem, ABasisNeedsDistinctSitesAndAMapHasNoIndenters) {
+  const Indenter sphere = Indenter::sphere(1.0);
+  const Lattice lattice = Lattice::square(1.0);
+  EXPECT_THROW(Problem(kMaterial, lattice, std::vector<Site>{}), InputError);
+  // the same position, and the same position one lattice vector away
+  for (const Vec2 second : {Vec2{0.25, 0.25}, Vec2{1.25, -0.75}}) {
+    try {
+      Problem(kMaterial, lattice,
+              std::vector<Site>{Site{{0.25, 0.25}, sphere, 0.0}, Site{second, sphere, -0.1}});
+      FAIL() << "two sites at one position accepted";
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.key(), "basis");
+    }
+  }
+  // The checkerboard: two sites of a square lattice of pitch l sqrt(2) rotated by 45 degrees,
+  // nearest indenters l apart.
+  const double l = 0.3;
+  const Lattice wide = Lattice::custom({l, l}, {l, -l});
+  const Problem board(kMaterial, wide,
+                      std::vector<Site>{Site{{0.0, 0.0}, sphere, 0.0}, Site{{l, 0.0}, sphere, 0.0}});
+  EXPECT_NEAR(board.nearest_indenter_distance(), l, 1e-12);
+  EXPECT_NEAR(board.indenter_density(), 1.0 / (l * l), 1e-9);
+
+  HeightMap map;
+  map.grid = {1.0, 2.0, 4, 8};
+  map.height.assign(map.grid.size(), 0.0);
+  const Problem surface(kMaterial, map);
+  EXPECT_FALSE(surface.has_indenters());
+  EXPECT_TRUE(surface.basis.empty());
+  EXPECT_NEAR(surface.lattice.cell_area(), 2.0, 1e-15);
+  EXPECT_THROW(surface.indenter(), InputError);
+  EXPECT_THROW(to_load(surface, LoadQuantity::P_prime, 0.01), InputError);
+  EXPECT_NO_THROW(to_load(surface, LoadQuantity::nominal_pressure, 0.01));
+}
+
+TEST(Problem, OptionsNameTheFieldOutsideItsRange) {
+  const auto field_of = [](const auto& validate) {
+    try {
+      validate();
+    } catch (const InputError& error) {
+      return error.key();
+    }
+    return std::string("(accepted)");
+  };
+  LocalizationOptions local;
+  local.rings = 1001;
+  EXPECT_EQ(field_of([&] { local.validate(); }), "rings");
+  FftMethodOptions fft;
+  fft.points_per_radius = 1.5;
+  EXPECT_EQ(field_of([&] { fft.validate(); }), "points_per_radius");
+  fft = {};
+  fft.solver.max_iterations = 0;
+  EXPECT_EQ(field_of([&] { fft.validate(); }), "max_iterations");
+  StressReportOptions stress;
+  stress.volume_depths = 1;
+  EXPECT_EQ(field_of([&] { stress.validate(); }), "volume_depths");
+  stress = {};
+  stress.planes = {0.1, -0.2};
+  EXPECT_EQ(field_of([&] { stress.validate(); }), "planes");
+  EXPECT_EQ(field_of([] { SolverOptions{}.validate(); }), "(accepted)");
+}
+
+}  // namespace
