@@ -39,6 +39,7 @@ add_library(pericontact_lib
   src/localization/quadrature.cpp
   src/localization/spot_pressure.cpp
   src/localization/localization_solver.cpp
+  src/fft/fftw_planner.cpp
   src/fft/fft_solver.cpp
   src/fft/spots.cpp
   src/fft/periodic_method.cpp
@@ -70,6 +71,11 @@ target_link_libraries(pericontact_lib
           ${FFTW3_OMP_LIBRARY} ${FFTW3_LIBRARY})
 target_include_directories(pericontact_lib PRIVATE ${FFTW3_INCLUDE_DIR})
 target_compile_options(pericontact_lib PRIVATE -Wall -Wextra -Wpedantic)
+# Position-independent code may not inline a function of the library into another (a shared
+# object's symbols can be interposed at load time); the library's own calls are never meant to
+# be interposed, and the stress quadratures lose 5 % without their inlined helpers.
+target_compile_options(pericontact_lib PRIVATE
+                       $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)
 # The stress quadratures' inner loops take square roots of sums of squares (never negative):
 # without errno handling they vectorise.
 set_source_files_properties(src/stress/localization_stress.cpp PROPERTIES COMPILE_OPTIONS
@@ -80,6 +86,10 @@ target_link_libraries(pericontact PRIVATE pericontact::pericontact CLI11::CLI11)
 target_compile_options(pericontact PRIVATE -Wall -Wextra)
 # The executable lands at build/pericontact.
 set_target_properties(pericontact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The library used directly (README, "Library"); the test suite runs it.
+add_executable(pericontact_library_example examples/library/seed_fig4.cpp)
+target_link_libraries(pericontact_library_example PRIVATE pericontact::pericontact)
 
 if(PERICONTACT_BUILD_TESTS)
   enable_testing()

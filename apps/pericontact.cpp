@@ -181,7 +181,8 @@ void print_localization(const pc::Case& input, const pc::Solution& s) {
   std::printf("  mean pressure      P/(pi a^2)  = %s\n", show(s.mean_pressure).c_str());
   std::printf("  contact area fraction N pi a^2 = %s\n", show(s.contact_area_fraction).c_str());
 
-  const pc::IsolatedReference iso = s.isolated.value_or(pc::IsolatedReference{"none", NAN, NAN, NAN, NAN});
+  const pc::IsolatedReference iso =
+      s.isolated.value_or(pc::IsolatedReference{"none", NAN, NAN, NAN, NAN});
   std::printf("\nisolated indenter under the same load (%s)\n", iso.name.c_str());
   std::printf("  contact radius           a_iso = %-12s %s\n", show(iso.contact_radius).c_str(),
               percent(s.relative_difference.contact_radius).c_str());
@@ -222,7 +223,8 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
               joined ? "  (neighbouring spots have joined on this grid)" : "");
   std::printf("  contact radius (mean)    a     = %-12s %s\n", show(s.contact_radius).c_str(),
               err(error.contact_radius).c_str());
-  if (lattice) std::printf("  load per indenter        P     = %s\n", show(s.load_per_indenter).c_str());
+  if (lattice)
+    std::printf("  load per indenter        P     = %s\n", show(s.load_per_indenter).c_str());
   std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
   std::printf("  rigid approach           delta = %s\n", show(s.approach.value_or(NAN)).c_str());
   std::printf("  max pressure             p_max = %-12s %s\n",
@@ -239,8 +241,8 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
     for (const pc::SiteSolution& site : s.sites) {
       std::printf("  site %-4d a = %-12s P = %-12s p_max = %-12s %d spots on %d indenters\n",
                   site.site + 1, show(site.contact_radius).c_str(),
-                  show(site.load_per_indenter).c_str(), show(site.max_pressure, "unbounded").c_str(),
-                  site.spots, site.indenters);
+                  show(site.load_per_indenter).c_str(),
+                  show(site.max_pressure, "unbounded").c_str(), site.spots, site.indenters);
     }
   }
   std::printf(
@@ -415,7 +417,8 @@ int run_sweep(const Arguments& args) {
   pc::write_files_atomically(dir, pc::sweep_files(input, sweep));
   const std::string name = pc::to_string(spec.quantity);
   if (const int beyond = sweep.beyond_model(); beyond > 0) {
-    const double largest = pc::largest_load(input.problem, input.solver.localization, spec.quantity);
+    const double largest =
+        pc::largest_load(input.problem, input.solver.localization, spec.quantity);
     std::fprintf(stderr,
                  "pericontact: warning: %d of %zu points are beyond the localization model (the "
                  "spots would touch; the largest %s it carries is about %s): status "
@@ -546,24 +549,25 @@ int run_cli(int argc, char** argv) {
       app.add_subcommand("sweep", "Solve a series of loads from [sweep] and write the curve");
   add_common_options(*sweep, sweep_args);
   sweep->footer(
-      std::string("Solves every value of [sweep] (quantity = any [load] key, from/to/points/\n"
-                  "spacing or values), each point starting from the previous contact radius,\n"
-                  "and prints a short table; for example the seed's Fig. 5, the contact radius\n"
-                  "against pbar_prime compared with Hertz. Progress goes to stderr when it is a\n"
-                  "terminal.\n"
-                  "\n"
-                  "Files written in DIR (default out/<case file name>):\n"
-                  "  curve.csv   one row per sweep value: contact_radius, load_per_indenter,\n"
-                  "              nominal_pressure, max_pressure, ..., isolated_contact_radius, ...\n"
-                  "              (every column is listed in docs/input.md)\n"
-                  "              and status (ok, beyond_model, not_converged)\n"
-                  "  sweep.json  the resolved input and the column names\n"
-                  "Points beyond the localization model's limit (the spots would touch) keep\n"
-                  "their row with status beyond_model and nan values but for the swept\n"
-                  "quantity; the sweep goes on (method = \"both\" solves them by the FFT\n"
-                  "method) and a warning says how many there were.\n"
-                  "\n"
-                  "Example: pericontact sweep examples/seed_fig5_sweep.toml\n\n") +
+      std::string(
+          "Solves every value of [sweep] (quantity = any [load] key, from/to/points/\n"
+          "spacing or values), each point starting from the previous contact radius,\n"
+          "and prints a short table; for example the seed's Fig. 5, the contact radius\n"
+          "against pbar_prime compared with Hertz. Progress goes to stderr when it is a\n"
+          "terminal.\n"
+          "\n"
+          "Files written in DIR (default out/<case file name>):\n"
+          "  curve.csv   one row per sweep value: contact_radius, load_per_indenter,\n"
+          "              nominal_pressure, max_pressure, ..., isolated_contact_radius, ...\n"
+          "              (every column is listed in docs/input.md)\n"
+          "              and status (ok, beyond_model, not_converged)\n"
+          "  sweep.json  the resolved input and the column names\n"
+          "Points beyond the localization model's limit (the spots would touch) keep\n"
+          "their row with status beyond_model and nan values but for the swept\n"
+          "quantity; the sweep goes on (method = \"both\" solves them by the FFT\n"
+          "method) and a warning says how many there were.\n"
+          "\n"
+          "Example: pericontact sweep examples/seed_fig5_sweep.toml\n\n") +
       kExitCodes);
 
   Arguments compare_args;
@@ -621,7 +625,6 @@ int run_cli(int argc, char** argv) {
           "\n"
           "Example: pericontact stress examples/stress_fig7.toml\n\n") +
       kExitCodes);
-
 
   try {
     app.parse(argc, argv);

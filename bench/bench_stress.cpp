@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "pericontact/fft/fft_solver.hpp"
-#include "pericontact/localization/localization_solver.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/surface.hpp"
-#include "pericontact/stress/periodic_stress.hpp"
+#include "pericontact/localization/localization_solver.hpp"
 #include "pericontact/stress/localization_stress.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
 
 using namespace pericontact;
 

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "pericontact/io/case_reader.hpp"
 #include "pericontact/fft/periodic_method.hpp"
+#include "pericontact/io/case_reader.hpp"
 
 using namespace pericontact;
 
@@ -26,8 +26,8 @@ int main() {
       const Case input = read_case_string(text);
       const SingleLevelSolution local =
           LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
-      const PeriodicResult exact =
-          solve_periodic(input.problem, {LoadKind::nominal_pressure, local.nominal_pressure}, input.solver.fft);
+      const PeriodicResult exact = solve_periodic(
+          input.problem, {LoadKind::nominal_pressure, local.nominal_pressure}, input.solver.fft);
       const double a = exact.figures.contact_radius;
       const std::string grid =
           std::to_string(exact.field.grid.nx) + "x" + std::to_string(exact.field.grid.ny);

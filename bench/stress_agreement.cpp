@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/io/case_reader.hpp"
 #include "pericontact/fft/periodic_method.hpp"
-#include "pericontact/stress/periodic_stress.hpp"
+#include "pericontact/io/case_reader.hpp"
 #include "pericontact/stress/localization_stress.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
 #include "pericontact/stress/stress_field.hpp"
 #include "pericontact/study/solve.hpp"
 
@@ -75,7 +75,8 @@ void two_methods() {
 void blend_widths() {
   const double l = 0.5;
   const Case input = fig7_case(l, "localization");
-  const auto solution = LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
+  const auto solution =
+      LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
   const PeriodicGrid grid{l, l * std::sqrt(3.0), 128, 222};
   const std::vector<double> p = localization_pressure_map(input.problem.lattice, solution, grid);
   const PeriodicStress exact(grid, p, 0.3);

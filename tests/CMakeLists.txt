@@ -38,3 +38,8 @@ endforeach()
 add_dependencies(test_cli pericontact)
 add_dependencies(test_fft_cli pericontact)
 add_dependencies(test_stress_cli pericontact)
+
+# The library example of the README runs and prints the seed's Fig. 4 value.
+add_test(NAME LibraryExample.SeedFig4 COMMAND pericontact_library_example)
+set_tests_properties(LibraryExample.SeedFig4 PROPERTIES PASS_REGULAR_EXPRESSION
+                     "a/l: localization 0.45[0-9]+, exact 0.45" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

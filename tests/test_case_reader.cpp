@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/io/case_reader.hpp"
 #include "pericontact/error.hpp"
+#include "pericontact/io/case_reader.hpp"
 
 namespace pericontact {
 namespace {

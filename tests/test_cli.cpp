@@ -127,8 +127,8 @@ TEST_F(CliTest, SolveWritesWhatTheLibraryComputes) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(read_text(folder() / "results/summary.json"));
   const pericontact::Case input = pericontact::read_case_file(example("seed_fig4.toml"));
-  const auto s =
-      pericontact::LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
+  const auto s = pericontact::LocalizationSolver(input.problem, input.solver.localization)
+                     .solve(input.load->spec);
   EXPECT_NEAR(summary["contact_radius"].get<double>(), s.contact_radius, 1e-15);
   EXPECT_NEAR(summary["load_per_indenter"].get<double>(), s.load_per_indenter, 1e-15);
   EXPECT_NEAR(summary["max_pressure"].get<double>(), s.max_pressure, 1e-15);

@@ -22,10 +22,10 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/fft/spots.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/surface.hpp"
 #include "pericontact/io/height_map_reader.hpp"
-#include "pericontact/fft/spots.hpp"
 
 using namespace pericontact;
 
@@ -497,8 +497,7 @@ TEST(LatticeSurface, EvenOddGridsAndOriginShifts) {
   record("fraction_shift_subpixel_radius_change", part.subpixel_radius / even.subpixel_radius - 1);
   record("odd_pixel_radius_change", odd.pixel_radius / even.pixel_radius - 1);
   record("odd2_pixel_radius_change", odd2.pixel_radius / even.pixel_radius - 1);
-  record("fraction_shift_pixel_radius_change",
-         part.pixel_radius / even.pixel_radius - 1);
+  record("fraction_shift_pixel_radius_change", part.pixel_radius / even.pixel_radius - 1);
   record("fraction_shift_centroid_offset_dx",
          std::hypot(periodic_distance(part.centroid[0], 0.37 * dx, 1.0),
                     periodic_distance(part.centroid[1], 0.61 * dx, 1.0)) /

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "pericontact/io/field_io.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/surface.hpp"
+#include "pericontact/io/field_io.hpp"
 
 namespace pericontact {
 namespace {

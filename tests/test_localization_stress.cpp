@@ -10,11 +10,11 @@
 #include <numbers>
 #include <vector>
 
-#include "pericontact/io/case_reader.hpp"
 #include "pericontact/fft/periodic_method.hpp"
+#include "pericontact/io/case_reader.hpp"
 #include "pericontact/localization/quadrature.hpp"
-#include "pericontact/stress/periodic_stress.hpp"
 #include "pericontact/stress/localization_stress.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
 #include "pericontact/stress/stress_field.hpp"
 #include "pericontact/study/solve.hpp"
 #include "pericontact/study/stress_report.hpp"
@@ -176,7 +176,8 @@ StressTensor rotated(const StressTensor& s, double angle) {
 
 TEST(LocalizationStress, HexagonalSymmetryOfTheField) {
   const Case input = fig7_case(1.0, "localization");
-  const auto solution = LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
+  const auto solution =
+      LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
   const LocalizationStress field(input.problem.lattice, solution, kNu);
   const double pbar = field.nominal_pressure();
   const double x = 0.23, y = 0.11;
@@ -235,7 +236,8 @@ TEST(LocalizationStress, SolutionOfASparseArrayGivesHertzStresses) {
   const Case input = read_case_string(
       "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 4.0\n"
       "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\ncontact_radius = 0.1\n");
-  const auto solution = LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
+  const auto solution =
+      LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
   const LocalizationStress field(input.problem.lattice, solution, kNu);
   const double a = solution.contact_radius, p0 = solution.max_pressure;
   for (double z : {0.0, 0.1, 0.48, 1.0, 2.0}) {
@@ -260,7 +262,8 @@ TEST(LocalizationStress, SameFieldAsTheFourierModesOfTheSamePressure) {
   // spot integration and the blend into the nominal pressure must reproduce it.
   const double l = 0.5;
   const Case input = fig7_case(l, "localization");
-  const auto solution = LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
+  const auto solution =
+      LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
   const PeriodicGrid grid{l, l * std::sqrt(3.0), 128, 222};
   const std::vector<double> p = localization_pressure_map(input.problem.lattice, solution, grid);
   const PeriodicStress exact(grid, p, kNu);
@@ -288,7 +291,8 @@ TEST(LocalizationStress, SameFieldAsTheFourierModesOfTheSamePressure) {
 TEST(LocalizationStress, TableCopyOfTheSpotPressure) {
   for (double pitch : {1.0, 0.5}) {
     const Case input = fig7_case(pitch, "localization");
-    const auto solution = LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
+    const auto solution =
+        LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
     const SpotPressureTable table(solution.pressure);
     const double a = solution.contact_radius;
     double worst = 0.0;

@@ -9,8 +9,8 @@
 #include <numbers>
 #include <string>
 
-#include "pericontact/io/case_reader.hpp"
 #include "pericontact/fft/periodic_method.hpp"
+#include "pericontact/io/case_reader.hpp"
 
 namespace {
 
@@ -36,8 +36,8 @@ TEST_P(MethodsAgree, ContactRadiusWithinHalfAPercent) {
   const Case input = sphere_case(c.lattice, c.a_over_l, 32);
   const SingleLevelSolution local =
       LocalizationSolver(input.problem, input.solver.localization).solve(input.load->spec);
-  const PeriodicResult exact =
-      solve_periodic(input.problem, {LoadKind::nominal_pressure, local.nominal_pressure}, input.solver.fft);
+  const PeriodicResult exact = solve_periodic(
+      input.problem, {LoadKind::nominal_pressure, local.nominal_pressure}, input.solver.fft);
   ASSERT_TRUE(exact.field.report.converged);
   ASSERT_EQ(static_cast<int>(exact.spots.size()), exact.indenters_per_cell);
   const double a = exact.figures.contact_radius;

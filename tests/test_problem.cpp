@@ -87,9 +87,9 @@ TEST(Problem, ThreeSitesOfEqualHeightAreTheSingleLevelLatticeOfTheirSpacing) {
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j)
       for (int copy = 0; copy < 3; ++copy)
-        worst = std::max(worst, std::abs(a.height[static_cast<std::size_t>(i) * ny + j] -
-                                         b.height[static_cast<std::size_t>(j) * 3 * nx +
-                                                  copy * nx + i]));
+        worst = std::max(worst,
+                         std::abs(a.height[static_cast<std::size_t>(i) * ny + j] -
+                                  b.height[static_cast<std::size_t>(j) * 3 * nx + copy * nx + i]));
   EXPECT_LT(worst, 1e-14);  // measured: 2.8e-17 (the sites' rounded positions)
 
   const LoadSpec load{LoadKind::load_per_indenter, 2.0 * 0.0044 / M_PI};  // P' = 0.0044
@@ -152,8 +152,9 @@ TEST(Problem, ABasisNeedsDistinctSitesAndAMapHasNoIndenters) {
   // nearest indenters l apart.
   const double l = 0.3;
   const Lattice wide = Lattice::custom({l, l}, {l, -l});
-  const Problem board(kMaterial, wide,
-                      std::vector<Site>{Site{{0.0, 0.0}, sphere, 0.0}, Site{{l, 0.0}, sphere, 0.0}});
+  const Problem board(
+      kMaterial, wide,
+      std::vector<Site>{Site{{0.0, 0.0}, sphere, 0.0}, Site{{l, 0.0}, sphere, 0.0}});
   EXPECT_NEAR(board.nearest_indenter_distance(), l, 1e-12);
   EXPECT_NEAR(board.indenter_density(), 1.0 / (l * l), 1e-9);
 

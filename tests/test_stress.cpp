@@ -8,8 +8,8 @@
 #include <numbers>
 #include <vector>
 
-#include "pericontact/stress/periodic_stress.hpp"
 #include "pericontact/stress/localization_stress.hpp"
+#include "pericontact/stress/periodic_stress.hpp"
 
 namespace {
 

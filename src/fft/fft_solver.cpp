@@ -103,11 +103,6 @@ double pixel_multiplier(double qx, double qy, double dx, double dy) {
 
 }  // namespace
 
-std::mutex& fftw_planner_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
 void FftOptions::validate() const {
   if (!(tolerance >= 1e-12 && tolerance < 1.0))
     throw InputError("tolerance", format_value(tolerance),

@@ -115,8 +115,7 @@ double grid_radius_estimate(const Problem& problem, const LoadSpec& load,
   }
 }
 
-PeriodicGrid choose_grid(const Problem& problem, const FftMethodOptions& options,
-                         double radius) {
+PeriodicGrid choose_grid(const Problem& problem, const FftMethodOptions& options, double radius) {
   const RectangularCell cell = rectangular_cell(problem.lattice);
   PeriodicGrid grid{cell.lx, cell.ly, options.nx, options.ny};
   if (grid.nx > 0) return grid;
@@ -145,9 +144,8 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   const double modulus = problem.material.contact_modulus;
   const bool lattice = problem.has_indenters();
   // The sub-pixel edge law (p ~ s^1/2) holds for smooth surfaces, not at a flat punch's edge.
-  const bool subpixel =
-      !lattice || std::all_of(problem.basis.begin(), problem.basis.end(),
-                              [](const Site& s) { return s.indenter.smooth(); });
+  const bool subpixel = !lattice || std::all_of(problem.basis.begin(), problem.basis.end(),
+                                                [](const Site& s) { return s.indenter.smooth(); });
 
   double nominal = kNaN;
   if (lattice) {
@@ -211,7 +209,8 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   result.field = run(result.surface, first);
   result.spots = find_spots(result.field, modulus, subpixel);
   result.figures = figures_of(result.field, result.spots);
-  if (lattice) result.load_per_indenter = result.field.nominal_pressure / problem.indenter_density();
+  if (lattice)
+    result.load_per_indenter = result.field.nominal_pressure / problem.indenter_density();
   result.total_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -14,8 +14,14 @@ constexpr double pi = std::numbers::pi;
 
 double norm(const Vec2& v) { return std::hypot(v[0], v[1]); }
 
+/// "[x, y]", appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + a temporary.
 std::string vec_string(const Vec2& v) {
-  return "[" + format_value(v[0]) + ", " + format_value(v[1]) + "]";
+  std::string out = "[";
+  out += format_value(v[0]);
+  out += ", ";
+  out += format_value(v[1]);
+  out += "]";
+  return out;
 }
 
 // Image of v under theta -> sign * theta + shift.
@@ -51,7 +57,11 @@ Lattice Lattice::square(double pitch) {
 }
 
 Lattice Lattice::custom(Vec2 first, Vec2 second) {
-  const std::string value = "[" + vec_string(first) + ", " + vec_string(second) + "]";
+  std::string value = "[";
+  value += vec_string(first);
+  value += ", ";
+  value += vec_string(second);
+  value += "]";
   for (double x : {first[0], first[1], second[0], second[1]})
     if (!std::isfinite(x)) throw InputError("lattice.vectors", value, "components must be finite");
   const double n1 = norm(first);

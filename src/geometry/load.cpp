@@ -38,9 +38,9 @@ LoadQuantity load_quantity(const std::string& name, const std::string& key) {
   const auto& names = load_quantity_names();
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end())
-    throw InputError(key, "\"" + name + "\"",
-                     "unknown load quantity; " + did_you_mean(name, names) +
-                         "allowed: " + join(names));
+    throw InputError(
+        key, "\"" + name + "\"",
+        "unknown load quantity; " + did_you_mean(name, names) + "allowed: " + join(names));
   return static_cast<LoadQuantity>(it - names.begin());
 }
 
@@ -64,8 +64,9 @@ void check_load_quantity(const Problem& problem, LoadQuantity quantity) {
                            "\" give load_per_indenter, nominal_pressure or contact_radius");
     if (!problem.uniform_indenters())
       throw InputError(key, "(given)",
-                       key + " scales with the sphere's radius R, and the sites of this basis "
-                             "differ; give load_per_indenter or nominal_pressure");
+                       key +
+                           " scales with the sphere's radius R, and the sites of this basis "
+                           "differ; give load_per_indenter or nominal_pressure");
   }
   if (quantity == LoadQuantity::contact_radius && !indenter.smooth())
     throw InputError(key, "(given)",

@@ -72,15 +72,15 @@ double Problem::nearest_indenter_distance() const {
                                        basis[s].position[1] - basis[t].position[1]});
       for (int i = -1; i <= 1; ++i)
         for (int j = -1; j <= 1; ++j)
-          best = std::min(best, std::hypot(d[0] + i * lattice.first()[0] + j * lattice.second()[0],
-                                           d[1] + i * lattice.first()[1] + j * lattice.second()[1]));
+          best =
+              std::min(best, std::hypot(d[0] + i * lattice.first()[0] + j * lattice.second()[0],
+                                        d[1] + i * lattice.first()[1] + j * lattice.second()[1]));
     }
   return best;
 }
 
 const Indenter& Problem::indenter() const {
-  if (basis.empty())
-    throw InputError("surface", "(height map)", "a height map has no indenters");
+  if (basis.empty()) throw InputError("surface", "(height map)", "a height map has no indenters");
   return basis.front().indenter;
 }
 

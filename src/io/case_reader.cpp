@@ -2,6 +2,8 @@
 ///
 /// Every check names the dotted key, the value as written and what is allowed, and happens
 /// before anything is solved or written, so a front end can reject a case without side effects.
+#include "pericontact/io/case_reader.hpp"
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -10,8 +12,8 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -22,9 +24,8 @@
 #include <vector>
 
 #include "numeric_table.hpp"
-#include "pericontact/io/case_reader.hpp"
-#include "pericontact/io/height_map_reader.hpp"
 #include "pericontact/error.hpp"
+#include "pericontact/io/height_map_reader.hpp"
 
 namespace pericontact {
 namespace {
@@ -35,10 +36,9 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kTables = {"material", "lattice", "indenter", "surface",
                                           "load",     "solver",  "sweep",    "stress"};
 const std::vector<std::string> kTopLevelKeys = {"title"};
-const std::vector<std::string> kMaterialKeys = {"contact_modulus", "halfspace_nu",
-                                                "halfspace_poisson",
-                                                "indenter_E",      "indenter_nu",
-                                                "halfspace_E",     "halfspace_nu"};
+const std::vector<std::string> kMaterialKeys = {
+    "contact_modulus", "halfspace_nu", "halfspace_poisson", "indenter_E",
+    "indenter_nu",     "halfspace_E",  "halfspace_nu"};
 const std::vector<std::string> kYoungKeys = {"indenter_E", "indenter_nu", "halfspace_E",
                                              "halfspace_nu"};
 const std::vector<std::string> kLatticeKeys = {"kind", "pitch", "vectors"};
@@ -338,7 +338,8 @@ Material read_material(const Section& section, Json& resolved) {
     throw InputError("material.halfspace_poisson", section.text("halfspace_poisson"),
                      "is the old name of material.halfspace_nu, which is also given: give the "
                      "half-space's Poisson ratio once");
-  const std::string nu_key = section.has("halfspace_poisson") ? "halfspace_poisson" : "halfspace_nu";
+  const std::string nu_key =
+      section.has("halfspace_poisson") ? "halfspace_poisson" : "halfspace_nu";
   if (section.has("contact_modulus")) {
     section.forbid({"indenter_E", "indenter_nu", "halfspace_E"},
                    "give either material.contact_modulus or the Young moduli and Poisson ratios "
@@ -671,10 +672,11 @@ SolverOptions read_solver(const Section& section, Json& resolved, bool surface) 
   if (auto n = section.integer("max_iterations")) options.max_iterations = clamped(*n);
   // The ranges are the options' own: their errors name the field, given here the key.
   validated(section, [&] { options.validate(); });
-  validated(section, [&] { fft.validate(); },
-            [](const std::string& field) {
-              return field == "max_iterations" ? std::string("fft_max_iterations") : field;
-            });
+  validated(
+      section, [&] { fft.validate(); },
+      [](const std::string& field) {
+        return field == "max_iterations" ? std::string("fft_max_iterations") : field;
+      });
   resolved = {
       {"method", method},
       {"rings", options.rings},
@@ -1007,9 +1009,14 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   resolved["sweep"] = sweep_json;
   if (sub_table(root, "stress") != nullptr) resolved["stress"] = stress_json;
   resolved["source"] = source;
-  Case result{std::move(problem), load,          solver,
-              surface,           std::move(sweep), std::move(stress),
-              std::move(resolved), std::move(source)};
+  Case result{std::move(problem),
+              load,
+              solver,
+              surface,
+              std::move(sweep),
+              std::move(stress),
+              std::move(resolved),
+              std::move(source)};
   return result;
 }
 
@@ -1040,9 +1047,9 @@ InputError in_case_terms(const InputError& error) {
   const std::string& key = error.key();
   if (key.find('.') != std::string::npos) return error;
   static const std::vector<std::string> solver_fields = {
-      "method",       "rings",          "radial_nodes",   "angular_nodes",     "use_symmetry",
-      "load_tolerance", "max_iterations", "grid",         "points_per_radius", "kernel",
-      "tolerance",    "threads",        "error_estimate"};
+      "method",         "rings",          "radial_nodes",  "angular_nodes",     "use_symmetry",
+      "load_tolerance", "max_iterations", "grid",          "points_per_radius", "kernel",
+      "tolerance",      "threads",        "error_estimate"};
   const auto in = [&](const std::vector<std::string>& keys) {
     return std::find(keys.begin(), keys.end(), key) != keys.end();
   };

@@ -23,8 +23,8 @@
 #include <utility>
 #include <vector>
 
-#include "pericontact/io/field_io.hpp"
 #include "pericontact/geometry/surface.hpp"
+#include "pericontact/io/field_io.hpp"
 #include "pericontact/version.hpp"
 
 namespace pericontact {
@@ -165,7 +165,8 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
     error["max_pressure"] = json_number(e.max_pressure);
     error["nominal_pressure"] = json_number(e.nominal_pressure);
     error["coarse_spots_per_cell"] = result.coarse->spots;
-    if (lattice) error["coarse_spots_joined"] = joined(result.coarse->spots, result.indenters_per_cell);
+    if (lattice)
+      error["coarse_spots_joined"] = joined(result.coarse->spots, result.indenters_per_cell);
   } else {
     for (const char* key : {"coarse_grid", "contact_radius", "contact_area_fraction",
                             "max_pressure", "nominal_pressure", "coarse_spots_per_cell"}) {
@@ -216,14 +217,14 @@ Json summary_json(const Case& input, const Solution& solution) {
   const std::string iso_name = solution.isolated ? solution.isolated->name : "none";
   Json differences = differences_json(solution.relative_difference);
   differences["convention"] =
-      !problem.has_indenters()
-          ? std::string("no isolated reference for a height map")
-          : !solution.isolated
-                ? std::string("no single isolated reference: the sites of the basis differ "
-                              "(each site's is under \"sites\")")
-                : "(isolated - periodic) / periodic at the same load per indenter; > 0 means "
-                  "the isolated indenter (" +
-                      iso_name + ") gives the larger value";
+      !problem.has_indenters() ? std::string("no isolated reference for a height map")
+      : !solution.isolated
+          ? std::string(
+                "no single isolated reference: the sites of the basis differ "
+                "(each site's is under \"sites\")")
+          : "(isolated - periodic) / periodic at the same load per indenter; > 0 means "
+            "the isolated indenter (" +
+                iso_name + ") gives the larger value";
   Json sites = Json::array();
   for (const SiteSolution& site : solution.sites) {
     const Site& s = problem.basis[static_cast<std::size_t>(site.site)];

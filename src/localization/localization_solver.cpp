@@ -12,6 +12,8 @@
 // x_a = a (cos theta, sin theta) the edge point at the receiver's angle. The lattice's point
 // group maps the node set onto itself, and so the solution is constant on node orbits: one
 // unknown per orbit.
+#include "pericontact/localization/localization_solver.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
@@ -21,7 +23,6 @@
 #include <numbers>
 
 #include "pericontact/error.hpp"
-#include "pericontact/localization/localization_solver.hpp"
 #include "pericontact/localization/quadrature.hpp"
 #include "spot_pressure_state.hpp"
 

@@ -15,10 +15,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = std::numbers::pi;
 
-/// (isolated - periodic) / periodic; NaN where either is not finite or periodic is 0.
+/// (isolated - periodic) / periodic.
 double relative(double isolated, double periodic) {
-  if (!std::isfinite(isolated) || !std::isfinite(periodic) || periodic == 0.0) return kNaN;
-  return (isolated - periodic) / periodic;
+  return relative_difference(isolated, periodic);
 }
 
 RelativeDifferences differences(double a, double max_pressure, double mean_pressure,
@@ -63,7 +62,8 @@ DimensionlessGroups groups(const Problem& problem, const Solution& s) {
 
 /// The quantities every method derives the same way.
 void derive(const Problem& problem, Solution& s) {
-  s.relative_difference = differences(s.contact_radius, s.max_pressure, s.mean_pressure, s.isolated);
+  s.relative_difference =
+      differences(s.contact_radius, s.max_pressure, s.mean_pressure, s.isolated);
   s.dimensionless = groups(problem, s);
   for (SiteSolution& site : s.sites) {
     double mean = kNaN;
@@ -92,9 +92,9 @@ Method method_from_string(const std::string& name) {
   if (name == "localization") return Method::localization;
   if (name == "fft") return Method::fft;
   if (name == "both") return Method::both;
-  throw InputError("method", "\"" + name + "\"",
-                   did_you_mean(name, {"localization", "fft", "both"}) +
-                       "allowed: localization, fft, both");
+  throw InputError(
+      "method", "\"" + name + "\"",
+      did_you_mean(name, {"localization", "fft", "both"}) + "allowed: localization, fft, both");
 }
 
 std::string to_string(SolveStatus status) {
@@ -206,7 +206,8 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
     for (const CellIndenter& c : indenters) ++s.sites[c.site].indenters;
     for (const Spot& spot : result.spots) {
       double dx = 0.0, dy = 0.0;
-      const int site = indenters[nearest(spot.wraps ? spot.max_pressure_at : spot.centroid, dx, dy)].site;
+      const int site =
+          indenters[nearest(spot.wraps ? spot.max_pressure_at : spot.centroid, dx, dy)].site;
       SiteSolution& to = s.sites[site];
       ++to.spots;
       radius_sum[site] += spot.equivalent_radius;
@@ -226,6 +227,11 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
   s.fft = std::make_shared<const PeriodicResult>(std::move(result));
   derive(problem, s);
   return s;
+}
+
+double relative_difference(double value, double reference) {
+  if (!std::isfinite(value) || !std::isfinite(reference) || reference == 0.0) return kNaN;
+  return (value - reference) / reference;
 }
 
 double load_quantity_value(const Solution& solution, LoadQuantity quantity) {

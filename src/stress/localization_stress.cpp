@@ -21,6 +21,8 @@
 /// On the full circles rho < a - d, the local pressure p(x0) is subtracted and its field added
 /// back as that of a uniform disc (closed form), so that at z -> 0 the integrand stays regular and
 /// sigma_zz = -p(x0), sigma_xx + sigma_yy = -(1 + 2 nu) p(x0) come out exactly.
+#include "pericontact/stress/localization_stress.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -32,7 +34,6 @@
 #include "pericontact/geometry/surface.hpp"
 #include "pericontact/localization/quadrature.hpp"
 #include "pericontact/stress/periodic_stress.hpp"
-#include "pericontact/stress/localization_stress.hpp"
 
 namespace pericontact {
 namespace {

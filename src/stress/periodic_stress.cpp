@@ -9,6 +9,8 @@
 /// i P k z e^{-k z} e^{i q.x}; rotating from (x', y') to (x, y) with the direction cosines c, s of
 /// q gives the six components. The q = 0 mode is sigma_zz = -p-bar with the chosen mean in-plane
 /// stress.
+#include "pericontact/stress/periodic_stress.hpp"
+
 #include <fftw3.h>
 
 #include <algorithm>
@@ -21,7 +23,6 @@
 
 #include "../fft/fftw_planner.hpp"
 #include "pericontact/error.hpp"
-#include "pericontact/stress/periodic_stress.hpp"
 #include "pericontact/stress/localization_stress.hpp"
 
 namespace pericontact {

@@ -48,7 +48,8 @@ StressTensor tensor_of(const std::array<std::vector<double>, 6>& c, std::size_t 
 void StressFieldOptions::validate() const {
   if (map_nx != 0 || map_ny != 0) {
     if (map_nx < 2 || map_nx > 4096 || map_ny < 2 || map_ny > 4096)
-      throw InputError("map_grid", "[" + std::to_string(map_nx) + ", " + std::to_string(map_ny) + "]",
+      throw InputError("map_grid",
+                       "[" + std::to_string(map_nx) + ", " + std::to_string(map_ny) + "]",
                        "must be [nx, ny], two integers in [2, 4096]");
   }
   if (spot.near_radius < 0.0 || !std::isfinite(spot.near_radius))
@@ -78,8 +79,7 @@ StressField::StressField(const Problem& problem, const Solution& solution,
   if (!solution.fft)
     throw std::invalid_argument("StressField: the solution holds neither method's result");
   const FftSolution& field = solution.fft->field;
-  periodic_ =
-      std::make_unique<PeriodicStress>(field.grid, field.pressure, nu, options.mean_stress);
+  periodic_ = std::make_unique<PeriodicStress>(field.grid, field.pressure, nu, options.mean_stress);
   grid_ = field.grid;
   nominal_ = periodic_->nominal_pressure();
   const auto at = [&](std::size_t k) {
@@ -277,8 +277,7 @@ std::string to_string(YieldCriterion criterion) {
 }
 
 double yield_measure(const StressMaxima& maxima, YieldCriterion criterion) {
-  return criterion == YieldCriterion::tresca ? 2.0 * maxima.tau_max.value
-                                             : maxima.von_mises.value;
+  return criterion == YieldCriterion::tresca ? 2.0 * maxima.tau_max.value : maxima.von_mises.value;
 }
 
 StressPoint criterion_point(const StressMaxima& maxima, YieldCriterion criterion) {

@@ -14,12 +14,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// (localization - fft) / fft, or NaN.
-double relative_to(double localization, double fft) {
-  if (!std::isfinite(localization) || !std::isfinite(fft) || fft == 0.0) return kNaN;
-  return (localization - fft) / fft;
-}
-
 /// A number for the reason text (%.2g).
 std::string short_number(double value) {
   if (!std::isfinite(value)) return "n/a";
@@ -61,15 +55,14 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
     ComparedQuantity q;
     q.localization = local ? l : kNaN;
     q.fft = f;
-    q.relative_difference = local ? relative_to(l, f) : kNaN;
+    q.relative_difference = local ? relative_difference(l, f) : kNaN;
     q.fft_discretisation_error = err;
     return q;
   };
-  c.contact_radius = quantity(local ? local->contact_radius : kNaN, fft.contact_radius,
-                              error.contact_radius);
-  c.contact_area_fraction =
-      quantity(local ? local->contact_area_fraction : kNaN, fft.contact_area_fraction,
-               error.contact_area_fraction);
+  c.contact_radius =
+      quantity(local ? local->contact_radius : kNaN, fft.contact_radius, error.contact_radius);
+  c.contact_area_fraction = quantity(local ? local->contact_area_fraction : kNaN,
+                                     fft.contact_area_fraction, error.contact_area_fraction);
   c.max_pressure =
       quantity(local ? local->max_pressure : kNaN, fft.max_pressure, error.max_pressure);
   c.load_per_indenter =
@@ -110,7 +103,8 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
       }
     }
     if (l2_ref > 0) c.pressure_relative_l2_difference = std::sqrt(l2_diff / l2_ref);
-    if (field.max_pressure > 0) c.pressure_max_difference_over_fft_peak = max_diff / field.max_pressure;
+    if (field.max_pressure > 0)
+      c.pressure_max_difference_over_fft_peak = max_diff / field.max_pressure;
   }
 
   // Which method to trust: the localization method where it applies and its radius and peak
@@ -119,15 +113,14 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
   if (!local) {
     c.reason = "the localization method does not apply at this load (" + c.localization_note + ")";
   } else {
-    const double dr = std::abs(relative_to(local->contact_radius, fft.contact_radius));
-    const double dp = std::abs(relative_to(local->max_pressure, fft.max_pressure));
+    const double dr = std::abs(relative_difference(local->contact_radius, fft.contact_radius));
+    const double dp = std::abs(relative_difference(local->max_pressure, fft.max_pressure));
     if (dr <= 0.005 && (!std::isfinite(dp) || dp <= 0.02)) {
       c.recommendation = Method::localization;
       c.reason =
           "it agrees with the exact solution within 0.5 % in contact radius and 2 % in peak "
           "pressure, and took " +
-          short_number(c.localization_seconds) + " s against " + short_number(c.fft_seconds) +
-          " s";
+          short_number(c.localization_seconds) + " s against " + short_number(c.fft_seconds) + " s";
     } else {
       c.reason = "the localization method differs from the exact solution by " +
                  short_number(100 * dr) + " % in contact radius and " + short_number(100 * dp) +

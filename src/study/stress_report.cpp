@@ -19,7 +19,8 @@ void StressReportOptions::validate() const {
     throw InputError("points", std::to_string(points),
                      "must be an integer in [2, 100000] (depths per profile)");
   if (yield_stress && (!(*yield_stress > 0.0) || !std::isfinite(*yield_stress)))
-    throw InputError("yield_stress", format_value(*yield_stress), "must be > 0 (the yield stress Y)");
+    throw InputError("yield_stress", format_value(*yield_stress),
+                     "must be > 0 (the yield stress Y)");
   if (planes.size() > 1000)
     throw InputError("planes", std::to_string(planes.size()) + " depths", "at most 1000 planes");
   for (const double z : planes)
@@ -108,7 +109,8 @@ YieldOnset yield_onset(const Problem& problem, const SolverOptions& options,
     if (progress) {
       char line[160];
       std::snprintf(line, sizeof line, "yield onset: solve %d, pbar = %.5g, max %s %.5g, Y = %.5g",
-                    out.solves, pbar, s.criterion == YieldCriterion::tresca ? "s1-s3" : "vM", where.value, Y);
+                    out.solves, pbar, s.criterion == YieldCriterion::tresca ? "s1-s3" : "vM",
+                    where.value, Y);
       progress(line);
     }
     return where;
@@ -223,10 +225,9 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
   const auto start = std::chrono::steady_clock::now();
   if (stress.yield_stress) check_yield_onset(problem, stress);  // before any solve
   StressReport report;
-  const Progress solving = progress ? Progress([&](const std::string& m) {
-    progress("solving on the " + m);
-  })
-                                    : Progress();
+  const Progress solving =
+      progress ? Progress([&](const std::string& m) { progress("solving on the " + m); })
+               : Progress();
   report.solution = solve(problem, load, options, solving);
   const StressField field(problem, report.solution, stress.field);
   report.halfspace_nu = problem.material.halfspace_nu;
@@ -250,8 +251,7 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
   }
 
   std::vector<double> depths(stress.points);
-  for (int k = 0; k < stress.points; ++k)
-    depths[k] = report.max_depth * k / (stress.points - 1);
+  for (int k = 0; k < stress.points; ++k) depths[k] = report.max_depth * k / (stress.points - 1);
   const auto add_profile = [&](const std::string& name, Vec2 point) {
     report.profiles.push_back({name, point, depths, field.profile(point[0], point[1], depths)});
   };

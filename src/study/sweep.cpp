@@ -12,12 +12,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// (localization - fft) / fft, or NaN.
-double relative_to(double localization, double fft) {
-  if (!std::isfinite(localization) || !std::isfinite(fft) || fft == 0.0) return kNaN;
-  return (localization - fft) / fft;
-}
-
 std::string six_digits(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.6g", value);
@@ -88,7 +82,7 @@ Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<dou
   if (local) solver.emplace(problem, options.localization);
   SolverOptions fft_options = options;
   fft_options.method = Method::fft;
-  double guess = 0.0;                  // each point starts from the previous contact radius
+  double guess = 0.0;  // each point starts from the previous contact radius
   double beyond = std::numeric_limits<double>::infinity();  // the least value found beyond
   for (std::size_t i = 0; i < loads.size(); ++i) {
     if (progress)
@@ -116,7 +110,8 @@ Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<dou
       if (exact) {
         double hint = 0.0;
         if (local) {
-          hint = point.localization ? point.localization->contact_radius : solver->touching_radius();
+          hint =
+              point.localization ? point.localization->contact_radius : solver->touching_radius();
         }
         Solution s = solve(problem, loads[i], fft_options, {}, hint);
         (local ? point.fft_status : point.status) = status_of(s);
@@ -221,9 +216,9 @@ CurveTable curve_table(const Sweep& sweep) {
   for (const char* alias : {"hertz_contact_radius", "hertz_max_pressure", "hertz_mean_pressure"})
     table.columns.push_back(alias);
   for (const SweepPoint& p : sweep.points) {
-    const Solution* first =
-        sweep.method == Method::fft ? (p.fft ? &*p.fft : nullptr)
-                                    : (p.localization ? &*p.localization : nullptr);
+    const Solution* first = sweep.method == Method::fft
+                                ? (p.fft ? &*p.fft : nullptr)
+                                : (p.localization ? &*p.localization : nullptr);
     std::vector<double> row = curve_row(first);
     if (both) {
       const Solution* f = p.fft ? &*p.fft : nullptr;
@@ -241,7 +236,7 @@ CurveTable curve_table(const Sweep& sweep) {
           e.contact_radius,
           e.max_pressure,
           f ? static_cast<double>(f->iterations) : kNaN,
-          relative_to(local_radius, f ? f->contact_radius : kNaN)};
+          relative_difference(local_radius, f ? f->contact_radius : kNaN)};
       row.insert(row.end(), extra.begin(), extra.end());
     }
     while (row.size() < table.columns.size() - 3) row.push_back(kNaN);

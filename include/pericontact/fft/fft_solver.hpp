@@ -43,7 +43,7 @@ struct FftReport {
   double iteration_seconds = 0.0;  ///< time in the iterations proper (one convolution each)
   double residual = 0.0;           ///< final relative residual
   bool converged = false;
-  double tolerance = 0.0;          ///< the tolerance and iteration limit it ran with
+  double tolerance = 0.0;  ///< the tolerance and iteration limit it ran with
   int max_iterations = 0;
   double seconds = 0.0;  ///< solve time (plans and kernel excluded)
   double setup_seconds = 0.0;

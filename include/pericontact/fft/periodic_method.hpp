@@ -8,17 +8,17 @@
 #include <vector>
 
 #include "pericontact/fft/fft_solver.hpp"
+#include "pericontact/fft/spots.hpp"
 #include "pericontact/geometry/load.hpp"
 #include "pericontact/geometry/problem.hpp"
 #include "pericontact/localization/localization_solver.hpp"
-#include "pericontact/fft/spots.hpp"
 
 namespace pericontact {
 
 /// Settings of the FFT method for a problem.
 struct FftMethodOptions {
-  int nx = 0;  ///< grid along x; 0 = chosen from points_per_radius (lattices)
-  int ny = 0;  ///< grid along y
+  int nx = 0;                       ///< grid along x; 0 = chosen from points_per_radius (lattices)
+  int ny = 0;                       ///< grid along y
   double points_per_radius = 32.0;  ///< pixels per estimated contact radius (lattices), 2 ... 1024
   FftOptions solver;                ///< the conjugate-gradient solver's controls
   bool error_estimate = true;       ///< also solve on a grid of half the resolution

@@ -21,9 +21,9 @@ struct Spot {
   /// The spot's radius as reported: subpixel_radius where it is known, else pixel_radius
   /// [length].
   double equivalent_radius = 0.0;
-  double area = 0.0;  ///< pi equivalent_radius^2, the spot's area as reported  [length^2]
-  double load = 0.0;               ///< integral of p over the spot  [force]
-  double max_pressure = 0.0;       ///< [pressure]
+  double area = 0.0;          ///< pi equivalent_radius^2, the spot's area as reported  [length^2]
+  double load = 0.0;          ///< integral of p over the spot  [force]
+  double max_pressure = 0.0;  ///< [pressure]
   Vec2 max_pressure_at{0.0, 0.0};  ///< pixel centre of the maximum  [length]
   Vec2 centroid{0.0, 0.0};         ///< area centroid, in [0, lx) x [0, ly)  [length]
   /// pixel_radius / (r_far + half a pixel), r_far the largest distance of a pixel centre from the

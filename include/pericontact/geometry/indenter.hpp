@@ -96,8 +96,7 @@ struct IsolatedReference {
 };
 
 /// The isolated indenter under the load P (contact modulus E*).
-IsolatedReference isolated_reference(const Indenter& indenter, double contact_modulus,
-                                     double load);
+IsolatedReference isolated_reference(const Indenter& indenter, double contact_modulus, double load);
 
 /// Eq. (1.2) of the seed evaluated literally by adaptive quadrature of the double integral
 /// (Laplacian times Galin's kernel H1). Slow; used to validate Indenter::isolated_pressure.

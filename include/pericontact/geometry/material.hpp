@@ -6,7 +6,7 @@ namespace pericontact {
 /// The two elastic bodies. Only the contact modulus E* enters the contact problem;
 /// the half-space's own Poisson ratio is kept for the subsurface stresses.
 struct Material {
-  double contact_modulus = 1.0;    ///< E* = ((1-nu1^2)/E1 + (1-nu2^2)/E2)^-1  [pressure]
+  double contact_modulus = 1.0;  ///< E* = ((1-nu1^2)/E1 + (1-nu2^2)/E2)^-1  [pressure]
   double halfspace_nu = 0.3;  ///< nu2, the half-space's Poisson ratio  [-]; used for stresses only
 
   /// E* from the Young moduli and Poisson ratios of indenter (1) and half-space (2).

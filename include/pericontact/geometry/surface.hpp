@@ -17,8 +17,8 @@ struct RectangularCell {
 };
 
 /// The rectangular periodic cell of a lattice: hexagonal pitch l gives l x l sqrt(3) with two
-/// lattice points, square l x l with one. Throws InputError (key "lattice.vectors") when the lattice
-/// has no lattice vector along x or along y within 24 primitive steps.
+/// lattice points, square l x l with one. Throws InputError (key "lattice.vectors") when the
+/// lattice has no lattice vector along x or along y within 24 primitive steps.
 RectangularCell rectangular_cell(const Lattice& lattice);
 
 /// An indenter of the rectangular cell: where it stands and which site of the basis it is.

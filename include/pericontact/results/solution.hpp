@@ -39,13 +39,13 @@ std::string to_string(SolveStatus status);
 /// nearest-neighbour distance (the seed's pitch), R the sphere's radius.
 struct DimensionlessGroups {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  double a_over_l = kNaN;     ///< a / l, the contact density (spots touch at 0.5 on one site)
-  double pbar_prime = kNaN;   ///< pi pbar / (2 E*)
-  double p_max_prime = kNaN;  ///< pi p_max / (2 E*); NaN where the peak is unbounded
-  bool sphere = false;        ///< spheres of one radius: the groups below are defined
-  double a_over_R = kNaN;     ///< a' = a / R
-  double l_over_R = kNaN;     ///< l' = l / R
-  double P_prime = kNaN;      ///< P' = pi P / (2 E* R^2)
+  double a_over_l = kNaN;        ///< a / l, the contact density (spots touch at 0.5 on one site)
+  double pbar_prime = kNaN;      ///< pi pbar / (2 E*)
+  double p_max_prime = kNaN;     ///< pi p_max / (2 E*); NaN where the peak is unbounded
+  bool sphere = false;           ///< spheres of one radius: the groups below are defined
+  double a_over_R = kNaN;        ///< a' = a / R
+  double l_over_R = kNaN;        ///< l' = l / R
+  double P_prime = kNaN;         ///< P' = pi P / (2 E* R^2)
   double hertz_a_over_R = kNaN;  ///< Hertz's a / R at the same P
 };
 
@@ -62,8 +62,8 @@ struct RelativeDifferences {
 /// The contact of one site of the basis.
 struct SiteSolution {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  int site = 0;                    ///< index into Problem::basis
-  double contact_radius = kNaN;    ///< mean radius of the site's spots (0 out of contact) [length]
+  int site = 0;                     ///< index into Problem::basis
+  double contact_radius = kNaN;     ///< mean radius of the site's spots (0 out of contact) [length]
   double load_per_indenter = kNaN;  ///< P of each of the site's indenters  [force]
   double max_pressure = kNaN;       ///< [pressure]; NaN where unbounded
   int spots = 0;      ///< the site's contact spots in the rectangular cell (the FFT method; a
@@ -92,12 +92,12 @@ struct Solution {
   /// The localization method only: (max - min) / mean of p at r -> 0 over the direction, a
   /// measure of the model's own error (docs/theory.md).
   std::optional<double> centre_pressure_spread;
-  double mean_pressure = kNaN;          ///< P / (pi a^2); NaN for a map  [pressure]
-  double contact_area_fraction = kNaN;  ///< real contact area / nominal area  [-]
+  double mean_pressure = kNaN;                ///< P / (pi a^2); NaN for a map  [pressure]
+  double contact_area_fraction = kNaN;        ///< real contact area / nominal area  [-]
   std::optional<double> pixel_area_fraction;  ///< the FFT method: contact pixels / all pixels
   std::optional<double> approach;             ///< the FFT method: the rigid approach  [length]
   std::optional<int> spots_per_cell;  ///< the FFT method: contact spots in the rectangular cell
-  double touching_radius = kNaN;  ///< half the nearest indenter distance; NaN for a map
+  double touching_radius = kNaN;      ///< half the nearest indenter distance; NaN for a map
   /// The isolated indenter under the same P; none for a height map or a basis whose sites
   /// differ (each site has its own, in `sites`).
   std::optional<IsolatedReference> isolated;
@@ -120,6 +120,10 @@ struct Solution {
 Solution localization_solution(const Problem& problem, SingleLevelSolution solution);
 /// The FFT method's solution as a Solution.
 Solution fft_solution(const Problem& problem, PeriodicResult result);
+
+/// (value - reference) / reference; NaN where either is not finite or the reference is 0. The
+/// relative difference of every report: isolated against periodic, localization against FFT.
+double relative_difference(double value, double reference);
 
 /// The value of `quantity` in a solution (P' and pbar' from the dimensionless groups; the
 /// approach of the FFT method); NaN where it has none.

@@ -14,7 +14,7 @@ struct ComparedQuantity {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   double localization = kNaN;  ///< NaN where the load is beyond the localization method
   double fft = kNaN;
-  double relative_difference = kNaN;  ///< (localization - fft) / fft: the localization error
+  double relative_difference = kNaN;       ///< (localization - fft) / fft: the localization error
   double fft_discretisation_error = kNaN;  ///< the FFT value's own error estimate (relative)
 };
 

@@ -80,7 +80,7 @@ struct StressVolume {
 };
 
 struct StressReport {
-  Solution solution;  ///< the solve at the load
+  Solution solution;          ///< the solve at the load
   double halfspace_nu = 0.0;  ///< the half-space's Poisson ratio
   MeanStress mean_stress = MeanStress::seed;
   double mean_in_plane_stress = 0.0;  ///< of the convention at the nominal pressure

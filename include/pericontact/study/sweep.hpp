@@ -11,9 +11,9 @@ namespace pericontact {
 
 /// How a point of a sweep ended.
 enum class PointStatus {
-  ok,             ///< solved
-  beyond_model,   ///< beyond the localization model's limit (the spots would touch)
-  not_converged   ///< solved, but the solver did not converge
+  ok,            ///< solved
+  beyond_model,  ///< beyond the localization model's limit (the spots would touch)
+  not_converged  ///< solved, but the solver did not converge
 };
 /// "ok", "beyond_model", "not_converged".
 std::string to_string(PointStatus status);
