@@ -109,7 +109,7 @@ pc::Case load_one_method_case(const Arguments& args, const std::string& command,
 int report_model_limit(const pc::Case& input, const pc::ModelLimitError& error) {
   std::fprintf(stderr, "pericontact: model limit: %s\n", error.what());
   const pc::LoadQuantity quantity = input.load->quantity;
-  const double largest = pc::largest_load(input.problem, input.solver.localization, quantity);
+  const double largest = error.largest(pc::to_string(quantity));
   if (std::isfinite(largest)) {
     std::fprintf(stderr, "  the largest load.%s the model carries is about %s.\n",
                  pc::to_string(quantity).c_str(), show(largest, "n/a", 3).c_str());
@@ -118,12 +118,17 @@ int report_model_limit(const pc::Case& input, const pc::ModelLimitError& error) 
   return kExitModelLimit;
 }
 
-/// A solve that did not converge: a warning, and exit code 4 for the command.
+/// A solve that did not converge: a warning (with the key to raise where the iteration limit
+/// stopped it), and exit code 4 for the command.
 int converged_or_warn(const pc::Solution& solution) {
   if (solution.converged()) return kExitOk;
-  const bool fft = solution.method == pc::Method::fft;
-  std::fprintf(stderr, "pericontact: warning: not converged: %s; raise solver.%s\n",
-               solution.message.c_str(), fft ? "fft_max_iterations" : "max_iterations");
+  std::string hint = "; raise solver.max_iterations";
+  if (solution.fft) {
+    const pc::FftReport& report = solution.fft->field.report;
+    hint = report.iterations >= report.max_iterations ? "; raise solver.fft_max_iterations" : "";
+  }
+  std::fprintf(stderr, "pericontact: warning: not converged: %s%s\n", solution.message.c_str(),
+               hint.c_str());
   return kExitNotConverged;
 }
 
@@ -215,8 +220,7 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
   const auto err = [](double e) {
     return std::isfinite(e) ? "(+- " + show(100.0 * e, "n/a", 2) + " %)" : std::string();
   };
-  const bool joined = lattice && !result.spots.empty() &&
-                      static_cast<int>(result.spots.size()) < result.indenters_per_cell;
+  const bool joined = s.spots_joined.value_or(false);
   std::printf("\nperiodic contact (FFT method, %s kernel, grid %d x %d)\n",
               pc::to_string(input.solver.fft.solver.kernel).c_str(), g.nx, g.ny);
   std::printf("  contact spots per cell          %zu%s\n", result.spots.size(),
@@ -309,16 +313,6 @@ int run_compare(const Arguments& args) {
                          "`pericontact compare` needs a [load] table with load_per_indenter, "
                          "nominal_pressure, P_prime or pbar_prime");
   }
-  if (!input.problem.has_indenters())
-    throw pc::InputError("surface", "(given)",
-                         "`compare` needs a lattice of axisymmetric indenters ([lattice] and "
-                         "[indenter]): the localization method does not apply to a height map");
-  const pc::LoadQuantity given = input.load->quantity;
-  if (given == pc::LoadQuantity::contact_radius || given == pc::LoadQuantity::approach) {
-    throw pc::InputError("load." + pc::to_string(given), pc::format_value(input.load->value),
-                         "`compare` needs a load both methods take: load_per_indenter, "
-                         "nominal_pressure, P_prime or pbar_prime");
-  }
   const std::string dir = output_folder(args);
   const pc::Comparison c = pc::compare(input.problem, input.load->spec, input.solver,
                                        progress_printer(args, "fft: solving on the "));
@@ -349,7 +343,9 @@ int run_compare(const Arguments& args) {
         show(c.pressure_max_difference_over_fft_peak, "n/a", 3).c_str());
   }
   const pc::PeriodicGrid& g = c.fft.fft->field.grid;
-  std::printf("\ntrust: %s - %s\n", pc::to_string(c.recommendation).c_str(), c.reason.c_str());
+  std::printf("\ntrust: %s - %s\n",
+              c.recommendation ? pc::to_string(*c.recommendation).c_str() : "none",
+              c.reason.c_str());
   std::printf("time: localization %s s, fft %s s (grid %d x %d)\n",
               show(c.localization_seconds, "n/a", 3).c_str(), show(c.fft_seconds, "n/a", 3).c_str(),
               g.nx, g.ny);
@@ -417,8 +413,7 @@ int run_sweep(const Arguments& args) {
   pc::write_files_atomically(dir, pc::sweep_files(input, sweep));
   const std::string name = pc::to_string(spec.quantity);
   if (const int beyond = sweep.beyond_model(); beyond > 0) {
-    const double largest =
-        pc::largest_load(input.problem, input.solver.localization, spec.quantity);
+    const double largest = sweep.largest_value;
     std::fprintf(stderr,
                  "pericontact: warning: %d of %zu points are beyond the localization model (the "
                  "spots would touch; the largest %s it carries is about %s): status "
@@ -604,9 +599,9 @@ int run_cli(int argc, char** argv) {
       std::string(
           "Solves the case's [load] (solver.method = \"localization\" or \"fft\") and computes\n"
           "the stress field in the half-space: all six components, the principal stresses,\n"
-          "the principal shear stress tau_max = (s1 - s3)/2 and von Mises. [stress] sets the\n"
-          "Poisson ratio (poisson_ratio, default the material's), the profiles' depth\n"
-          "(max_depth, points), maps at depths (planes = [...]), a volume (volume = true),\n"
+          "the principal shear stress tau_max = (s1 - s3)/2 and von Mises, for the\n"
+          "half-space's Poisson ratio material.halfspace_nu. [stress] sets the profiles'\n"
+          "depth (max_depth, points), maps at depths (planes = [...]), a volume (volume = true),\n"
           "more profiles (profile_points = [[x, y], ...]), the mean in-plane stress\n"
           "convention (mean_stress = \"seed\", \"uniaxial_strain\" or \"zero\") and, with\n"
           "yield_stress and criterion (\"von_mises\" or \"tresca\"), the nominal pressure at\n"

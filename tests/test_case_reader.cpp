@@ -465,6 +465,9 @@ TEST(CaseReader, LibraryErrorsAreGivenTheCaseFilesKeys) {
     return in_case_terms(InputError(field, "1", "range")).key();
   };
   EXPECT_EQ(key("rings"), "solver.rings");
+  // a bare max_iterations after the reader is the localization method's (the FFT solver's is
+  // checked by the reader, which names it solver.fft_max_iterations)
+  EXPECT_EQ(key("max_iterations"), "solver.max_iterations");
   EXPECT_EQ(key("points_per_radius"), "solver.points_per_radius");
   EXPECT_EQ(key("volume_depths"), "stress.volume_depths");
   EXPECT_EQ(key("yield_stress"), "stress.yield_stress");

@@ -403,7 +403,10 @@ TEST_F(CliTest, ASolveThatDoesNotConvergeExitsFourAndSaysSoInItsOutputs) {
   EXPECT_TRUE(fs::exists(folder() / "short" / "pressure.npy"));
   // The same through compare and stress: exit 4 with their files written.
   EXPECT_EQ(run("compare short.toml -o cmp -q").exit_code, 4);
-  EXPECT_TRUE(fs::exists(folder() / "cmp" / "comparison.json"));
+  const Json comparison = read_json(folder() / "cmp" / "comparison.json");
+  EXPECT_FALSE(comparison["converged"]["fft"].get<bool>());
+  EXPECT_EQ(comparison["recommendation"]["method"], "none");  // nothing to compare with
+  EXPECT_FALSE(read_json(folder() / "cmp" / "summary_fft.json")["converged"].get<bool>());
   EXPECT_EQ(run("stress short.toml -o st -q").exit_code, 4);
   EXPECT_FALSE(read_json(folder() / "st" / "summary.json")["converged"].get<bool>());
 }

@@ -10,6 +10,7 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/surface.hpp"
+#include "pericontact/stress/stress_field.hpp"
 #include "pericontact/study/compare.hpp"
 #include "pericontact/study/solve.hpp"
 #include "pericontact/study/stress_report.hpp"
@@ -50,8 +51,8 @@ void expect_same(const Solution& a, const Solution& b, double tolerance) {
 }
 
 TEST(Problem, OneSiteAnywhereAtAnyHeightIsTheSingleLevelArray) {
-  // Identical arithmetic: the site's height is measured from the highest apex, and a position
-  // one lattice vector away wraps onto the same indenters.
+  // A site one lattice vector away and 0.02 below the reference: the same indenters, and
+  // heights measured from the highest apex, so the same arithmetic to the last bit.
   const Lattice lattice = Lattice::hexagonal(0.5);
   const Indenter sphere = Indenter::sphere(1.0);
   const Problem plain(kMaterial, lattice, sphere);
@@ -65,6 +66,42 @@ TEST(Problem, OneSiteAnywhereAtAnyHeightIsTheSingleLevelArray) {
     // measured: equal to the last bit
     expect_same(solve(plain, load, options), solve(site, load, options), 1e-12);
   }
+}
+
+TEST(Problem, ASiteOffsetByWholePixelsMovesEverythingWithIt) {
+  // The array translated by 8 x 11 pixels of its 64 x 110 grid: the FFT solution is the same
+  // field shifted, so every number about an indenter (the centre pressure, where the peak is)
+  // stays, and the stresses follow the spot to its new place, by both methods.
+  const Lattice lattice = Lattice::hexagonal(0.5);
+  const Indenter sphere = Indenter::sphere(1.0);
+  const PeriodicGrid grid = {0.5, 0.5 * std::sqrt(3.0), 64, 110};
+  const Vec2 offset{8 * grid.dx(), 11 * grid.dy()};
+  const Problem plain(kMaterial, lattice, sphere);
+  const Problem moved(kMaterial, lattice, std::vector<Site>{Site{offset, sphere, 0.0}});
+  const LoadSpec load{LoadKind::nominal_pressure, 0.05};
+  SolverOptions options;
+  options.fft.nx = grid.nx;
+  options.fft.ny = grid.ny;
+  options.fft.solver.tolerance = 1e-12;
+  const std::vector<double> depths = {0.0, 0.05, 0.2};
+  for (const Method method : {Method::localization, Method::fft}) {
+    options.method = method;
+    const Solution a = solve(plain, load, options);
+    const Solution b = solve(moved, load, options);
+    // measured: differences of 1e-17 ... 3e-12 (the same iterations on a rolled grid, to 1e-12)
+    expect_same(a, b, 1e-10);
+    EXPECT_NEAR(a.centre_pressure, b.centre_pressure, 1e-10 * a.centre_pressure);
+    EXPECT_NEAR(a.max_pressure_radius, b.max_pressure_radius, 1e-9);
+    const StressField fa(plain, a), fb(moved, b);
+    EXPECT_NEAR(fb.spot_centre()[0] - fa.spot_centre()[0], offset[0], 1e-12);
+    EXPECT_NEAR(fb.gap_centre()[1] - fa.gap_centre()[1], offset[1], 1e-12);
+    const auto pa = fa.profile(fa.gap_centre()[0], fa.gap_centre()[1], depths);
+    const auto pb = fb.profile(fb.gap_centre()[0], fb.gap_centre()[1], depths);
+    for (std::size_t k = 0; k < depths.size(); ++k)
+      EXPECT_NEAR(pa[k].szz, pb[k].szz, 1e-9 * a.nominal_pressure) << to_string(method);
+  }
+  const Comparison ca = compare(plain, load, options), cb = compare(moved, load, options);
+  EXPECT_NEAR(ca.pressure_relative_l2_difference, cb.pressure_relative_l2_difference, 1e-9);
 }
 
 TEST(Problem, ThreeSitesOfEqualHeightAreTheSingleLevelLatticeOfTheirSpacing) {
@@ -103,6 +140,10 @@ TEST(Problem, ThreeSitesOfEqualHeightAreTheSingleLevelLatticeOfTheirSpacing) {
   options.fft.ny = 3 * nx;
   const Solution t = solve(basis, load, options);
   ASSERT_TRUE(s.converged() && t.converged());
+  EXPECT_NEAR(t.touching_radius, s.touching_radius, 1e-12);  // half the indenters' spacing
+  EXPECT_NEAR(t.centre_pressure, s.centre_pressure, 1e-9 * s.centre_pressure);
+  // The seed's a/l is per the lattice's pitch: sqrt(3) times larger for the one-site lattice.
+  EXPECT_NEAR(s.dimensionless.a_over_l / t.dimensionless.a_over_l, std::sqrt(3.0), 1e-9);
   // Both converge to the one discrete solution; the residual tolerance bounds how far apart the
   // iterations stop (at 1e-12: differences of 1e-18 ... 2e-12, at most 1e-10 relative; at the
   // default 1e-8: 2e-7 in the peak pressure).
@@ -114,6 +155,8 @@ TEST(Problem, ThreeSitesOfEqualHeightAreTheSingleLevelLatticeOfTheirSpacing) {
     // every site carries the same load (measured: 1e-10 apart)
     EXPECT_NEAR(site.load_per_indenter / t.load_per_indenter, 1.0, 1e-7);
     EXPECT_NEAR(site.contact_radius / t.contact_radius, 1.0, 1e-7);
+    ASSERT_TRUE(site.isolated.has_value());
+    EXPECT_NEAR(site.isolated->contact_radius / s.isolated->contact_radius, 1.0, 1e-7);
   }
   // The seed's Fig. 4, curve 2 (a/l = 0.45 at l' = 0.25): the basis reproduces it.
   EXPECT_NEAR(t.contact_radius / l, 0.453, 0.005);

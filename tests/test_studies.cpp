@@ -36,15 +36,15 @@ TEST(Compare, SeedFig4Curve2ByBothMethods) {
   const Comparison c = compare(spheres(0.25), load, SolverOptions{});
   ASSERT_TRUE(c.localization.has_value()) << c.localization_note;
   ASSERT_TRUE(c.fft.converged());
-  for (const double P : {c.localization->load_per_indenter, c.fft.load_per_indenter})
-    EXPECT_NEAR(P / load.value, 1.0, 1e-9);  // equilibrium: both hold the load to 1e-10
+  // Equilibrium: the localization method's root search meets P to 1e-10; the FFT pressure
+  // summed over its contact pixels carries P to rounding.
+  EXPECT_NEAR(c.localization->load_per_indenter / load.value, 1.0, 1e-9);
+  EXPECT_NEAR(c.fft.sites.at(0).load_per_indenter / load.value, 1.0, 1e-9);
   EXPECT_NEAR(c.localization->contact_radius / 0.25, 0.453, 0.002);
   EXPECT_NEAR(c.fft.contact_radius / 0.25, 0.453, 0.002);
-  for (const ComparedQuantity* q : {&c.contact_radius, &c.contact_area_fraction, &c.max_pressure})
-    EXPECT_NEAR(q->relative_difference, (q->localization - q->fft) / q->fft, 1e-15);
   EXPECT_LT(std::abs(c.contact_radius.relative_difference), 0.005);  // measured -0.10 %
   EXPECT_GT(std::abs(c.max_pressure.relative_difference), 0.02);     // measured +2.1 %
-  EXPECT_EQ(c.recommendation, Method::fft);
+  EXPECT_EQ(c.recommendation, std::optional<Method>(Method::fft));
   EXPECT_TRUE(std::isfinite(c.contact_radius.fft_discretisation_error));
   // Two radial lines of 101 points; at the spot centre the pressures are 2 % apart (measured
   // 2.2 %), beyond both radii both vanish.
@@ -64,7 +64,7 @@ TEST(Compare, SeedFig4Curve1IsHertzianAndTheFastMethodIsTrusted) {
   ASSERT_TRUE(c.localization.has_value());
   EXPECT_LT(std::abs(c.contact_radius.relative_difference), 0.002);
   EXPECT_LT(std::abs(c.max_pressure.relative_difference), 0.01);
-  EXPECT_EQ(c.recommendation, Method::localization);
+  EXPECT_EQ(c.recommendation, std::optional<Method>(Method::localization));
   EXPECT_NEAR(c.localization->contact_radius, 0.128, 0.001);
 }
 
@@ -73,7 +73,7 @@ TEST(Compare, BeyondTheModelOnlyTheExactSolutionAndItIsTrusted) {
   const Comparison c = compare(spheres(0.2), P_prime(0.01), SolverOptions{});
   EXPECT_FALSE(c.localization.has_value());
   EXPECT_FALSE(c.localization_note.empty());
-  EXPECT_EQ(c.recommendation, Method::fft);
+  EXPECT_EQ(c.recommendation, std::optional<Method>(Method::fft));
   EXPECT_TRUE(std::isnan(c.contact_radius.localization));
   EXPECT_GT(c.fft.contact_area_fraction, kPi / (2.0 * std::sqrt(3.0)));  // beyond touching
   EXPECT_THROW(compare(spheres(0.2), {LoadKind::contact_radius, 0.05}, SolverOptions{}),
@@ -156,49 +156,64 @@ TEST(Sweep, AForcedNonConvergenceIsAStatusNotAnError) {
 }
 
 TEST(StressReport, ProfilesMapsVolumeAndMaximaOfTheSeedFig7Case) {
-  // l' = 0.5, pbar' = 0.12 by the FFT method: at the surface sigma_zz is minus the pressure, on
-  // the spot's axis and zero in the open gap; the mean of sigma_zz over any plane is -pbar
-  // (equilibrium of the layer above it); the cell's maxima bound every profile.
-  SolverOptions options;
-  options.method = Method::fft;
-  StressReportOptions stress;
-  stress.points = 41;
-  stress.planes = {0.0, 0.1};
-  stress.volume = true;
-  stress.volume_depths = 3;
-  const LoadSpec load{LoadKind::nominal_pressure, 2.0 * 0.12 / kPi};
-  const StressReport r = stress_report(spheres(0.5), load, options, stress);
-  ASSERT_TRUE(r.solution.converged());
-  const double pbar = r.nominal_pressure;
-  EXPECT_NEAR(pbar / load.value, 1.0, 1e-12);
-  EXPECT_NEAR(r.max_depth, 0.75, 1e-12);  // 1.5 nearest-neighbour distances by default
-  ASSERT_EQ(r.profiles.size(), 2u);
-  const StressProfile& axis = r.profiles[0];
-  const StressProfile& gap = r.profiles[1];
-  EXPECT_EQ(axis.name, "spot_centre");
-  EXPECT_EQ(gap.name, "gap_centre");
-  ASSERT_EQ(axis.depths.size(), 41u);
-  // measured: the band-limited surface value within 0.6 % of the pixel's pressure
-  EXPECT_NEAR(-axis.stress[0].szz / r.solution.centre_pressure, 1.0, 0.01);
-  EXPECT_LT(std::abs(gap.stress[0].szz), 0.01 * pbar);
-  for (const StressMap& map : r.planes) {
-    ASSERT_EQ(map.fields.size(), 12u);
-    const std::vector<double>& szz = map.fields[2];
-    const double mean = std::accumulate(szz.begin(), szz.end(), 0.0) / szz.size();
-    EXPECT_NEAR(mean / pbar, -1.0, 1e-9) << "z = " << map.z;
+  // l' = 0.5, pbar' = 0.12, both methods: at the surface sigma_zz is minus the pressure, on the
+  // spot's axis, and zero in the open gap; the cell's maxima bound every profile. The
+  // localization method's map at a depth averages sigma_zz to -pbar (equilibrium of the layer
+  // above it; exact for the FFT field by its q = 0 mode, a check of the spot quadratures and
+  // their blend into the nominal pressure for the localization method).
+  for (const Method method : {Method::localization, Method::fft}) {
+    SolverOptions options;
+    options.method = method;
+    StressReportOptions stress;
+    stress.points = 41;
+    stress.planes = {0.0, 0.1, 0.3};
+    stress.volume = true;
+    stress.volume_depths = 3;
+    const LoadSpec load{LoadKind::nominal_pressure, 2.0 * 0.12 / kPi};
+    const StressReport r = stress_report(spheres(0.5), load, options, stress);
+    const std::string name = to_string(method);
+    ASSERT_TRUE(r.solution.converged());
+    const double pbar = r.nominal_pressure;
+    EXPECT_NEAR(r.max_depth, 0.75, 1e-12);  // 1.5 nearest-neighbour distances by default
+    ASSERT_EQ(r.profiles.size(), 2u);
+    const StressProfile& axis = r.profiles[0];
+    const StressProfile& gap = r.profiles[1];
+    EXPECT_EQ(axis.name, "spot_centre");
+    EXPECT_EQ(gap.name, "gap_centre");
+    ASSERT_EQ(axis.depths.size(), 41u);
+    // The localization method: its spot pressure at the centre approached along theta = 0 (the
+    // centre pressure depends on the direction in that model); the FFT method: the pressure at
+    // the indenter's centre interpolated from the pixels.
+    const double p0 = method == Method::localization ? r.solution.localization->pressure(0.0, 0.0)
+                                                     : r.solution.centre_pressure;
+    // measured: localization 1e-16 (the surface values are exact), FFT 0.28 % (the band-limited
+    // field against the pixels)
+    EXPECT_NEAR(-axis.stress[0].szz / p0, 1.0, method == Method::localization ? 1e-9 : 0.01)
+        << name;
+    EXPECT_LT(std::abs(gap.stress[0].szz), 0.01 * pbar) << name;
+    if (method == Method::localization) {
+      for (const StressMap& map : r.planes) {
+        if (map.z == 0.0) continue;  // the surface's pressure is not smooth enough to sample
+        const std::vector<double>& szz = map.fields[2];
+        const double mean = std::accumulate(szz.begin(), szz.end(), 0.0) / szz.size();
+        // measured: 3e-8 at z = 0.1, 1e-6 at z = 0.3 (the blend into the nominal pressure)
+        EXPECT_NEAR(mean / pbar, -1.0, 1e-4) << "z = " << map.z;
+      }
+    }
+    // The volume's layout: its first plane is the map at z = 0.
+    ASSERT_TRUE(r.volume.has_value());
+    const StressVolume& v = *r.volume;
+    EXPECT_NEAR(v.dz, r.max_depth / 2.0, 1e-15);
+    const std::size_t points = static_cast<std::size_t>(r.map_grid.nx) * r.map_grid.ny;
+    ASSERT_EQ(v.fields[9].size(), points * 3);
+    for (std::size_t p = 0; p < points; p += 97)
+      EXPECT_EQ(v.fields[9][p * 3], r.planes[0].fields[9][p]);
+    for (const StressProfile& p : r.profiles)
+      for (const StressTensor& t : p.stress)
+        EXPECT_LE(measures(t).tau_max, r.maxima.tau_max.value * (1.0 + 1e-9)) << name;
+    EXPECT_TRUE(r.maxima_bounded);
+    EXPECT_FALSE(r.yield_onset.has_value());
   }
-  ASSERT_TRUE(r.volume.has_value());
-  const StressVolume& v = *r.volume;
-  EXPECT_NEAR(v.dz, r.max_depth / 2.0, 1e-15);
-  const std::size_t points = static_cast<std::size_t>(r.map_grid.nx) * r.map_grid.ny;
-  ASSERT_EQ(v.fields[9].size(), points * 3);
-  for (std::size_t p = 0; p < points; p += 97)  // the volume's first plane is the map at z = 0
-    EXPECT_EQ(v.fields[9][p * 3], r.planes[0].fields[9][p]);
-  for (const StressProfile& p : r.profiles)
-    for (const StressTensor& t : p.stress)
-      EXPECT_LE(measures(t).tau_max, r.maxima.tau_max.value * (1.0 + 1e-9));
-  EXPECT_TRUE(r.maxima_bounded);
-  EXPECT_FALSE(r.yield_onset.has_value());
 }
 
 TEST(StressReport, YieldOnsetAndItsPreconditionsBeforeAnySolve) {

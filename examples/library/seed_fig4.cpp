@@ -17,7 +17,7 @@ int main() {
   const pc::Comparison c = pc::compare(problem, load, pc::SolverOptions{});
   std::printf("a/l: localization %.4f, exact %.4f (seed: 0.45); trust %s\n",
               c.localization->contact_radius / 0.25, c.fft.contact_radius / 0.25,
-              pc::to_string(c.recommendation).c_str());
+              c.recommendation ? pc::to_string(*c.recommendation).c_str() : "none");
 
   const pc::Sweep s =
       pc::sweep(problem, pc::LoadQuantity::pbar_prime, {0.01, 0.05, 0.1}, pc::SolverOptions{});

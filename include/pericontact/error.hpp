@@ -1,7 +1,9 @@
 #pragma once
 /// Errors raised by pericontact for invalid input.
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pericontact {
@@ -33,6 +35,19 @@ class InputError : public std::invalid_argument {
 class ModelLimitError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  /// With the largest value of each load quantity (by its name, "load_per_indenter",
+  /// "P_prime", ...) that the model carries.
+  ModelLimitError(const std::string& what, std::vector<std::pair<std::string, double>> largest)
+      : std::runtime_error(what), largest_(std::move(largest)) {}
+  /// The largest value of `quantity` the model carries; NaN where it is not known.
+  double largest(const std::string& quantity) const {
+    for (const auto& [name, value] : largest_)
+      if (name == quantity) return value;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+ private:
+  std::vector<std::pair<std::string, double>> largest_;
 };
 
 /// Formats a double for error messages with enough digits to be recognisable.

@@ -184,11 +184,7 @@ std::array<double, 2> Lattice::neighbour_and_gap_angles() const {
   return {neighbour, std::fmod(0.5 * (neighbour + next), 2.0 * std::numbers::pi)};
 }
 
-Vec2 Lattice::deepest_hole() const {
-  // Voronoi vertices of the origin are circumcentres of (0, p, q) for lattice points p, q whose
-  // circumcircle holds no lattice point inside. With a reduced basis (Lagrange–Gauss: |u| <=
-  // |v|, |u.v| <= |u|^2 / 2) the points i u + j v, |i|, |j| <= 2, hold every candidate and
-  // every point that could lie inside such a circle, however elongated the cell.
+std::array<Vec2, 2> Lattice::reduced_vectors() const {
   Vec2 u = first_, v = second_;
   for (int step = 0; step < 100; ++step) {
     if (u[0] * u[0] + u[1] * u[1] > v[0] * v[0] + v[1] * v[1]) std::swap(u, v);
@@ -196,6 +192,31 @@ Vec2 Lattice::deepest_hole() const {
     if (m == 0.0) break;
     v = {v[0] - m * u[0], v[1] - m * u[1]};
   }
+  return {u, v};
+}
+
+Vec2 Lattice::nearest_image(Vec2 d) const {
+  // In the reduced basis the rounded coordinates leave d within one step of its nearest image.
+  const auto [u, v] = reduced_vectors();
+  const double det = u[0] * v[1] - u[1] * v[0];
+  const double i = std::round((d[0] * v[1] - d[1] * v[0]) / det);
+  const double j = std::round((u[0] * d[1] - u[1] * d[0]) / det);
+  const Vec2 r{d[0] - i * u[0] - j * v[0], d[1] - i * u[1] - j * v[1]};
+  Vec2 best = r;
+  for (int a = -1; a <= 1; ++a)
+    for (int b = -1; b <= 1; ++b) {
+      const Vec2 c{r[0] + a * u[0] + b * v[0], r[1] + a * u[1] + b * v[1]};
+      if (std::hypot(c[0], c[1]) < std::hypot(best[0], best[1])) best = c;
+    }
+  return best;
+}
+
+Vec2 Lattice::deepest_hole() const {
+  // Voronoi vertices of the origin are circumcentres of (0, p, q) for lattice points p, q whose
+  // circumcircle holds no lattice point inside. With a reduced basis (Lagrange–Gauss: |u| <=
+  // |v|, |u.v| <= |u|^2 / 2) the points i u + j v, |i|, |j| <= 2, hold every candidate and
+  // every point that could lie inside such a circle, however elongated the cell.
+  const auto [u, v] = reduced_vectors();
   std::vector<Vec2> points;
   for (int i = -2; i <= 2; ++i)
     for (int j = -2; j <= 2; ++j)

@@ -54,21 +54,25 @@ void check_load_quantity(const Problem& problem, LoadQuantity quantity) {
     return;
   }
   const Indenter& indenter = problem.indenter();
+  const auto all = [&](auto&& property) {
+    return std::all_of(problem.basis.begin(), problem.basis.end(),
+                       [&](const Site& site) { return property(site.indenter); });
+  };
   if (quantity == LoadQuantity::P_prime || quantity == LoadQuantity::pbar_prime) {
-    if (indenter.kind() != ShapeKind::sphere)
+    if (!all([](const Indenter& i) { return i.kind() == ShapeKind::sphere; }))
       throw InputError(key, "(given)",
                        key +
                            " is one of the seed's groups for spheres (scaled with R); with "
                            "indenter.shape = \"" +
                            to_string(indenter.kind()) +
                            "\" give load_per_indenter, nominal_pressure or contact_radius");
-    if (!problem.uniform_indenters())
+    if (quantity == LoadQuantity::P_prime && !problem.spheres_of_one_radius())
       throw InputError(key, "(given)",
-                       key +
-                           " scales with the sphere's radius R, and the sites of this basis "
-                           "differ; give load_per_indenter or nominal_pressure");
+                       "P_prime scales with the sphere's radius R, and the sites of this basis "
+                       "differ in R; give load_per_indenter or nominal_pressure");
   }
-  if (quantity == LoadQuantity::contact_radius && !indenter.smooth())
+  if (quantity == LoadQuantity::contact_radius &&
+      !all([](const Indenter& i) { return i.smooth(); }))
     throw InputError(key, "(given)",
                      "the flat punch's contact radius is its own radius; give "
                      "load_per_indenter or nominal_pressure");

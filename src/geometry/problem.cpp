@@ -9,17 +9,6 @@
 namespace pericontact {
 namespace {
 
-/// The offset d brought into the lattice's primitive cell around the origin: d - (i a + j b)
-/// for the nearest integers (i, j) of its coordinates in the basis a, b.
-Vec2 reduced(const Lattice& lattice, Vec2 d) {
-  const Vec2& a = lattice.first();
-  const Vec2& b = lattice.second();
-  const double det = a[0] * b[1] - a[1] * b[0];
-  const double i = std::round((d[0] * b[1] - d[1] * b[0]) / det);
-  const double j = std::round((a[0] * d[1] - a[1] * d[0]) / det);
-  return {d[0] - i * a[0] - j * b[0], d[1] - i * a[1] - j * b[1]};
-}
-
 std::string site_text(const Site& site) {
   return "[" + format_value(site.position[0]) + ", " + format_value(site.position[1]) + "]";
 }
@@ -38,18 +27,12 @@ Problem::Problem(Material material_, Lattice lattice_, std::vector<Site> basis_)
       if (!std::isfinite(v))
         throw InputError("basis", site_text(basis[s]), "positions and heights must be finite");
     for (std::size_t t = 0; t < s; ++t) {
-      const Vec2 d = reduced(lattice, {basis[s].position[0] - basis[t].position[0],
-                                       basis[s].position[1] - basis[t].position[1]});
-      // the reduced offset may still be one lattice vector from the nearest image
-      for (int i = -1; i <= 1; ++i)
-        for (int j = -1; j <= 1; ++j) {
-          const double x = d[0] + i * lattice.first()[0] + j * lattice.second()[0];
-          const double y = d[1] + i * lattice.first()[1] + j * lattice.second()[1];
-          if (std::hypot(x, y) < 1e-9 * scale)
-            throw InputError("basis", site_text(basis[s]),
-                             "sites " + std::to_string(t + 1) + " and " + std::to_string(s + 1) +
-                                 " stand at the same position of the cell");
-        }
+      const Vec2 d = lattice.nearest_image({basis[s].position[0] - basis[t].position[0],
+                                            basis[s].position[1] - basis[t].position[1]});
+      if (std::hypot(d[0], d[1]) < 1e-9 * scale)
+        throw InputError("basis", site_text(basis[s]),
+                         "sites " + std::to_string(t + 1) + " and " + std::to_string(s + 1) +
+                             " stand at the same position of the cell");
     }
   }
 }
@@ -68,13 +51,9 @@ double Problem::nearest_indenter_distance() const {
   double best = lattice.nearest_distance();
   for (std::size_t s = 0; s < basis.size(); ++s)
     for (std::size_t t = 0; t < s; ++t) {
-      const Vec2 d = reduced(lattice, {basis[s].position[0] - basis[t].position[0],
-                                       basis[s].position[1] - basis[t].position[1]});
-      for (int i = -1; i <= 1; ++i)
-        for (int j = -1; j <= 1; ++j)
-          best =
-              std::min(best, std::hypot(d[0] + i * lattice.first()[0] + j * lattice.second()[0],
-                                        d[1] + i * lattice.first()[1] + j * lattice.second()[1]));
+      const Vec2 d = lattice.nearest_image({basis[s].position[0] - basis[t].position[0],
+                                            basis[s].position[1] - basis[t].position[1]});
+      best = std::min(best, std::hypot(d[0], d[1]));
     }
   return best;
 }
@@ -82,6 +61,15 @@ double Problem::nearest_indenter_distance() const {
 const Indenter& Problem::indenter() const {
   if (basis.empty()) throw InputError("surface", "(height map)", "a height map has no indenters");
   return basis.front().indenter;
+}
+
+bool Problem::spheres_of_one_radius() const {
+  if (basis.empty()) return false;
+  const Indenter& first = basis.front().indenter;
+  return std::all_of(basis.begin(), basis.end(), [&](const Site& s) {
+    return s.indenter.kind() == ShapeKind::sphere && std::isfinite(s.indenter.radius()) &&
+           s.indenter.radius() == first.radius();
+  });
 }
 
 bool Problem::uniform_indenters() const {

@@ -100,7 +100,7 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
   map.height.resize(map.grid.size());
   // A table must reach from a pixel to its nearest indenter wherever no other site covers the
   // pixel: the farthest such distance, per site (0 where none is missing).
-  std::vector<double> missing(sites, 0.0), farthest(sites, 0.0);
+  std::vector<double> missing(sites, 0.0);
   std::vector<double> nearest(sites);
   for (int i = 0; i < nx; ++i) {
     for (int j = 0; j < ny; ++j) {
@@ -110,7 +110,6 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
         double d = std::numeric_limits<double>::infinity();
         for (const Vec2& c : centres[s]) d = std::min(d, std::hypot(x - c[0], y - c[1]));
         nearest[s] = d;
-        farthest[s] = std::max(farthest[s], d);
         const Indenter& indenter = basis[s].indenter;
         double hs = d <= indenter.max_radius() ? indenter.height(d) + (top - basis[s].height) : cap;
         if (!std::isfinite(hs) || hs > cap) hs = cap;
@@ -120,7 +119,7 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
         for (std::size_t s = 0; s < sites; ++s)
           if (basis[s].indenter.kind() == ShapeKind::table &&
               nearest[s] > basis[s].indenter.max_radius())
-            missing[s] = farthest[s];
+            missing[s] = std::max(missing[s], nearest[s]);
       }
       map.height[static_cast<std::size_t>(i) * ny + j] = h;
     }
@@ -131,7 +130,7 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
     throw InputError(
         "indenter.file", format_value(indenter.max_radius()),
         "the profile table ends at r = " + format_value(indenter.max_radius()) +
-            ", but the FFT method needs the height up to r = " + format_value(farthest[s]) +
+            ", but the FFT method needs the height up to r = " + format_value(missing[s]) +
             " (the point of the cell farthest from an indenter); extend the table");
   }
   return map;

@@ -69,9 +69,6 @@ std::string random_suffix() {
   return suffix;
 }
 
-/// Neighbouring spots have joined on the grid: fewer spots than indenters (and some contact).
-bool joined(int spots, int indenters) { return spots > 0 && spots < indenters; }
-
 Json isolated_json(const std::optional<IsolatedReference>& iso) {
   if (!iso)
     return {{"name", "none"},
@@ -150,9 +147,7 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
   }
   j["spots"] = spots;
   j["spots_per_cell"] = result.spots.size();
-  if (lattice) {
-    j["spots_joined"] = joined(static_cast<int>(result.spots.size()), result.indenters_per_cell);
-  }
+  if (solution.spots_joined) j["spots_joined"] = *solution.spots_joined;
   Json error = {{"method",
                  "relative difference from the same solve on a grid of half the resolution; "
                  "for pixel-counted areas (first order) the fine grid's error is about this "
@@ -166,7 +161,7 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
     error["nominal_pressure"] = json_number(e.nominal_pressure);
     error["coarse_spots_per_cell"] = result.coarse->spots;
     if (lattice)
-      error["coarse_spots_joined"] = joined(result.coarse->spots, result.indenters_per_cell);
+      error["coarse_spots_joined"] = spots_joined(result.coarse->spots, result.indenters_per_cell);
   } else {
     for (const char* key : {"coarse_grid", "contact_radius", "contact_area_fraction",
                             "max_pressure", "nominal_pressure", "coarse_spots_per_cell"}) {
@@ -349,7 +344,12 @@ Json comparison_json(const Case& input, const Comparison& c) {
         {"note",
          "both pressures at the FFT pixel centres on the first indenter's spot; "
          "profile_comparison.csv holds two radial lines (toward a neighbour, toward the gap)"}}},
-      {"recommendation", {{"method", to_string(c.recommendation)}, {"reason", c.reason}}},
+      {"recommendation",
+       {{"method", c.recommendation ? to_string(*c.recommendation) : "none"},
+        {"reason", c.reason}}},
+      {"converged",
+       {{"localization", c.localization ? Json(c.localization->converged()) : Json(nullptr)},
+        {"fft", c.fft.converged()}}},
       {"seconds", {{"localization", c.localization_seconds}, {"fft", c.fft_seconds}}},
       {"fft_grid", {g.nx, g.ny}},
       {"input", input.resolved}};

@@ -29,16 +29,6 @@ RelativeDifferences differences(double a, double max_pressure, double mean_press
           relative(isolated->mean_pressure, mean_pressure)};
 }
 
-/// Spheres of one radius on every site.
-bool spheres_of_one_radius(const Problem& problem) {
-  if (!problem.has_indenters()) return false;
-  const Indenter& first = problem.indenter();
-  if (first.kind() != ShapeKind::sphere || !std::isfinite(first.radius())) return false;
-  return std::all_of(problem.basis.begin(), problem.basis.end(), [&](const Site& s) {
-    return s.indenter.kind() == ShapeKind::sphere && s.indenter.radius() == first.radius();
-  });
-}
-
 /// The seed's groups (section 4): a' = a/R, l' = l/R, P' = pi P/(2 E* R^2), pbar' = pi pbar/(2
 /// E*), p' = pi p/(2 E*).
 DimensionlessGroups groups(const Problem& problem, const Solution& s) {
@@ -49,7 +39,7 @@ DimensionlessGroups groups(const Problem& problem, const Solution& s) {
   if (!problem.has_indenters()) return g;
   const double pitch = problem.lattice.nearest_distance();
   g.a_over_l = s.contact_radius / pitch;
-  if (spheres_of_one_radius(problem)) {
+  if (problem.spheres_of_one_radius()) {
     const double radius = problem.indenter().radius();
     g.sphere = true;
     g.a_over_R = s.contact_radius / radius;
@@ -199,30 +189,46 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
     if (problem.uniform_indenters())
       s.isolated = isolated_reference(problem.indenter(), problem.material.contact_modulus,
                                       s.load_per_indenter);
-    // Each spot counts for the site of the indenter nearest its centroid.
-    s.sites.resize(problem.basis.size());
-    std::vector<double> radius_sum(problem.basis.size(), 0.0), load(problem.basis.size(), 0.0);
-    for (std::size_t k = 0; k < problem.basis.size(); ++k) s.sites[k].site = static_cast<int>(k);
+    // A spot counts for the site of the indenter nearest its centroid (a spot that wraps around
+    // the cell: nearest its peak); the load and the peak pressure are the pixels', each pixel
+    // for the site of its nearest indenter, so that joined spots share them.
+    const std::size_t nsites = problem.basis.size();
+    s.sites.resize(nsites);
+    std::vector<double> radius_sum(nsites, 0.0), load(nsites, 0.0), peak(nsites, 0.0);
+    for (std::size_t k = 0; k < nsites; ++k) s.sites[k].site = static_cast<int>(k);
     for (const CellIndenter& c : indenters) ++s.sites[c.site].indenters;
     for (const Spot& spot : result.spots) {
       double dx = 0.0, dy = 0.0;
       const int site =
           indenters[nearest(spot.wraps ? spot.max_pressure_at : spot.centroid, dx, dy)].site;
-      SiteSolution& to = s.sites[site];
-      ++to.spots;
+      ++s.sites[site].spots;
       radius_sum[site] += spot.equivalent_radius;
-      load[site] += spot.load;
-      if (!(to.max_pressure >= spot.max_pressure)) to.max_pressure = spot.max_pressure;
+      if (nsites == 1) {
+        load[0] += spot.load;
+        peak[0] = std::max(peak[0], spot.max_pressure);
+      }
     }
-    for (std::size_t k = 0; k < s.sites.size(); ++k) {
+    if (nsites > 1) {
+      const std::vector<double>& p = result.field.pressure;
+      for (int i = 0; i < g.nx; ++i)
+        for (int j = 0; j < g.ny; ++j) {
+          const double value = p[static_cast<std::size_t>(i) * g.ny + j];
+          if (value <= 0.0) continue;
+          double dx = 0.0, dy = 0.0;
+          const int site = indenters[nearest({g.x(i), g.y(j)}, dx, dy)].site;
+          load[site] += value * g.dx() * g.dy();
+          peak[site] = std::max(peak[site], value);
+        }
+    }
+    for (std::size_t k = 0; k < nsites; ++k) {
       SiteSolution& site = s.sites[k];
       site.contact_radius = site.spots > 0 ? radius_sum[k] / site.spots : 0.0;
       site.load_per_indenter = load[k] / site.indenters;
-      if (site.spots == 0) site.max_pressure = 0.0;
-      if (!problem.basis[k].indenter.bounded_pressure()) site.max_pressure = kNaN;
+      site.max_pressure = problem.basis[k].indenter.bounded_pressure() ? peak[k] : kNaN;
       site.isolated = isolated_reference(problem.basis[k].indenter,
                                          problem.material.contact_modulus, site.load_per_indenter);
     }
+    s.spots_joined = spots_joined(static_cast<int>(result.spots.size()), result.indenters_per_cell);
   }
   s.fft = std::make_shared<const PeriodicResult>(std::move(result));
   derive(problem, s);

@@ -28,6 +28,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
@@ -146,9 +147,10 @@ std::vector<double> localization_pressure_map(const Lattice& lattice,
                                               const PeriodicGrid& grid, int subsamples) {
   const RectangularCell cell = rectangular_cell(lattice);
   if (std::abs(cell.lx - grid.lx) > 1e-9 * cell.lx || std::abs(cell.ly - grid.ly) > 1e-9 * cell.ly)
-    throw InputError("grid", format_value(grid.lx) + " x " + format_value(grid.ly),
-                     "must be the lattice's rectangular cell, " + format_value(cell.lx) + " x " +
-                         format_value(cell.ly));
+    throw std::invalid_argument("localization_pressure_map: the grid " + format_value(grid.lx) +
+                                " x " + format_value(grid.ly) +
+                                " must be the lattice's rectangular cell, " +
+                                format_value(cell.lx) + " x " + format_value(cell.ly));
   const SpotPressureTable table(solution.pressure);
   const double a = solution.contact_radius;
   const int n = std::max(1, subsamples);
@@ -208,10 +210,9 @@ LocalizationStress::LocalizationStress(const Lattice& lattice, double contact_ra
     throw InputError("material.halfspace_nu", format_value(poisson), "must lie in (-1, 0.5]");
   const double l = lattice.nearest_distance();
   if (!(a_ > 0.0) || !(a_ < 0.5 * l))
-    throw InputError(
-        "contact_radius", format_value(a_),
-        "the localization stresses need 0 < a < half the nearest-neighbour distance, " +
-            format_value(0.5 * l));
+    throw std::invalid_argument("LocalizationStress: the contact radius " + format_value(a_) +
+                                " must lie in (0, half the nearest-neighbour distance " +
+                                format_value(0.5 * l) + ")");
   nominal_ = load_ * lattice.density();
   mean_in_plane_ = mean_in_plane_stress(convention, 1.0, poisson);
   const SpotStressOptions resolved = resolve_spot_options(lattice, options);
@@ -413,7 +414,7 @@ StressTensor LocalizationStress::far_field(double z, int sites_within) const {
 }
 
 StressTensor LocalizationStress::at(double x, double y, double z) const {
-  if (!(z >= 0.0)) throw InputError("stress.depth", format_value(z), "depths must be >= 0");
+  if (!(z >= 0.0)) throw InputError("z", format_value(z), "depths must be >= 0");
   // Reduce the projection to the primitive cell (the field is periodic).
   const Vec2 u = lattice_.first(), v = lattice_.second();
   const double det = u[0] * v[1] - u[1] * v[0];
@@ -453,7 +454,7 @@ std::vector<StressTensor> LocalizationStress::profile(double x, double y,
                                                       const std::vector<double>& depths) const {
   std::vector<StressTensor> out(depths.size());
   for (double z : depths)
-    if (!(z >= 0.0)) throw InputError("stress.depth", format_value(z), "depths must be >= 0");
+    if (!(z >= 0.0)) throw InputError("z", format_value(z), "depths must be >= 0");
   const long n = static_cast<long>(depths.size());
 #pragma omp parallel for schedule(dynamic)
   for (long k = 0; k < n; ++k) out[k] = at(x, y, depths[k]);

@@ -103,7 +103,7 @@ std::vector<StressTensor> PeriodicStress::profile(double x, double y,
   std::vector<StressTensor> out(depths.size());
   for (std::size_t d = 0; d < depths.size(); ++d) {
     if (!(depths[d] >= 0.0)) {
-      throw InputError("stress.depth", format_value(depths[d]), "depths must be >= 0");
+      throw InputError("z", format_value(depths[d]), "depths must be >= 0");
     }
     out[d].sxx = out[d].syy = mean_in_plane_;
     out[d].szz = -nominal_;
@@ -146,7 +146,7 @@ std::vector<StressTensor> PeriodicStress::profile(double x, double y,
 }
 
 std::array<std::vector<double>, 6> PeriodicStress::plane(double z) const {
-  if (!(z >= 0.0)) throw InputError("stress.depth", format_value(z), "depths must be >= 0");
+  if (!(z >= 0.0)) throw InputError("z", format_value(z), "depths must be >= 0");
   const int nx = grid_.nx, ny = grid_.ny, nyh = ny / 2 + 1;
   std::array<std::vector<std::complex<double>>, 6> spectra;
   for (auto& s : spectra) s.assign(static_cast<std::size_t>(nx) * nyh, 0.0);

@@ -71,7 +71,11 @@ StressField::StressField(const Problem& problem, const Solution& solution,
     localization_ = std::make_unique<LocalizationStress>(lattice, *solution.localization, nu,
                                                          options.mean_stress, options.spot);
     grid_ = localization_map_grid(lattice, options);
-    gap_ = lattice.deepest_hole();
+    // The spots stand at the site's position (the localization solution is about its centre).
+    origin_ = problem.basis.front().position;
+    spot_ = origin_;
+    const Vec2 hole = lattice.deepest_hole();
+    gap_ = {hole[0] + origin_[0], hole[1] + origin_[1]};
     first_ = lattice.first();
     second_ = lattice.second();
     return;
@@ -100,7 +104,8 @@ StressField::StressField(const Problem& problem, const Solution& solution,
     return;
   }
   spot_ = problem.basis.front().position;
-  gap_ = problem.basis.size() == 1 ? lattice.deepest_hole() : largest_gap();
+  const Vec2 hole = lattice.deepest_hole();
+  gap_ = problem.basis.size() == 1 ? Vec2{hole[0] + spot_[0], hole[1] + spot_[1]} : largest_gap();
   first_ = lattice.first();
   second_ = lattice.second();
 }
@@ -110,13 +115,13 @@ StressField::StressField(StressField&&) noexcept = default;
 StressField& StressField::operator=(StressField&&) noexcept = default;
 
 StressTensor StressField::at(double x, double y, double z) const {
-  if (localization_) return localization_->at(x, y, z);
+  if (localization_) return localization_->at(x - origin_[0], y - origin_[1], z);
   return periodic_->profile(x, y, {z}).front();
 }
 
 std::vector<StressTensor> StressField::profile(double x, double y,
                                                const std::vector<double>& depths) const {
-  if (localization_) return localization_->profile(x, y, depths);
+  if (localization_) return localization_->profile(x - origin_[0], y - origin_[1], depths);
   return periodic_->profile(x, y, depths);
 }
 
@@ -131,7 +136,7 @@ std::vector<StressTensor> StressField::plane(double z) const {
 #pragma omp parallel for schedule(dynamic, 16)
   for (long k = 0; k < n; ++k) {
     const int i = static_cast<int>(k / grid_.ny), j = static_cast<int>(k % grid_.ny);
-    out[k] = localization_->at(grid_.x(i), grid_.y(j), z);
+    out[k] = localization_->at(grid_.x(i) - origin_[0], grid_.y(j) - origin_[1], z);
   }
   return out;
 }

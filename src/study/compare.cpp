@@ -72,7 +72,7 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
   // grid's pixel centres within the larger of the two radii.
   const FftSolution& field = fft.fft->field;
   const PeriodicGrid& g = field.grid;
-  const Vec2 centre = rectangular_cell(problem.lattice).centres.front();
+  const Vec2 centre = cell_indenters(problem, rectangular_cell(problem.lattice)).front().position;
   if (local) {
     const SpotPressure& pressure = local->localization->pressure;
     double l2_diff = 0.0, l2_ref = 0.0, max_diff = 0.0;
@@ -108,9 +108,15 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
   }
 
   // Which method to trust: the localization method where it applies and its radius and peak
-  // pressure agree with the exact solution to 0.5 % and 2 %; the FFT solution otherwise.
-  c.recommendation = Method::fft;
-  if (!local) {
+  // pressure agree with the exact solution to 0.5 % and 2 %; the FFT solution otherwise. A solve
+  // that did not converge leaves nothing to compare.
+  if (!fft.converged() || (local && !local->converged())) {
+    c.recommendation.reset();
+    c.reason = "no recommendation: the " + std::string(!fft.converged() ? "FFT" : "localization") +
+               " solve did not converge (" + (!fft.converged() ? fft.message : local->message) +
+               ")";
+  } else if (!local) {
+    c.recommendation = Method::fft;
     c.reason = "the localization method does not apply at this load (" + c.localization_note + ")";
   } else {
     const double dr = std::abs(relative_difference(local->contact_radius, fft.contact_radius));
@@ -122,6 +128,7 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
           "pressure, and took " +
           short_number(c.localization_seconds) + " s against " + short_number(c.fft_seconds) + " s";
     } else {
+      c.recommendation = Method::fft;
       c.reason = "the localization method differs from the exact solution by " +
                  short_number(100 * dr) + " % in contact radius and " + short_number(100 * dp) +
                  " % in peak pressure";

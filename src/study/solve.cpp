@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "pericontact/error.hpp"
 
@@ -18,28 +22,44 @@ Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions
   if (options.method == Method::both)
     throw InputError("method", "\"both\"",
                      "one solve runs one method: \"localization\" or \"fft\"; compare() runs both");
-  if (options.method == Method::localization)
-    return localization_solution(problem,
-                                 LocalizationSolver(problem, options.localization).solve(load));
+  if (options.method == Method::localization) {
+    const LocalizationSolver solver(problem, options.localization);
+    try {
+      return localization_solution(problem, solver.solve(load));
+    } catch (const ModelLimitError& error) {
+      // The same error, with the largest value of every load quantity the model carries.
+      std::vector<std::pair<std::string, double>> largest;
+      if (const std::optional<Solution> limit = model_limit(problem, options.localization)) {
+        for (const std::string& name : load_quantity_names()) {
+          const double value = load_quantity_value(*limit, load_quantity(name));
+          if (std::isfinite(value)) largest.emplace_back(name, value);
+        }
+      }
+      throw ModelLimitError(error.what(), std::move(largest));
+    }
+  }
   double hint = radius_hint;
   if (hint <= 0.0 && problem.has_indenters() && options.fft.nx == 0)
     hint = grid_radius_estimate(problem, load, options.localization);
   return fft_solution(problem, solve_periodic(problem, load, options.fft, progress, hint));
 }
 
-double largest_load(const Problem& problem, const LocalizationOptions& options,
-                    LoadQuantity quantity) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (!problem.has_indenters() || problem.basis.size() > 1) return nan;
-  if (!problem.indenter().smooth()) return nan;
+std::optional<Solution> model_limit(const Problem& problem, const LocalizationOptions& options) {
+  if (!problem.has_indenters() || problem.basis.size() > 1) return std::nullopt;
+  if (!problem.indenter().smooth()) return std::nullopt;
   try {
     const LocalizationSolver solver(problem, options);
     const double a = std::min(solver.largest_radius(), problem.indenter().max_radius());
-    return load_quantity_value(
-        localization_solution(problem, solver.solve({LoadKind::contact_radius, a})), quantity);
+    return localization_solution(problem, solver.solve({LoadKind::contact_radius, a}));
   } catch (const std::exception&) {
-    return nan;
+    return std::nullopt;
   }
+}
+
+double largest_load(const Problem& problem, const LocalizationOptions& options,
+                    LoadQuantity quantity) {
+  const std::optional<Solution> limit = model_limit(problem, options);
+  return limit ? load_quantity_value(*limit, quantity) : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace pericontact

@@ -122,6 +122,8 @@ Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<dou
     }
     out.points.push_back(std::move(point));
   }
+  if (out.beyond_model() > 0)
+    out.largest_value = largest_load(problem, options.localization, quantity);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

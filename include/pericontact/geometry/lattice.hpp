@@ -56,6 +56,10 @@ class Lattice {
   /// every lattice point (a vertex of the Voronoi cell of the origin; of several, the one of
   /// smallest polar angle). Hexagonal: (l/2, l/(2 sqrt 3)); square: (l/2, l/2).
   Vec2 deepest_hole() const;
+  /// A reduced basis of the same lattice (Lagrange–Gauss: |u| <= |v|, |u.v| <= |u|^2 / 2).
+  std::array<Vec2, 2> reduced_vectors() const;
+  /// The offset d brought to its nearest periodic image: the shortest d - (i a + j b).
+  Vec2 nearest_image(Vec2 d) const;
 
  private:
   Lattice(Vec2 first, Vec2 second, std::string kind);

@@ -50,6 +50,8 @@ struct Problem {
   double nearest_indenter_distance() const;
   /// The first site's indenter, the indenter of every site where `uniform_indenters()`.
   const Indenter& indenter() const;
+  /// Whether every site is a sphere of one radius R (the seed's groups P', a', l' apply).
+  bool spheres_of_one_radius() const;
   /// Whether every site has the same profile and height (a single-level array, however many
   /// sites the basis holds).
   bool uniform_indenters() const;

@@ -67,8 +67,9 @@ struct SiteSolution {
   double load_per_indenter = kNaN;  ///< P of each of the site's indenters  [force]
   double max_pressure = kNaN;       ///< [pressure]; NaN where unbounded
   int spots = 0;      ///< the site's contact spots in the rectangular cell (the FFT method; a
-                      ///< spot joined across sites counts for the site nearest its centroid);
-                      ///< the localization method: 1
+                      ///< spot joined across sites counts for the site nearest its centroid,
+                      ///< its load and peak are shared pixel by pixel); the localization
+                      ///< method: 1
   int indenters = 0;  ///< the site's indenters in that cell (the localization method: 1)
   std::optional<IsolatedReference> isolated;  ///< the site's indenter under its own P
   RelativeDifferences relative_difference;
@@ -97,7 +98,10 @@ struct Solution {
   std::optional<double> pixel_area_fraction;  ///< the FFT method: contact pixels / all pixels
   std::optional<double> approach;             ///< the FFT method: the rigid approach  [length]
   std::optional<int> spots_per_cell;  ///< the FFT method: contact spots in the rectangular cell
-  double touching_radius = kNaN;      ///< half the nearest indenter distance; NaN for a map
+  /// The FFT method on a lattice: fewer spots than indenters in the cell (some contact):
+  /// neighbouring spots have joined on this grid.
+  std::optional<bool> spots_joined;
+  double touching_radius = kNaN;  ///< half the nearest indenter distance; NaN for a map
   /// The isolated indenter under the same P; none for a height map or a basis whose sites
   /// differ (each site has its own, in `sites`).
   std::optional<IsolatedReference> isolated;

@@ -24,7 +24,7 @@ StressTensor uniform_disc_axis_stress(double pressure, double radius, double z, 
 /// cell (spot centres at the cell's indenter centres and their periodic images), each pixel the
 /// mean of `subsamples` x `subsamples` point values: the same pressure as a periodic field, for
 /// PeriodicStress or a comparison with the FFT method. Throws InputError where the lattice has
-/// no rectangular cell, or the grid is not that cell.
+/// no rectangular cell, std::invalid_argument where the grid is not that cell.
 std::vector<double> localization_pressure_map(const Lattice& lattice,
                                               const SingleLevelSolution& solution,
                                               const PeriodicGrid& grid, int subsamples = 4);

@@ -66,6 +66,7 @@ class StressField {
   std::unique_ptr<PeriodicStress> periodic_;
   PeriodicGrid grid_;
   Vec2 spot_{0.0, 0.0}, gap_{0.0, 0.0}, first_{1.0, 0.0}, second_{0.0, 1.0};
+  Vec2 origin_{0.0, 0.0};  ///< where the localization solution's spots stand: the site's offset
   double nominal_ = 0.0;
   double contact_scale_ = 0.0;
   double layer_scale_ = 1.0;

@@ -39,8 +39,9 @@ struct Comparison {
   /// 1.1 times the larger radius; empty without a localization solution.
   std::vector<PressureLinePoint> pressure_lines;
   /// The method to trust here: localization where it applies and agrees with the exact
-  /// solution to 0.5 % in contact radius and 2 % in peak pressure; fft otherwise.
-  Method recommendation = Method::fft;
+  /// solution to 0.5 % in contact radius and 2 % in peak pressure; fft otherwise; none where a
+  /// solve did not converge (the reason says which).
+  std::optional<Method> recommendation;
   std::string reason;
   double localization_seconds = 0.0;
   double fft_seconds = 0.0;  ///< the FFT method's whole time (grid, coarse and fine solves)

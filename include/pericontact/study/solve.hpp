@@ -1,6 +1,7 @@
 #pragma once
 /// Solving a problem at one load by the method chosen: the entry point every front end calls.
 #include <limits>
+#include <optional>
 
 #include "pericontact/fft/periodic_method.hpp"
 #include "pericontact/geometry/load.hpp"
@@ -21,15 +22,21 @@ struct SolverOptions {
 };
 
 /// Solves `problem` at `load` by options.method (localization or fft). A lattice's FFT grid is
-/// sized by the localization method's contact radius (or `radius_hint`, > 0, where the caller
-/// has one). Throws InputError for a load or problem the method does not take, ModelLimitError
-/// where the localization method's spots would touch. A solve that does not converge is not an
-/// error: its status says so.
+/// sized by the localization method's contact radius with options.localization (or
+/// `radius_hint`, > 0, where the caller has one). Throws InputError for a load or problem the
+/// method does not take, ModelLimitError where the localization method's spots would touch (with
+/// the largest value of every load quantity the model carries). A solve that does not converge
+/// is not an error: its status says so.
 Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions& options,
                const Progress& progress = {}, double radius_hint = 0.0);
 
-/// The largest value of `quantity` the localization model carries: its value where the spots
-/// (nearly) touch. NaN where there is none (the flat punch, whose radius is fixed; the approach).
+/// The localization model at its limit: the solution whose spots (nearly) touch (a gap of 1e-3
+/// of the spot diameter), or the profile table's last radius. None where there is no such limit
+/// (the flat punch, whose radius is fixed; a height map; a basis of several sites).
+std::optional<Solution> model_limit(const Problem& problem, const LocalizationOptions& options);
+
+/// The largest value of `quantity` the localization model carries, from model_limit(). NaN where
+/// there is none (also for the approach, not a load of that method).
 double largest_load(const Problem& problem, const LocalizationOptions& options,
                     LoadQuantity quantity);
 

@@ -32,6 +32,9 @@ struct Sweep {
   LoadQuantity quantity = LoadQuantity::load_per_indenter;
   Method method = Method::localization;
   std::vector<SweepPoint> points;
+  /// Where points are beyond the model: the largest value of the quantity it carries (NaN
+  /// otherwise, or where it has none).
+  double largest_value = std::numeric_limits<double>::quiet_NaN();
   double seconds = 0.0;
   /// Points beyond the localization model, and points whose solve did not converge.
   int beyond_model() const;
