@@ -8,7 +8,8 @@ Runs the Google Benchmark programs of docs/performance.md (bench_localization, b
 bench_fft) and the command-line timings of that page from both build folders, alternating
 before / after in every round so that both see the same machine, and prints one table: the
 median over all repetitions of each benchmark (real time; manual time where the benchmark sets
-it) for both builds and their ratio. The commands run on each build's own examples
+it) for both builds and their ratio. A whole run of a program is often 20 % faster or slower
+than the next on a small shared machine, so the rounds matter more than the repetitions. The commands run on each build's own examples
 (--before-source, --after-source: the source trees, default this one). Set
 OMP_WAIT_POLICY=PASSIVE as for the tests.
 """
@@ -56,6 +57,9 @@ def main():
     parser.add_argument("before")
     parser.add_argument("after")
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--programs", nargs="*", default=PROGRAMS, help="a subset of " +
+                        ", ".join(PROGRAMS))
+    parser.add_argument("--no-commands", action="store_true", help="only the benchmarks")
     parser.add_argument("--repetitions", type=int, default=3)
     here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
     parser.add_argument("--before-source", default=here)
@@ -63,11 +67,11 @@ def main():
     args = parser.parse_args()
     samples = {"before": {}, "after": {}}
     for round_ in range(args.rounds):
-        for program in PROGRAMS:
+        for program in args.programs:
             for which in ("before", "after"):
                 print(f"round {round_ + 1}/{args.rounds}: {program} ({which})", file=sys.stderr)
                 run_benchmarks(getattr(args, which), program, args.repetitions, samples[which])
-        for label, arguments in COMMANDS:
+        for label, arguments in [] if args.no_commands else COMMANDS:
             for which in ("before", "after"):
                 run_command(getattr(args, which), getattr(args, which + "_source"), label,
                             arguments, samples[which])
