@@ -68,7 +68,8 @@ PeriodicGrid choose_grid(const Problem& problem, const FftMethodOptions& options
 /// Solves the problem by the FFT method at `load` (nominal_pressure, load_per_indenter or
 /// approach). `progress`, if given, is called with a short message before each grid solve.
 /// `radius_hint` (> 0), the contact radius a caller has already found (the localization
-/// method's), sizes the grid instead of grid_radius_estimate().
+/// method's), sizes the grid instead of grid_radius_estimate() with default localization
+/// options (solve() passes the estimate with the caller's own).
 PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                               const FftMethodOptions& options,
                               const std::function<void(const std::string&)>& progress = {},
