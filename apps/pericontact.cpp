@@ -59,10 +59,7 @@ struct Arguments {
 
 /// A number for the terminal, or `missing` where it is not finite.
 std::string show(double value, const char* missing = "n/a", int digits = 6) {
-  if (!std::isfinite(value)) return missing;
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-  return buffer;
+  return std::isfinite(value) ? pc::format_value(value, digits) : missing;
 }
 
 std::string percent(double relative) {

@@ -8,9 +8,9 @@
 
 namespace pericontact {
 
-std::string format_value(double value) {
+std::string format_value(double value, int digits) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.10g", value);
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
   return buffer;
 }
 

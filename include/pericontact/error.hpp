@@ -50,8 +50,9 @@ class ModelLimitError : public std::runtime_error {
   std::vector<std::pair<std::string, double>> largest_;
 };
 
-/// Formats a double for error messages with enough digits to be recognisable.
-std::string format_value(double value);
+/// Formats a double for messages: `digits` significant digits (%g), 10 by default, enough to be
+/// recognisable in an error message.
+std::string format_value(double value, int digits = 10);
 
 /// "did you mean 'x'? " when one of `candidates` is close enough to `given` (case-insensitive
 /// edit distance) to be a plausible typo, else "".

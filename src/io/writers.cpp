@@ -287,16 +287,12 @@ std::string table_csv(const std::vector<std::vector<double>>& rows,
 }
 
 std::string curve_csv(const CurveTable& table) {
-  std::vector<std::string> columns = table.columns;
-  columns.push_back("status");
-  const bool both = !table.fft_status.empty();
-  if (both) columns.push_back("fft_status");
-  std::string out = csv_header(columns);
+  std::string out = csv_header(table.header());
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     std::string line = csv_line(table.rows[i]);
     line.pop_back();
     line += ',' + table.status[i];
-    if (both) line += ',' + table.fft_status[i];
+    if (table.both) line += ',' + table.fft_status[i];
     out += line + '\n';
   }
   return out;
@@ -304,9 +300,6 @@ std::string curve_csv(const CurveTable& table) {
 
 std::vector<OutputFile> sweep_files(const Case& input, const Sweep& sweep) {
   const CurveTable table = curve_table(sweep);
-  std::vector<std::string> columns = table.columns;
-  columns.push_back("status");
-  if (!table.fft_status.empty()) columns.push_back("fft_status");
   const Json summary = {{"version", version},
                         {"source", input.source},
                         {"method", to_string(sweep.method)},
@@ -314,7 +307,7 @@ std::vector<OutputFile> sweep_files(const Case& input, const Sweep& sweep) {
                         {"points", sweep.points.size()},
                         {"beyond_model", sweep.beyond_model()},
                         {"not_converged", sweep.not_converged()},
-                        {"columns", columns},
+                        {"columns", table.header()},
                         {"solve_seconds", sweep.seconds},
                         {"input", input.resolved}};
   return {{"curve.csv", curve_csv(table)}, {"sweep.json", summary.dump(2) + "\n"}};

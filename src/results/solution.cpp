@@ -15,18 +15,14 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = std::numbers::pi;
 
-/// (isolated - periodic) / periodic.
-double relative(double isolated, double periodic) {
-  return relative_difference(isolated, periodic);
-}
-
 RelativeDifferences differences(double a, double max_pressure, double mean_pressure,
                                 const std::optional<IsolatedReference>& isolated) {
   if (!isolated) return {};
   const double a_iso = isolated->contact_radius;
-  return {relative(a_iso, a), relative(a_iso * a_iso, a * a),
-          relative(isolated->max_pressure, max_pressure),
-          relative(isolated->mean_pressure, mean_pressure)};
+  // (isolated - periodic) / periodic
+  return {relative_difference(a_iso, a), relative_difference(a_iso * a_iso, a * a),
+          relative_difference(isolated->max_pressure, max_pressure),
+          relative_difference(isolated->mean_pressure, mean_pressure)};
 }
 
 /// The seed's groups (section 4): a' = a/R, l' = l/R, P' = pi P/(2 E* R^2), pbar' = pi pbar/(2

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "pericontact/error.hpp"
@@ -14,12 +13,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// A number for the reason text (%.2g).
+/// A number for the reason text: two digits, "n/a" where there is none.
 std::string short_number(double value) {
-  if (!std::isfinite(value)) return "n/a";
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.2g", value);
-  return buffer;
+  return std::isfinite(value) ? format_value(value, 2) : "n/a";
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
 #include "pericontact/error.hpp"
 
@@ -11,12 +10,6 @@ namespace pericontact {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string six_digits(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
 
 /// The solution's numbers without the method's own (large) solution.
 Solution light(Solution solution) {
@@ -87,7 +80,7 @@ Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<dou
   for (std::size_t i = 0; i < loads.size(); ++i) {
     if (progress)
       progress(std::to_string(i + 1) + "/" + std::to_string(loads.size()) + "  " + name + " = " +
-               six_digits(values[i]));
+               format_value(values[i], 6));
     SweepPoint point;
     point.value = values[i];
     try {
@@ -201,6 +194,7 @@ CurveTable curve_table(const Sweep& sweep) {
   CurveTable table;
   table.columns = curve_columns();
   const bool both = sweep.method == Method::both;
+  table.both = both;
   if (both)
     table.columns.insert(table.columns.end(), curve_fft_columns().begin(),
                          curve_fft_columns().end());

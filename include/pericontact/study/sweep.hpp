@@ -56,6 +56,14 @@ struct CurveTable {
   std::vector<std::vector<double>> rows;
   std::vector<std::string> status;
   std::vector<std::string> fft_status;  ///< method both only
+  bool both = false;                    ///< method both: the rows have an fft_status
+  /// The names of curve.csv's columns: `columns`, then "status" (and "fft_status").
+  std::vector<std::string> header() const {
+    std::vector<std::string> names = columns;
+    names.push_back("status");
+    if (both) names.push_back("fft_status");
+    return names;
+  }
 };
 /// The columns of a single-method curve, in order (the swept quantity, if not among them, is
 /// added by curve_table).
