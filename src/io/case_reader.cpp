@@ -46,8 +46,8 @@ const std::vector<std::string> kLatticeKinds = {"hexagonal", "square", "custom"}
 const std::vector<std::string> kIndenterKeys = {"shape",       "radius",   "slope",
                                                 "coefficient", "exponent", "file"};
 const std::vector<std::string> kShapes = {"sphere", "cone", "power", "table", "flat"};
-const std::vector<std::string> kLoadKeys = {
-    "load_per_indenter", "nominal_pressure", "contact_radius", "P_prime", "pbar_prime", "approach"};
+/// The [load] keys: the library's load quantities.
+const std::vector<std::string>& kLoadKeys = load_quantity_names();
 const std::vector<std::string> kSurfaceKeys = {"file", "size"};
 const std::vector<std::string> kMethods = {"localization", "fft", "both"};
 const std::vector<std::string> kSolverKeys = {
@@ -607,10 +607,8 @@ std::optional<CaseLoad> read_load(const Section& section, const Problem& problem
                      "[load] must give one of " + join(kLoadKeys) + " (or leave out [load])");
   }
   const double value = *section.number(*quantity);
-  const std::string key = section.dotted(*quantity);
-  check_load_value(*quantity, key, section.text(*quantity), value);
-  check_quantity(problem, *quantity, key, section.text(*quantity));
-  const LoadSpec spec = to_load(problem, load_quantity(*quantity), value);
+  const LoadSpec spec = keyed(section.dotted(*quantity), section.text(*quantity),
+                              [&] { return to_load(problem, load_quantity(*quantity), value); });
   resolved = {
       {"given", {{*quantity, value}}}, {"kind", to_string(spec.kind)}, {"value", spec.value}};
   return CaseLoad{load_quantity(*quantity), value, spec};
@@ -912,14 +910,10 @@ SurfaceInput read_surface(const Section& section, const std::string& base_dir, J
   return surface;
 }
 
-/// The loads each method takes; `where` names the key for the message.
-void check_method_load(const std::string& method, bool surface, const std::string& quantity,
+/// The loads each method takes (what the problem takes is the library's check); `where` names
+/// the key for the message.
+void check_method_load(const std::string& method, const std::string& quantity,
                        const std::string& where, const std::string& value) {
-  if (surface && quantity != "nominal_pressure" && quantity != "approach") {
-    throw InputError(where, value,
-                     "a [surface] height map takes nominal_pressure or approach (there are no "
-                     "indenters to count or scale by)");
-  }
   if (quantity == "approach" && method != "fft") {
     throw InputError(where, value,
                      "the rigid approach is a load of the FFT method only: set solver.method = "
@@ -982,13 +976,12 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   auto load = read_load(Section(sub_table(root, "load"), "load"), problem, load_json);
   if (load) {
     const std::string quantity = to_string(load->quantity);
-    check_method_load(method, surface.has_value(), quantity, "load." + quantity,
-                      format_value(load->value));
+    check_method_load(method, quantity, "load." + quantity, format_value(load->value));
   }
   auto sweep = read_sweep(Section(sub_table(root, "sweep"), "sweep"), problem, sweep_json);
   if (sweep) {
     const std::string quantity = to_string(sweep->quantity);
-    check_method_load(method, surface.has_value(), quantity, "sweep.quantity", in_quotes(quantity));
+    check_method_load(method, quantity, "sweep.quantity", in_quotes(quantity));
   }
 
   Json stress_json;
@@ -1037,10 +1030,8 @@ toml::table parse_toml(const std::string& text, const std::string& source) {
 }  // namespace
 
 LoadSpec load_from_key(const Problem& problem, const std::string& key, double value) {
-  const std::string dotted = "load." + key;
-  check_quantity(problem, key, dotted, format_value(value));
-  check_load_value(key, dotted, format_value(value), value);
-  return to_load(problem, load_quantity(key), value);
+  return keyed("load." + key, format_value(value),
+               [&] { return to_load(problem, load_quantity(key, "load"), value); });
 }
 
 InputError in_case_terms(const InputError& error) {
