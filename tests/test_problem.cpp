@@ -90,6 +90,7 @@ TEST(Problem, ASiteOffsetByWholePixelsMovesEverythingWithIt) {
     const Solution b = solve(moved, load, options);
     // measured: differences of 1e-17 ... 3e-12 (the same iterations on a rolled grid, to 1e-12)
     expect_same(a, b, 1e-10);
+    // the same numbers as above, and positions to rounding of the pixel offsets
     EXPECT_NEAR(a.centre_pressure, b.centre_pressure, 1e-10 * a.centre_pressure);
     EXPECT_NEAR(a.max_pressure_radius, b.max_pressure_radius, 1e-9);
     const StressField fa(plain, a), fb(moved, b);
@@ -97,10 +98,12 @@ TEST(Problem, ASiteOffsetByWholePixelsMovesEverythingWithIt) {
     EXPECT_NEAR(fb.gap_centre()[1] - fa.gap_centre()[1], offset[1], 1e-12);
     const auto pa = fa.profile(fa.gap_centre()[0], fa.gap_centre()[1], depths);
     const auto pb = fb.profile(fb.gap_centre()[0], fb.gap_centre()[1], depths);
+    // stresses of fields equal to 1e-12 (FFT) or identical (localization), at moved points
     for (std::size_t k = 0; k < depths.size(); ++k)
       EXPECT_NEAR(pa[k].szz, pb[k].szz, 1e-9 * a.nominal_pressure) << to_string(method);
   }
   const Comparison ca = compare(plain, load, options), cb = compare(moved, load, options);
+  // the same pressures compared about the same (moved) spot centre
   EXPECT_NEAR(ca.pressure_relative_l2_difference, cb.pressure_relative_l2_difference, 1e-9);
 }
 
@@ -114,7 +117,8 @@ TEST(Problem, ThreeSitesOfEqualHeightAreTheSingleLevelLatticeOfTheirSpacing) {
   const Problem single(kMaterial, Lattice::hexagonal(l), sphere);
   const Problem basis(kMaterial, Lattice::hexagonal(l * std::sqrt(3.0)), fig2a_basis(l, sphere));
   EXPECT_NEAR(basis.nearest_indenter_distance(), l, 1e-12);
-  EXPECT_NEAR(basis.indenter_density(), single.indenter_density(), 1e-9);
+  EXPECT_NEAR(basis.indenter_density(), single.indenter_density(),
+              1e-9);  // 3 / (3 sqrt(3) l^2 / 2)
   const int nx = 48, ny = 84;
   const HeightMap a = lattice_surface(single, nx, ny);
   const HeightMap b = lattice_surface(basis, ny, 3 * nx);
@@ -159,7 +163,7 @@ TEST(Problem, ThreeSitesOfEqualHeightAreTheSingleLevelLatticeOfTheirSpacing) {
     EXPECT_NEAR(site.isolated->contact_radius / s.isolated->contact_radius, 1.0, 1e-7);
   }
   // The seed's Fig. 4, curve 2 (a/l = 0.45 at l' = 0.25): the basis reproduces it.
-  EXPECT_NEAR(t.contact_radius / l, 0.453, 0.005);
+  EXPECT_NEAR(t.contact_radius / l, 0.453, 0.005);  // 48 x 84 pixels: within 1 % of 0.4530
 }
 
 TEST(Problem, TheLocalizationMethodRefusesABasisForNow) {

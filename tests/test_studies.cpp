@@ -40,6 +40,7 @@ TEST(Compare, SeedFig4Curve2ByBothMethods) {
   // summed over its contact pixels carries P to rounding.
   EXPECT_NEAR(c.localization->load_per_indenter / load.value, 1.0, 1e-9);
   EXPECT_NEAR(c.fft.sites.at(0).load_per_indenter / load.value, 1.0, 1e-9);
+  // measured: a/l = 0.4526 and 0.4530; 0.002 holds both and the seed's two digits
   EXPECT_NEAR(c.localization->contact_radius / 0.25, 0.453, 0.002);
   EXPECT_NEAR(c.fft.contact_radius / 0.25, 0.453, 0.002);
   EXPECT_LT(std::abs(c.contact_radius.relative_difference), 0.005);  // measured -0.10 %
@@ -53,7 +54,7 @@ TEST(Compare, SeedFig4Curve2ByBothMethods) {
   EXPECT_NEAR(centre.localization / centre.fft, 1.0, 0.03);
   const PressureLinePoint& outside = c.pressure_lines[100];
   EXPECT_EQ(outside.localization, 0.0);
-  EXPECT_LT(outside.fft, 1e-3 * centre.fft);
+  EXPECT_LT(outside.fft, 1e-3 * centre.fft);  // measured 0: open gap beyond 1.1 times the radius
   EXPECT_LT(c.pressure_relative_l2_difference, 0.06);  // measured 4.4 %
 }
 
@@ -62,10 +63,10 @@ TEST(Compare, SeedFig4Curve1IsHertzianAndTheFastMethodIsTrusted) {
   // cent in radius and peak pressure, so the localization method is recommended.
   const Comparison c = compare(spheres(1.0), P_prime(0.0044), SolverOptions{});
   ASSERT_TRUE(c.localization.has_value());
-  EXPECT_LT(std::abs(c.contact_radius.relative_difference), 0.002);
-  EXPECT_LT(std::abs(c.max_pressure.relative_difference), 0.01);
+  EXPECT_LT(std::abs(c.contact_radius.relative_difference), 0.002);  // measured -0.011 %
+  EXPECT_LT(std::abs(c.max_pressure.relative_difference), 0.01);     // measured +0.017 %
   EXPECT_EQ(c.recommendation, std::optional<Method>(Method::localization));
-  EXPECT_NEAR(c.localization->contact_radius, 0.128, 0.001);
+  EXPECT_NEAR(c.localization->contact_radius, 0.128, 0.001);  // the seed's a/l = 0.128; 0.12786
 }
 
 TEST(Compare, BeyondTheModelOnlyTheExactSolutionAndItIsTrusted) {
@@ -227,6 +228,7 @@ TEST(StressReport, YieldOnsetAndItsPreconditionsBeforeAnySolve) {
   ASSERT_TRUE(r.yield_onset.has_value());
   ASSERT_TRUE(r.yield_onset->reached) << r.yield_onset->note;
   EXPECT_GT(r.yield_onset->nominal_pressure, 0.01);
+  // the search stops at 1e-6 of Y (measured 1e-10)
   EXPECT_NEAR(r.yield_onset->where.value / 0.1, 1.0, 1e-5);
   EXPECT_GT(yield_measure(r.maxima, YieldCriterion::von_mises), 0.0);
   EXPECT_LT(yield_measure(r.maxima, YieldCriterion::von_mises), 0.1);
