@@ -38,6 +38,7 @@ add_library(pericontact_lib
   src/geometry/surface.cpp
   src/localization/quadrature.cpp
   src/localization/spot_pressure.cpp
+  src/localization/spot_discretisation.cpp
   src/localization/localization_solver.cpp
   src/fft/fftw_planner.cpp
   src/fft/fft_solver.cpp

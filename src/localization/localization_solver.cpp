@@ -24,6 +24,7 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/localization/quadrature.hpp"
+#include "spot_discretisation.hpp"
 #include "spot_pressure_state.hpp"
 
 namespace pericontact {
@@ -35,28 +36,8 @@ const double nan = std::numeric_limits<double>::quiet_NaN();
 
 namespace {
 
-struct Resolution {
-  int radial = 0;
-  int angular = 0;
-  double clustering = 0.0;  // c in [0, 1): angular node clustering toward the neighbours
-  bool operator==(const Resolution&) const = default;
-};
-
-// Default node counts from the gap between neighbouring spots, g = 1 - 2a/d. The kernel of a
-// neighbour is peaked toward it over an angle of order sqrt(g), so the angular node count grows
-// as 1/sqrt(g) and, for dense arrays, the nodes are clustered toward the neighbours. The rule
-// keeps the relative error of a below about 1e-6 (docs/validation.md, self-convergence).
-Resolution default_resolution(double a_over_d) {
-  const double gap = std::max(1.0 - 2.0 * a_over_d, 1e-4);
-  Resolution res;
-  res.radial = gap > 0.05 ? 8 : 12;
-  const double nodes_per_root_gap = gap > 0.05 ? 11.0 : 14.0;
-  res.angular =
-      std::max(24, 12 * static_cast<int>(std::ceil(nodes_per_root_gap / std::sqrt(gap) / 12.0)));
-  if (gap > 0.4) res.angular = 24;
-  res.clustering = gap < 0.05 ? 0.7 : 0.0;
-  return res;
-}
+using detail::choose_resolution;
+using detail::Resolution;
 
 // Discretisation of one spot for a fixed contact radius.
 class SpotSystem {
@@ -72,55 +53,16 @@ class SpotSystem {
     // A_n^2 = (sum m_i + 1) / (pi N): the circle holding the central spot and its neighbours.
     outer_radius_ = std::sqrt((count + 1.0) / (pi * problem.lattice.density()));
 
-    // Angular nodes: a multiple of the rotation order, starting on a reflection axis if any.
-    const auto group = problem.lattice.point_group();
-    const int order = static_cast<int>(std::count_if(
-        group.begin(), group.end(), [](const LatticeSymmetry& g) { return g.sign > 0; }));
-    int nt = std::max(res.angular, 4);
-    if (options.use_symmetry) nt = (nt + order - 1) / order * order;
+    const detail::AngularNodes nodes =
+        detail::angular_nodes(problem.lattice.point_group(), res.angular, options.use_symmetry,
+                              res.clustering, problem.lattice.shells(1).front().points);
+    const int nt = static_cast<int>(nodes.theta.size());
     res_.angular = nt;
-    double theta0 = 0.0;
-    for (const auto& g : group)
-      if (g.sign < 0) {
-        theta0 = 0.5 * g.shift;
-        break;
-      }
-    // theta(phi) = phi - (c/s) sin(s (phi - theta_n)) clusters the nodes toward the s nearest
-    // neighbours at theta_n + 2 pi k / s (density 1/(1-c) there). It commutes with the point
-    // group, so the node set keeps the lattice's symmetry.
-    const auto nearest = problem.lattice.shells(1).front().points;
-    const double theta_n = std::atan2(nearest.front()[1], nearest.front()[0]);
-    const int s = static_cast<int>(nearest.size());
-    const double c = res.clustering;
-    std::vector<double> phi(nt);
-    theta_.resize(nt);
-    theta_weight_.resize(nt);
-    for (int m = 0; m < nt; ++m) {
-      phi[m] = theta0 + 2.0 * pi * m / nt;
-      theta_[m] = phi[m] - c / s * std::sin(s * (phi[m] - theta_n));
-      theta_weight_[m] = 2.0 * pi / nt * (1.0 - c * std::cos(s * (phi[m] - theta_n)));
-    }
-
-    // Orbit of each angular node under the point group (acting on phi, as on theta).
-    orbit_of_angle_.assign(nt, -1);
-    std::vector<int> representative;
-    for (int m = 0; m < nt; ++m) {
-      if (orbit_of_angle_[m] >= 0) continue;
-      const int id = static_cast<int>(representative.size());
-      representative.push_back(m);
-      orbit_of_angle_[m] = id;
-      if (!options.use_symmetry) continue;
-      for (const auto& g : group) {
-        const double image = g.sign * phi[m] + g.shift;
-        const double index = (image - theta0) * nt / (2.0 * pi);
-        int k = static_cast<int>(std::lround(index));
-        if (std::abs(index - k) > 1e-6) continue;  // not a node (cannot happen for a valid group)
-        k = ((k % nt) + nt) % nt;
-        orbit_of_angle_[k] = id;
-      }
-    }
-    representative_angle_ = representative;
-    symmetry_order_ = options.use_symmetry ? static_cast<int>(group.size()) : 1;
+    theta_ = nodes.theta;
+    theta_weight_ = nodes.weight;
+    orbit_of_angle_ = nodes.orbit;
+    representative_angle_ = nodes.representative;
+    symmetry_order_ = nodes.symmetry_order;
 
     const GaussLegendre radial(res.radial, 0.0, 0.5 * pi);
     t_ = radial.nodes;
@@ -154,9 +96,9 @@ class SpotSystem {
     state->indenter = problem_.indenter();
     state->neighbour_count = neighbours_.size();
     state->rotation_order = problem_.lattice.rotation_order();
-    state->nearest_distance = problem_.lattice.nearest_distance();
+    state->nearest_gap = problem_.lattice.nearest_distance() - 2.0 * a;
     state->outer_radius = outer_radius_;
-    state->density = problem_.lattice.density();
+    const double density = problem_.lattice.density();
 
     const int nr = res_.radial;
     const int nt = res_.angular;
@@ -176,6 +118,9 @@ class SpotSystem {
       }
     }
     const std::size_t mj = neighbours_.size();
+    state->source_w = state->w;
+    state->pair_begin.resize(n + 1);
+    for (int l = 0; l <= n; ++l) state->pair_begin[l] = l * mj;
     state->source_x.resize(n * mj);
     state->source_y.resize(n * mj);
     state->source_L.resize(n * mj);
@@ -197,7 +142,6 @@ class SpotSystem {
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(size, size);
     Eigen::VectorXd b(size);
     std::vector<double> k, scratch;
-    const double density = state->density;
     for (int i = 0; i < nr; ++i) {
       const double radius = state->r[i * nt];
       const double q = state->nominal_shape(radius);
@@ -227,6 +171,8 @@ class SpotSystem {
       total += state->w[l] * state->p[l];
     }
     state->load = smooth() ? total : load;
+    state->nominal_pressure = density * state->load;
+    state->source_p = state->p;
     state->flat_coefficient = smooth() ? 0.0 : solution(flat_column);
     return state;
   }
@@ -244,14 +190,6 @@ class SpotSystem {
   int symmetry_order_ = 1;
   std::vector<double> t_, t_weight_;
 };
-
-Resolution choose_resolution(const LocalizationOptions& options, double a_over_d) {
-  Resolution res = default_resolution(a_over_d);
-  if (options.radial_nodes > 0) res.radial = options.radial_nodes;
-  if (options.angular_nodes > 0) res.angular = options.angular_nodes;
-  if (options.angular_clustering >= 0.0) res.clustering = options.angular_clustering;
-  return res;
-}
 
 }  // namespace
 
@@ -492,42 +430,12 @@ SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radiu
   // Peak pressure: the best of the centre and all nodes, refined by golden-section search in r
   // along the best node's angle.
   if (indenter.bounded_pressure()) {
-    double best_r = 0.0, best_theta = 0.0, best = state->evaluate(0.0, 0.0);
-    for (std::size_t l = 0; l < state->r.size(); ++l)
-      if (state->p[l] > best)
-        best = state->p[l], best_r = state->r[l], best_theta = state->theta[l];
-    if (best_r > 0.0) {
-      const double step = a / system->resolution().radial;
-      double lo = std::max(0.0, best_r - step), hi = std::min(a, best_r + step);
-      const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-      double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-      double f1 = state->evaluate(x1, best_theta), f2 = state->evaluate(x2, best_theta);
-      for (int it = 0; it < 30; ++it) {
-        if (f1 > f2) {
-          hi = x2, x2 = x1, f2 = f1;
-          x1 = hi - golden * (hi - lo), f1 = state->evaluate(x1, best_theta);
-        } else {
-          lo = x1, x1 = x2, f1 = f2;
-          x2 = lo + golden * (hi - lo), f2 = state->evaluate(x2, best_theta);
-        }
-      }
-      const double r_opt = 0.5 * (lo + hi);
-      const double v = state->evaluate(r_opt, best_theta);
-      if (v > best) best = v, best_r = r_opt;
-    }
-    out.max_pressure = best;
-    out.max_pressure_radius = best_r;
-    out.max_pressure_angle = best_theta;
-    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest, mean = 0.0;
-    const int directions = 24;  // every 15 degrees: holds the extremes of D6 and D4 lattices
-    for (int k = 0; k < directions; ++k) {
-      const double value = state->evaluate(0.0, 2.0 * pi * k / directions);
-      lowest = std::min(lowest, value);
-      highest = std::max(highest, value);
-      mean += value / directions;
-    }
-    out.centre_pressure = mean;
-    out.centre_pressure_spread = (highest - lowest) / mean;
+    const detail::SpotExtremes e = detail::spot_extremes(*state, system->resolution().radial);
+    out.max_pressure = e.max_pressure;
+    out.max_pressure_radius = e.max_pressure_radius;
+    out.max_pressure_angle = e.max_pressure_angle;
+    out.centre_pressure = e.centre_pressure;
+    out.centre_pressure_spread = e.centre_pressure_spread;
   } else {
     out.max_pressure = nan;
     out.max_pressure_radius = indenter.kind() == ShapeKind::flat ? a : 0.0;

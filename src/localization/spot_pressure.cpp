@@ -32,9 +32,8 @@ SpotPressureTable::SpotPressureTable(const SpotPressure& pressure) : state_(pres
   exact_radial_ = kind == ShapeKind::sphere || kind == ShapeKind::cone || kind == ShapeKind::flat;
   // h varies on the scale of the gap g to the nearest neighbour spot (its kernel's sources sit
   // there): intervals of about g / 8 in r and g / (8 a) in theta, cubic interpolation.
-  const double gap =
-      s.neighbour_count > 0 ? std::max(s.nearest_distance - 2.0 * a_, 1e-3 * a_) : a_;
-  // nt is a multiple of 24, hence of the rotation order k (2, 4 or 6): h has the lattice's
+  const double gap = s.neighbour_count > 0 ? std::max(s.nearest_gap, 1e-3 * a_) : a_;
+  // nt is a multiple of 24, hence of the rotation order k (1, 2, 3, 4 or 6): h has the lattice's
   // rotation symmetry, so one k-th of the angles is computed and the rest copied.
   nr_ = std::clamp(static_cast<int>(std::ceil(8.0 * a_ / gap)), 32, 160);
   nt_ = 24 * std::clamp(static_cast<int>(std::ceil(2.0 * pi * 8.0 * a_ / gap / 24.0)), 6, 24);

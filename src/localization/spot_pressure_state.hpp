@@ -17,16 +17,21 @@ struct SpotPressure::State {
   bool smooth = true;
   double modulus = 1.0;
   Indenter indenter = Indenter::sphere(1.0);
-  std::size_t neighbour_count = 0;  // m, spots treated exactly
-  int rotation_order = 1;           // of the lattice's point group (the solution's symmetry)
-  double nearest_distance = 0.0;    // l, to the nearest neighbour
-  double outer_radius = 0.0;        // A_n
-  double density = 0.0;             // N
+  std::size_t neighbour_count = 0;  // spots treated exactly
+  int rotation_order = 1;           // of the spot's symmetry group (the solution's symmetry)
+  double nearest_gap = 0.0;         // to the nearest neighbour spot's edge
+  double outer_radius = 0.0;        // A_n (A_m of a level)
+  double nominal_pressure = 0.0;    // pbar, acting beyond the outer radius
   double load = 0.0;                // P
   double flat_coefficient = 0.0;
-  std::vector<double> r, theta, w, p;
-  std::vector<double> source_x, source_y,
-      source_L;  // y = x_j + x_l and sqrt(|y|^2 - a^2), per (l, j)
+  std::vector<double> r, theta, w, p;  // the spot's own nodes
+  // The source nodes: every node of every spot that acts on this one (for a single level these
+  // are the spot's own nodes, repeated on each neighbour), their weights and pressures.
+  std::vector<double> source_w, source_p;
+  // The pairs (source node l, neighbour spot j) in blocks by l: block l is [pair_begin[l],
+  // pair_begin[l + 1]). Per pair: y = x_j + x_l and sqrt(|y|^2 - a^2).
+  std::vector<std::size_t> pair_begin;
+  std::vector<double> source_x, source_y, source_L;
 
   // Q(r, A) = (2/pi) arctan( sqrt(a^2 - r^2) / sqrt(A^2 - a^2) ), eq. (2.1)
   static constexpr double pi = std::numbers::pi;
@@ -49,9 +54,8 @@ struct SpotPressure::State {
     const double s = std::sin(angle);
     const double x = radius * c, y = radius * s;
     const double xa = a * c, ya = a * s;
-    const std::size_t m = neighbour_count;
-    const std::size_t n = r.size();
-    const std::size_t pairs = n * m;
+    const std::size_t n = source_w.size();
+    const std::size_t pairs = source_x.size();
     scratch.resize(pairs);
     const double* sx = source_x.data();
     const double* sy = source_y.data();
@@ -77,7 +81,7 @@ struct SpotPressure::State {
     out.resize(n);
     for (std::size_t l = 0; l < n; ++l) {
       double sum = 0.0;
-      for (std::size_t j = 0; j < m; ++j) sum += v[l * m + j];
+      for (std::size_t q = pair_begin[l]; q < pair_begin[l + 1]; ++q) sum += v[q];
       out[l] = sum / (pi * pi);
     }
   }
@@ -94,7 +98,7 @@ struct SpotPressure::State {
   // The direction-independent terms of the interpolant: the isolated (or flat-punch) pressure
   // and the nominal pressure's share.
   double radial_part(double radius) const {
-    const double pbar = density * load;
+    const double pbar = nominal_pressure;
     if (smooth)
       return modulus * indenter.isolated_pressure(radius, a) + pbar * nominal_shape(radius);
     return flat_coefficient / std::sqrt(a * a - radius * radius) + pbar * nominal_shape(radius);
@@ -106,7 +110,7 @@ struct SpotPressure::State {
     std::vector<double> k, scratch;
     kernel_row(radius, angle, k, scratch);
     double value = 0.0;
-    for (std::size_t l = 0; l < r.size(); ++l) value += w[l] * k[l] * p[l];
+    for (std::size_t l = 0; l < source_w.size(); ++l) value += source_w[l] * k[l] * source_p[l];
     return value + radial_part(radius);
   }
 
@@ -116,7 +120,7 @@ struct SpotPressure::State {
     std::vector<double> f, scratch;
     node_factors(radius, angle, f, scratch);
     double total = 0.0;
-    for (std::size_t l = 0; l < r.size(); ++l) total += w[l] * p[l] * f[l];
+    for (std::size_t l = 0; l < source_w.size(); ++l) total += source_w[l] * source_p[l] * f[l];
     return total;
   }
 };
