@@ -32,6 +32,7 @@ add_library(pericontact_lib
   src/geometry/lattice.cpp
   src/geometry/indenter.cpp
   src/geometry/material.cpp
+  src/geometry/independent_asperities.cpp
   src/geometry/load.cpp
   src/geometry/problem.cpp
   src/geometry/periodic_grid.cpp
@@ -40,6 +41,7 @@ add_library(pericontact_lib
   src/localization/spot_pressure.cpp
   src/localization/spot_discretisation.cpp
   src/localization/localization_solver.cpp
+  src/localization/multi_level_solver.cpp
   src/fft/fftw_planner.cpp
   src/fft/fft_solver.cpp
   src/fft/spots.cpp
@@ -72,6 +74,10 @@ target_link_libraries(pericontact_lib
           ${FFTW3_OMP_LIBRARY} ${FFTW3_LIBRARY})
 target_include_directories(pericontact_lib PRIVATE ${FFTW3_INCLUDE_DIR})
 target_compile_options(pericontact_lib PRIVATE -Wall -Wextra -Wpedantic)
+# The dense systems of the localization method are small (tens to a few hundred unknowns):
+# Eigen's own threads only cost time there (and must be off in every unit, one template
+# instance serves them all).
+target_compile_definitions(pericontact_lib PRIVATE EIGEN_DONT_PARALLELIZE)
 # Position-independent code may not inline a function of the library into another (a shared
 # object's symbols can be interposed at load time); the library's own calls are never meant to
 # be interposed, and the stress quadratures lose 5 % without their inlined helpers.

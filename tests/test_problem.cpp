@@ -166,19 +166,28 @@ TEST(Problem, ThreeSitesOfEqualHeightAreTheSingleLevelLatticeOfTheirSpacing) {
   EXPECT_NEAR(t.contact_radius / l, 0.453, 0.005);  // 48 x 84 pixels: within 1 % of 0.4530
 }
 
-TEST(Problem, TheLocalizationMethodRefusesABasisForNow) {
+TEST(Problem, TheLocalizationMethodOnTheEqualHeightBasisIsTheCombinedLattice) {
+  // Three sites of one height: the multi-level solver (per-site symmetry C3v, six neighbours of
+  // the other two sites) against the single-level solver on the triangular lattice (D6).
+  const double l = 0.5;
   const Indenter sphere = Indenter::sphere(1.0);
-  const Problem basis(kMaterial, Lattice::hexagonal(0.25 * std::sqrt(3.0)),
-                      fig2a_basis(0.25, sphere));
+  const Problem single(kMaterial, Lattice::hexagonal(l), sphere);
+  const Problem basis(kMaterial, Lattice::hexagonal(l * std::sqrt(3.0)), fig2a_basis(l, sphere));
   const LoadSpec load{LoadKind::nominal_pressure, 0.05};
-  try {
-    solve(basis, load, SolverOptions{});
-    FAIL() << "a basis of three sites was solved by the localization method";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.key(), "basis");
-    EXPECT_NE(std::string(error.what()).find("FFT"), std::string::npos) << error.what();
+  for (const int rings : {1, 2, 3}) {
+    SolverOptions options;
+    options.localization.rings = rings;
+    const Solution s = solve(single, load, options);
+    const Solution t = solve(basis, load, options);
+    ASSERT_TRUE(t.multi_level != nullptr);
+    // the same discrete equations on other node orbits: measured 1e-10 apart
+    expect_same(s, t, 1e-8);
+    for (const SiteSolution& site : t.sites) {
+      EXPECT_TRUE(site.in_contact);
+      EXPECT_NEAR(site.contact_radius, s.contact_radius, 1e-8 * s.contact_radius);
+      EXPECT_NEAR(site.max_pressure, s.max_pressure, 1e-8 * s.max_pressure);
+    }
   }
-  EXPECT_THROW(compare(basis, load, SolverOptions{}), InputError);
 }
 
 TEST(Problem, ABasisNeedsDistinctSitesAndAMapHasNoIndenters) {

@@ -8,6 +8,7 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/surface.hpp"
+#include "pericontact/localization/multi_level_solver.hpp"
 
 namespace pericontact {
 namespace {
@@ -99,8 +100,23 @@ double grid_radius_estimate(const Problem& problem, const LoadSpec& load,
     return std::max(0.7 * lo, 0.02 * half_pitch);
   }
   if (problem.basis.size() > 1) {
-    // No localization solution for a basis yet: the isolated radius under the mean load per
-    // indenter, at most half the nearest indenter distance.
+    // Several levels: the smallest radius of the levels in contact by the multi-level
+    // localization method (at least a fifth of the largest, so that a level just touching does
+    // not ask for a huge grid); where it does not apply, the isolated radius under the mean
+    // load per indenter, at most half the nearest indenter distance.
+    try {
+      const MultiLevelSolution s = MultiLevelSolver(problem, localization).solve(load);
+      double smallest = half_pitch, largest = 0.0;
+      for (const LevelSolution& level : s.levels)
+        if (level.in_contact) {
+          smallest = std::min(smallest, level.contact_radius);
+          largest = std::max(largest, level.contact_radius);
+        }
+      return std::max(smallest, 0.2 * largest);
+    } catch (const ModelLimitError&) {
+      return half_pitch;
+    } catch (const InputError&) {
+    }
     const double load_per_indenter = load.kind == LoadKind::load_per_indenter
                                          ? load.value
                                          : load.value / problem.indenter_density();

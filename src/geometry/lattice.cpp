@@ -24,15 +24,6 @@ std::string vec_string(const Vec2& v) {
   return out;
 }
 
-// Image of v under theta -> sign * theta + shift.
-Vec2 apply(const LatticeSymmetry& g, const Vec2& v) {
-  const double c = std::cos(g.shift);
-  const double s = std::sin(g.shift);
-  if (g.sign > 0) return {c * v[0] - s * v[1], s * v[0] + c * v[1]};
-  // reflection: (r, theta) -> (r, shift - theta)
-  return {c * v[0] + s * v[1], s * v[0] - c * v[1]};
-}
-
 double wrap_angle(double angle) {
   angle = std::fmod(angle, 2.0 * pi);
   if (angle < 0.0) angle += 2.0 * pi;
@@ -127,14 +118,8 @@ std::vector<Shell> Lattice::shells(int count) const {
 std::vector<LatticeSymmetry> Lattice::point_group() const {
   // An orthogonal map belongs to the point group iff it maps both primitive vectors onto lattice
   // vectors (then, being linear and area-preserving, it maps the lattice onto itself).
-  const double det = first_[0] * second_[1] - first_[1] * second_[0];
-  auto is_lattice_vector = [&](const Vec2& v) {
-    const double i = (v[0] * second_[1] - v[1] * second_[0]) / det;
-    const double j = (first_[0] * v[1] - first_[1] * v[0]) / det;
-    return std::abs(i - std::round(i)) < 1e-7 && std::abs(j - std::round(j)) < 1e-7;
-  };
   auto belongs = [&](const LatticeSymmetry& g) {
-    return is_lattice_vector(apply(g, first_)) && is_lattice_vector(apply(g, second_));
+    return contains(apply(g, first_)) && contains(apply(g, second_));
   };
 
   std::vector<LatticeSymmetry> candidates;
@@ -249,6 +234,25 @@ Vec2 Lattice::deepest_hole() const {
     }
   if (best_radius <= 0.0) throw std::logic_error("Lattice::deepest_hole: no Voronoi vertex found");
   return best;
+}
+
+}  // namespace pericontact
+
+namespace pericontact {
+
+Vec2 apply(const LatticeSymmetry& g, const Vec2& v) {
+  const double c = std::cos(g.shift);
+  const double s = std::sin(g.shift);
+  if (g.sign > 0) return {c * v[0] - s * v[1], s * v[0] + c * v[1]};
+  // reflection: (r, theta) -> (r, shift - theta)
+  return {c * v[0] + s * v[1], s * v[0] - c * v[1]};
+}
+
+bool Lattice::contains(const Vec2& v) const {
+  const double det = first_[0] * second_[1] - first_[1] * second_[0];
+  const double i = (v[0] * second_[1] - v[1] * second_[0]) / det;
+  const double j = (first_[0] * v[1] - first_[1] * v[0]) / det;
+  return std::abs(i - std::round(i)) < 1e-7 && std::abs(j - std::round(j)) < 1e-7;
 }
 
 }  // namespace pericontact

@@ -24,9 +24,9 @@ std::string to_string(LoadKind kind) {
 }
 
 const std::vector<std::string>& load_quantity_names() {
-  static const std::vector<std::string> names = {"load_per_indenter", "nominal_pressure",
-                                                 "contact_radius",    "P_prime",
-                                                 "pbar_prime",        "approach"};
+  static const std::vector<std::string> names = {
+      "load_per_indenter", "nominal_pressure", "contact_radius", "P_prime",
+      "pbar_prime",        "approach",         "load_per_cell"};
   return names;
 }
 
@@ -102,10 +102,14 @@ LoadSpec to_load(const Problem& problem, LoadQuantity quantity, double value) {
       return {LoadKind::contact_radius, value};
     case LoadQuantity::approach:
       return {LoadKind::approach, value};
-    case LoadQuantity::P_prime: {  // P' = pi P / (2 E* R^2)
+    case LoadQuantity::load_per_cell:
+      return {LoadKind::nominal_pressure, value * problem.lattice.density()};
+    case LoadQuantity::P_prime: {  // P' = pi P / (2 E* R^2); per cell with several sites
       const double radius = problem.indenter().radius();
-      return {LoadKind::load_per_indenter,
-              2.0 * modulus * radius * radius * value / std::numbers::pi};
+      const double force = 2.0 * modulus * radius * radius * value / std::numbers::pi;
+      if (problem.basis.size() > 1)
+        return {LoadKind::nominal_pressure, force * problem.lattice.density()};
+      return {LoadKind::load_per_indenter, force};
     }
     case LoadQuantity::pbar_prime:  // pbar' = pi pbar / (2 E*)
       return {LoadKind::nominal_pressure, 2.0 * modulus * value / std::numbers::pi};

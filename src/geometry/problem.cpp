@@ -79,6 +79,27 @@ bool Problem::uniform_indenters() const {
   });
 }
 
+std::vector<LatticeSymmetry> site_symmetry(const Problem& problem, std::size_t site) {
+  std::vector<LatticeSymmetry> group;
+  const Vec2 centre = problem.basis.at(site).position;
+  for (const LatticeSymmetry& g : problem.lattice.point_group()) {
+    const bool maps = std::all_of(problem.basis.begin(), problem.basis.end(), [&](const Site& s) {
+      const Vec2 d{s.position[0] - centre[0], s.position[1] - centre[1]};
+      const Vec2 image = apply(g, d);
+      return problem.lattice.contains({image[0] - d[0], image[1] - d[1]});
+    });
+    if (maps) group.push_back(g);
+  }
+  return group;
+}
+
+std::size_t highest_site(const Problem& problem) {
+  std::size_t best = 0;
+  for (std::size_t s = 1; s < problem.basis.size(); ++s)
+    if (problem.basis[s].height > problem.basis[best].height) best = s;
+  return best;
+}
+
 bool pressure_bounded(const Problem& problem) {
   return std::all_of(problem.basis.begin(), problem.basis.end(),
                      [](const Site& s) { return s.indenter.bounded_pressure(); });

@@ -40,7 +40,9 @@ DimensionlessGroups groups(const Problem& problem, const Solution& s) {
     g.sphere = true;
     g.a_over_R = s.contact_radius / radius;
     g.l_over_R = pitch / radius;
-    g.P_prime = kPi * s.load_per_indenter / (2.0 * modulus * radius * radius);
+    // Several sites: P' of the load per cell, the seed's "overall load" on one indenter of each.
+    const double load = problem.basis.size() > 1 ? s.load_per_cell : s.load_per_indenter;
+    g.P_prime = kPi * load / (2.0 * modulus * radius * radius);
     g.hertz_a_over_R = s.isolated ? s.isolated->contact_radius / radius : kNaN;
   }
   return g;
@@ -51,7 +53,15 @@ void derive(const Problem& problem, Solution& s) {
   s.relative_difference =
       differences(s.contact_radius, s.max_pressure, s.mean_pressure, s.isolated);
   s.dimensionless = groups(problem, s);
+  if (problem.has_indenters()) s.load_per_cell = s.nominal_pressure * problem.lattice.cell_area();
+  std::optional<IndependentAsperities> independent;
+  if (problem.basis.size() > 1 && s.nominal_pressure > 0.0) {
+    independent = independent_asperities(problem, s.nominal_pressure);
+    s.independent_approach = independent->approach;
+  }
   for (SiteSolution& site : s.sites) {
+    site.height = problem.basis[site.site].height;
+    if (independent) site.independent = independent->levels[site.site];
     double mean = kNaN;
     if (site.contact_radius > 0.0)
       mean = site.load_per_indenter / (kPi * site.contact_radius * site.contact_radius);
@@ -112,6 +122,8 @@ Solution localization_solution(const Problem& problem, SingleLevelSolution solut
   site.contact_radius = solution.contact_radius;
   site.load_per_indenter = solution.load_per_indenter;
   site.max_pressure = solution.max_pressure;
+  site.centre_pressure = solution.centre_pressure;
+  site.in_contact = true;
   site.spots = 1;
   site.indenters = 1;
   site.isolated = solution.isolated;
@@ -119,6 +131,65 @@ Solution localization_solution(const Problem& problem, SingleLevelSolution solut
   s.iterations = report.iterations;
   s.seconds = report.seconds;
   s.localization = std::make_shared<const SingleLevelSolution>(std::move(solution));
+  derive(problem, s);
+  return s;
+}
+
+Solution localization_solution(const Problem& problem, MultiLevelSolution solution) {
+  Solution s;
+  s.method = Method::localization;
+  const LocalizationReport& report = solution.report;
+  if (!report.converged) {
+    s.status = SolveStatus::not_converged;
+    s.message =
+        "the contact radii did not meet the load and the height differences to the "
+        "load tolerance within " +
+        std::to_string(report.iterations) + " linear solves (the iteration limit)";
+  }
+  const LevelSolution& top = solution.levels[solution.reference_level];
+  double radius_sum = 0.0, area = 0.0, peak = -1.0;
+  int touching = 0;
+  s.sites.resize(solution.levels.size());
+  for (std::size_t m = 0; m < solution.levels.size(); ++m) {
+    const LevelSolution& level = solution.levels[m];
+    SiteSolution& site = s.sites[m];
+    site.site = static_cast<int>(m);
+    site.in_contact = level.in_contact;
+    site.contact_radius = level.contact_radius;
+    site.load_per_indenter = level.load_per_indenter;
+    site.max_pressure = level.max_pressure;
+    site.centre_pressure = level.centre_pressure;
+    site.spots = level.in_contact ? 1 : 0;
+    site.indenters = 1;
+    if (!level.in_contact) site.gap = level.gap;
+    if (level.in_contact) {
+      site.isolated = isolated_reference(problem.basis[m].indenter,
+                                         problem.material.contact_modulus, level.load_per_indenter);
+      radius_sum += level.contact_radius;
+      area += kPi * level.contact_radius * level.contact_radius;
+      ++touching;
+      if (level.max_pressure > peak) {
+        peak = level.max_pressure;
+        s.max_pressure_radius = level.max_pressure_radius;
+        s.max_pressure_angle = level.max_pressure_angle;
+      }
+    }
+  }
+  s.contact_radius = radius_sum / touching;
+  s.nominal_pressure = solution.nominal_pressure;
+  s.load_per_indenter = solution.nominal_pressure / problem.indenter_density();
+  s.max_pressure = pressure_bounded(problem) && peak >= 0.0 ? peak : kNaN;
+  s.centre_pressure = top.centre_pressure;
+  s.centre_pressure_spread = top.centre_pressure_spread;
+  s.mean_pressure = solution.load_per_cell / area;
+  s.contact_area_fraction = solution.contact_area_fraction;
+  s.touching_radius = 0.5 * problem.nearest_indenter_distance();
+  if (problem.uniform_indenters())
+    s.isolated = isolated_reference(problem.indenter(), problem.material.contact_modulus,
+                                    s.load_per_indenter);
+  s.iterations = report.iterations;
+  s.seconds = report.seconds;
+  s.multi_level = std::make_shared<const MultiLevelSolution>(std::move(solution));
   derive(problem, s);
   return s;
 }
@@ -157,10 +228,14 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
     const std::vector<CellIndenter> indenters = cell_indenters(problem, cell);
     s.touching_radius = 0.5 * problem.nearest_indenter_distance();
     s.mean_pressure = s.load_per_indenter / (kPi * s.contact_radius * s.contact_radius);
-    if (bounded) {
-      const Vec2 centre = indenters.front().position;
-      s.centre_pressure = interpolate_periodic(g, result.field.pressure, centre[0], centre[1]);
-    }
+    // The centre pressure of each site at its first indenter of the cell; the solution's at
+    // the highest site's.
+    std::vector<double> centre(problem.basis.size(), kNaN);
+    for (const CellIndenter& c : indenters)
+      if (std::isnan(centre[c.site]) && problem.basis[c.site].indenter.bounded_pressure())
+        centre[c.site] =
+            interpolate_periodic(g, result.field.pressure, c.position[0], c.position[1]);
+    if (bounded) s.centre_pressure = centre[highest_site(problem)];
     // The nearest indenter of the cell to a point, and the offset from it.
     const auto nearest = [&](Vec2 at, double& dx, double& dy) {
       double best = std::numeric_limits<double>::infinity();
@@ -221,6 +296,8 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
       site.contact_radius = site.spots > 0 ? radius_sum[k] / site.spots : 0.0;
       site.load_per_indenter = load[k] / site.indenters;
       site.max_pressure = problem.basis[k].indenter.bounded_pressure() ? peak[k] : kNaN;
+      site.centre_pressure = centre[k];
+      site.in_contact = site.spots > 0;
       site.isolated = isolated_reference(problem.basis[k].indenter,
                                          problem.material.contact_modulus, site.load_per_indenter);
     }
@@ -250,6 +327,8 @@ double load_quantity_value(const Solution& solution, LoadQuantity quantity) {
       return solution.dimensionless.pbar_prime;
     case LoadQuantity::approach:
       return solution.approach.value_or(kNaN);
+    case LoadQuantity::load_per_cell:
+      return solution.load_per_cell;
   }
   return kNaN;
 }

@@ -30,11 +30,11 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
     throw InputError("load." + to_string(load.kind), format_value(load.value),
                      "`compare` needs a load both methods take: load_per_indenter, "
                      "nominal_pressure, P_prime or pbar_prime");
-  const LocalizationSolver solver(problem, options.localization);
+  const LocalizationMethod solver(problem, options.localization);
   Comparison c;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    c.localization = localization_solution(problem, solver.solve(load));
+    c.localization = solver.solve(load);
   } catch (const ModelLimitError& error) {
     c.localization_note = error.what();
   }

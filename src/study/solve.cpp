@@ -17,15 +17,41 @@ void SolverOptions::validate() const {
   fft.validate();
 }
 
+LocalizationMethod::LocalizationMethod(const Problem& problem, const LocalizationOptions& options)
+    : problem_(problem) {
+  if (problem.has_indenters() && problem.basis.size() > 1)
+    multi_ = std::make_shared<const MultiLevelSolver>(problem, options);
+  else
+    single_ = std::make_shared<const LocalizationSolver>(problem, options);
+}
+
+Solution LocalizationMethod::solve(const LoadSpec& load, const Solution* guess,
+                                   double radius_guess) const {
+  if (multi_)
+    return localization_solution(problem_,
+                                 multi_->solve(load, guess ? guess->multi_level.get() : nullptr));
+  double radius = radius_guess;
+  if (radius <= 0.0 && guess && guess->contact_radius > 0.0) radius = guess->contact_radius;
+  return localization_solution(problem_, single_->solve(load, radius));
+}
+
+double LocalizationMethod::touching_radius() const {
+  return 0.5 * problem_.nearest_indenter_distance();
+}
+
+std::vector<double> LocalizationMethod::entry_nominal_pressures() const {
+  return multi_ ? multi_->entry_nominal_pressures() : std::vector<double>{0.0};
+}
+
 Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions& options,
                const Progress& progress, double radius_hint) {
   if (options.method == Method::both)
     throw InputError("method", "\"both\"",
                      "one solve runs one method: \"localization\" or \"fft\"; compare() runs both");
   if (options.method == Method::localization) {
-    const LocalizationSolver solver(problem, options.localization);
+    const LocalizationMethod method(problem, options.localization);
     try {
-      return localization_solution(problem, solver.solve(load));
+      return method.solve(load);
     } catch (const ModelLimitError& error) {
       // The same error, with the largest value of every load quantity the model carries.
       std::vector<std::pair<std::string, double>> largest;

@@ -88,7 +88,8 @@ YieldOnset yield_onset(const Problem& problem, const SolverOptions& options,
   std::optional<StressMaxima> previous = maxima_at_case_load;
   bool warm = true;
   // The measure's maximum at a load; throws ModelLimitError beyond the localization model.
-  std::optional<LocalizationSolver> solver;
+  std::optional<LocalizationMethod> solver;
+  std::optional<Solution> previous_solution;
   if (!fft) solver.emplace(problem, options.localization);
   auto evaluate = [&](const LoadSpec& load, double& pbar) {
     ++out.solves;
@@ -98,8 +99,10 @@ YieldOnset yield_onset(const Problem& problem, const SolverOptions& options,
       field.emplace(problem, fft_solution(problem, solve_periodic(problem, load, quick.fft)),
                     s.field);
     } else {
-      const Solution solution = localization_solution(problem, solver->solve(load, guess));
+      const Solution solution =
+          solver->solve(load, previous_solution ? &*previous_solution : nullptr, guess);
       guess = solution.contact_radius;
+      previous_solution = solution;
       field.emplace(problem, solution, s.field);
     }
     pbar = field->nominal_pressure();

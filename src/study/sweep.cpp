@@ -71,11 +71,11 @@ Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<dou
   }
   const bool local = options.method != Method::fft;
   const bool exact = options.method != Method::localization;
-  std::optional<LocalizationSolver> solver;
+  std::optional<LocalizationMethod> solver;
   if (local) solver.emplace(problem, options.localization);
   SolverOptions fft_options = options;
   fft_options.method = Method::fft;
-  double guess = 0.0;  // each point starts from the previous contact radius
+  std::optional<Solution> guess;  // each point starts from the previous solution
   double beyond = std::numeric_limits<double>::infinity();  // the least value found beyond
   for (std::size_t i = 0; i < loads.size(); ++i) {
     if (progress)
@@ -90,8 +90,8 @@ Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<dou
           point.status = PointStatus::beyond_model;
         } else {
           try {
-            Solution s = localization_solution(problem, solver->solve(loads[i], guess));
-            guess = s.contact_radius;
+            Solution s = solver->solve(loads[i], guess ? &*guess : nullptr);
+            guess = s;
             point.status = status_of(s);
             point.localization = light(std::move(s));
           } catch (const ModelLimitError&) {

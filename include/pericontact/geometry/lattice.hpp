@@ -23,6 +23,9 @@ struct LatticeSymmetry {
   double shift = 0.0;  ///< [rad]
 };
 
+/// The image of the vector v under the point-group element g.
+Vec2 apply(const LatticeSymmetry& g, const Vec2& v);
+
 /// A Bravais lattice spanned by two primitive vectors.
 class Lattice {
  public:
@@ -60,6 +63,8 @@ class Lattice {
   std::array<Vec2, 2> reduced_vectors() const;
   /// The offset d brought to its nearest periodic image: the shortest d - (i a + j b).
   Vec2 nearest_image(Vec2 d) const;
+  /// Whether v is a lattice vector i a + j b (to 1e-7 in i and j).
+  bool contains(const Vec2& v) const;
 
  private:
   Lattice(Vec2 first, Vec2 second, std::string kind);

@@ -24,15 +24,19 @@ struct LoadSpec {
   double value = 0.0;
 };
 
-/// The quantities a load may be given in (the [load] keys): the four kinds and the seed's
-/// dimensionless groups for spheres, P' = pi P / (2 E* R^2) and pbar' = pi pbar / (2 E*).
+/// The quantities a load may be given in (the [load] keys): the four kinds, the seed's
+/// dimensionless groups for spheres, P' = pi P / (2 E* R^2) and pbar' = pi pbar / (2 E*), and the
+/// load on one cell of the lattice (one indenter of every site of the basis). With several sites
+/// (levels), P' is the load per cell in the seed's group, its "overall load" on one indenter of
+/// each level.
 enum class LoadQuantity {
   load_per_indenter,
   nominal_pressure,
   contact_radius,
   P_prime,
   pbar_prime,
-  approach
+  approach,
+  load_per_cell
 };
 
 /// The names of the quantities, in the order of LoadQuantity.
@@ -50,7 +54,7 @@ void check_load_quantity(const Problem& problem, LoadQuantity quantity);
 /// any other load finite and > 0. Throws InputError naming the quantity.
 void check_load_value(LoadQuantity quantity, double value);
 /// The load `quantity` = `value` as the solvers take it (the primed groups converted with the
-/// sphere's radius and E*), after both checks.
+/// sphere's radius and E*, a load per cell to the nominal pressure), after both checks.
 LoadSpec to_load(const Problem& problem, LoadQuantity quantity, double value);
 
 }  // namespace pericontact

@@ -57,6 +57,16 @@ struct Problem {
   bool uniform_indenters() const;
 };
 
+/// The symmetry group of the arrangement about site `site`: the elements of the lattice's point
+/// group that map every site onto a periodic image of itself, taken about the site's position.
+/// The lattice's whole group for a basis of one site; for the seed's three interleaved
+/// hexagonal levels, the six elements of C3v.
+std::vector<LatticeSymmetry> site_symmetry(const Problem& problem, std::size_t site);
+
+/// The index of the highest site (the first of equal ones): the reference level, which touches
+/// first.
+std::size_t highest_site(const Problem& problem);
+
 /// Whether the contact pressure is bounded: always for a height map; not where a site is a flat
 /// punch, a cone or a power law with k <= 1, whose peak (and stresses at the surface) are
 /// infinite.

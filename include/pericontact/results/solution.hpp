@@ -13,9 +13,11 @@
 
 #include "pericontact/fft/periodic_method.hpp"
 #include "pericontact/geometry/indenter.hpp"
+#include "pericontact/geometry/independent_asperities.hpp"
 #include "pericontact/geometry/load.hpp"
 #include "pericontact/geometry/problem.hpp"
 #include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/localization/multi_level_solver.hpp"
 
 namespace pericontact {
 
@@ -59,13 +61,22 @@ struct RelativeDifferences {
   double mean_pressure = kNaN;
 };
 
-/// The contact of one site of the basis.
+/// The contact of one site of the basis (one level of a multi-level array).
 struct SiteSolution {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   int site = 0;                     ///< index into Problem::basis
+  double height = 0.0;              ///< the site's apex height h  [length]
+  bool in_contact = false;          ///< whether the site's indenters touch
   double contact_radius = kNaN;     ///< mean radius of the site's spots (0 out of contact) [length]
   double load_per_indenter = kNaN;  ///< P of each of the site's indenters  [force]
   double max_pressure = kNaN;       ///< [pressure]; NaN where unbounded
+  double centre_pressure = kNaN;    ///< p at the indenter's centre; NaN where unbounded
+  /// The localization method out of contact: the distance from the apex to the deformed
+  /// surface  [length].
+  std::optional<double> gap;
+  /// The nominal pressure at which the site first touches (0 for the highest sites), where an
+  /// entry-load study has computed it  [pressure].
+  std::optional<double> entry_nominal_pressure;
   int spots = 0;      ///< the site's contact spots in the rectangular cell (the FFT method; a
                       ///< spot joined across sites counts for the site nearest its centroid,
                       ///< its load and peak are shared pixel by pixel); the localization
@@ -73,6 +84,9 @@ struct SiteSolution {
   int indenters = 0;  ///< the site's indenters in that cell (the localization method: 1)
   std::optional<IsolatedReference> isolated;  ///< the site's indenter under its own P
   RelativeDifferences relative_difference;
+  /// Several sites: the independent-asperity model at the same nominal pressure (isolated
+  /// indenters under one rigid approach).
+  std::optional<IndependentLevel> independent;
 };
 
 /// The result of solving a problem at one load, by either method.
@@ -84,6 +98,7 @@ struct Solution {
 
   double contact_radius = kNaN;     ///< a; the FFT method: the spots' mean equivalent radius
   double load_per_indenter = kNaN;  ///< P (the mean over the basis); NaN for a height map
+  double load_per_cell = kNaN;      ///< one indenter of every site; NaN for a height map
   double nominal_pressure = kNaN;   ///< pbar = N P  [pressure]
   double max_pressure = kNaN;       ///< [pressure]; NaN where unbounded (cone tip, punch edge)
   /// Where p is largest, in polar coordinates about the nearest indenter's centre; NaN for a map.
@@ -110,11 +125,14 @@ struct Solution {
   /// The FFT method with its coarse grid solved: the relative change from it.
   std::optional<DiscretisationError> discretisation_error;
   std::vector<SiteSolution> sites;  ///< one per site of the basis; empty for a height map
+  /// Several sites: the rigid approach of the independent-asperity model  [length].
+  std::optional<double> independent_approach;
   int iterations = 0;    ///< linear solves (localization) or conjugate-gradient iterations (FFT)
   double seconds = 0.0;  ///< the solve's time
 
-  /// The method's own solution (one of the two is set).
+  /// The method's own solution (one of the three is set).
   std::shared_ptr<const SingleLevelSolution> localization;
+  std::shared_ptr<const MultiLevelSolution> multi_level;
   std::shared_ptr<const PeriodicResult> fft;
 
   bool converged() const { return status == SolveStatus::converged; }
@@ -122,6 +140,10 @@ struct Solution {
 
 /// The localization method's solution as a Solution.
 Solution localization_solution(const Problem& problem, SingleLevelSolution solution);
+/// The multi-level localization method's solution as a Solution (one site per level; the
+/// spot figures are the mean radius over the spots in contact, the largest peak, the highest
+/// level's centre pressure).
+Solution localization_solution(const Problem& problem, MultiLevelSolution solution);
 /// The FFT method's solution as a Solution.
 Solution fft_solution(const Problem& problem, PeriodicResult result);
 

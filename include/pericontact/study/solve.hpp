@@ -1,12 +1,15 @@
 #pragma once
 /// Solving a problem at one load by the method chosen: the entry point every front end calls.
 #include <limits>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "pericontact/fft/periodic_method.hpp"
 #include "pericontact/geometry/load.hpp"
 #include "pericontact/geometry/problem.hpp"
 #include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/localization/multi_level_solver.hpp"
 #include "pericontact/progress.hpp"
 #include "pericontact/results/solution.hpp"
 
@@ -19,6 +22,31 @@ struct SolverOptions {
   FftMethodOptions fft;
   /// Throws InputError naming the field where a value is outside its range.
   void validate() const;
+};
+
+/// The localization method for a problem: the single-level solver for a basis of one site, the
+/// multi-level solver (section 3 of the seed) for several sites, behind one interface.
+class LocalizationMethod {
+ public:
+  /// Throws InputError for a problem the method does not take or options outside their ranges.
+  LocalizationMethod(const Problem& problem, const LocalizationOptions& options);
+  /// Solves at `load`, starting from `guess` (a previous solution of the same problem, e.g. the
+  /// last point of a sweep) where given; a single level starts from `radius_guess` (> 0) where
+  /// given, else from the guess's radius. Throws as the solvers do.
+  Solution solve(const LoadSpec& load, const Solution* guess = nullptr,
+                 double radius_guess = 0.0) const;
+  /// Half the nearest indenter distance, where spots touch  [length].
+  double touching_radius() const;
+  /// Whether the problem has several levels (sites).
+  bool multi_level() const { return multi_ != nullptr; }
+  /// The nominal pressure at which each site first touches (0 for the highest; NaN where the
+  /// model's limit comes first); for one site, {0}.
+  std::vector<double> entry_nominal_pressures() const;
+
+ private:
+  const Problem& problem_;
+  std::shared_ptr<const LocalizationSolver> single_;
+  std::shared_ptr<const MultiLevelSolver> multi_;
 };
 
 /// Solves `problem` at `load` by options.method (localization or fft). A lattice's FFT grid is
