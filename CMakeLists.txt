@@ -53,6 +53,7 @@ add_library(pericontact_lib
   src/results/solution.cpp
   src/study/solve.cpp
   src/study/compare.cpp
+  src/study/entry_loads.cpp
   src/study/sweep.cpp
   src/study/stress_report.cpp
   src/io/case_reader.cpp

@@ -203,6 +203,59 @@ void print_localization(const pc::Case& input, const pc::Solution& s) {
       show(report.seconds, "n/a", 3).c_str());
 }
 
+/// The levels of a multi-level array: each level's contact, its entry load, the isolated
+/// indenter at its own load and the independent-asperity model at the same nominal pressure.
+void print_levels(const pc::Solution& s) {
+  std::printf("  load per cell            P_cell = %s  (one indenter of every level)\n",
+              show(s.load_per_cell).c_str());
+  std::printf("\n  %-5s %-10s %-8s %-11s %-11s %-11s %-11s %s\n", "level", "height", "contact", "a",
+              "P", "p_max", "p(0)", "enters at pbar");
+  for (const pc::SiteSolution& site : s.sites)
+    std::printf("  %-5d %-10s %-8s %-11s %-11s %-11s %-11s %s\n", site.site + 1,
+                show(site.height, "n/a", 5).c_str(), site.in_contact ? "yes" : "no",
+                show(site.contact_radius, "n/a", 5).c_str(),
+                show(site.load_per_indenter, "n/a", 5).c_str(),
+                show(site.max_pressure, "unbounded", 5).c_str(),
+                show(site.centre_pressure, "unbounded", 5).c_str(),
+                show(site.entry_nominal_pressure.value_or(NAN), "n/a", 6).c_str());
+  std::printf(
+      "\n  references: the isolated indenter at the level's own load (%% from the periodic), "
+      "and\n  the independent asperities: isolated indenters under one rigid approach, the same "
+      "pbar\n");
+  std::printf("  %-5s %-11s %-10s %-11s %-10s | %-11s %-11s %s\n", "level", "a_iso", "", "p_iso",
+              "", "a_indep", "P_indep", "enters at pbar");
+  for (const pc::SiteSolution& site : s.sites) {
+    const pc::IsolatedReference iso =
+        site.isolated.value_or(pc::IsolatedReference{"none", NAN, NAN, NAN, NAN});
+    const pc::IndependentLevel ind = site.independent.value_or(pc::IndependentLevel{});
+    std::printf("  %-5d %-11s %-10s %-11s %-10s | %-11s %-11s %s\n", site.site + 1,
+                show(iso.contact_radius, "n/a", 5).c_str(),
+                percent(site.relative_difference.contact_radius).c_str(),
+                show(iso.max_pressure, "unbounded", 5).c_str(),
+                percent(site.relative_difference.max_pressure).c_str(),
+                show(ind.contact_radius, "n/a", 5).c_str(),
+                show(ind.load_per_indenter, "n/a", 5).c_str(),
+                show(ind.entry_nominal_pressure, "n/a", 6).c_str());
+  }
+}
+
+void print_multi_level(const pc::Case& input, const pc::Solution& s) {
+  const pc::LocalizationReport& report = s.multi_level->report;
+  print_problem(input);
+  std::printf("\nperiodic array of %zu levels (localization method, rings = %d)\n", s.sites.size(),
+              report.rings);
+  std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
+  std::printf("  contact area fraction          = %s\n", show(s.contact_area_fraction).c_str());
+  print_levels(s);
+  print_groups(s.dimensionless);
+  std::printf(
+      "\nsolver: %d x %d nodes, %d unknowns (symmetry order %d), %d neighbours exact around the "
+      "highest level inside A = %s, %d linear solves, %s s\n",
+      report.radial_nodes, report.angular_nodes, report.unknowns, report.symmetry_order,
+      report.neighbours, show(report.outer_radius, "n/a", 4).c_str(), report.iterations,
+      show(report.seconds, "n/a", 3).c_str());
+}
+
 void print_fft(const pc::Case& input, const pc::Solution& s) {
   const pc::PeriodicResult& result = *s.fft;
   const pc::FftReport& report = result.field.report;
@@ -238,14 +291,7 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
                 show(s.isolated ? s.isolated->contact_radius : NAN).c_str(),
                 percent(s.relative_difference.contact_radius).c_str());
   }
-  if (input.problem.basis.size() > 1) {
-    for (const pc::SiteSolution& site : s.sites) {
-      std::printf("  site %-4d a = %-12s P = %-12s p_max = %-12s %d spots on %d indenters\n",
-                  site.site + 1, show(site.contact_radius).c_str(),
-                  show(site.load_per_indenter).c_str(),
-                  show(site.max_pressure, "unbounded").c_str(), site.spots, site.indenters);
-    }
-  }
+  if (input.problem.basis.size() > 1) print_levels(s);
   std::printf(
       "  (+-: difference from a grid of half the resolution, the discretisation error "
       "estimate)\n");
@@ -294,6 +340,7 @@ int run_solve(const Arguments& args) {
   const int code = converged_or_warn(*solution);
   if (!args.quiet) {
     if (solution->localization) print_localization(input, *solution);
+    if (solution->multi_level) print_multi_level(input, *solution);
     if (solution->fft) print_fft(input, *solution);
     std::printf("wrote %s:", dir.c_str());
     for (std::size_t k = 0; k < files.size(); ++k)
@@ -392,6 +439,33 @@ void print_sweep(const pc::Case& input, const pc::Sweep& sweep, const std::strin
   }
   std::printf("(d_area = (isolated - periodic) / periodic contact area; %zu points, %s s)\n",
               sweep.points.size(), show(sweep.seconds, "n/a", 3).c_str());
+  if (sweep.levels > 1) {
+    // The levels' radii on the same rows, and where each level enters contact.
+    std::printf("\n%14s", pc::to_string(sweep.quantity).c_str());
+    for (int m = 1; m <= sweep.levels; ++m)
+      std::printf(" %11s", ("a_" + std::to_string(m)).c_str());
+    std::printf("\n");
+    for (const std::size_t i : sample_rows(sweep.points.size(), 12)) {
+      std::printf("%14s", show(sweep.points[i].value).c_str());
+      for (int m = 1; m <= sweep.levels; ++m)
+        std::printf(" %11s",
+                    show(column(i, "contact_radius_" + std::to_string(m)), "n/a", 5).c_str());
+      std::printf("\n");
+    }
+    const std::string name = pc::to_string(sweep.quantity);
+    for (std::size_t m = 0; m < sweep.entry_nominal_pressure.size(); ++m) {
+      const double pbar = sweep.entry_nominal_pressure[m];
+      if (pbar == 0.0) continue;
+      if (!std::isfinite(pbar)) {
+        std::printf("level %zu does not enter contact within the localization model\n", m + 1);
+        continue;
+      }
+      std::printf("level %zu enters contact at %s = %s (pbar = %s, %s method)\n", m + 1,
+                  name.c_str(),
+                  show(pc::load_quantity_at(input.problem, sweep.quantity, pbar)).c_str(),
+                  show(pbar).c_str(), sweep.method == pc::Method::fft ? "FFT" : "localization");
+    }
+  }
   std::printf("wrote %s: curve.csv, sweep.json\n", dir.c_str());
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "pericontact/error.hpp"
@@ -115,6 +116,36 @@ LoadSpec to_load(const Problem& problem, LoadQuantity quantity, double value) {
       return {LoadKind::nominal_pressure, 2.0 * modulus * value / std::numbers::pi};
   }
   return {LoadKind::load_per_indenter, value};
+}
+
+double load_quantity_at(const Problem& problem, LoadQuantity quantity, double pbar) {
+  const double modulus = problem.material.contact_modulus;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!problem.has_indenters())
+    return quantity == LoadQuantity::nominal_pressure ? pbar
+           : quantity == LoadQuantity::pbar_prime     ? std::numbers::pi * pbar / (2.0 * modulus)
+                                                      : nan;
+  const double cell = problem.lattice.cell_area();
+  switch (quantity) {
+    case LoadQuantity::nominal_pressure:
+      return pbar;
+    case LoadQuantity::pbar_prime:
+      return std::numbers::pi * pbar / (2.0 * modulus);
+    case LoadQuantity::load_per_cell:
+      return pbar * cell;
+    case LoadQuantity::load_per_indenter:
+      return pbar / problem.indenter_density();
+    case LoadQuantity::P_prime: {
+      const double radius = problem.indenter().radius();
+      const double force =
+          problem.basis.size() > 1 ? pbar * cell : pbar / problem.indenter_density();
+      return std::numbers::pi * force / (2.0 * modulus * radius * radius);
+    }
+    case LoadQuantity::contact_radius:
+    case LoadQuantity::approach:
+      return nan;
+  }
+  return nan;
 }
 
 }  // namespace pericontact

@@ -33,7 +33,7 @@ namespace {
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTables = {"material", "lattice", "indenter", "surface",
+const std::vector<std::string> kTables = {"material", "lattice", "indenter", "level", "surface",
                                           "load",     "solver",  "sweep",    "stress"};
 const std::vector<std::string> kTopLevelKeys = {"title"};
 const std::vector<std::string> kMaterialKeys = {
@@ -46,6 +46,9 @@ const std::vector<std::string> kLatticeKinds = {"hexagonal", "square", "custom"}
 const std::vector<std::string> kIndenterKeys = {"shape",       "radius",   "slope",
                                                 "coefficient", "exponent", "file"};
 const std::vector<std::string> kShapes = {"sphere", "cone", "power", "table", "flat"};
+const std::vector<std::string> kLevelKeys = {"height", "offset",      "shape",    "radius",
+                                             "slope",  "coefficient", "exponent", "file"};
+constexpr std::size_t kMaxLevels = 64;
 /// The [load] keys: the library's load quantities.
 const std::vector<std::string>& kLoadKeys = load_quantity_names();
 const std::vector<std::string> kSurfaceKeys = {"file", "size"};
@@ -463,8 +466,7 @@ struct Profile {
 
 /// Reads a two-column profile r, f: an optional header line, then at least 4 numeric rows with
 /// radii strictly increasing from 0. Blank lines and lines starting with '#' are skipped.
-Profile read_profile(const fs::path& path, const std::string& given) {
-  const std::string key = "indenter.file";
+Profile read_profile(const fs::path& path, const std::string& given, const std::string& key) {
   Profile profile;
   for (const NumericRow& row : read_numeric_rows(path, key, in_quotes(given), true)) {
     const std::string where = "line " + std::to_string(row.line) + " of " + path.string();
@@ -518,49 +520,159 @@ Indenter read_indenter(const Section& section, const std::string& base_dir, Json
   if (shape == "sphere") {
     const double radius = section.positive("radius", "the radius of curvature R");
     resolved["radius"] = radius;
-    return with_prefix("indenter", [&] { return Indenter::sphere(radius); });
+    return with_prefix(section.name(), [&] { return Indenter::sphere(radius); });
   }
   if (shape == "flat") {
     const double radius = section.positive("radius", "the punch radius");
     resolved["radius"] = radius;
-    return with_prefix("indenter", [&] { return Indenter::flat(radius); });
+    return with_prefix(section.name(), [&] { return Indenter::flat(radius); });
   }
   if (shape == "cone") {
     const double slope = section.positive("slope", "tan(alpha) of the cone's flank");
     resolved["slope"] = slope;
-    return with_prefix("indenter", [&] { return Indenter::cone(slope); });
+    return with_prefix(section.name(), [&] { return Indenter::cone(slope); });
   }
   if (shape == "power") {
     const double coefficient = section.positive("coefficient", "C in f = C r^k");
     const auto exponent = section.number("exponent");
     if (!exponent) {
-      throw InputError("indenter.exponent", "(missing)", "required: k >= 1 in f = C r^k");
+      throw InputError(section.dotted("exponent"), "(missing)", "required: k >= 1 in f = C r^k");
     }
     if (*exponent < 1.0) {
-      throw InputError("indenter.exponent", section.text("exponent"),
+      throw InputError(section.dotted("exponent"), section.text("exponent"),
                        "must be >= 1 (k in f = C r^k)");
     }
     resolved["coefficient"] = coefficient;
     resolved["exponent"] = *exponent;
-    return with_prefix("indenter", [&] { return Indenter::power(coefficient, *exponent); });
+    return with_prefix(section.name(), [&] { return Indenter::power(coefficient, *exponent); });
   }
   // shape == "table"
   const auto file = section.string("file");
   if (!file || file->empty()) {
-    throw InputError("indenter.file", file ? in_quotes(*file) : "(missing)",
+    throw InputError(section.dotted("file"), file ? in_quotes(*file) : "(missing)",
                      "required for shape = \"table\": a CSV file with columns r, f");
   }
   fs::path path(*file);
   if (path.is_relative()) path = fs::path(base_dir) / path;
   path = path.lexically_normal();
-  Profile profile = read_profile(path, *file);
+  Profile profile = read_profile(path, *file, section.dotted("file"));
   resolved["file"] = *file;
   resolved["path"] = path.string();
   resolved["rows"] = profile.radius.size();
   resolved["max_radius"] = profile.radius.back();
-  return with_prefix("indenter", [&] {
+  return with_prefix(section.name(), [&] {
     return Indenter::table(std::move(profile.radius), std::move(profile.height), path.string());
   });
+}
+
+// ---------------------------------------------------------------------------------------------
+// [[level]]
+
+/// The level's `offset = [x, y]`.
+Vec2 read_offset(const Section& section) {
+  const toml::node* n = section.node("offset");
+  const std::string allowed = "must be two numbers [x, y], the level's position in the cell";
+  const auto* pair = n->as_array();
+  if (pair == nullptr || pair->size() != 2)
+    throw InputError(section.dotted("offset"), node_text(*n), allowed);
+  Vec2 v{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const toml::node& c = *pair->get(k);
+    if (const auto* i = c.as_integer()) {
+      v[k] = static_cast<double>(i->get());
+    } else if (const auto* f = c.as_floating_point(); f && std::isfinite(f->get())) {
+      v[k] = f->get();
+    } else {
+      throw InputError(section.dotted("offset"), node_text(*n), allowed);
+    }
+  }
+  return v;
+}
+
+/// The default positions of k levels: the seed's Fig. 2a on a hexagonal lattice (k <= 3: the
+/// sublattices interleave into a triangular lattice of pitch l / sqrt 3), the checkerboard on a
+/// square lattice (k = 2). Empty where there is none.
+std::vector<Vec2> default_offsets(const Lattice& lattice, std::size_t k) {
+  const Vec2 a = lattice.first(), b = lattice.second();
+  if (k == 1) return {{0.0, 0.0}};
+  if (lattice.kind() == "hexagonal" && k <= 3) {
+    const Vec2 third{(a[0] + b[0]) / 3.0, (a[1] + b[1]) / 3.0};
+    std::vector<Vec2> out{{0.0, 0.0}, third, {2.0 * third[0], 2.0 * third[1]}};
+    out.resize(k);
+    return out;
+  }
+  if (lattice.kind() == "square" && k == 2)
+    return {{0.0, 0.0}, {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])}};
+  return {};
+}
+
+/// The [[level]] array: one site of the basis per level, its indenter the [indenter] table's
+/// unless the level gives its own keys (with `shape`, the level's keys alone describe it).
+std::vector<Site> read_levels(const toml::node& node, const toml::table* indenter_table,
+                              const Lattice& lattice, const std::string& base_dir, Json& resolved) {
+  const auto* array = node.as_array();
+  const std::string written = "must be an array of tables, written [[level]] (one per level)";
+  if (array == nullptr || array->empty() || !array->is_array_of_tables())
+    throw InputError("level", node_text(node), written);
+  if (array->size() > kMaxLevels)
+    throw InputError("level", std::to_string(array->size()) + " levels",
+                     "at most " + std::to_string(kMaxLevels) + " levels");
+  std::vector<Site> sites;
+  std::vector<bool> has_offset;
+  resolved = Json::array();
+  for (std::size_t m = 0; m < array->size(); ++m) {
+    const toml::table& table = *array->get(m)->as_table();
+    const std::string name = "level[" + std::to_string(m + 1) + "]";
+    const Section section(&table, name);
+    section.check_keys(kLevelKeys);
+    const double height = section.number("height").value_or(0.0);
+    // The level's indenter: its own keys over the [indenter] table's (or alone, with shape).
+    toml::table merged;
+    bool own = false;
+    if (indenter_table != nullptr && !section.has("shape"))
+      for (auto&& [key, value] : *indenter_table) merged.insert_or_assign(key, value);
+    for (auto&& [key, value] : table) {
+      const std::string k(key.str());
+      if (k == "height" || k == "offset") continue;
+      merged.insert_or_assign(key, value);
+      own = true;
+    }
+    if (merged.empty())
+      throw InputError(name + ".shape", "(missing)",
+                       "no [indenter] table to share: give the level's shape and its keys, or an "
+                       "[indenter] table");
+    Json indenter_json;
+    Site site{{0.0, 0.0},
+              read_indenter(Section(&merged, own ? name : std::string("indenter")), base_dir,
+                            indenter_json),
+              height};
+    indenter_json["description"] = site.indenter.describe();
+    has_offset.push_back(section.has("offset"));
+    if (section.has("offset")) site.position = read_offset(section);
+    sites.push_back(site);
+    resolved.push_back({{"height", site.height}, {"indenter", indenter_json}});
+  }
+  const bool any = std::find(has_offset.begin(), has_offset.end(), true) != has_offset.end();
+  if (!any) {
+    const std::vector<Vec2> offsets = default_offsets(lattice, sites.size());
+    if (offsets.empty())
+      throw InputError("level[2].offset", "(missing)",
+                       "required: without offsets, levels are placed for a hexagonal lattice "
+                       "(up to 3 levels, the seed's Fig. 2a) or a square lattice (2 levels, the "
+                       "checkerboard); give every level's offset = [x, y] for " +
+                           std::to_string(sites.size()) + " levels on a " + lattice.kind() +
+                           " lattice");
+    for (std::size_t m = 0; m < sites.size(); ++m) sites[m].position = offsets[m];
+  } else {
+    for (std::size_t m = 0; m < sites.size(); ++m)
+      if (!has_offset[m])
+        throw InputError("level[" + std::to_string(m + 1) + "].offset", "(missing)",
+                         "required once any level gives an offset: every level's position in "
+                         "the cell, [x, y]");
+  }
+  for (std::size_t m = 0; m < sites.size(); ++m)
+    resolved[m]["offset"] = {sites[m].position[0], sites[m].position[1]};
+  return sites;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -662,6 +774,7 @@ SolverOptions read_solver(const Section& section, Json& resolved, bool surface) 
   if (auto n = section.integer("fft_max_iterations")) fft.solver.max_iterations = clamped(*n);
   if (auto n = section.integer("threads")) fft.solver.threads = clamped(*n);
   if (auto estimate = section.boolean("error_estimate")) fft.error_estimate = *estimate;
+  if (auto entry = section.boolean("entry_loads")) solver.entry_loads = *entry;
   if (auto n = section.integer("rings")) options.rings = clamped(*n);
   if (auto n = section.integer("radial_nodes")) options.radial_nodes = clamped(*n);
   if (auto n = section.integer("angular_nodes")) options.angular_nodes = clamped(*n);
@@ -689,7 +802,8 @@ SolverOptions read_solver(const Section& section, Json& resolved, bool surface) 
       {"tolerance", fft.solver.tolerance},
       {"fft_max_iterations", fft.solver.max_iterations},
       {"threads", fft.solver.threads},
-      {"error_estimate", fft.error_estimate}};
+      {"error_estimate", fft.error_estimate},
+      {"entry_loads", solver.entry_loads}};
   return solver;
 }
 
@@ -943,14 +1057,15 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   Json solver_json;
   Json sweep_json = nullptr;
   Json surface_json = nullptr;
+  Json levels_json = nullptr;
   Material material =
       read_material(Section(sub_table(root, "material"), "material"), material_json);
   std::optional<SurfaceInput> surface;
   const Section surface_section(sub_table(root, "surface"), "surface");
   std::optional<Problem> built;
   if (surface_section.present()) {
-    for (const char* table : {"lattice", "indenter"}) {
-      if (sub_table(root, table) != nullptr) {
+    for (const char* table : {"lattice", "indenter", "level"}) {
+      if (root.get(table) != nullptr) {
         throw InputError(table, "(given)",
                          std::string("a case has either [surface] (a height map) or [lattice] "
                                      "and [indenter], not both; remove [") +
@@ -962,6 +1077,26 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
     built = Problem(material, read_height_map(surface->path, surface->lx, surface->ly));
     lattice_json = nullptr;
     indenter_json = nullptr;
+  } else if (const toml::node* levels = root.get("level")) {
+    Lattice lattice = read_lattice(Section(sub_table(root, "lattice"), "lattice"), lattice_json);
+    const toml::table* indenter_table = sub_table(root, "indenter");
+    if (indenter_table != nullptr) {
+      read_indenter(Section(indenter_table, "indenter"), base_dir, indenter_json);
+    } else {
+      indenter_json = nullptr;
+    }
+    std::vector<Site> sites = read_levels(*levels, indenter_table, lattice, base_dir, levels_json);
+    try {
+      built = Problem(material, lattice, std::move(sites));
+    } catch (const InputError& error) {
+      // Two levels at one position: name the second one's offset.
+      const std::string text = error.allowed();
+      std::string key = "level";
+      const auto at = text.rfind(" and ");
+      if (at != std::string::npos)
+        key = "level[" + std::to_string(std::atoi(text.c_str() + at + 5)) + "].offset";
+      throw InputError(key, error.value(), text);
+    }
   } else {
     Lattice lattice = read_lattice(Section(sub_table(root, "lattice"), "lattice"), lattice_json);
     Indenter indenter =
@@ -996,6 +1131,7 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   resolved["material"] = material_json;
   resolved["lattice"] = lattice_json;
   resolved["indenter"] = indenter_json;
+  if (!levels_json.is_null()) resolved["levels"] = levels_json;
   if (surface) resolved["surface"] = surface_json;
   resolved["load"] = load_json;
   resolved["solver"] = solver_json;

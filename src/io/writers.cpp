@@ -104,6 +104,43 @@ Json localization_solver_json(const LocalizationReport& report) {
           {"solve_seconds", json_number(report.seconds)}};
 }
 
+/// summary.json's "levels": one entry per site of a multi-level array.
+Json levels_json(const Problem& problem, const Solution& solution) {
+  Json levels = Json::array();
+  const double cell = problem.lattice.cell_area();
+  for (const SiteSolution& site : solution.sites) {
+    Json level = {{"level", site.site + 1},
+                  {"height", site.height},
+                  {"in_contact", site.in_contact},
+                  {"contact_radius", json_number(site.contact_radius)},
+                  {"load_per_indenter", json_number(site.load_per_indenter)},
+                  {"max_pressure", json_number(site.max_pressure)},
+                  {"centre_pressure", json_number(site.centre_pressure)},
+                  {"gap", site.gap ? json_number(*site.gap) : Json(nullptr)},
+                  {"spots", site.spots}};
+    const double entry = site.entry_nominal_pressure.value_or(kNaN);
+    level["entry_nominal_pressure"] = json_number(entry);
+    level["entry_load_per_cell"] = json_number(entry * cell);
+    level["isolated"] = isolated_json(site.isolated);
+    level["relative_difference"] = differences_json(site.relative_difference);
+    if (site.independent) {
+      const IndependentLevel& m = *site.independent;
+      level["independent"] = {
+          {"in_contact", m.in_contact},
+          {"contact_radius", json_number(m.contact_radius)},
+          {"load_per_indenter", json_number(m.load_per_indenter)},
+          {"max_pressure", json_number(m.max_pressure)},
+          {"penetration", json_number(m.penetration)},
+          {"entry_nominal_pressure", json_number(m.entry_nominal_pressure)},
+          {"entry_load_per_cell", json_number(m.entry_nominal_pressure * cell)}};
+    } else {
+      level["independent"] = nullptr;
+    }
+    levels.push_back(level);
+  }
+  return levels;
+}
+
 /// The FFT method's own keys of summary.json.
 void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
   const PeriodicResult& result = *solution.fft;
@@ -261,7 +298,13 @@ Json summary_json(const Case& input, const Solution& solution) {
       {"input", input.resolved},
   };
   if (!solution.converged()) j["message"] = solution.message;
+  if (problem.has_indenters() && problem.basis.size() > 1) {
+    j["load_per_cell"] = json_number(solution.load_per_cell);
+    j["levels"] = levels_json(problem, solution);
+    j["independent_approach"] = json_number(solution.independent_approach.value_or(kNaN));
+  }
   if (solution.localization) j["solver"] = localization_solver_json(solution.localization->report);
+  if (solution.multi_level) j["solver"] = localization_solver_json(solution.multi_level->report);
   if (solution.fft) add_fft_keys(input, solution, j);
   return j;
 }
@@ -272,6 +315,12 @@ std::vector<OutputFile> solution_files(const Case& input, const Solution& soluti
     files.push_back({"pressure.csv", pressure_grid_csv(*solution.localization)});
     files.push_back(
         {"pressure_profile.csv", pressure_profile_csv(input.problem, *solution.localization)});
+  }
+  if (solution.multi_level) {
+    for (std::size_t m = 0; m < solution.multi_level->levels.size(); ++m)
+      if (solution.multi_level->levels[m].in_contact)
+        files.push_back({"pressure_profile_" + std::to_string(m + 1) + ".csv",
+                         level_profile_csv(input.problem, *solution.multi_level, m)});
   }
   if (solution.fft) {
     for (auto& file : field_files(*solution.fft)) files.push_back(std::move(file));
@@ -300,16 +349,27 @@ std::string curve_csv(const CurveTable& table) {
 
 std::vector<OutputFile> sweep_files(const Case& input, const Sweep& sweep) {
   const CurveTable table = curve_table(sweep);
-  const Json summary = {{"version", version},
-                        {"source", input.source},
-                        {"method", to_string(sweep.method)},
-                        {"quantity", to_string(sweep.quantity)},
-                        {"points", sweep.points.size()},
-                        {"beyond_model", sweep.beyond_model()},
-                        {"not_converged", sweep.not_converged()},
-                        {"columns", table.header()},
-                        {"solve_seconds", sweep.seconds},
-                        {"input", input.resolved}};
+  Json summary = {{"version", version},
+                  {"source", input.source},
+                  {"method", to_string(sweep.method)},
+                  {"quantity", to_string(sweep.quantity)},
+                  {"points", sweep.points.size()},
+                  {"beyond_model", sweep.beyond_model()},
+                  {"not_converged", sweep.not_converged()},
+                  {"columns", table.header()},
+                  {"solve_seconds", sweep.seconds},
+                  {"input", input.resolved}};
+  if (!sweep.entry_nominal_pressure.empty()) {
+    Json entries = Json::array();
+    for (std::size_t m = 0; m < sweep.entry_nominal_pressure.size(); ++m) {
+      const double pbar = sweep.entry_nominal_pressure[m];
+      entries.push_back({{"level", m + 1},
+                         {"entry_nominal_pressure", json_number(pbar)},
+                         {"entry_" + to_string(sweep.quantity),
+                          json_number(load_quantity_at(input.problem, sweep.quantity, pbar))}});
+    }
+    summary["entry_loads"] = entries;
+  }
   return {{"curve.csv", curve_csv(table)}, {"sweep.json", summary.dump(2) + "\n"}};
 }
 
@@ -560,6 +620,55 @@ std::string pressure_profile_csv(const Problem& problem, const SingleLevelSoluti
         std::isfinite(a_iso) ? scale * problem.indenter().isolated_pressure(r, a_iso) : kNaN;
     out +=
         csv_line({r, r / a, solution.pressure(r, neighbour), solution.pressure(r, gap), isolated});
+  }
+  return out;
+}
+
+namespace {
+/// The polar angles, about site m, of its nearest spot and of the direction halfway to the next
+/// spot at that distance (toward the gap).
+std::array<double, 2> level_directions(const Problem& problem, std::size_t m) {
+  std::vector<std::pair<double, double>> near;  // (distance, angle)
+  const Vec2 a = problem.lattice.first(), b = problem.lattice.second();
+  for (const Site& site : problem.basis)
+    for (int i = -3; i <= 3; ++i)
+      for (int j = -3; j <= 3; ++j) {
+        const double dx = site.position[0] - problem.basis[m].position[0] + i * a[0] + j * b[0];
+        const double dy = site.position[1] - problem.basis[m].position[1] + i * a[1] + j * b[1];
+        const double d = std::hypot(dx, dy);
+        if (d > 1e-9 * problem.lattice.nearest_distance()) {
+          double angle = std::atan2(dy, dx);
+          if (angle < 0.0) angle += 2.0 * std::numbers::pi;
+          near.emplace_back(d, angle);
+        }
+      }
+  std::sort(near.begin(), near.end());
+  const double d0 = near.front().first;
+  std::vector<double> shell;
+  for (const auto& [d, angle] : near)
+    if (d < d0 * (1.0 + 1e-9)) shell.push_back(angle);
+  std::sort(shell.begin(), shell.end());
+  const double next = shell.size() > 1 ? shell[1] : shell[0] + 2.0 * std::numbers::pi;
+  return {shell[0], 0.5 * (shell[0] + next)};
+}
+}  // namespace
+
+std::string level_profile_csv(const Problem& problem, const MultiLevelSolution& solution,
+                              std::size_t level, int points) {
+  points = std::max(points, 2);
+  const LevelSolution& s = solution.levels.at(level);
+  const Indenter& indenter = problem.basis[level].indenter;
+  const auto [neighbour, gap] = level_directions(problem, level);
+  const IsolatedReference iso =
+      isolated_reference(indenter, problem.material.contact_modulus, s.load_per_indenter);
+  const double a = s.contact_radius;
+  const double extent = std::isfinite(iso.contact_radius) ? std::max(a, iso.contact_radius) : a;
+  std::string out = "r,r_over_a,pressure_neighbour,pressure_gap,pressure_isolated\n";
+  for (int k = 0; k < points; ++k) {
+    const double r = extent * static_cast<double>(k) / static_cast<double>(points - 1);
+    const double isolated =
+        problem.material.contact_modulus * indenter.isolated_pressure(r, iso.contact_radius);
+    out += csv_line({r, r / a, s.pressure(r, neighbour), s.pressure(r, gap), isolated});
   }
   return out;
 }

@@ -52,8 +52,8 @@ DimensionlessGroups groups(const Problem& problem, const Solution& s) {
 void derive(const Problem& problem, Solution& s) {
   s.relative_difference =
       differences(s.contact_radius, s.max_pressure, s.mean_pressure, s.isolated);
-  s.dimensionless = groups(problem, s);
   if (problem.has_indenters()) s.load_per_cell = s.nominal_pressure * problem.lattice.cell_area();
+  s.dimensionless = groups(problem, s);
   std::optional<IndependentAsperities> independent;
   if (problem.basis.size() > 1 && s.nominal_pressure > 0.0) {
     independent = independent_asperities(problem, s.nominal_pressure);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pericontact/error.hpp"
+#include "pericontact/study/entry_loads.hpp"
 
 namespace pericontact {
 
@@ -48,10 +49,13 @@ Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions
   if (options.method == Method::both)
     throw InputError("method", "\"both\"",
                      "one solve runs one method: \"localization\" or \"fft\"; compare() runs both");
+  const bool levels = problem.has_indenters() && problem.basis.size() > 1 && options.entry_loads;
   if (options.method == Method::localization) {
     const LocalizationMethod method(problem, options.localization);
     try {
-      return method.solve(load);
+      Solution s = method.solve(load);
+      if (levels) attach_entry_loads(s, entry_loads(problem, options, progress));
+      return s;
     } catch (const ModelLimitError& error) {
       // The same error, with the largest value of every load quantity the model carries.
       std::vector<std::pair<std::string, double>> largest;
@@ -67,7 +71,9 @@ Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions
   double hint = radius_hint;
   if (hint <= 0.0 && problem.has_indenters() && options.fft.nx == 0)
     hint = grid_radius_estimate(problem, load, options.localization);
-  return fft_solution(problem, solve_periodic(problem, load, options.fft, progress, hint));
+  Solution s = fft_solution(problem, solve_periodic(problem, load, options.fft, progress, hint));
+  if (levels) attach_entry_loads(s, entry_loads(problem, options, progress));
+  return s;
 }
 
 std::optional<Solution> model_limit(const Problem& problem, const LocalizationOptions& options) {

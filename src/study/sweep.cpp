@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "pericontact/error.hpp"
+#include "pericontact/study/entry_loads.hpp"
 
 namespace pericontact {
 namespace {
@@ -14,6 +15,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// The solution's numbers without the method's own (large) solution.
 Solution light(Solution solution) {
   solution.localization.reset();
+  solution.multi_level.reset();
   solution.fft.reset();
   return solution;
 }
@@ -75,7 +77,8 @@ Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<dou
   if (local) solver.emplace(problem, options.localization);
   SolverOptions fft_options = options;
   fft_options.method = Method::fft;
-  std::optional<Solution> guess;  // each point starts from the previous solution
+  fft_options.entry_loads = false;  // the sweep's own, once
+  std::optional<Solution> guess;    // each point starts from the previous solution
   double beyond = std::numeric_limits<double>::infinity();  // the least value found beyond
   for (std::size_t i = 0; i < loads.size(); ++i) {
     if (progress)
@@ -117,6 +120,12 @@ Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<dou
   }
   if (out.beyond_model() > 0)
     out.largest_value = largest_load(problem, options.localization, quantity);
+  out.levels = problem.has_indenters() ? static_cast<int>(problem.basis.size()) : 1;
+  if (out.levels > 1 && options.entry_loads) {
+    SolverOptions entry = options;
+    entry.method = local ? Method::localization : Method::fft;
+    out.entry_nominal_pressure = entry_loads(problem, entry, progress).nominal_pressure;
+  }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
@@ -190,6 +199,52 @@ std::vector<double> curve_row(const Solution* s) {
           static_cast<double>(s->iterations)};
 }
 
+std::vector<std::string> curve_level_columns(int levels, bool both) {
+  std::vector<std::string> names;
+  if (levels <= 1) return names;
+  for (int m = 1; m <= levels; ++m) {
+    const std::string n = "_" + std::to_string(m);
+    for (const char* base :
+         {"in_contact", "contact_radius", "load_per_indenter", "max_pressure",
+          "isolated_contact_radius", "independent_contact_radius", "independent_load_per_indenter"})
+      names.push_back(base + n);
+    if (both)
+      for (const char* base : {"fft_contact_radius", "fft_load_per_indenter", "fft_max_pressure"})
+        names.push_back(base + n);
+  }
+  names.push_back("load_per_cell");
+  return names;
+}
+
+namespace {
+/// The per-level values of a row, in the order of curve_level_columns().
+std::vector<double> level_values(const Sweep& sweep, const Solution* first, const Solution* fft,
+                                 bool both) {
+  std::vector<double> out;
+  if (sweep.levels <= 1) return out;
+  for (int m = 0; m < sweep.levels; ++m) {
+    const SiteSolution* site =
+        first && static_cast<int>(first->sites.size()) > m ? &first->sites[m] : nullptr;
+    out.push_back(site ? (site->in_contact ? 1.0 : 0.0) : kNaN);
+    out.push_back(site ? site->contact_radius : kNaN);
+    out.push_back(site ? site->load_per_indenter : kNaN);
+    out.push_back(site ? site->max_pressure : kNaN);
+    out.push_back(site && site->isolated ? site->isolated->contact_radius : kNaN);
+    out.push_back(site && site->independent ? site->independent->contact_radius : kNaN);
+    out.push_back(site && site->independent ? site->independent->load_per_indenter : kNaN);
+    if (both) {
+      const SiteSolution* f =
+          fft && static_cast<int>(fft->sites.size()) > m ? &fft->sites[m] : nullptr;
+      out.push_back(f ? f->contact_radius : kNaN);
+      out.push_back(f ? f->load_per_indenter : kNaN);
+      out.push_back(f ? f->max_pressure : kNaN);
+    }
+  }
+  out.push_back(first ? first->load_per_cell : kNaN);
+  return out;
+}
+}  // namespace
+
 CurveTable curve_table(const Sweep& sweep) {
   CurveTable table;
   table.columns = curve_columns();
@@ -205,6 +260,9 @@ CurveTable curve_table(const Sweep& sweep) {
     own = table.columns.end() - 1;
   }
   const auto own_index = static_cast<std::size_t>(own - table.columns.begin());
+  const std::size_t plain = table.columns.size();  // the columns before the per-level ones
+  const std::vector<std::string> level_columns = curve_level_columns(sweep.levels, both);
+  table.columns.insert(table.columns.end(), level_columns.begin(), level_columns.end());
   // The isolated reference's columns under their old names, last (aliases, as "hertz" in JSON).
   const auto isolated_index = static_cast<std::size_t>(
       std::find(table.columns.begin(), table.columns.end(), "isolated_contact_radius") -
@@ -235,9 +293,11 @@ CurveTable curve_table(const Sweep& sweep) {
           relative_difference(local_radius, f ? f->contact_radius : kNaN)};
       row.insert(row.end(), extra.begin(), extra.end());
     }
-    while (row.size() < table.columns.size() - 3) row.push_back(kNaN);
+    while (row.size() < plain) row.push_back(kNaN);
     if (!std::isfinite(row[own_index]) || p.status == PointStatus::beyond_model)
       row[own_index] = p.value;
+    const std::vector<double> levels = level_values(sweep, first, p.fft ? &*p.fft : nullptr, both);
+    row.insert(row.end(), levels.begin(), levels.end());
     for (std::size_t k = 0; k < 3; ++k) row.push_back(row[isolated_index + k]);
     table.rows.push_back(std::move(row));
     table.status.push_back(to_string(p.status));

@@ -53,6 +53,9 @@ void check_load_quantity(const Problem& problem, LoadQuantity quantity);
 /// Checks a value of `quantity`: any finite approach (delta <= 0 is before the first touch),
 /// any other load finite and > 0. Throws InputError naming the quantity.
 void check_load_value(LoadQuantity quantity, double value);
+/// The value of `quantity` (a force or pressure: not contact_radius or approach, which give
+/// NaN) that means the nominal pressure `pbar` for the problem.
+double load_quantity_at(const Problem& problem, LoadQuantity quantity, double pbar);
 /// The load `quantity` = `value` as the solvers take it (the primed groups converted with the
 /// sphere's radius and E*, a load per cell to the nominal pressure), after both checks.
 LoadSpec to_load(const Problem& problem, LoadQuantity quantity, double value);

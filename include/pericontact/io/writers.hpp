@@ -56,6 +56,12 @@ void write_files_atomically(const std::string& dir, const std::vector<OutputFile
 
 /// Pressure on the spot on a polar grid: columns r, theta, x, y, pressure.
 std::string pressure_grid_csv(const SingleLevelSolution& solution, int radii = 41, int angles = 72);
+/// The pressure on the spot of level `level` (0-based) of a multi-level solution along two
+/// directions (toward its nearest spot, and toward the gap beside it) and the isolated
+/// indenter's under the level's load: columns r, r_over_a, pressure_neighbour, pressure_gap,
+/// pressure_isolated.
+std::string level_profile_csv(const Problem& problem, const MultiLevelSolution& solution,
+                              std::size_t level, int points = 101);
 /// Radial pressure profiles toward the nearest neighbour and toward the gap between neighbours,
 /// with the isolated profile at the same load: columns r, r_over_a, pressure_neighbour,
 /// pressure_gap, pressure_isolated.

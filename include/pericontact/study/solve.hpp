@@ -20,6 +20,9 @@ struct SolverOptions {
   Method method = Method::localization;  ///< `both` only for sweeps (and implied by compare)
   LocalizationOptions localization;
   FftMethodOptions fft;
+  /// Several levels: solve() also finds the load at which each level enters contact, by the
+  /// same method (study/entry_loads.hpp).
+  bool entry_loads = true;
   /// Throws InputError naming the field where a value is outside its range.
   void validate() const;
 };
@@ -54,7 +57,8 @@ class LocalizationMethod {
 /// `radius_hint`, > 0, where the caller has one). Throws InputError for a load or problem the
 /// method does not take, ModelLimitError where the localization method's spots would touch (with
 /// the largest value of every load quantity the model carries). A solve that does not converge
-/// is not an error: its status says so.
+/// is not an error: its status says so. With several levels and options.entry_loads, the sites
+/// carry their entry loads.
 Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions& options,
                const Progress& progress = {}, double radius_hint = 0.0);
 

@@ -35,6 +35,12 @@ struct Sweep {
   /// Where points are beyond the model: the largest value of the quantity it carries (NaN
   /// otherwise, or where it has none).
   double largest_value = std::numeric_limits<double>::quiet_NaN();
+  /// The problem's levels (sites of the basis): curve.csv has per-level columns for more than
+  /// one.
+  int levels = 1;
+  /// Several levels: the nominal pressure at which each enters contact (entry_loads, by the
+  /// localization method, or the FFT method for method fft); empty for one level.
+  std::vector<double> entry_nominal_pressure;
   double seconds = 0.0;
   /// Points beyond the localization model, and points whose solve did not converge.
   int beyond_model() const;
@@ -72,6 +78,12 @@ const std::vector<std::string>& curve_columns();
 const std::vector<std::string>& curve_fft_columns();
 /// One row of curve_columns() for a solution; every value NaN without one.
 std::vector<double> curve_row(const Solution* solution);
+/// The per-level columns of a curve of `levels` levels (none for one level): for each level m
+/// (1-based) in_contact_m, contact_radius_m, load_per_indenter_m, max_pressure_m,
+/// isolated_contact_radius_m, independent_contact_radius_m, independent_load_per_indenter_m,
+/// and with method both fft_contact_radius_m, fft_load_per_indenter_m, fft_max_pressure_m;
+/// then load_per_cell.
+std::vector<std::string> curve_level_columns(int levels, bool both);
 /// The whole table. Rows beyond the model hold NaN but for the swept quantity's own column.
 CurveTable curve_table(const Sweep& sweep);
 
