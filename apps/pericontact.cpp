@@ -380,6 +380,18 @@ int run_compare(const Arguments& args) {
     std::printf("%-24s %14s %14s %12s %12s\n", key, show(q->localization).c_str(),
                 show(q->fft).c_str(), percent(q->relative_difference).c_str(), err.c_str());
   }
+  for (std::size_t m = 0; m < c.levels.size(); ++m) {
+    const pc::LevelComparison& level = c.levels[m];
+    const std::string n = "_" + std::to_string(m + 1);
+    const std::pair<std::string, const pc::ComparedQuantity*> per_level[] = {
+        {"contact_radius" + n, &level.contact_radius},
+        {"load_per_indenter" + n, &level.load_per_indenter},
+        {"max_pressure" + n, &level.max_pressure},
+        {"entry_nominal_pressure" + n, &level.entry_nominal_pressure}};
+    for (const auto& [key, q] : per_level)
+      std::printf("%-24s %14s %14s %12s\n", key.c_str(), show(q->localization).c_str(),
+                  show(q->fft).c_str(), percent(q->relative_difference).c_str());
+  }
   if (c.localization) {
     std::printf(
         "pressure on the spot: relative L2 difference %s, largest difference %s of the peak\n",

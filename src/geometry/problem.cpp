@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <utility>
 
 #include "pericontact/error.hpp"
 
@@ -98,6 +100,32 @@ std::size_t highest_site(const Problem& problem) {
   for (std::size_t s = 1; s < problem.basis.size(); ++s)
     if (problem.basis[s].height > problem.basis[best].height) best = s;
   return best;
+}
+
+std::array<double, 2> site_directions(const Problem& problem, std::size_t m) {
+  if (problem.basis.size() == 1) return problem.lattice.neighbour_and_gap_angles();
+  std::vector<std::pair<double, double>> near;  // (distance, angle)
+  const Vec2 a = problem.lattice.first(), b = problem.lattice.second();
+  for (const Site& site : problem.basis)
+    for (int i = -3; i <= 3; ++i)
+      for (int j = -3; j <= 3; ++j) {
+        const double dx = site.position[0] - problem.basis[m].position[0] + i * a[0] + j * b[0];
+        const double dy = site.position[1] - problem.basis[m].position[1] + i * a[1] + j * b[1];
+        const double d = std::hypot(dx, dy);
+        if (d > 1e-9 * problem.lattice.nearest_distance()) {
+          double angle = std::atan2(dy, dx);
+          if (angle < 0.0) angle += 2.0 * std::numbers::pi;
+          near.emplace_back(d, angle);
+        }
+      }
+  std::sort(near.begin(), near.end());
+  const double d0 = near.front().first;
+  std::vector<double> shell;
+  for (const auto& [d, angle] : near)
+    if (d < d0 * (1.0 + 1e-9)) shell.push_back(angle);
+  std::sort(shell.begin(), shell.end());
+  const double next = shell.size() > 1 ? shell[1] : shell[0] + 2.0 * std::numbers::pi;
+  return {shell[0], 0.5 * (shell[0] + next)};
 }
 
 bool pressure_bounded(const Problem& problem) {

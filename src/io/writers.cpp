@@ -381,7 +381,7 @@ Json comparison_json(const Case& input, const Comparison& c) {
                 {"fft_discretisation_error", json_number(q.fft_discretisation_error)}};
   };
   const PeriodicGrid& g = c.fft.fft->field.grid;
-  return {
+  Json j = {
       {"version", version},
       {"source", input.source},
       {"convention",
@@ -406,6 +406,17 @@ Json comparison_json(const Case& input, const Comparison& c) {
       {"seconds", {{"localization", c.localization_seconds}, {"fft", c.fft_seconds}}},
       {"fft_grid", {g.nx, g.ny}},
       {"input", input.resolved}};
+  if (!c.levels.empty()) {
+    Json levels = Json::array();
+    for (std::size_t m = 0; m < c.levels.size(); ++m)
+      levels.push_back({{"level", m + 1},
+                        {"contact_radius", quantity(c.levels[m].contact_radius)},
+                        {"load_per_indenter", quantity(c.levels[m].load_per_indenter)},
+                        {"max_pressure", quantity(c.levels[m].max_pressure)},
+                        {"entry_nominal_pressure", quantity(c.levels[m].entry_nominal_pressure)}});
+    j["levels"] = levels;
+  }
+  return j;
 }
 
 std::vector<OutputFile> comparison_files(const Case& input, const Comparison& c) {
@@ -624,41 +635,12 @@ std::string pressure_profile_csv(const Problem& problem, const SingleLevelSoluti
   return out;
 }
 
-namespace {
-/// The polar angles, about site m, of its nearest spot and of the direction halfway to the next
-/// spot at that distance (toward the gap).
-std::array<double, 2> level_directions(const Problem& problem, std::size_t m) {
-  std::vector<std::pair<double, double>> near;  // (distance, angle)
-  const Vec2 a = problem.lattice.first(), b = problem.lattice.second();
-  for (const Site& site : problem.basis)
-    for (int i = -3; i <= 3; ++i)
-      for (int j = -3; j <= 3; ++j) {
-        const double dx = site.position[0] - problem.basis[m].position[0] + i * a[0] + j * b[0];
-        const double dy = site.position[1] - problem.basis[m].position[1] + i * a[1] + j * b[1];
-        const double d = std::hypot(dx, dy);
-        if (d > 1e-9 * problem.lattice.nearest_distance()) {
-          double angle = std::atan2(dy, dx);
-          if (angle < 0.0) angle += 2.0 * std::numbers::pi;
-          near.emplace_back(d, angle);
-        }
-      }
-  std::sort(near.begin(), near.end());
-  const double d0 = near.front().first;
-  std::vector<double> shell;
-  for (const auto& [d, angle] : near)
-    if (d < d0 * (1.0 + 1e-9)) shell.push_back(angle);
-  std::sort(shell.begin(), shell.end());
-  const double next = shell.size() > 1 ? shell[1] : shell[0] + 2.0 * std::numbers::pi;
-  return {shell[0], 0.5 * (shell[0] + next)};
-}
-}  // namespace
-
 std::string level_profile_csv(const Problem& problem, const MultiLevelSolution& solution,
                               std::size_t level, int points) {
   points = std::max(points, 2);
   const LevelSolution& s = solution.levels.at(level);
   const Indenter& indenter = problem.basis[level].indenter;
-  const auto [neighbour, gap] = level_directions(problem, level);
+  const auto [neighbour, gap] = site_directions(problem, level);
   const IsolatedReference iso =
       isolated_reference(indenter, problem.material.contact_modulus, s.load_per_indenter);
   const double a = s.contact_radius;

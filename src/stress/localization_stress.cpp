@@ -175,6 +175,54 @@ std::vector<double> localization_pressure_map(const Lattice& lattice,
   return p;
 }
 
+std::vector<double> multi_level_pressure_map(const Problem& problem,
+                                             const MultiLevelSolution& solution,
+                                             const PeriodicGrid& grid, int subsamples) {
+  const RectangularCell cell = rectangular_cell(problem.lattice);
+  if (std::abs(cell.lx - grid.lx) > 1e-9 * cell.lx || std::abs(cell.ly - grid.ly) > 1e-9 * cell.ly)
+    throw std::invalid_argument(
+        "multi_level_pressure_map: the grid must be the lattice's "
+        "rectangular cell");
+  struct Source {
+    Vec2 centre;
+    double a;
+    const SpotPressureTable* table;
+  };
+  std::vector<SpotPressureTable> tables;
+  tables.reserve(solution.levels.size());
+  std::vector<int> table_of(solution.levels.size(), -1);
+  for (std::size_t m = 0; m < solution.levels.size(); ++m)
+    if (solution.levels[m].in_contact) {
+      table_of[m] = static_cast<int>(tables.size());
+      tables.emplace_back(solution.levels[m].pressure);
+    }
+  std::vector<Source> sources;
+  for (const CellIndenter& c : cell_indenters(problem, cell))
+    if (table_of[c.site] >= 0)
+      sources.push_back(
+          {c.position, solution.levels[c.site].contact_radius, &tables[table_of[c.site]]});
+  const int n = std::max(1, subsamples);
+  std::vector<double> p(grid.size(), 0.0);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < grid.nx; ++i)
+    for (int j = 0; j < grid.ny; ++j) {
+      double sum = 0.0;
+      for (int si = 0; si < n; ++si)
+        for (int sj = 0; sj < n; ++sj) {
+          const double x = (i + (si + 0.5) / n) * grid.dx(), y = (j + (sj + 0.5) / n) * grid.dy();
+          for (const Source& c : sources)
+            for (int u = -1; u <= 1; ++u)
+              for (int v = -1; v <= 1; ++v) {
+                const double dx = x - c.centre[0] - u * grid.lx, dy = y - c.centre[1] - v * grid.ly;
+                const double r = std::sqrt(dx * dx + dy * dy);
+                if (r < c.a) sum += (*c.table)(r, std::atan2(dy, dx));
+              }
+        }
+      p[static_cast<std::size_t>(i) * grid.ny + j] = sum / (n * n);
+    }
+  return p;
+}
+
 SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions options) {
   const double l = lattice.nearest_distance();
   if (options.near_radius <= 0.0) options.near_radius = 2.0 * l;

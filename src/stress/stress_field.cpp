@@ -80,6 +80,38 @@ StressField::StressField(const Problem& problem, const Solution& solution,
     second_ = lattice.second();
     return;
   }
+  if (solution.multi_level) {
+    // The levels' pressures on a grid of the cell, about 16 pixels per smallest spot radius.
+    const RectangularCell cell = rectangular_cell(lattice);
+    double smallest = 0.5 * problem.nearest_indenter_distance();
+    for (const LevelSolution& level : solution.multi_level->levels)
+      if (level.in_contact) smallest = std::min(smallest, level.contact_radius);
+    const double dx = std::max(smallest / 16.0, cell.lx / 1024.0);
+    int nx = static_cast<int>(std::ceil(cell.lx / dx)),
+        ny = static_cast<int>(std::ceil(cell.ly / dx));
+    nx += nx % 2, ny += ny % 2;
+    grid_ = PeriodicGrid{cell.lx, cell.ly, nx, ny};
+    const std::vector<double> map = multi_level_pressure_map(problem, *solution.multi_level, grid_);
+    periodic_ = std::make_unique<PeriodicStress>(grid_, map, nu, options.mean_stress);
+    multi_level_ = true;
+    nominal_ = periodic_->nominal_pressure();
+    spot_ = problem.basis[highest_site(problem)].position;
+    // O'z: the pixel farthest from every indenter.
+    const std::vector<CellIndenter> indenters = cell_indenters(problem, cell);
+    double best = -1.0;
+    for (int i = 0; i < grid_.nx; ++i)
+      for (int j = 0; j < grid_.ny; ++j) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const CellIndenter& c : indenters)
+          nearest =
+              std::min(nearest, std::hypot(periodic_offset(grid_.x(i) - c.position[0], grid_.lx),
+                                           periodic_offset(grid_.y(j) - c.position[1], grid_.ly)));
+        if (nearest > best) best = nearest, gap_ = {grid_.x(i), grid_.y(j)};
+      }
+    first_ = lattice.first();
+    second_ = lattice.second();
+    return;
+  }
   if (!solution.fft)
     throw std::invalid_argument("StressField: the solution holds neither method's result");
   const FftSolution& field = solution.fft->field;
@@ -103,7 +135,7 @@ StressField::StressField(const Problem& problem, const Solution& solution,
     second_ = {0.0, grid_.ly};
     return;
   }
-  spot_ = problem.basis.front().position;
+  spot_ = problem.basis[highest_site(problem)].position;
   const Vec2 hole = lattice.deepest_hole();
   gap_ = problem.basis.size() == 1 ? Vec2{hole[0] + spot_[0], hole[1] + spot_[1]} : largest_gap();
   first_ = lattice.first();

@@ -7,6 +7,7 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/surface.hpp"
+#include "pericontact/study/entry_loads.hpp"
 
 namespace pericontact {
 namespace {
@@ -68,11 +69,22 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
   // grid's pixel centres within the larger of the two radii.
   const FftSolution& field = fft.fft->field;
   const PeriodicGrid& g = field.grid;
-  const Vec2 centre = cell_indenters(problem, rectangular_cell(problem.lattice)).front().position;
+  // The first indenter of the highest site: the spot compared.
+  const std::size_t top = highest_site(problem);
+  Vec2 centre{0.0, 0.0};
+  for (const CellIndenter& ci : cell_indenters(problem, rectangular_cell(problem.lattice)))
+    if (ci.site == static_cast<int>(top)) {
+      centre = ci.position;
+      break;
+    }
   if (local) {
-    const SpotPressure& pressure = local->localization->pressure;
+    const SpotPressure& pressure = local->multi_level ? local->multi_level->levels[top].pressure
+                                                      : local->localization->pressure;
+    const double top_radius = local->sites[top].contact_radius;
     double l2_diff = 0.0, l2_ref = 0.0, max_diff = 0.0;
-    const double reach = std::max(local->contact_radius, fft.contact_radius);
+    const double reach = problem.basis.size() == 1
+                             ? std::max(local->contact_radius, fft.contact_radius)
+                             : std::max(top_radius, fft.sites[top].contact_radius);
     for (int i = 0; i < g.nx; ++i) {
       for (int j = 0; j < g.ny; ++j) {
         const double dx = periodic_offset(g.x(i) - centre[0], g.lx);
@@ -90,7 +102,7 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
       }
     }
     // Two radial lines: toward the nearest neighbour and toward the gap between neighbours.
-    for (const double th : problem.lattice.neighbour_and_gap_angles()) {
+    for (const double th : site_directions(problem, top)) {
       for (int k = 0; k <= 100; ++k) {
         const double r = 1.1 * reach * k / 100.0;
         const double pf = interpolate_periodic(g, field.pressure, centre[0] + r * std::cos(th),
@@ -103,9 +115,34 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
       c.pressure_max_difference_over_fft_peak = max_diff / field.max_pressure;
   }
 
+  // Several levels: each level by both methods, and the entry loads.
+  if (problem.basis.size() > 1) {
+    std::vector<double> entry_local(problem.basis.size(), kNaN), entry_fft = entry_local;
+    if (options.entry_loads) {
+      SolverOptions entry = options;
+      entry.method = Method::localization;
+      entry_local = entry_loads(problem, entry).nominal_pressure;
+      entry.method = Method::fft;
+      entry_fft = entry_loads(problem, entry, progress).nominal_pressure;
+      attach_entry_loads(c.fft, {Method::fft, entry_fft});
+      if (c.localization) attach_entry_loads(*c.localization, {Method::localization, entry_local});
+    }
+    for (std::size_t m = 0; m < problem.basis.size(); ++m) {
+      const SiteSolution* l = local ? &local->sites[m] : nullptr;
+      const SiteSolution& f = fft.sites[m];
+      LevelComparison level;
+      level.contact_radius = quantity(l ? l->contact_radius : kNaN, f.contact_radius, kNaN);
+      level.load_per_indenter =
+          quantity(l ? l->load_per_indenter : kNaN, f.load_per_indenter, kNaN);
+      level.max_pressure = quantity(l ? l->max_pressure : kNaN, f.max_pressure, kNaN);
+      level.entry_nominal_pressure = quantity(entry_local[m], entry_fft[m], kNaN);
+      c.levels.push_back(level);
+    }
+  }
+
   // Which method to trust: the localization method where it applies and its radius and peak
-  // pressure agree with the exact solution to 0.5 % and 2 %; the FFT solution otherwise. A solve
-  // that did not converge leaves nothing to compare.
+  // pressure agree with the exact solution to 0.5 % and 2 % (every level in contact); the FFT
+  // solution otherwise. A solve that did not converge leaves nothing to compare.
   if (!fft.converged() || (local && !local->converged())) {
     c.recommendation.reset();
     c.reason = "no recommendation: the " + std::string(!fft.converged() ? "FFT" : "localization") +
@@ -115,8 +152,14 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
     c.recommendation = Method::fft;
     c.reason = "the localization method does not apply at this load (" + c.localization_note + ")";
   } else {
-    const double dr = std::abs(relative_difference(local->contact_radius, fft.contact_radius));
-    const double dp = std::abs(relative_difference(local->max_pressure, fft.max_pressure));
+    double dr = std::abs(relative_difference(local->contact_radius, fft.contact_radius));
+    double dp = std::abs(relative_difference(local->max_pressure, fft.max_pressure));
+    for (const LevelComparison& level : c.levels) {
+      if (std::isfinite(level.contact_radius.relative_difference))
+        dr = std::max(dr, std::abs(level.contact_radius.relative_difference));
+      if (std::isfinite(level.max_pressure.relative_difference))
+        dp = std::max(dp, std::abs(level.max_pressure.relative_difference));
+    }
     if (dr <= 0.005 && (!std::isfinite(dp) || dp <= 0.02)) {
       c.recommendation = Method::localization;
       c.reason =

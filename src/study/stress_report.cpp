@@ -260,6 +260,10 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
   };
   add_profile("spot_centre", field.spot_centre());
   add_profile("gap_centre", field.gap_centre());
+  // Several levels: through each level's spot centre too.
+  if (problem.has_indenters() && problem.basis.size() > 1)
+    for (std::size_t m = 0; m < problem.basis.size(); ++m)
+      add_profile("spot_centre_" + std::to_string(m + 1), problem.basis[m].position);
   for (std::size_t k = 0; k < stress.profile_points.size(); ++k)
     add_profile("point_" + std::to_string(k + 1), stress.profile_points[k]);
 

@@ -3,6 +3,7 @@
 /// rigid periodic surface pressed into the half-space — a Bravais lattice carrying a basis of
 /// indenter sites (one or more indenters per primitive cell, each with its own position, shape
 /// and height), or a periodic height map.
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -62,6 +63,11 @@ struct Problem {
 /// The lattice's whole group for a basis of one site; for the seed's three interleaved
 /// hexagonal levels, the six elements of C3v.
 std::vector<LatticeSymmetry> site_symmetry(const Problem& problem, std::size_t site);
+
+/// The polar angles in [0, 2 pi), about site `site`, of its nearest spot (of any site) and of
+/// the direction halfway to the next spot at that distance (toward the gap): for one site the
+/// lattice's neighbour_and_gap_angles().
+std::array<double, 2> site_directions(const Problem& problem, std::size_t site);
 
 /// The index of the highest site (the first of equal ones): the reference level, which touches
 /// first.

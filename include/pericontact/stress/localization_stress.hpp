@@ -6,7 +6,9 @@
 
 #include "pericontact/geometry/lattice.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
+#include "pericontact/geometry/problem.hpp"
 #include "pericontact/localization/localization_solver.hpp"
+#include "pericontact/localization/multi_level_solver.hpp"
 #include "pericontact/stress/stress_tensor.hpp"
 
 namespace pericontact {
@@ -28,6 +30,14 @@ StressTensor uniform_disc_axis_stress(double pressure, double radius, double z, 
 std::vector<double> localization_pressure_map(const Lattice& lattice,
                                               const SingleLevelSolution& solution,
                                               const PeriodicGrid& grid, int subsamples = 4);
+
+/// The multi-level localization solution's pressure on the pixels of a grid of the lattice's
+/// rectangular cell: each level's spot pressure about every indenter of that level (and their
+/// periodic images), each pixel the mean of `subsamples` x `subsamples` point values. Throws as
+/// localization_pressure_map().
+std::vector<double> multi_level_pressure_map(const Problem& problem,
+                                             const MultiLevelSolution& solution,
+                                             const PeriodicGrid& grid, int subsamples = 4);
 
 /// How the localization method's stresses treat the spots around the point of interest.
 struct SpotStressOptions {

@@ -30,7 +30,10 @@ struct StressFieldOptions {
 class StressField {
  public:
   /// From the solution's own method: the localization method's spot pressure (lattices of one
-  /// site), or the FFT method's pressure on its grid. Throws InputError (key "near_radius") for
+  /// site), the multi-level localization method's spot pressures laid on a grid of the cell
+  /// (about 16 pixels per smallest spot radius, each pixel the mean of 4 x 4 values; the
+  /// stresses by the periodic solution of that pressure), or the FFT method's pressure on its
+  /// grid. Throws InputError (key "near_radius") for
   /// a near region below 1.5 nearest-neighbour distances.
   StressField(const Problem& problem, const Solution& solution,
               const StressFieldOptions& options = {});
@@ -39,7 +42,7 @@ class StressField {
   StressField& operator=(StressField&&) noexcept;
 
   /// "localization" or "fft".
-  std::string method() const { return localization_ ? "localization" : "fft"; }
+  std::string method() const { return localization_ || multi_level_ ? "localization" : "fft"; }
   StressTensor at(double x, double y, double z) const;
   std::vector<StressTensor> profile(double x, double y, const std::vector<double>& depths) const;
   /// The stress on map_grid()'s points at depth z (layout of PeriodicGrid).
@@ -47,7 +50,8 @@ class StressField {
   /// The grid of the maps: the FFT solution's, or the lattice's rectangular cell at
   /// StressFieldOptions::map_nx x map_ny (default 48 points along x) for the localization method.
   const PeriodicGrid& map_grid() const { return grid_; }
-  /// Oz: a spot centre (the first site's indenter axis; for a height map, the highest pressure).
+  /// Oz: a spot centre (the highest site's indenter axis; for a height map, the highest
+  /// pressure).
   Vec2 spot_centre() const { return spot_; }
   /// O'z: the centre of the unloaded zone (the lattice's deepest hole; for a height map or a
   /// basis of several sites, the largest gap).
@@ -64,6 +68,7 @@ class StressField {
  private:
   std::unique_ptr<LocalizationStress> localization_;
   std::unique_ptr<PeriodicStress> periodic_;
+  bool multi_level_ = false;
   PeriodicGrid grid_;
   Vec2 spot_{0.0, 0.0}, gap_{0.0, 0.0}, first_{1.0, 0.0}, second_{0.0, 1.0};
   Vec2 origin_{0.0, 0.0};  ///< where the localization solution's spots stand: the site's offset

@@ -26,21 +26,31 @@ struct PressureLinePoint {
   double fft = 0.0;
 };
 
+/// One level of a multi-level array by both methods.
+struct LevelComparison {
+  ComparedQuantity contact_radius, load_per_indenter, max_pressure;
+  /// The nominal pressure at which the level enters contact (0 for the highest).
+  ComparedQuantity entry_nominal_pressure;
+};
+
 struct Comparison {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   std::optional<Solution> localization;  ///< none where the load is beyond the model
   std::string localization_note;         ///< why there is none
   Solution fft;
   ComparedQuantity contact_radius, contact_area_fraction, max_pressure, load_per_indenter;
-  /// Over the first indenter's spot, at the FFT pixel centres within the larger radius.
+  /// Several levels: each level's figures and entry load by both methods (one per site).
+  std::vector<LevelComparison> levels;
+  /// Over the spot of the first indenter of the highest site, at the FFT pixel centres within
+  /// the larger radius.
   double pressure_relative_l2_difference = kNaN;
   double pressure_max_difference_over_fft_peak = kNaN;
   /// Two radial lines (toward a nearest neighbour, toward the gap), 101 points each out to
   /// 1.1 times the larger radius; empty without a localization solution.
   std::vector<PressureLinePoint> pressure_lines;
   /// The method to trust here: localization where it applies and agrees with the exact
-  /// solution to 0.5 % in contact radius and 2 % in peak pressure; fft otherwise; none where a
-  /// solve did not converge (the reason says which).
+  /// solution to 0.5 % in contact radius and 2 % in peak pressure (on every level in contact);
+  /// fft otherwise; none where a solve did not converge (the reason says which).
   std::optional<Method> recommendation;
   std::string reason;
   double localization_seconds = 0.0;
@@ -48,8 +58,9 @@ struct Comparison {
 };
 
 /// Solves the problem at the load by both methods (options.method is not used). The load must be
-/// one both take (load_per_indenter or nominal_pressure, as P' and pbar' become). Throws
-/// InputError for a height map, a basis of several sites or another load.
+/// one both take (load_per_indenter or nominal_pressure, as P' and pbar' become). With several
+/// levels, the entry loads too (options.entry_loads). Throws InputError for a height map or
+/// another load.
 Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOptions& options,
                    const Progress& progress = {});
 
