@@ -21,6 +21,7 @@ set(PERICONTACT_TESTS
   test_localization_stress
   test_stress_cli
   test_problem
+  test_multi_level
   test_studies
 )
 foreach(name IN LISTS PERICONTACT_TESTS)

@@ -1112,6 +1112,10 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   if (load) {
     const std::string quantity = to_string(load->quantity);
     check_method_load(method, quantity, "load." + quantity, format_value(load->value));
+    if (problem.basis.size() > 1 && load->quantity == LoadQuantity::contact_radius)
+      throw InputError("load.contact_radius", format_value(load->value),
+                       "the levels' radii follow from the load and their heights: give "
+                       "nominal_pressure, pbar_prime, load_per_cell or P_prime (per cell)");
   }
   auto sweep = read_sweep(Section(sub_table(root, "sweep"), "sweep"), problem, sweep_json);
   if (sweep) {

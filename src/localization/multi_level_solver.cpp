@@ -50,6 +50,7 @@ struct MultiLevelSolver::Arrangement {
   struct Level {
     std::vector<Neighbour> neighbours;  ///< the first `rings` shells, all levels
     std::vector<Neighbour> nearest;     ///< the first shell
+    std::vector<Neighbour> closest;     ///< the nearest spot of every level (its own included)
     std::vector<LatticeSymmetry> group;
     int rotation_order = 1;
     bool regular_nearest = false;  ///< the nearest neighbours equally spaced in angle
@@ -120,6 +121,19 @@ std::shared_ptr<const Arrangement> arrange(const Problem& problem, int rings) {
     level.nearest = shells.front();
     for (int s = 0; s < rings; ++s)
       level.neighbours.insert(level.neighbours.end(), shells[s].begin(), shells[s].end());
+    // The nearest spot of each level: where the spots would touch.
+    for (int j = 0; j < k; ++j) {
+      const Vec2 d = problem.lattice.nearest_image(
+          {problem.basis[j].position[0] - problem.basis[m].position[0],
+           problem.basis[j].position[1] - problem.basis[m].position[1]});
+      const double r = std::hypot(d[0], d[1]);
+      if (j != m) {
+        level.closest.push_back({j, d, r});
+      } else {
+        const double l = problem.lattice.nearest_distance();
+        level.closest.push_back({j, {l, 0.0}, l});
+      }
+    }
     level.group = site_symmetry(problem, m);
     level.rotation_order =
         static_cast<int>(std::count_if(level.group.begin(), level.group.end(),
@@ -349,8 +363,8 @@ double density_of_spots(const Arrangement& arr, const std::vector<double>& a) {
   double worst = 0.0;
   for (std::size_t m = 0; m < arr.levels.size(); ++m) {
     if (!(a[m] > 0.0)) continue;
-    for (const auto* set : {&arr.levels[m].nearest, &arr.levels[m].neighbours})
-      for (const auto& n : *set) worst = std::max(worst, 0.5 * (a[m] + a[n.level]) / n.distance);
+    for (const auto& n : arr.levels[m].closest)
+      worst = std::max(worst, 0.5 * (a[m] + a[n.level]) / n.distance);
   }
   return worst;
 }
@@ -364,9 +378,8 @@ double feasible_fraction(const Arrangement& arr, const std::vector<double>& a,
     for (std::size_t i = 0; i < set.size(); ++i) b[set[i]] = a[set[i]] * std::exp(t * dx(i));
     for (std::size_t m = 0; m < arr.levels.size(); ++m) {
       if (!(b[m] > 0.0)) continue;
-      for (const auto* group : {&arr.levels[m].nearest, &arr.levels[m].neighbours})
-        for (const auto& n : *group)
-          if (b[m] + b[n.level] > (1.0 - minimum_gap) * n.distance) return false;
+      for (const auto& n : arr.levels[m].closest)
+        if (b[m] + b[n.level] > (1.0 - minimum_gap) * n.distance) return false;
     }
     return true;
   };
@@ -514,7 +527,7 @@ MultiLevelSolution MultiLevelSolver::solve_pbar(double target, const MultiLevelS
           // The load needs spots closer than the model allows.
           std::string pair;
           for (int m : set)
-            for (const auto& nb : arr.levels[m].nearest)
+            for (const auto& nb : arr.levels[m].closest)
               if (a[m] + a[nb.level] > 0.99 * (1.0 - minimum_gap) * nb.distance && pair.empty())
                 pair = "levels " + std::to_string(m + 1) + " and " + std::to_string(nb.level + 1);
           throw ModelLimitError(
