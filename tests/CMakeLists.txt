@@ -22,6 +22,7 @@ set(PERICONTACT_TESTS
   test_stress_cli
   test_problem
   test_multi_level
+  test_multi_level_cli
   test_studies
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
@@ -39,6 +40,7 @@ endforeach()
 add_dependencies(test_cli pericontact)
 add_dependencies(test_fft_cli pericontact)
 add_dependencies(test_stress_cli pericontact)
+add_dependencies(test_multi_level_cli pericontact)
 
 # The library example of the README runs and prints the seed's Fig. 4 value.
 add_test(NAME LibraryExample.SeedFig4 COMMAND pericontact_library_example)

@@ -1,0 +1,99 @@
+/// The command line on several levels: the bundled examples run, and what they write holds the
+/// levels (summary.json's "levels", per-level profiles and curve.csv columns, the comparison
+/// and stress profiles of every level) with numbers that satisfy equilibrium and agree with
+/// the library's.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_fixture.hpp"
+
+using namespace cli_fixture;
+using Json = nlohmann::json;
+
+namespace {
+
+class LevelsCli : public CliTest {};
+
+/// The header of a CSV file, split at commas.
+std::vector<std::string> csv_header(const std::string& text) {
+  std::vector<std::string> names;
+  std::stringstream line(text.substr(0, text.find('\n')));
+  for (std::string name; std::getline(line, name, ',');) names.push_back(name);
+  return names;
+}
+
+}  // namespace
+
+TEST_F(LevelsCli, SolveTheSeedsFigure6) {
+  const Outcome r = run("solve " + example("seed_fig6.toml") + " --output out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("periodic array of 3 levels"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("enters at pbar"), std::string::npos);
+  const Json j = Json::parse(read_text(folder() / "out/summary.json"));
+  ASSERT_EQ(j["levels"].size(), 3u);
+  double total = 0.0;
+  for (const Json& level : j["levels"]) {
+    EXPECT_TRUE(level["in_contact"].get<bool>());
+    total += level["load_per_indenter"].get<double>();
+    for (const char* key : {"height", "contact_radius", "max_pressure", "centre_pressure",
+                            "entry_nominal_pressure", "isolated", "independent"})
+      EXPECT_TRUE(level.contains(key)) << key;
+    EXPECT_EQ(level["isolated"]["name"], "Hertz");
+  }
+  // equilibrium: the levels' loads make up the load per cell, P_cell = 2 P' / pi
+  EXPECT_NEAR(total, 2.0 * 0.059 / M_PI, 1e-9);
+  EXPECT_NEAR(j["load_per_cell"].get<double>(), 2.0 * 0.059 / M_PI, 1e-9);
+  EXPECT_EQ(j["levels"][0]["entry_nominal_pressure"].get<double>(), 0.0);
+  EXPECT_GT(j["levels"][2]["entry_nominal_pressure"].get<double>(),
+            j["levels"][1]["entry_nominal_pressure"].get<double>());
+  EXPECT_NEAR(j["dimensionless"]["P_prime"].get<double>(), 0.059, 1e-12);
+  for (int m = 1; m <= 3; ++m) {
+    const std::string profile = read_text(folder() / ("out/pressure_profile_" +
+                                                      std::to_string(m) + ".csv"));
+    EXPECT_EQ(csv_header(profile),
+              (std::vector<std::string>{"r", "r_over_a", "pressure_neighbour", "pressure_gap",
+                                        "pressure_isolated"}));
+  }
+}
+
+TEST_F(LevelsCli, SweepTheCheckerboard) {
+  const Outcome r = run("sweep " + example("checkerboard_square.toml") + " --output out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("level 2 enters contact at nominal_pressure"), std::string::npos) << r.out;
+  const std::string curve = read_text(folder() / "out/curve.csv");
+  const std::vector<std::string> header = csv_header(curve);
+  for (const char* column : {"contact_radius_1", "load_per_indenter_2", "in_contact_2",
+                             "independent_contact_radius_2", "load_per_cell"})
+    EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
+  const Json j = Json::parse(read_text(folder() / "out/sweep.json"));
+  ASSERT_EQ(j["entry_loads"].size(), 2u);
+  EXPECT_GT(j["entry_loads"][1]["entry_nominal_pressure"].get<double>(), 0.0);
+}
+
+TEST_F(LevelsCli, CompareAndStressOnLevels) {
+  const Outcome c = run("compare " + example("seed_fig6.toml") + " --output cmp");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const Json j = Json::parse(read_text(folder() / "cmp/comparison.json"));
+  ASSERT_EQ(j["levels"].size(), 3u);
+  for (const Json& level : j["levels"]) {
+    // measured: radii within 0.9 %, entry loads within 2.7 % (docs/validation.md)
+    EXPECT_LT(std::abs(level["contact_radius"]["relative_difference"].get<double>()), 0.02);
+    if (level["level"] != 1)
+      EXPECT_LT(std::abs(level["entry_nominal_pressure"]["relative_difference"].get<double>()),
+                0.05);
+  }
+  write("stress.toml", read_text(example("seed_fig6.toml")) + "\n[stress]\nmax_depth = 0.6\n");
+  const Outcome s = run("stress stress.toml --output st");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  for (const char* file : {"profile_spot_centre.csv", "profile_gap_centre.csv",
+                           "profile_spot_centre_1.csv", "profile_spot_centre_2.csv",
+                           "profile_spot_centre_3.csv"})
+    EXPECT_TRUE(std::filesystem::exists(folder() / "st" / file)) << file;
+}
