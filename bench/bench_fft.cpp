@@ -33,6 +33,7 @@
 #include "pericontact/fft/fft_solver.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/surface.hpp"
+#include "pericontact/study/solve.hpp"
 
 using namespace pericontact;
 
@@ -208,6 +209,33 @@ void BM_SeedCase(benchmark::State& state) {
 }
 BENCHMARK(BM_SeedCase)->DenseRange(0, 2)->UseManualTime()->Unit(benchmark::kMillisecond);
 
+}  // namespace
+
+namespace {
+// The seed's Fig. 6 case (three levels, l' = 1, P' = 0.059 per cell) as `pericontact solve`
+// runs it with solver.method = "fft": the grid from the multi-level localization method's
+// smallest radius, the fine and the error-estimate solves (no entry loads).
+void BM_Fig6Levels(benchmark::State& state) {
+  const Indenter sphere = Indenter::sphere(1.0);
+  const Vec2 third{0.5, 0.5 / std::sqrt(3.0)};
+  const Problem problem{
+      Material::from_contact_modulus(1.0), Lattice::hexagonal(1.0),
+      std::vector<Site>{Site{{0.0, 0.0}, sphere, 0.0}, Site{third, sphere, -0.014},
+                        Site{{2.0 * third[0], 2.0 * third[1]}, sphere, -0.037}}};
+  SolverOptions options;
+  options.method = Method::fft;
+  options.entry_loads = false;
+  const LoadSpec load = to_load(problem, LoadQuantity::P_prime, 0.059);
+  Solution s;
+  for (auto _ : state) {
+    s = solve(problem, load, options);
+    benchmark::DoNotOptimize(s.contact_radius);
+  }
+  char label[80];
+  std::snprintf(label, sizeof label, "grid %dx%d", s.fft->field.grid.nx, s.fft->field.grid.ny);
+  state.SetLabel(label);
+}
+BENCHMARK(BM_Fig6Levels)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace
 
 BENCHMARK_MAIN();

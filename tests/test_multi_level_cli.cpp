@@ -55,11 +55,10 @@ TEST_F(LevelsCli, SolveTheSeedsFigure6) {
             j["levels"][1]["entry_nominal_pressure"].get<double>());
   EXPECT_NEAR(j["dimensionless"]["P_prime"].get<double>(), 0.059, 1e-12);
   for (int m = 1; m <= 3; ++m) {
-    const std::string profile = read_text(folder() / ("out/pressure_profile_" +
-                                                      std::to_string(m) + ".csv"));
-    EXPECT_EQ(csv_header(profile),
-              (std::vector<std::string>{"r", "r_over_a", "pressure_neighbour", "pressure_gap",
-                                        "pressure_isolated"}));
+    const std::string profile =
+        read_text(folder() / ("out/pressure_profile_" + std::to_string(m) + ".csv"));
+    EXPECT_EQ(csv_header(profile), (std::vector<std::string>{"r", "r_over_a", "pressure_neighbour",
+                                                             "pressure_gap", "pressure_isolated"}));
   }
 }
 
@@ -92,8 +91,8 @@ TEST_F(LevelsCli, CompareAndStressOnLevels) {
   write("stress.toml", read_text(example("seed_fig6.toml")) + "\n[stress]\nmax_depth = 0.6\n");
   const Outcome s = run("stress stress.toml --output st");
   ASSERT_EQ(s.exit_code, 0) << s.err;
-  for (const char* file : {"profile_spot_centre.csv", "profile_gap_centre.csv",
-                           "profile_spot_centre_1.csv", "profile_spot_centre_2.csv",
-                           "profile_spot_centre_3.csv"})
+  for (const char* file :
+       {"profile_spot_centre.csv", "profile_gap_centre.csv", "profile_spot_centre_1.csv",
+        "profile_spot_centre_2.csv", "profile_spot_centre_3.csv"})
     EXPECT_TRUE(std::filesystem::exists(folder() / "st" / file)) << file;
 }

@@ -476,11 +476,18 @@ MultiLevelSolution MultiLevelSolver::solve_pbar(double target, const MultiLevelS
     int collapsed = -1;
     // Resolution passes: moderate first, then that of the result.
     detail::Resolution used;
+    // Pass 0 runs on half the nodes in r and theta (a sixteenth of the work per linear solve)
+    // to near the answer; the next passes finish on the nodes the result asks for, starting
+    // from pass 0's radii and Jacobian.
     constexpr int passes = 6;
     for (int pass = 0; pass < passes; ++pass) {
       const double fit = density_of_spots(arr, a);
-      const detail::Resolution res =
+      detail::Resolution res =
           detail::choose_resolution(options_, pass == 0 ? std::min(fit, 0.45) : fit);
+      if (pass == 0) {
+        res.radial = std::max(4, res.radial / 2);
+        res.angular = std::max(12, res.angular / 2);
+      }
       if (pass > 0 && res == used) break;
       used = res;
       disc = discretise(arr, options_, res);
@@ -512,7 +519,7 @@ MultiLevelSolution MultiLevelSolver::solve_pbar(double target, const MultiLevelS
           break;
         }
         // Close enough to know that the result needs another resolution: go on to it.
-        if (pass + 1 < passes && f.cwiseAbs().maxCoeff() < 1e-5 &&
+        if (pass + 1 < passes && f.cwiseAbs().maxCoeff() < (pass == 0 ? 1e-6 : 1e-5) &&
             !(detail::choose_resolution(options_, density_of_spots(arr, a)) == used)) {
           moving_on = true;
           break;
