@@ -5,6 +5,7 @@
 /// form, the two methods against each other, and the seed's Fig. 6 statement.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -35,10 +36,11 @@ Problem fig2a(double l, double h2, double h3, const Indenter& indenter = Indente
 const Problem kFig6 = fig2a(1.0, -0.014, -0.037);
 LoadSpec fig6_load() { return to_load(kFig6, LoadQuantity::P_prime, 0.059); }
 
-SolverOptions method(Method m, int rings = 1) {
+SolverOptions method(Method m, int rings = 1, FarField far = FarField::automatic) {
   SolverOptions options;
   options.method = m;
   options.localization.rings = rings;
+  options.localization.far_field = far;
   return options;
 }
 
@@ -68,24 +70,29 @@ TEST(MultiLevel, LevelsFarBelowLeaveTheHighestSublatticeAlone) {
   const Problem levels = fig2a(l, -1.0, -1.0);
   const Problem single(kMaterial, Lattice::hexagonal(l), Indenter::sphere(1.0));
   const LoadSpec load{LoadKind::nominal_pressure, 0.08};
-  for (const auto [multi_rings, single_rings] : {std::pair{1, 0}, std::pair{2, 1}}) {
-    SolverOptions options = method(Method::localization, multi_rings);
-    options.entry_loads = false;  // the lower levels do not enter within the model
-    const Solution m = solve(levels, load, options);
-    const Solution s = solve(single, load, method(Method::localization, single_rings));
-    ASSERT_TRUE(m.converged());
-    EXPECT_TRUE(m.sites[0].in_contact);
-    EXPECT_FALSE(m.sites[1].in_contact);
-    EXPECT_FALSE(m.sites[2].in_contact);
-    // the same equations solved on other node orbits: measured 1e-11 apart
-    EXPECT_NEAR(m.sites[0].contact_radius, s.contact_radius, 1e-8 * s.contact_radius);
-    EXPECT_NEAR(m.sites[0].load_per_indenter, s.load_per_indenter, 1e-9 * s.load_per_indenter);
-    EXPECT_NEAR(m.sites[0].max_pressure, s.max_pressure, 1e-8 * s.max_pressure);
-    // the gap at the lower apexes: about their depth less the approach of the highest
-    ASSERT_TRUE(m.sites[1].gap.has_value());
-    EXPECT_GT(*m.sites[1].gap, 0.9);
-    EXPECT_LT(*m.sites[1].gap, 1.0);
-  }
+  for (const FarField far : {FarField::nominal, FarField::lattice})
+    for (const auto [multi_rings, single_rings] : {std::pair{1, 0}, std::pair{2, 1}}) {
+      SolverOptions options = method(Method::localization, multi_rings, far);
+      options.entry_loads = false;  // the lower levels do not enter within the model
+      const Solution m = solve(levels, load, options);
+      // The lattice far field reaches far_radius nearest indenter distances: l / sqrt 3 with
+      // the levels, l without; the same circle of point loads for both.
+      SolverOptions alone = method(Method::localization, single_rings, far);
+      alone.localization.far_radius = options.localization.far_radius / std::sqrt(3.0);
+      const Solution s = solve(single, load, alone);
+      ASSERT_TRUE(m.converged());
+      EXPECT_TRUE(m.sites[0].in_contact);
+      EXPECT_FALSE(m.sites[1].in_contact);
+      EXPECT_FALSE(m.sites[2].in_contact);
+      // the same equations solved on other node orbits: measured 1e-11 apart
+      EXPECT_NEAR(m.sites[0].contact_radius, s.contact_radius, 1e-8 * s.contact_radius);
+      EXPECT_NEAR(m.sites[0].load_per_indenter, s.load_per_indenter, 1e-9 * s.load_per_indenter);
+      EXPECT_NEAR(m.sites[0].max_pressure, s.max_pressure, 1e-8 * s.max_pressure);
+      // the gap at the lower apexes: about their depth less the approach of the highest
+      ASSERT_TRUE(m.sites[1].gap.has_value());
+      EXPECT_GT(*m.sites[1].gap, 0.9);
+      EXPECT_LT(*m.sites[1].gap, 1.0);
+    }
   // The FFT method: the lower levels' surfaces lie below level 1's everywhere, so the height
   // map and the solution are the single-level ones to the last bit.
   SolverOptions fft = method(Method::fft);
@@ -102,30 +109,38 @@ TEST(MultiLevel, LevelsFarBelowLeaveTheHighestSublatticeAlone) {
 
 TEST(MultiLevel, EquilibriumOfEveryLevel) {
   // sum_m N P_m = pbar, and each level's P_m is the integral of its pressure.
-  for (const int rings : {1, 3}) {
-    const MultiLevelSolver solver(kFig6, [&] {
-      LocalizationOptions o;
-      o.rings = rings;
-      return o;
-    }());
-    const MultiLevelSolution s = solver.solve(fig6_load());
-    const double pbar = fig6_load().value;
-    double total = 0.0;
-    for (const LevelSolution& level : s.levels) {
-      ASSERT_TRUE(level.in_contact);
-      total += level.load_per_indenter;
-      // the interpolant against the nodes' sum: the discretisation's own error, a few 1e-6
-      EXPECT_NEAR(integrate_level(level), level.load_per_indenter, 2e-5 * level.load_per_indenter);
+  for (const FarField far : {FarField::nominal, FarField::lattice})
+    for (const int rings : {1, 3}) {
+      const MultiLevelSolver solver(kFig6, [&] {
+        LocalizationOptions o;
+        o.rings = rings;
+        o.far_field = far;
+        return o;
+      }());
+      const MultiLevelSolution s = solver.solve(fig6_load());
+      const double pbar = fig6_load().value;
+      double total = 0.0;
+      for (const LevelSolution& level : s.levels) {
+        ASSERT_TRUE(level.in_contact);
+        total += level.load_per_indenter;
+        // the interpolant against the nodes' sum: the discretisation's own error, a few 1e-6
+        EXPECT_NEAR(integrate_level(level), level.load_per_indenter,
+                    2e-5 * level.load_per_indenter);
+      }
+      EXPECT_NEAR(total * kFig6.lattice.density(), pbar, 1e-9 * pbar);  // met to 1e-10
+      EXPECT_NEAR(s.nominal_pressure, pbar, 1e-9 * pbar);
+      // A_m from (3.3): pbar pi A_m^2 is the load inside it: of the 6 n exact spots and the own
+      // (nominal), or of every spot out to the far radius (lattice), 16 l / sqrt 3
+      for (std::size_t m = 0; m < s.levels.size(); ++m) {
+        const double inside = pbar * M_PI * s.levels[m].outer_radius * s.levels[m].outer_radius;
+        EXPECT_GT(inside, s.levels[m].load_per_indenter);
+        if (far == FarField::nominal) {
+          EXPECT_LT(inside, s.load_per_cell * (1.0 + 6.0 * rings));
+        } else {
+          EXPECT_NEAR(s.levels[m].outer_radius / (16.0 / std::sqrt(3.0)), 1.0, 0.02);
+        }
+      }
     }
-    EXPECT_NEAR(total * kFig6.lattice.density(), pbar, 1e-9 * pbar);  // met to 1e-10
-    EXPECT_NEAR(s.nominal_pressure, pbar, 1e-9 * pbar);
-    // A_m from (3.3): pbar pi A_m^2 is the load inside it
-    for (std::size_t m = 0; m < s.levels.size(); ++m) {
-      const double inside = pbar * M_PI * s.levels[m].outer_radius * s.levels[m].outer_radius;
-      EXPECT_GT(inside, s.levels[m].load_per_indenter);
-      EXPECT_LT(inside, s.load_per_cell * (1.0 + 6.0 * rings));
-    }
-  }
 }
 
 TEST(MultiLevel, EntryLoadAgainstSolvesJustBelowAndAbove) {
@@ -155,8 +170,8 @@ TEST(MultiLevel, EntryLoadAgainstSolvesJustBelowAndAbove) {
   fft.entry_loads = false;
   fft.fft.error_estimate = false;
   for (const std::size_t m : {1u, 2u}) {
-    // the two methods' entry loads: measured 2.7 % (level 2) and 0.7 % (level 3) apart
-    EXPECT_NEAR(exact.nominal_pressure[m] / entry.nominal_pressure[m], 1.0, 0.04);
+    // the two methods' entry loads: measured 0.07 % (level 2) and 0.01 % (level 3) apart
+    EXPECT_NEAR(exact.nominal_pressure[m] / entry.nominal_pressure[m], 1.0, 1e-3);
     const double pbar = exact.nominal_pressure[m];
     const Solution below = solve(kFig6, {LoadKind::nominal_pressure, 0.98 * pbar}, fft);
     const Solution above = solve(kFig6, {LoadKind::nominal_pressure, 1.02 * pbar}, fft);
@@ -191,15 +206,17 @@ TEST(MultiLevel, IndependentAsperitiesInClosedForm) {
 
 TEST(MultiLevel, TheTwoMethodsAgreeLevelByLevel) {
   // The seed's Fig. 6 case: every level touches at l' = 1. The localization method's error for
-  // unequal levels, measured against the FFT method (its grid converged to 0.3 %): radius 0.3,
-  // 0.3, 0.9 %; load 0.5, 1.3, 2.6 %; peak 3.1, 5.2, 0.3 % (levels 1, 2, 3; rings = 1).
+  // unequal levels, measured against the FFT method (its grid converged to 0.3 %), rings = 1 and
+  // the default (lattice) far field: radius +0.05, -0.30, +0.25 %; load +0.19, -0.45, +0.56 %;
+  // peak +2.8, +4.3, +1.2 % (levels 1, 2, 3). The peak is the centre pressure's direction
+  // spread (as for one level, docs/validation.md).
   SolverOptions fft = method(Method::fft);
   fft.entry_loads = false;
   const Solution f = solve(kFig6, fig6_load(), fft);
   const Solution l = solve(kFig6, fig6_load(), method(Method::localization));
-  const double radius_tolerance[] = {0.01, 0.01, 0.02};
-  const double load_tolerance[] = {0.02, 0.03, 0.05};
-  const double peak_tolerance[] = {0.05, 0.08, 0.02};
+  const double radius_tolerance[] = {0.006, 0.006, 0.006};
+  const double load_tolerance[] = {0.01, 0.01, 0.01};
+  const double peak_tolerance[] = {0.04, 0.06, 0.02};
   double total = 0.0;
   for (std::size_t m = 0; m < 3; ++m) {
     ASSERT_TRUE(l.sites[m].in_contact && f.sites[m].in_contact);
@@ -212,6 +229,41 @@ TEST(MultiLevel, TheTwoMethodsAgreeLevelByLevel) {
   // both carry the load given
   EXPECT_NEAR(total, l.load_per_cell, 1e-9 * total);
   EXPECT_NEAR(f.nominal_pressure / fig6_load().value, 1.0, 1e-6);
+}
+
+TEST(MultiLevel, TheLatticeFarFieldConvergesWhereTheNominalOneDoesNot) {
+  // Level 3's load on the Fig. 6 case against the FFT method, rings 1 ... 6. The nominal far
+  // field: -2.5, -14.9, +9.0, -5.5, -7.3 % (rings 1, 2, 3, 4, 6), no convergence; the lattice
+  // far field: +0.6, +3.2, +2.4, +1.8, +2.5 %, closer at every ring count.
+  SolverOptions fft = method(Method::fft);
+  fft.entry_loads = false;
+  fft.fft.nx = 320;
+  fft.fft.ny = 554;
+  const Solution exact = solve(kFig6, fig6_load(), fft);
+  std::vector<double> lattice;
+  for (const int rings : {1, 2, 3, 4, 6}) {
+    const auto error = [&](FarField far) {
+      const LocalizationMethod solver(kFig6, method(Method::localization, rings, far).localization);
+      const Solution s = solver.solve(fig6_load());
+      return relative_difference(s.sites[2].load_per_indenter, exact.sites[2].load_per_indenter);
+    };
+    const double nominal = error(FarField::nominal), with_lattice = error(FarField::lattice);
+    EXPECT_LT(std::abs(with_lattice), std::abs(nominal)) << "rings = " << rings;
+    EXPECT_LT(std::abs(with_lattice), 0.04) << "rings = " << rings;
+    lattice.push_back(with_lattice);
+  }
+  // from rings = 2 on, the lattice far field's answer moves by less than 1.5 % (measured 1.4 %)
+  const auto [lo, hi] = std::minmax_element(lattice.begin() + 1, lattice.end());
+  EXPECT_LT(*hi - *lo, 0.015);
+}
+
+TEST(MultiLevel, EntryLoadsOfTheLatticeFarFieldMatchTheExactOnes) {
+  // With the lattice far field (the default for several levels) the localization method's
+  // entry loads are within 0.1 % of the FFT method's (measured: -0.07 % and -0.01 %).
+  const EntryLoads local = entry_loads(kFig6, method(Method::localization));
+  const EntryLoads exact = entry_loads(kFig6, method(Method::fft));
+  for (const std::size_t m : {1u, 2u})
+    EXPECT_NEAR(local.nominal_pressure[m] / exact.nominal_pressure[m], 1.0, 1e-3);
 }
 
 TEST(MultiLevel, TheLowerTheLevelTheFartherFromHertz) {
@@ -240,14 +292,15 @@ TEST(MultiLevel, ASquareCheckerboardOfEqualHeightsIsTheTurnedSquareLattice) {
       std::vector<Site>{Site{{0.0, 0.0}, sphere, 0.0}, Site{{0.5 * l, 0.5 * l}, sphere, 0.0}});
   const Problem turned(kMaterial, Lattice::custom({0.5 * l, 0.5 * l}, {-0.5 * l, 0.5 * l}), sphere);
   const LoadSpec load{LoadKind::nominal_pressure, 0.03};
-  for (const int rings : {1, 2}) {
-    const Solution a = solve(board, load, method(Method::localization, rings));
-    const Solution b = solve(turned, load, method(Method::localization, rings));
-    // measured 1e-11 apart
-    EXPECT_NEAR(a.sites[0].contact_radius, b.contact_radius, 1e-8 * b.contact_radius);
-    EXPECT_NEAR(a.sites[1].contact_radius, b.contact_radius, 1e-8 * b.contact_radius);
-    EXPECT_NEAR(a.max_pressure, b.max_pressure, 1e-8 * b.max_pressure);
-  }
+  for (const FarField far : {FarField::nominal, FarField::lattice})
+    for (const int rings : {1, 2}) {
+      const Solution a = solve(board, load, method(Method::localization, rings, far));
+      const Solution b = solve(turned, load, method(Method::localization, rings, far));
+      // measured 1e-11 apart
+      EXPECT_NEAR(a.sites[0].contact_radius, b.contact_radius, 1e-8 * b.contact_radius);
+      EXPECT_NEAR(a.sites[1].contact_radius, b.contact_radius, 1e-8 * b.contact_radius);
+      EXPECT_NEAR(a.max_pressure, b.max_pressure, 1e-8 * b.max_pressure);
+    }
 }
 
 namespace {
@@ -317,6 +370,11 @@ TEST(MultiLevel, BadLevelInputNamesTheKey) {
   EXPECT_EQ(error_key(levels_case("hexagonal", "[[level]]\n[[level]]\nheight = -0.01\n",
                                   "contact_radius = 0.1")),
             "load.contact_radius");
+  // the far field's keys
+  EXPECT_EQ(error_key(levels_case("square", "[[level]]\n") + "[solver]\nfar_field = \"latice\"\n"),
+            "solver.far_field");
+  EXPECT_EQ(error_key(levels_case("square", "[[level]]\n") + "[solver]\nfar_radius = 1.0\n"),
+            "solver.far_radius");
   // a flat punch at one of several levels: the localization method refuses it at solve time
   const Case flat = read_case_string(levels_case(
       "hexagonal", "[[level]]\n[[level]]\nheight = -0.01\nshape = \"flat\"\nradius = 0.1\n"));

@@ -168,26 +168,33 @@ TEST(Problem, ThreeSitesOfEqualHeightAreTheSingleLevelLatticeOfTheirSpacing) {
 
 TEST(Problem, TheLocalizationMethodOnTheEqualHeightBasisIsTheCombinedLattice) {
   // Three sites of one height: the multi-level solver (per-site symmetry C3v, six neighbours of
-  // the other two sites) against the single-level solver on the triangular lattice (D6).
+  // the other two sites) against the single-level problem of the triangular lattice (D6), with
+  // the seed's nominal far field (the single-level solver) and with the lattice far field (the
+  // multi-level solver on one site).
   const double l = 0.5;
   const Indenter sphere = Indenter::sphere(1.0);
   const Problem single(kMaterial, Lattice::hexagonal(l), sphere);
   const Problem basis(kMaterial, Lattice::hexagonal(l * std::sqrt(3.0)), fig2a_basis(l, sphere));
   const LoadSpec load{LoadKind::nominal_pressure, 0.05};
-  for (const int rings : {1, 2, 3}) {
-    SolverOptions options;
-    options.localization.rings = rings;
-    const Solution s = solve(single, load, options);
-    const Solution t = solve(basis, load, options);
-    ASSERT_TRUE(t.multi_level != nullptr);
-    // the same discrete equations on other node orbits: measured 1e-10 apart
-    expect_same(s, t, 1e-8);
-    for (const SiteSolution& site : t.sites) {
-      EXPECT_TRUE(site.in_contact);
-      EXPECT_NEAR(site.contact_radius, s.contact_radius, 1e-8 * s.contact_radius);
-      EXPECT_NEAR(site.max_pressure, s.max_pressure, 1e-8 * s.max_pressure);
+  for (const FarField far : {FarField::nominal, FarField::lattice})
+    for (const int rings : {1, 2, 3}) {
+      SolverOptions options;
+      options.localization.rings = rings;
+      options.localization.far_field = far;
+      options.entry_loads = false;
+      const Solution s = solve(single, load, options);
+      const Solution t = solve(basis, load, options);
+      ASSERT_TRUE(t.multi_level != nullptr);
+      // the same discrete equations on other node orbits: measured 1e-10 apart (nominal); the
+      // lattice far field's circle of point loads may take a site on its rim or not: 3e-6
+      const double tolerance = far == FarField::nominal ? 1e-8 : 2e-5;
+      expect_same(s, t, tolerance);
+      for (const SiteSolution& site : t.sites) {
+        EXPECT_TRUE(site.in_contact);
+        EXPECT_NEAR(site.contact_radius, s.contact_radius, tolerance * s.contact_radius);
+        EXPECT_NEAR(site.max_pressure, s.max_pressure, tolerance * s.max_pressure);
+      }
     }
-  }
 }
 
 TEST(Problem, ABasisNeedsDistinctSitesAndAMapHasNoIndenters) {

@@ -776,6 +776,14 @@ SolverOptions read_solver(const Section& section, Json& resolved, bool surface) 
   if (auto estimate = section.boolean("error_estimate")) fft.error_estimate = *estimate;
   if (auto entry = section.boolean("entry_loads")) solver.entry_loads = *entry;
   if (auto n = section.integer("rings")) options.rings = clamped(*n);
+  {
+    const std::string far =
+        section.choice("far_field", {"auto", "nominal", "lattice"}, std::string("auto"));
+    options.far_field = far == "lattice"   ? FarField::lattice
+                        : far == "nominal" ? FarField::nominal
+                                           : FarField::automatic;
+  }
+  if (auto r = section.number("far_radius")) options.far_radius = *r;
   if (auto n = section.integer("radial_nodes")) options.radial_nodes = clamped(*n);
   if (auto n = section.integer("angular_nodes")) options.angular_nodes = clamped(*n);
   if (auto symmetry = section.boolean("use_symmetry")) options.use_symmetry = *symmetry;
@@ -791,6 +799,8 @@ SolverOptions read_solver(const Section& section, Json& resolved, bool surface) 
   resolved = {
       {"method", method},
       {"rings", options.rings},
+      {"far_field", to_string(options.far_field)},
+      {"far_radius", options.far_radius},
       {"radial_nodes", options.radial_nodes},
       {"angular_nodes", options.angular_nodes},
       {"use_symmetry", options.use_symmetry},
@@ -1178,9 +1188,10 @@ InputError in_case_terms(const InputError& error) {
   const std::string& key = error.key();
   if (key.find('.') != std::string::npos) return error;
   static const std::vector<std::string> solver_fields = {
-      "method",         "rings",          "radial_nodes",  "angular_nodes",     "use_symmetry",
-      "load_tolerance", "max_iterations", "grid",          "points_per_radius", "kernel",
-      "tolerance",      "threads",        "error_estimate"};
+      "method",         "rings",     "radial_nodes",      "angular_nodes",
+      "use_symmetry",   "far_field", "far_radius",        "load_tolerance",
+      "max_iterations", "grid",      "points_per_radius", "kernel",
+      "tolerance",      "threads",   "error_estimate"};
   const auto in = [&](const std::vector<std::string>& keys) {
     return std::find(keys.begin(), keys.end(), key) != keys.end();
   };

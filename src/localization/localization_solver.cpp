@@ -193,6 +193,18 @@ class SpotSystem {
 
 }  // namespace
 
+std::string to_string(FarField far_field) {
+  switch (far_field) {
+    case FarField::automatic:
+      return "auto";
+    case FarField::nominal:
+      return "nominal";
+    case FarField::lattice:
+      return "lattice";
+  }
+  return "auto";
+}
+
 void LocalizationOptions::validate() const {
   if (rings < 0 || rings > 1000)
     throw InputError("rings", std::to_string(rings),
@@ -212,6 +224,9 @@ void LocalizationOptions::validate() const {
   if (max_iterations < 1 || max_iterations > 10000)
     throw InputError("max_iterations", std::to_string(max_iterations),
                      "must be an integer in [1, 10000]");
+  if (!(far_radius >= 2.0 && far_radius <= 200.0))
+    throw InputError("far_radius", format_value(far_radius),
+                     "must lie in [2, 200] (nearest-neighbour distances)");
 }
 
 LocalizationSolver::LocalizationSolver(Problem problem, LocalizationOptions options)
@@ -220,6 +235,11 @@ LocalizationSolver::LocalizationSolver(Problem problem, LocalizationOptions opti
     throw InputError("surface", "(height map)",
                      "the localization method needs a lattice of axisymmetric indenters; a "
                      "height map is solved by the FFT method");
+  if (options.far_field == FarField::lattice)
+    throw InputError("far_field", "\"lattice\"",
+                     "the single-level solver has the nominal far field only; the multi-level "
+                     "solver (study::LocalizationMethod) solves the lattice far field for any "
+                     "number of levels");
   if (problem_.basis.size() > 1)
     throw InputError("basis", std::to_string(problem_.basis.size()) + " sites",
                      "the localization method solves one indenter per primitive cell; a basis "

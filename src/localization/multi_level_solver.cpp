@@ -51,6 +51,7 @@ struct MultiLevelSolver::Arrangement {
     std::vector<Neighbour> neighbours;  ///< the first `rings` shells, all levels
     std::vector<Neighbour> nearest;     ///< the first shell
     std::vector<Neighbour> closest;     ///< the nearest spot of every level (its own included)
+    std::vector<Neighbour> far;         ///< the lattice far field's point loads
     std::vector<LatticeSymmetry> group;
     int rotation_order = 1;
     bool regular_nearest = false;  ///< the nearest neighbours equally spaced in angle
@@ -109,7 +110,9 @@ std::vector<std::vector<Arrangement::Neighbour>> shells_around(const Problem& pr
   }
 }
 
-std::shared_ptr<const Arrangement> arrange(const Problem& problem, int rings) {
+std::shared_ptr<const Arrangement> arrange(const Problem& problem,
+                                           const LocalizationOptions& options) {
+  const int rings = options.rings;
   auto out = std::make_shared<Arrangement>();
   const int k = static_cast<int>(problem.basis.size());
   out->reference = static_cast<int>(highest_site(problem));
@@ -121,6 +124,27 @@ std::shared_ptr<const Arrangement> arrange(const Problem& problem, int rings) {
     level.nearest = shells.front();
     for (int s = 0; s < rings; ++s)
       level.neighbours.insert(level.neighbours.end(), shells[s].begin(), shells[s].end());
+    if (options.far_field != FarField::nominal) {
+      // Every spot beyond the exact rings out to far_radius nearest-neighbour distances (the
+      // lattice far field, the default for several levels).
+      const double inner = rings > 0 ? shells[rings - 1].front().distance : 0.0;
+      const double outer = options.far_radius * problem.nearest_indenter_distance();
+      const auto [u, v] = problem.lattice.reduced_vectors();
+      const double height =
+          problem.lattice.cell_area() / std::max(std::hypot(u[0], u[1]), std::hypot(v[0], v[1]));
+      const int span = static_cast<int>(std::ceil(outer / height)) + 2;
+      for (int j = 0; j < k; ++j) {
+        const Vec2 base = problem.lattice.nearest_image(
+            {problem.basis[j].position[0] - problem.basis[m].position[0],
+             problem.basis[j].position[1] - problem.basis[m].position[1]});
+        for (int i1 = -span; i1 <= span; ++i1)
+          for (int i2 = -span; i2 <= span; ++i2) {
+            const Vec2 d{base[0] + i1 * u[0] + i2 * v[0], base[1] + i1 * u[1] + i2 * v[1]};
+            const double r = std::hypot(d[0], d[1]);
+            if (r > inner * (1.0 + 1e-9) && r <= outer) level.far.push_back({j, d, r});
+          }
+      }
+    }
     // The nearest spot of each level: where the spots would touch.
     for (int j = 0; j < k; ++j) {
       const Vec2 d = problem.lattice.nearest_image(
@@ -204,6 +228,12 @@ Evaluation evaluate(const Problem& problem, const Arrangement& arr, const Discre
   }
   const int size = block[k];
   const int nodes = node_begin[k];
+  // The lattice far field: one more source per level in contact, its point load P_j (weight 1,
+  // pressure P_j), acting from that level's far sites.
+  std::vector<int> virtual_level;
+  for (int j = 0; j < k; ++j)
+    if (a[j] > 0.0 && !arr.levels.front().far.empty()) virtual_level.push_back(j);
+  const int sources = nodes + static_cast<int>(virtual_level.size());
   std::vector<double> gx(nodes), gy(nodes), gw(nodes), gr(nodes), gtheta(nodes);
   std::vector<int> column(nodes), level_of(nodes);
   for (int j = 0; j < k; ++j) {
@@ -251,24 +281,43 @@ Evaluation evaluate(const Problem& problem, const Arrangement& arr, const Discre
         ++count;
         state->nearest_gap = std::min(state->nearest_gap, n.distance - a[m] - a[n.level]);
       }
-    state->neighbour_count = count;
     for (int g = node_begin[m]; g < node_begin[m + 1]; ++g) {
       state->r.push_back(gr[g]);
       state->theta.push_back(gtheta[g]);
       state->w.push_back(gw[g]);
     }
     state->source_w = gw;
+    state->source_w.resize(sources, 1.0);
     state->pair_begin.assign(1, 0);
+    const auto add_pair = [&](double sx, double sy) {
+      state->source_x.push_back(sx);
+      state->source_y.push_back(sy);
+      state->source_L.push_back(std::sqrt(std::max(sx * sx + sy * sy - a[m] * a[m], 0.0)));
+    };
+    {
+      // the pairs: every exact neighbour spot's nodes, then the far field's point loads
+      std::vector<std::size_t> per_level(k, 0);
+      for (const auto& n : level.neighbours) ++per_level[n.level];
+      std::size_t total = 0;
+      for (int j = 0; j < k; ++j) total += per_level[j] * (node_begin[j + 1] - node_begin[j]);
+      if (!virtual_level.empty()) total += level.far.size();
+      state->source_x.reserve(total);
+      state->source_y.reserve(total);
+      state->source_L.reserve(total);
+      state->pair_begin.reserve(sources + 1);
+    }
     for (int g = 0; g < nodes; ++g) {
-      for (const auto& n : level.neighbours) {
-        if (n.level != level_of[g]) continue;
-        const double sx = n.offset[0] + gx[g], sy = n.offset[1] + gy[g];
-        state->source_x.push_back(sx);
-        state->source_y.push_back(sy);
-        state->source_L.push_back(std::sqrt(std::max(sx * sx + sy * sy - a[m] * a[m], 0.0)));
-      }
+      for (const auto& n : level.neighbours)
+        if (n.level == level_of[g]) add_pair(n.offset[0] + gx[g], n.offset[1] + gy[g]);
       state->pair_begin.push_back(state->source_x.size());
     }
+    for (const int j : virtual_level) {
+      for (const auto& n : level.far)
+        if (n.level == j) add_pair(n.offset[0], n.offset[1]);
+      state->pair_begin.push_back(state->source_x.size());
+    }
+    if (!virtual_level.empty()) count += level.far.size();
+    state->neighbour_count = count;
     const auto& ang = disc.angular[m];
     const int norbit = static_cast<int>(ang.representative.size());
     for (int i = 0; i < nr; ++i)
@@ -285,6 +334,12 @@ Evaluation evaluate(const Problem& problem, const Arrangement& arr, const Discre
         state->kernel_row(row_radius[row], ang.theta[ang.representative[ro % norbit]], kernel,
                           scratch);
         for (int g = 0; g < nodes; ++g) B(row, column[g]) -= gw[g] * kernel[g];
+        // a far point load P_j = sum_g w_g p_g of the level's nodes
+        for (std::size_t v = 0; v < virtual_level.size(); ++v) {
+          const double kv = kernel[nodes + v];
+          for (int g = node_begin[virtual_level[v]]; g < node_begin[virtual_level[v] + 1]; ++g)
+            B(row, column[g]) -= gw[g] * kv;
+        }
       }
     }
     ev.states[m] = state;
@@ -322,6 +377,7 @@ Evaluation evaluate(const Problem& problem, const Arrangement& arr, const Discre
     for (int m = 0; m < k; ++m) {
       double inside = ev.load[m];
       for (const auto& n : arr.levels[m].neighbours) inside += ev.load[n.level];
+      for (const auto& n : arr.levels[m].far) inside += ev.load[n.level];
       double A = std::sqrt(std::max(inside, 0.0) / (pi * ev.pbar));
       if (a[m] > 0.0) A = std::max(A, a[m] * (1.0 + 1e-6));
       if (a[m] > 0.0) change = std::max(change, std::abs(A - ev.outer[m]) / A);
@@ -331,8 +387,9 @@ Evaluation evaluate(const Problem& problem, const Arrangement& arr, const Discre
   }
 
   // The states' pressures, and the centre displacements.
-  std::vector<double> p(nodes);
+  std::vector<double> p(sources);
   for (int g = 0; g < nodes; ++g) p[g] = x(column[g]);
+  for (std::size_t v = 0; v < virtual_level.size(); ++v) p[nodes + v] = ev.load[virtual_level[v]];
   ev.displacement.assign(k, 0.0);
   ev.own.assign(k, 0.0);
   for (int m = 0; m < k; ++m) {
@@ -345,13 +402,16 @@ Evaluation evaluate(const Problem& problem, const Arrangement& arr, const Discre
       state->outer_radius = ev.outer[m];
       for (std::size_t l = 0; l < state->r.size(); ++l)
         ev.own[m] += state->w[l] * state->p[l] / state->r[l];
-      for (int g = 0; g < nodes; ++g)
+      // every source: the nodes of the exact spots, and the far field's point loads
+      for (int g = 0; g < sources; ++g)
         for (std::size_t pq = state->pair_begin[g]; pq < state->pair_begin[g + 1]; ++pq)
-          neighbours += gw[g] * p[g] / std::hypot(state->source_x[pq], state->source_y[pq]);
+          neighbours +=
+              state->source_w[g] * p[g] / std::hypot(state->source_x[pq], state->source_y[pq]);
     } else {
       for (const auto& n : arr.levels[m].neighbours)
         for (int g = node_begin[n.level]; g < node_begin[n.level + 1]; ++g)
           neighbours += gw[g] * p[g] / std::hypot(n.offset[0] + gx[g], n.offset[1] + gy[g]);
+      for (const auto& n : arr.levels[m].far) neighbours += ev.load[n.level] / n.distance;
     }
     ev.displacement[m] = ev.own[m] + neighbours - 2.0 * pi * ev.pbar * ev.outer[m];
   }
@@ -403,7 +463,7 @@ MultiLevelSolver::MultiLevelSolver(Problem problem, LocalizationOptions options)
                        "(sphere, cone, power, table); flat punches at several levels are "
                        "solved by the FFT method (solver.method = \"fft\")");
   options_.validate();
-  arrangement_ = arrange(problem_, options_.rings);
+  arrangement_ = arrange(problem_, options_);
 }
 
 namespace {

@@ -20,7 +20,9 @@ void SolverOptions::validate() const {
 
 LocalizationMethod::LocalizationMethod(const Problem& problem, const LocalizationOptions& options)
     : problem_(problem) {
-  if (problem.has_indenters() && problem.basis.size() > 1)
+  // The lattice far field is the multi-level solver's, for one level too.
+  if (problem.has_indenters() &&
+      (problem.basis.size() > 1 || options.far_field == FarField::lattice))
     multi_ = std::make_shared<const MultiLevelSolver>(problem, options);
   else
     single_ = std::make_shared<const LocalizationSolver>(problem, options);

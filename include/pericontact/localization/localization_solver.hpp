@@ -12,6 +12,17 @@
 
 namespace pericontact {
 
+/// What stands for the spots beyond the exact rings.
+enum class FarField {
+  automatic,  ///< nominal for one level (the seed's, validated), lattice for several
+  nominal,    ///< the seed's: the nominal pressure outside a circle A (eq. (2.1), (3.1))
+  /// every spot as a point load (its level's load) at its lattice site out to
+  /// `far_radius`, the nominal pressure beyond (its circle again from the equilibrium)
+  lattice
+};
+/// "auto", "nominal", "lattice".
+std::string to_string(FarField far_field);
+
 /// Discretisation and iteration controls of the localization solver.
 struct LocalizationOptions {
   int rings = 1;          ///< n, neighbour shells treated exactly, 0 ... 1000 (0 = nominal
@@ -26,6 +37,10 @@ struct LocalizationOptions {
   double load_tolerance = 1e-10;     ///< relative tolerance on P when the load is prescribed,
                                      ///< in (0, 1)
   int max_iterations = 60;           ///< root-finding iterations on the contact radius, 1 ... 10000
+  FarField far_field = FarField::automatic;
+  /// The point loads of the lattice far field reach this many nearest-neighbour distances,
+  /// 2 ... 200.
+  double far_radius = 16.0;
   /// Throws InputError naming the field (e.g. "rings") where a value is outside its range.
   void validate() const;
 };
