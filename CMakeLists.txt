@@ -89,7 +89,7 @@ target_compile_options(pericontact_lib PRIVATE
 set_source_files_properties(src/stress/localization_stress.cpp PROPERTIES COMPILE_OPTIONS
                             -fno-math-errno)
 
-add_executable(pericontact apps/pericontact.cpp)
+add_executable(pericontact apps/pericontact.cpp apps/console.cpp)
 target_link_libraries(pericontact PRIVATE pericontact::pericontact CLI11::CLI11)
 target_compile_options(pericontact PRIVATE -Wall -Wextra)
 # The executable lands at build/pericontact.

@@ -1,0 +1,272 @@
+// The console summaries of the command line (apps/console.hpp).
+#include "console.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "pericontact/error.hpp"
+#include "pericontact/version.hpp"
+
+namespace console {
+namespace {
+/// The levels of a multi-level array: each level's contact, its entry load, the isolated
+/// indenter at its own load and the independent-asperity model at the same nominal pressure.
+void print_levels(const pc::Solution& s) {
+  std::printf("  load per cell            P_cell = %s  (one indenter of every level)\n",
+              show(s.load_per_cell).c_str());
+  std::printf("\n  %-5s %-10s %-8s %-11s %-11s %-11s %-11s %s\n", "level", "height", "contact", "a",
+              "P", "p_max", "p(0)", "enters at pbar");
+  for (const pc::SiteSolution& site : s.sites)
+    std::printf("  %-5d %-10s %-8s %-11s %-11s %-11s %-11s %s\n", site.site + 1,
+                show(site.height, "n/a", 5).c_str(), site.in_contact ? "yes" : "no",
+                show(site.contact_radius, "n/a", 5).c_str(),
+                show(site.load_per_indenter, "n/a", 5).c_str(),
+                show(site.max_pressure, "unbounded", 5).c_str(),
+                show(site.centre_pressure, "unbounded", 5).c_str(),
+                show(site.entry_nominal_pressure.value_or(NAN), "n/a", 6).c_str());
+  std::printf(
+      "\n  references: the isolated indenter at the level's own load (%% from the periodic), "
+      "and\n  the independent asperities: isolated indenters under one rigid approach, the same "
+      "pbar\n");
+  std::printf("  %-5s %-11s %-10s %-11s %-10s | %-11s %-11s %s\n", "level", "a_iso", "", "p_iso",
+              "", "a_indep", "P_indep", "enters at pbar");
+  for (const pc::SiteSolution& site : s.sites) {
+    const pc::IsolatedReference iso =
+        site.isolated.value_or(pc::IsolatedReference{"none", NAN, NAN, NAN, NAN});
+    const pc::IndependentLevel ind = site.independent.value_or(pc::IndependentLevel{});
+    std::printf("  %-5d %-11s %-10s %-11s %-10s | %-11s %-11s %s\n", site.site + 1,
+                show(iso.contact_radius, "n/a", 5).c_str(),
+                percent(site.relative_difference.contact_radius).c_str(),
+                show(iso.max_pressure, "unbounded", 5).c_str(),
+                percent(site.relative_difference.max_pressure).c_str(),
+                show(ind.contact_radius, "n/a", 5).c_str(),
+                show(ind.load_per_indenter, "n/a", 5).c_str(),
+                show(ind.entry_nominal_pressure, "n/a", 6).c_str());
+  }
+}
+
+}  // namespace
+
+/// A number for the terminal, or `missing` where it is not finite.
+std::string show(double value, const char* missing, int digits) {
+  return std::isfinite(value) ? pc::format_value(value, digits) : missing;
+}
+
+std::string percent(double relative) {
+  if (!std::isfinite(relative)) return "n/a";
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%+.2f %%", 100.0 * relative);
+  return buffer;
+}
+
+void print_problem(const pc::Case& input) {
+  const pc::Problem& problem = input.problem;
+  std::printf("pericontact %s: %s\n", pc::version, input.source.c_str());
+  if (input.surface) {
+    std::printf("  surface   height map %s, cell %s x %s\n", input.surface->path.c_str(),
+                show(input.surface->lx).c_str(), show(input.surface->ly).c_str());
+    std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
+    return;
+  }
+  std::printf("  indenter  %s\n", problem.indenter().describe().c_str());
+  std::printf("  lattice   %s, nearest-neighbour distance l = %s, %s indenters per unit area\n",
+              problem.lattice.kind().c_str(), show(problem.lattice.nearest_distance()).c_str(),
+              show(problem.indenter_density(), "n/a", 4).c_str());
+  if (problem.basis.size() > 1) {
+    for (std::size_t k = 0; k < problem.basis.size(); ++k) {
+      const pc::Site& site = problem.basis[k];
+      std::printf("  site %-4zu %s at (%s, %s), height %s\n", k + 1,
+                  site.indenter.describe().c_str(), show(site.position[0]).c_str(),
+                  show(site.position[1]).c_str(), show(site.height).c_str());
+    }
+  }
+  std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
+}
+
+/// The dimensionless groups line (the sphere-only groups where they are defined).
+void print_groups(const pc::DimensionlessGroups& g) {
+  const auto group = [](double value) { return show(value, "unbounded", 4); };
+  std::printf("\ndimensionless groups (seed, section 4)\n  ");
+  if (g.sphere) {
+    std::printf("a/R = %s, l/R = %s, P' = %s, ", group(g.a_over_R).c_str(),
+                group(g.l_over_R).c_str(), group(g.P_prime).c_str());
+  }
+  std::printf("a/l = %s, pbar' = %s, p'_max = %s\n", group(g.a_over_l).c_str(),
+              group(g.pbar_prime).c_str(), group(g.p_max_prime).c_str());
+}
+
+void print_localization(const pc::Case& input, const pc::Solution& s) {
+  const pc::LocalizationReport& report = s.localization->report;
+  const auto unbounded = [](double value) { return show(value, "unbounded"); };
+  print_problem(input);
+  std::printf("\nperiodic array (localization method, rings = %d)\n", report.rings);
+  std::printf("  contact radius           a     = %-12s a/l = %s\n", show(s.contact_radius).c_str(),
+              show(s.dimensionless.a_over_l, "unbounded", 4).c_str());
+  std::printf("  load per indenter        P     = %s\n", show(s.load_per_indenter).c_str());
+  std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
+  std::printf("  max pressure             p_max = %-12s at r = %s, theta = %s\n",
+              unbounded(s.max_pressure).c_str(), show(s.max_pressure_radius).c_str(),
+              show(s.max_pressure_angle).c_str());
+  std::printf("  centre pressure          p(0)  = %s   (spread over directions %s)\n",
+              unbounded(s.centre_pressure).c_str(),
+              show(s.centre_pressure_spread.value_or(NAN)).c_str());
+  std::printf("  mean pressure      P/(pi a^2)  = %s\n", show(s.mean_pressure).c_str());
+  std::printf("  contact area fraction N pi a^2 = %s\n", show(s.contact_area_fraction).c_str());
+
+  const pc::IsolatedReference iso =
+      s.isolated.value_or(pc::IsolatedReference{"none", NAN, NAN, NAN, NAN});
+  std::printf("\nisolated indenter under the same load (%s)\n", iso.name.c_str());
+  std::printf("  contact radius           a_iso = %-12s %s\n", show(iso.contact_radius).c_str(),
+              percent(s.relative_difference.contact_radius).c_str());
+  std::printf("  spot area          pi a_iso^2  = %-12s %s\n",
+              show(std::numbers::pi * iso.contact_radius * iso.contact_radius).c_str(),
+              percent(s.relative_difference.contact_area).c_str());
+  std::printf("  max pressure             p_iso = %-12s %s\n", unbounded(iso.max_pressure).c_str(),
+              percent(s.relative_difference.max_pressure).c_str());
+  std::printf("  (percentages: (isolated - periodic) / periodic)\n");
+  print_groups(s.dimensionless);
+  std::printf(
+      "\nsolver: %d x %d nodes, %d unknowns (symmetry order %d), %d neighbours exact inside "
+      "A_n = %s, %d iterations, %s s\n",
+      report.radial_nodes, report.angular_nodes, report.unknowns, report.symmetry_order,
+      report.neighbours, show(report.outer_radius, "n/a", 4).c_str(), report.iterations,
+      show(report.seconds, "n/a", 3).c_str());
+}
+
+void print_multi_level(const pc::Case& input, const pc::Solution& s) {
+  const pc::LocalizationReport& report = s.multi_level->report;
+  print_problem(input);
+  std::printf("\nperiodic array of %zu levels (localization method, rings = %d)\n", s.sites.size(),
+              report.rings);
+  std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
+  std::printf("  contact area fraction          = %s\n", show(s.contact_area_fraction).c_str());
+  print_levels(s);
+  print_groups(s.dimensionless);
+  std::printf(
+      "\nsolver: %d x %d nodes, %d unknowns (symmetry order %d), %d neighbours exact around the "
+      "highest level inside A = %s, %d linear solves, %s s\n",
+      report.radial_nodes, report.angular_nodes, report.unknowns, report.symmetry_order,
+      report.neighbours, show(report.outer_radius, "n/a", 4).c_str(), report.iterations,
+      show(report.seconds, "n/a", 3).c_str());
+}
+
+void print_fft(const pc::Case& input, const pc::Solution& s) {
+  const pc::PeriodicResult& result = *s.fft;
+  const pc::FftReport& report = result.field.report;
+  const pc::PeriodicGrid& g = result.field.grid;
+  const bool lattice = input.problem.has_indenters();
+  const pc::DiscretisationError error = s.discretisation_error.value_or(pc::DiscretisationError{});
+  print_problem(input);
+  if (lattice) {
+    std::printf("  cell      %s x %s with %d indenters\n", show(g.lx).c_str(), show(g.ly).c_str(),
+                result.indenters_per_cell);
+  }
+  const auto err = [](double e) {
+    return std::isfinite(e) ? "(+- " + show(100.0 * e, "n/a", 2) + " %)" : std::string();
+  };
+  const bool joined = s.spots_joined.value_or(false);
+  std::printf("\nperiodic contact (FFT method, %s kernel, grid %d x %d)\n",
+              pc::to_string(input.solver.fft.solver.kernel).c_str(), g.nx, g.ny);
+  std::printf("  contact spots per cell          %zu%s\n", result.spots.size(),
+              joined ? "  (neighbouring spots have joined on this grid)" : "");
+  std::printf("  contact radius (mean)    a     = %-12s %s\n", show(s.contact_radius).c_str(),
+              err(error.contact_radius).c_str());
+  if (lattice)
+    std::printf("  load per indenter        P     = %s\n", show(s.load_per_indenter).c_str());
+  std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
+  std::printf("  rigid approach           delta = %s\n", show(s.approach.value_or(NAN)).c_str());
+  std::printf("  max pressure             p_max = %-12s %s\n",
+              show(s.max_pressure, "unbounded").c_str(), err(error.max_pressure).c_str());
+  std::printf("  real contact area fraction     = %-12s %s\n",
+              show(s.contact_area_fraction).c_str(), err(error.contact_area_fraction).c_str());
+  if (lattice) {
+    std::printf("  isolated (%s) radius at the same P = %s  (%s)\n",
+                s.isolated ? s.isolated->name.c_str() : "none",
+                show(s.isolated ? s.isolated->contact_radius : NAN).c_str(),
+                percent(s.relative_difference.contact_radius).c_str());
+  }
+  if (input.problem.basis.size() > 1) print_levels(s);
+  std::printf(
+      "  (+-: difference from a grid of half the resolution, the discretisation error "
+      "estimate)\n");
+  std::printf(
+      "\nsolver: %d iterations, %d convolutions, residual %s%s, %s s (setup %s s), %d "
+      "threads\n",
+      report.iterations, report.convolutions, show(report.residual, "n/a", 2).c_str(),
+      report.converged ? "" : " (NOT CONVERGED)", show(report.seconds, "n/a", 3).c_str(),
+      show(report.setup_seconds, "n/a", 3).c_str(), report.threads);
+}
+
+/// Up to `count` row indices spread evenly over `size` rows, first and last included.
+std::vector<std::size_t> sample_rows(std::size_t size, std::size_t count) {
+  std::vector<std::size_t> rows;
+  if (size <= count) {
+    for (std::size_t i = 0; i < size; ++i) rows.push_back(i);
+    return rows;
+  }
+  for (std::size_t k = 0; k < count; ++k) rows.push_back(k * (size - 1) / (count - 1));
+  return rows;
+}
+
+/// Prints a sample of the curve's rows (the numbers of curve.csv).
+void print_sweep(const pc::Case& input, const pc::Sweep& sweep, const std::string& dir) {
+  const pc::CurveTable table = pc::curve_table(sweep);
+  const auto column = [&](std::size_t row, const std::string& name) {
+    for (std::size_t k = 0; k < table.columns.size(); ++k)
+      if (table.columns[k] == name) return table.rows[row][k];
+    return static_cast<double>(NAN);
+  };
+  // The isolated reference's name: the localization method's own, else "isolated".
+  std::string isolated = input.problem.has_indenters() ? "isolated" : "none";
+  if (sweep.method == pc::Method::localization)
+    for (const pc::SweepPoint& p : sweep.points)
+      if (p.localization && p.localization->isolated) isolated = p.localization->isolated->name;
+  print_problem(input);
+  std::printf("\n%14s %12s %8s %12s %10s %12s %12s\n", pc::to_string(sweep.quantity).c_str(), "a",
+              "a/l", "p_max", "N pi a^2", ("a_" + isolated).c_str(), "d_area");
+  for (const std::size_t i : sample_rows(sweep.points.size(), 12)) {
+    const pc::PointStatus status = sweep.points[i].status;
+    const bool beyond = status == pc::PointStatus::beyond_model;
+    std::printf("%14s %12s %8s %12s %10s %12s %12s%s\n", show(sweep.points[i].value).c_str(),
+                show(column(i, "contact_radius")).c_str(),
+                show(column(i, "a_over_l"), "n/a", 4).c_str(),
+                show(column(i, "max_pressure"), beyond ? "n/a" : "unbounded").c_str(),
+                show(column(i, "contact_area_fraction"), "n/a", 4).c_str(),
+                show(column(i, "isolated_contact_radius")).c_str(),
+                percent(column(i, "relative_difference_contact_area")).c_str(),
+                status == pc::PointStatus::ok ? "" : ("  " + pc::to_string(status)).c_str());
+  }
+  std::printf("(d_area = (isolated - periodic) / periodic contact area; %zu points, %s s)\n",
+              sweep.points.size(), show(sweep.seconds, "n/a", 3).c_str());
+  if (sweep.levels > 1) {
+    // The levels' radii on the same rows, and where each level enters contact.
+    std::printf("\n%14s", pc::to_string(sweep.quantity).c_str());
+    for (int m = 1; m <= sweep.levels; ++m)
+      std::printf(" %11s", ("a_" + std::to_string(m)).c_str());
+    std::printf("\n");
+    for (const std::size_t i : sample_rows(sweep.points.size(), 12)) {
+      std::printf("%14s", show(sweep.points[i].value).c_str());
+      for (int m = 1; m <= sweep.levels; ++m)
+        std::printf(" %11s",
+                    show(column(i, "contact_radius_" + std::to_string(m)), "n/a", 5).c_str());
+      std::printf("\n");
+    }
+    const std::string name = pc::to_string(sweep.quantity);
+    for (std::size_t m = 0; m < sweep.entry_nominal_pressure.size(); ++m) {
+      const double pbar = sweep.entry_nominal_pressure[m];
+      if (pbar == 0.0) continue;
+      if (!std::isfinite(pbar)) {
+        std::printf("level %zu does not enter contact within the localization model\n", m + 1);
+        continue;
+      }
+      std::printf("level %zu enters contact at %s = %s (pbar = %s, %s method)\n", m + 1,
+                  name.c_str(),
+                  show(pc::load_quantity_at(input.problem, sweep.quantity, pbar)).c_str(),
+                  show(pbar).c_str(), sweep.method == pc::Method::fft ? "FFT" : "localization");
+    }
+  }
+  std::printf("wrote %s: curve.csv, sweep.json\n", dir.c_str());
+}
+
+}  // namespace console
