@@ -572,7 +572,6 @@ MultiLevelSolution MultiLevelSolver::solve_pbar(double target, const MultiLevelS
       };
       // A Jacobian of the same levels (from the previous pass) is good enough to start with.
       if (jacobian_set != set) jacobian();
-      bool moving_on = false;
       while (f.cwiseAbs().maxCoeff() > tolerance) {
         if (evaluations >= max_evaluations) {
           converged = false;
@@ -581,7 +580,6 @@ MultiLevelSolution MultiLevelSolver::solve_pbar(double target, const MultiLevelS
         // Close enough to know that the result needs another resolution: go on to it.
         if (pass + 1 < passes && f.cwiseAbs().maxCoeff() < (pass == 0 ? 1e-6 : 1e-5) &&
             !(detail::choose_resolution(options_, density_of_spots(arr, a)) == used)) {
-          moving_on = true;
           break;
         }
         Eigen::VectorXd dx = J.fullPivLu().solve(-f);
@@ -740,7 +738,7 @@ double MultiLevelSolver::entry_nominal_pressure(int level) const {
     return last.levels[level].gap / depth;
   };
   double p0 = independent_asperities(problem_, 1.0).levels[level].entry_nominal_pressure;
-  double g0 = 0.0, p1 = p0, g1 = 0.0;
+  double g0 = 0.0, p1 = 0.0, g1 = 0.0;
   try {
     g0 = gap(p0);
     const double factor = g0 > 0.0 ? 1.5 : 1.0 / 1.5;

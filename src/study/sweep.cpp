@@ -207,10 +207,10 @@ std::vector<std::string> curve_level_columns(int levels, bool both) {
     for (const char* base :
          {"in_contact", "contact_radius", "load_per_indenter", "max_pressure",
           "isolated_contact_radius", "independent_contact_radius", "independent_load_per_indenter"})
-      names.push_back(base + n);
+      names.push_back(std::string(base) + n);
     if (both)
       for (const char* base : {"fft_contact_radius", "fft_load_per_indenter", "fft_max_pressure"})
-        names.push_back(base + n);
+        names.push_back(std::string(base) + n);
   }
   names.push_back("load_per_cell");
   return names;

@@ -2,11 +2,13 @@
 /// The localization method for indenters at several heights (section 3 of the seed): every site
 /// of the lattice's basis is a level with its own indenter and apex height. The central spot of
 /// each level interacts exactly with the spots of all levels in the first `rings` distance
-/// shells of the combined arrangement; beyond them acts the nominal pressure, outside a circle
-/// A_m whose nominal load equals the load of the spots inside it (the equilibrium (3.3)). The
-/// radii follow from the load and from the height differences (3.2), with the displacement
-/// under a spot's own pressure taken with Boussinesq's 1 / r kernel. The derivation is in
-/// docs/theory.md, "Several levels".
+/// shells of the combined arrangement. Beyond them (LocalizationOptions::far_field) either the
+/// nominal pressure acts outside a circle A_m whose nominal load equals the load of the spots
+/// inside it (the equilibrium (3.3); the seed's far field), or — the default here — every spot
+/// out to far_radius is its level's point load at its lattice site, and the nominal pressure
+/// acts beyond that (again from the equilibrium). The radii follow from the load and from the
+/// height differences (3.2), with the displacement under a spot's own pressure taken with
+/// Boussinesq's 1 / r kernel. The derivation is in docs/theory.md, "Several levels".
 #include <limits>
 #include <memory>
 #include <vector>
