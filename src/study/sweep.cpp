@@ -203,7 +203,7 @@ std::vector<std::string> curve_level_columns(int levels, bool both) {
   std::vector<std::string> names;
   if (levels <= 1) return names;
   for (int m = 1; m <= levels; ++m) {
-    const std::string n = "_" + std::to_string(m);
+    const std::string n = std::string("_").append(std::to_string(m));
     for (const char* base :
          {"in_contact", "contact_radius", "load_per_indenter", "max_pressure",
           "isolated_contact_radius", "independent_contact_radius", "independent_load_per_indenter"})
