@@ -137,8 +137,12 @@ void print_localization(const pc::Case& input, const pc::Solution& s) {
 void print_multi_level(const pc::Case& input, const pc::Solution& s) {
   const pc::LocalizationReport& report = s.multi_level->report;
   print_problem(input);
-  std::printf("\nperiodic array of %zu levels (localization method, rings = %d)\n", s.sites.size(),
-              report.rings);
+  if (s.sites.size() == 1)
+    std::printf("\nperiodic array (localization method, lattice far field, rings = %d)\n",
+                report.rings);
+  else
+    std::printf("\nperiodic array of %zu levels (localization method, rings = %d)\n",
+                s.sites.size(), report.rings);
   std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
   std::printf("  contact area fraction          = %s\n", show(s.contact_area_fraction).c_str());
   print_levels(s);
@@ -256,14 +260,21 @@ void print_sweep(const pc::Case& input, const pc::Sweep& sweep, const std::strin
     for (std::size_t m = 0; m < sweep.entry_nominal_pressure.size(); ++m) {
       const double pbar = sweep.entry_nominal_pressure[m];
       if (pbar == 0.0) continue;
+      const bool fft = sweep.method == pc::Method::fft;
       if (!std::isfinite(pbar)) {
-        std::printf("level %zu does not enter contact within the localization model\n", m + 1);
+        std::printf("level %zu: %s\n", m + 1,
+                    fft ? "no entry load found (the gap at its apex did not close)"
+                        : "does not enter contact before the localization model's limit");
         continue;
       }
-      std::printf("level %zu enters contact at %s = %s (pbar = %s, %s method)\n", m + 1,
-                  name.c_str(),
-                  show(pc::load_quantity_at(input.problem, sweep.quantity, pbar)).c_str(),
-                  show(pbar).c_str(), sweep.method == pc::Method::fft ? "FFT" : "localization");
+      const double value = pc::load_quantity_at(input.problem, sweep.quantity, pbar);
+      if (std::isfinite(value))
+        std::printf("level %zu enters contact at %s = %s (pbar = %s, %s method)\n", m + 1,
+                    name.c_str(), show(value).c_str(), show(pbar).c_str(),
+                    fft ? "FFT" : "localization");
+      else
+        std::printf("level %zu enters contact at pbar = %s (%s method)\n", m + 1,
+                    show(pbar).c_str(), fft ? "FFT" : "localization");
     }
   }
   std::printf("wrote %s: curve.csv, sweep.json\n", dir.c_str());

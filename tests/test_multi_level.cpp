@@ -375,13 +375,56 @@ TEST(MultiLevel, BadLevelInputNamesTheKey) {
             "solver.far_field");
   EXPECT_EQ(error_key(levels_case("square", "[[level]]\n") + "[solver]\nfar_radius = 1.0\n"),
             "solver.far_radius");
-  // a flat punch at one of several levels: the localization method refuses it at solve time
-  const Case flat = read_case_string(levels_case(
-      "hexagonal", "[[level]]\n[[level]]\nheight = -0.01\nshape = \"flat\"\nradius = 0.1\n"));
-  try {
-    solve(flat.problem, flat.load->spec, flat.solver);
-    FAIL() << "a flat punch level was solved by the localization method";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.key(), "level[2].shape");
-  }
+  // a flat punch at one of several levels: the localization method refuses it when the file
+  // is read, naming the key that made it flat (the level's own, or the shared [indenter]'s);
+  // the FFT method takes it
+  EXPECT_EQ(
+      error_key(levels_case(
+          "hexagonal", "[[level]]\n[[level]]\nheight = -0.01\nshape = \"flat\"\nradius = 0.1\n")),
+      "level[2].shape");
+  std::string flat = levels_case("square", "[[level]]\n[[level]]\nheight = -0.01\n");
+  flat.replace(flat.find("shape = \"sphere\""), 16, "shape = \"flat\"");
+  flat.replace(flat.find("radius = 1.0"), 12, "radius = 0.1");
+  EXPECT_EQ(error_key(flat), "indenter.shape");
+  EXPECT_EQ(error_key(flat + "[solver]\nmethod = \"fft\"\n"), "(no error)");
+  // a contact radius is no sweep quantity for several levels
+  EXPECT_EQ(error_key(levels_case("hexagonal", "[[level]]\n[[level]]\nheight = -0.01\n") +
+                      "[sweep]\nquantity = \"contact_radius\"\nvalues = [0.1]\n"),
+            "sweep.quantity");
+}
+
+TEST(MultiLevel, TheSolverKeysOfSeveralLevelsAreRead) {
+  const Case c =
+      read_case_string(levels_case("hexagonal", "[[level]]\n[[level]]\nheight = -0.01\n") +
+                       "[solver]\nfar_field = \"nominal\"\nfar_radius = 24\nentry_loads = false\n");
+  EXPECT_EQ(c.solver.localization.far_field, FarField::nominal);
+  EXPECT_EQ(c.solver.localization.far_radius, 24.0);
+  EXPECT_FALSE(c.solver.entry_loads);
+  // and a solve without entry loads carries none
+  const Solution s = solve(c.problem, c.load->spec, c.solver);
+  EXPECT_FALSE(s.sites[1].entry_nominal_pressure.has_value());
+  // one level with the lattice far field: the multi-level solver on one site
+  const Case one =
+      read_case_string(levels_case("hexagonal", "") + "[solver]\nfar_field = \"lattice\"\n");
+  const Solution t = solve(one.problem, one.load->spec, one.solver);
+  EXPECT_TRUE(t.multi_level != nullptr);
+  EXPECT_TRUE(t.converged());
+}
+
+TEST(MultiLevel, ProfileTablesAtSeveralLevels) {
+  // A tabulated profile ends at its last radius: the independent-asperity model must not search
+  // for an approach it cannot reach (it used to loop forever), and the solve must finish.
+  const std::string text =
+      "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"hexagonal\"\npitch = 0.6\n"
+      "[indenter]\nshape = \"table\"\nfile = \"profiles/quartic.csv\"\n[[level]]\n[[level]]\n"
+      "height = -0.001\n[load]\nnominal_pressure = 0.001\n";
+  const Case c = read_case_string(text, std::string(PERICONTACT_SOURCE_DIR) + "/examples");
+  const Solution s = solve(c.problem, c.load->spec, c.solver);
+  ASSERT_TRUE(s.converged());
+  EXPECT_TRUE(s.sites[1].in_contact);
+  ASSERT_TRUE(s.sites[1].entry_nominal_pressure.has_value());
+  EXPECT_GT(*s.sites[1].entry_nominal_pressure, 0.0);
+  EXPECT_LT(*s.sites[1].entry_nominal_pressure, 0.001);
+  // far beyond what the table carries: no independent reference, and no endless search
+  EXPECT_THROW(independent_asperities(c.problem, 1e6), ModelLimitError);
 }

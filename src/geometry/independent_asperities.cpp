@@ -29,6 +29,16 @@ double isolated_load_at_approach(const Indenter& indenter, double delta, double&
   return indenter.isolated_load(radius);
 }
 
+double independent_entry_pressure(const Problem& problem, std::size_t site) {
+  const double top = problem.basis[highest_site(problem)].height;
+  const double depth = top - problem.basis.at(site).height;
+  if (!(depth > 0.0)) return 0.0;
+  double total = 0.0, radius = 0.0;
+  for (const Site& s : problem.basis)
+    total += isolated_load_at_approach(s.indenter, depth - (top - s.height), radius);
+  return problem.material.contact_modulus * problem.lattice.density() * total;
+}
+
 IndependentAsperities independent_asperities(const Problem& problem, double pbar) {
   if (!problem.has_indenters())
     throw InputError("surface", "(height map)", "the independent-asperity model needs indenters");
@@ -44,10 +54,17 @@ IndependentAsperities independent_asperities(const Problem& problem, double pbar
   };
   IndependentAsperities out;
   // The approach: bisection on a bracket grown from the highest level carrying all the load.
-  double hi =
-      isolated_reference(problem.basis[highest_site(problem)].indenter, modulus, pbar / density)
-          .approach;
-  while (nominal(hi) < pbar) hi *= 2.0;
+  // (No isolated_reference here: its radius search has no end beyond a table's last radius.)
+  // A profile table ends: beyond its last radius the load stops growing.
+  double hi = 1e-3 * problem.nearest_indenter_distance();
+  for (const Site& site : problem.basis) hi = std::max(hi, top - site.height);
+  for (int i = 0; nominal(hi) < pbar; ++i) {
+    if (i > 200)
+      throw ModelLimitError(
+          "the independent-asperity model cannot carry nominal_pressure = " + format_value(pbar) +
+          ": the profile tables end before the levels carry it");
+    hi *= 2.0;
+  }
   double lo = 0.0;
   for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
     const double mid = 0.5 * (lo + hi);
@@ -60,7 +77,7 @@ IndependentAsperities independent_asperities(const Problem& problem, double pbar
     level.penetration = out.approach - depth;
     double radius = 0.0;
     const double load = modulus * isolated_load_at_approach(s.indenter, level.penetration, radius);
-    level.entry_nominal_pressure = depth > 0.0 ? nominal(depth) : 0.0;
+    level.entry_nominal_pressure = independent_entry_pressure(problem, &s - problem.basis.data());
     if (load > 0.0) {
       const IsolatedReference ref = isolated_reference(s.indenter, modulus, load);
       level.in_contact = true;

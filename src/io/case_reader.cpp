@@ -54,11 +54,12 @@ const std::vector<std::string>& kLoadKeys = load_quantity_names();
 const std::vector<std::string> kSurfaceKeys = {"file", "size"};
 const std::vector<std::string> kMethods = {"localization", "fft", "both"};
 const std::vector<std::string> kSolverKeys = {
-    "method",         "rings",         "radial_nodes",
-    "angular_nodes",  "use_symmetry",  "load_tolerance",
-    "max_iterations", "grid",          "points_per_radius",
-    "kernel",         "tolerance",     "fft_max_iterations",
-    "threads",        "error_estimate"};
+    "method",         "rings",          "radial_nodes",
+    "angular_nodes",  "use_symmetry",   "load_tolerance",
+    "max_iterations", "grid",           "points_per_radius",
+    "kernel",         "tolerance",      "fft_max_iterations",
+    "threads",        "error_estimate", "entry_loads",
+    "far_field",      "far_radius"};
 const std::vector<std::string> kSweepKeys = {"quantity", "from",    "to",
                                              "points",   "spacing", "values"};
 constexpr std::int64_t kMaxSweepPoints = 100000;
@@ -1125,12 +1126,34 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
     if (problem.basis.size() > 1 && load->quantity == LoadQuantity::contact_radius)
       throw InputError("load.contact_radius", format_value(load->value),
                        "the levels' radii follow from the load and their heights: give "
-                       "nominal_pressure, pbar_prime, load_per_cell or P_prime (per cell)");
+                       "nominal_pressure, pbar_prime, load_per_cell, P_prime (per cell) or "
+                       "load_per_indenter (the mean over the levels)");
   }
   auto sweep = read_sweep(Section(sub_table(root, "sweep"), "sweep"), problem, sweep_json);
   if (sweep) {
     const std::string quantity = to_string(sweep->quantity);
     check_method_load(method, quantity, "sweep.quantity", in_quotes(quantity));
+    if (problem.basis.size() > 1 && sweep->quantity == LoadQuantity::contact_radius)
+      throw InputError("sweep.quantity", in_quotes(quantity),
+                       "the levels' radii follow from the load and their heights: sweep "
+                       "nominal_pressure, pbar_prime, load_per_cell, P_prime (per cell) or "
+                       "load_per_indenter (the mean over the levels)");
+  }
+  // The localization method of several levels takes smooth indenters: name the key that made
+  // a level a flat punch, its own or the shared [indenter]'s.
+  if (problem.basis.size() > 1 && solver.method != Method::fft) {
+    for (std::size_t m = 0; m < problem.basis.size(); ++m) {
+      if (problem.basis[m].indenter.smooth()) continue;
+      const toml::array* levels = root.get("level") ? root.get("level")->as_array() : nullptr;
+      const bool own = levels != nullptr && levels->get(m) != nullptr &&
+                       levels->get(m)->as_table() != nullptr &&
+                       levels->get(m)->as_table()->contains("shape");
+      throw InputError(own ? "level[" + std::to_string(m + 1) + "].shape" : "indenter.shape",
+                       "\"flat\"",
+                       "the localization method for several levels takes smooth indenters "
+                       "(sphere, cone, power, table); flat punches at several levels are solved "
+                       "by the FFT method (solver.method = \"fft\")");
+    }
   }
 
   Json stress_json;

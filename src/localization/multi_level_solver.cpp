@@ -456,6 +456,10 @@ MultiLevelSolver::MultiLevelSolver(Problem problem, LocalizationOptions options)
     throw InputError("surface", "(height map)",
                      "the localization method needs a lattice of axisymmetric indenters; a "
                      "height map is solved by the FFT method");
+  if (problem_.basis.size() == 1 && !problem_.basis[0].indenter.smooth())
+    throw InputError("far_field", "\"lattice\"",
+                     "the lattice far field takes smooth indenters; a flat punch is solved with "
+                     "far_field = \"nominal\" (the default for one level)");
   for (std::size_t s = 0; s < problem_.basis.size(); ++s)
     if (!problem_.basis[s].indenter.smooth())
       throw InputError("level[" + std::to_string(s + 1) + "].shape", "\"flat\"",
@@ -502,9 +506,17 @@ MultiLevelSolution MultiLevelSolver::solve_pbar(double target, const MultiLevelS
   }
   if (!(a[ref] > 0.0)) {
     // The independent-asperity model's levels in contact and radii.
-    const IndependentAsperities start = independent_asperities(problem_, target);
-    for (int m = 0; m < k; ++m)
-      if (start.levels[m].in_contact && m != excluded) a[m] = start.levels[m].contact_radius;
+    try {
+      const IndependentAsperities start = independent_asperities(problem_, target);
+      for (int m = 0; m < k; ++m)
+        if (start.levels[m].in_contact && m != excluded) a[m] = start.levels[m].contact_radius;
+    } catch (const ModelLimitError&) {
+      // profile tables too short for the simple model: the highest level alone
+    }
+    if (!(a[ref] > 0.0))
+      a[ref] = std::min(
+          problem_.basis[ref].indenter.isolated_contact_radius(target / arr.density / modulus),
+          0.45 * problem_.nearest_indenter_distance());
   }
   // Keep the start inside the model's range.
   {
@@ -737,7 +749,7 @@ double MultiLevelSolver::entry_nominal_pressure(int level) const {
     have_last = true;
     return last.levels[level].gap / depth;
   };
-  double p0 = independent_asperities(problem_, 1.0).levels[level].entry_nominal_pressure;
+  double p0 = independent_entry_pressure(problem_, level);
   double g0 = 0.0, p1 = 0.0, g1 = 0.0;
   try {
     g0 = gap(p0);

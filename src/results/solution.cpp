@@ -56,8 +56,12 @@ void derive(const Problem& problem, Solution& s) {
   s.dimensionless = groups(problem, s);
   std::optional<IndependentAsperities> independent;
   if (problem.basis.size() > 1 && s.nominal_pressure > 0.0) {
-    independent = independent_asperities(problem, s.nominal_pressure);
-    s.independent_approach = independent->approach;
+    try {
+      independent = independent_asperities(problem, s.nominal_pressure);
+      s.independent_approach = independent->approach;
+    } catch (const ModelLimitError&) {
+      // profile tables that end before the simple model carries the load: no reference
+    }
   }
   for (SiteSolution& site : s.sites) {
     site.height = problem.basis[site.site].height;

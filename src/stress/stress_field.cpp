@@ -91,7 +91,14 @@ StressField::StressField(const Problem& problem, const Solution& solution,
         ny = static_cast<int>(std::ceil(cell.ly / dx));
     nx += nx % 2, ny += ny % 2;
     grid_ = PeriodicGrid{cell.lx, cell.ly, nx, ny};
-    const std::vector<double> map = multi_level_pressure_map(problem, *solution.multi_level, grid_);
+    std::vector<double> map = multi_level_pressure_map(problem, *solution.multi_level, grid_);
+    // The pixel means carry the spots' load to about 1e-5; scaled to the solved load, so that
+    // the field's nominal pressure is the solution's (the yield search compares the two).
+    double mean = 0.0;
+    for (const double v : map) mean += v;
+    mean /= static_cast<double>(map.size());
+    if (mean > 0.0)
+      for (double& v : map) v *= solution.nominal_pressure / mean;
     periodic_ = std::make_unique<PeriodicStress>(grid_, map, nu, options.mean_stress);
     multi_level_ = true;
     nominal_ = periodic_->nominal_pressure();

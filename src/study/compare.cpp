@@ -31,18 +31,24 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
     throw InputError("load." + to_string(load.kind), format_value(load.value),
                      "`compare` needs a load both methods take: load_per_indenter, "
                      "nominal_pressure, P_prime or pbar_prime");
-  const LocalizationMethod solver(problem, options.localization);
   Comparison c;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    c.localization = solver.solve(load);
+    c.localization = LocalizationMethod(problem, options.localization).solve(load);
   } catch (const ModelLimitError& error) {
+    c.localization_note = error.what();
+  } catch (const InputError& error) {
+    // Several levels with a flat punch: the localization method does not take the problem.
+    if (problem.basis.size() == 1) throw;
     c.localization_note = error.what();
   }
   c.localization_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // The grid is sized by the localization radius just found (or, beyond it, the touching one).
-  const double hint = c.localization ? c.localization->contact_radius : solver.touching_radius();
+  // The grid is sized by the localization radius just found (or, beyond it, the touching one);
+  // several levels: by the smallest radius of the levels in contact, as solve() does.
+  double hint =
+      c.localization ? c.localization->contact_radius : 0.5 * problem.nearest_indenter_distance();
+  if (problem.basis.size() > 1) hint = grid_radius_estimate(problem, load, options.localization);
   c.fft = fft_solution(problem, solve_periodic(problem, load, options.fft, progress, hint));
   c.fft_seconds = c.fft.fft->total_seconds;
   const std::optional<Solution>& local = c.localization;

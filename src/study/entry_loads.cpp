@@ -89,7 +89,6 @@ EntryLoads entry_loads(const Problem& problem, const SolverOptions& options,
     out.nominal_pressure = local;
   } else {
     const double top = problem.basis[highest_site(problem)].height;
-    const IndependentAsperities simple = independent_asperities(problem, 1.0);
     for (std::size_t m = 0; m < problem.basis.size(); ++m) {
       if (problem.basis[m].height == top) {
         out.nominal_pressure.push_back(0.0);
@@ -97,7 +96,7 @@ EntryLoads entry_loads(const Problem& problem, const SolverOptions& options,
       }
       double guess = m < local.size() && std::isfinite(local[m]) && local[m] > 0.0
                          ? local[m]
-                         : simple.levels[m].entry_nominal_pressure;
+                         : independent_entry_pressure(problem, m);
       if (progress) progress("entry load of level " + std::to_string(m + 1));
       // One grid for every solve: the one the method chooses for spots of half the touching
       // radius (what matters is the displacement at the apex, away from the spots; at the

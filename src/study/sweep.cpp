@@ -254,15 +254,18 @@ CurveTable curve_table(const Sweep& sweep) {
     table.columns.insert(table.columns.end(), curve_fft_columns().begin(),
                          curve_fft_columns().end());
   const std::string name = to_string(sweep.quantity);
-  auto own = std::find(table.columns.begin(), table.columns.end(), name);
-  if (own == table.columns.end()) {
-    table.columns.push_back(name);  // the approach: not a column of its own otherwise
-    own = table.columns.end() - 1;
-  }
-  const auto own_index = static_cast<std::size_t>(own - table.columns.begin());
-  const std::size_t plain = table.columns.size();  // the columns before the per-level ones
   const std::vector<std::string> level_columns = curve_level_columns(sweep.levels, both);
+  // The swept quantity's own column: among the columns, the per-level ones (load_per_cell), or
+  // added (the approach).
+  const bool among_levels =
+      std::find(level_columns.begin(), level_columns.end(), name) != level_columns.end();
+  if (!among_levels &&
+      std::find(table.columns.begin(), table.columns.end(), name) == table.columns.end())
+    table.columns.push_back(name);  // the approach: not a column of its own otherwise
+  const std::size_t plain = table.columns.size();  // the columns before the per-level ones
   table.columns.insert(table.columns.end(), level_columns.begin(), level_columns.end());
+  const auto own_index = static_cast<std::size_t>(
+      std::find(table.columns.begin(), table.columns.end(), name) - table.columns.begin());
   // The isolated reference's columns under their old names, last (aliases, as "hertz" in JSON).
   const auto isolated_index = static_cast<std::size_t>(
       std::find(table.columns.begin(), table.columns.end(), "isolated_contact_radius") -
@@ -294,10 +297,10 @@ CurveTable curve_table(const Sweep& sweep) {
       row.insert(row.end(), extra.begin(), extra.end());
     }
     while (row.size() < plain) row.push_back(kNaN);
-    if (!std::isfinite(row[own_index]) || p.status == PointStatus::beyond_model)
-      row[own_index] = p.value;
     const std::vector<double> levels = level_values(sweep, first, p.fft ? &*p.fft : nullptr, both);
     row.insert(row.end(), levels.begin(), levels.end());
+    if (!std::isfinite(row[own_index]) || p.status == PointStatus::beyond_model)
+      row[own_index] = p.value;
     for (std::size_t k = 0; k < 3; ++k) row.push_back(row[isolated_index + k]);
     table.rows.push_back(std::move(row));
     table.status.push_back(to_string(p.status));

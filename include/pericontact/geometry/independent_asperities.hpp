@@ -32,8 +32,13 @@ struct IndependentAsperities {
 };
 
 /// The independent-asperity model of a lattice of indenters at the nominal pressure `pbar` (> 0).
-/// Throws InputError for a height map.
+/// Throws InputError for a height map, ModelLimitError where profile tables end before the
+/// levels carry pbar.
 IndependentAsperities independent_asperities(const Problem& problem, double pbar);
+
+/// The nominal pressure at which site `site` first touches in the model (0 for the highest),
+/// in closed form: N sum_j P_j(d_site - d_j).
+double independent_entry_pressure(const Problem& problem, std::size_t site);
 
 /// The isolated indenter's load (per unit E*) at the approach `delta` (0 for delta <= 0), and its
 /// contact radius through `radius`. The flat punch: P = 2 E* a delta.
