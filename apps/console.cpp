@@ -22,8 +22,8 @@ void print_levels(const pc::Solution& s) {
                 show(site.height, "n/a", 5).c_str(), site.in_contact ? "yes" : "no",
                 show(site.contact_radius, "n/a", 5).c_str(),
                 show(site.load_per_indenter, "n/a", 5).c_str(),
-                show(site.max_pressure, "unbounded", 5).c_str(),
-                show(site.centre_pressure, "unbounded", 5).c_str(),
+                show(site.max_pressure, site.in_contact ? "unbounded" : "n/a", 5).c_str(),
+                show(site.centre_pressure, site.in_contact ? "unbounded" : "n/a", 5).c_str(),
                 show(site.entry_nominal_pressure.value_or(NAN), "n/a", 6).c_str());
   std::printf(
       "\n  references: the isolated indenter at the level's own load (%% from the periodic), "
