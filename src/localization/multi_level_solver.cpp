@@ -28,6 +28,7 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/independent_asperities.hpp"
+#include "pericontact/localization/log_root.hpp"
 #include "pericontact/localization/quadrature.hpp"
 #include "spot_discretisation.hpp"
 #include "spot_pressure_state.hpp"
@@ -66,29 +67,35 @@ namespace {
 
 using Arrangement = MultiLevelSolver::Arrangement;
 
+// Every spot of every level at a distance in (inner, outer] from level m's centre.
+std::vector<Arrangement::Neighbour> spots_around(const Problem& problem, int m, double inner,
+                                                 double outer) {
+  const auto [u, v] = problem.lattice.reduced_vectors();
+  const double height =
+      problem.lattice.cell_area() / std::max(std::hypot(u[0], u[1]), std::hypot(v[0], v[1]));
+  const int span = static_cast<int>(std::ceil(outer / height)) + 2;
+  std::vector<Arrangement::Neighbour> all;
+  for (std::size_t j = 0; j < problem.basis.size(); ++j) {
+    const Vec2 base = problem.lattice.nearest_image(
+        {problem.basis[j].position[0] - problem.basis[m].position[0],
+         problem.basis[j].position[1] - problem.basis[m].position[1]});
+    for (int i1 = -span; i1 <= span; ++i1)
+      for (int i2 = -span; i2 <= span; ++i2) {
+        const Vec2 d{base[0] + i1 * u[0] + i2 * v[0], base[1] + i1 * u[1] + i2 * v[1]};
+        const double r = std::hypot(d[0], d[1]);
+        if (r > inner && r <= outer) all.push_back({static_cast<int>(j), d, r});
+      }
+  }
+  return all;
+}
+
 // The spots of all levels around level m, grouped into distance shells; the first `count`.
 std::vector<std::vector<Arrangement::Neighbour>> shells_around(const Problem& problem, int m,
                                                                int count) {
-  const auto [u, v] = problem.lattice.reduced_vectors();
-  const double area = problem.lattice.cell_area();
-  const double height = area / std::max(std::hypot(u[0], u[1]), std::hypot(v[0], v[1]));
   const double scale = problem.nearest_indenter_distance();
   double reach = (count + 2.0) * scale;
   while (true) {
-    const int span = static_cast<int>(std::ceil(reach / height)) + 2;
-    std::vector<Arrangement::Neighbour> all;
-    for (std::size_t j = 0; j < problem.basis.size(); ++j) {
-      const Vec2 base = problem.lattice.nearest_image(
-          {problem.basis[j].position[0] - problem.basis[m].position[0],
-           problem.basis[j].position[1] - problem.basis[m].position[1]});
-      for (int i1 = -span; i1 <= span; ++i1)
-        for (int i2 = -span; i2 <= span; ++i2) {
-          const Vec2 d{base[0] + i1 * u[0] + i2 * v[0], base[1] + i1 * u[1] + i2 * v[1]};
-          const double r = std::hypot(d[0], d[1]);
-          if (r < 1e-9 * scale || r > reach) continue;
-          all.push_back({static_cast<int>(j), d, r});
-        }
-    }
+    std::vector<Arrangement::Neighbour> all = spots_around(problem, m, 1e-9 * scale, reach);
     std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) {
       if (std::abs(x.distance - y.distance) > 1e-9 * y.distance) return x.distance < y.distance;
       return std::atan2(x.offset[1], x.offset[0]) < std::atan2(y.offset[1], y.offset[0]);
@@ -128,22 +135,8 @@ std::shared_ptr<const Arrangement> arrange(const Problem& problem,
       // Every spot beyond the exact rings out to far_radius nearest-neighbour distances (the
       // lattice far field, the default for several levels).
       const double inner = rings > 0 ? shells[rings - 1].front().distance : 0.0;
-      const double outer = options.far_radius * problem.nearest_indenter_distance();
-      const auto [u, v] = problem.lattice.reduced_vectors();
-      const double height =
-          problem.lattice.cell_area() / std::max(std::hypot(u[0], u[1]), std::hypot(v[0], v[1]));
-      const int span = static_cast<int>(std::ceil(outer / height)) + 2;
-      for (int j = 0; j < k; ++j) {
-        const Vec2 base = problem.lattice.nearest_image(
-            {problem.basis[j].position[0] - problem.basis[m].position[0],
-             problem.basis[j].position[1] - problem.basis[m].position[1]});
-        for (int i1 = -span; i1 <= span; ++i1)
-          for (int i2 = -span; i2 <= span; ++i2) {
-            const Vec2 d{base[0] + i1 * u[0] + i2 * v[0], base[1] + i1 * u[1] + i2 * v[1]};
-            const double r = std::hypot(d[0], d[1]);
-            if (r > inner * (1.0 + 1e-9) && r <= outer) level.far.push_back({j, d, r});
-          }
-      }
+      level.far = spots_around(problem, m, inner * (1.0 + 1e-9),
+                               options.far_radius * problem.nearest_indenter_distance());
     }
     // The nearest spot of each level: where the spots would touch.
     for (int j = 0; j < k; ++j) {
@@ -749,39 +742,11 @@ double MultiLevelSolver::entry_nominal_pressure(int level) const {
     have_last = true;
     return last.levels[level].gap / depth;
   };
-  double p0 = independent_entry_pressure(problem_, level);
-  double g0 = 0.0, p1 = 0.0, g1 = 0.0;
   try {
-    g0 = gap(p0);
-    const double factor = g0 > 0.0 ? 1.5 : 1.0 / 1.5;
-    p1 = p0 * factor;
-    g1 = gap(p1);
-    for (int i = 0; i < 60 && (g0 > 0.0) == (g1 > 0.0); ++i) {
-      p0 = p1, g0 = g1;
-      p1 *= factor;
-      g1 = gap(p1);
-    }
+    return log_root(gap, independent_entry_pressure(problem_, level));
   } catch (const ModelLimitError&) {
     return nan;  // the spots would touch before the level enters
   }
-  if ((g0 > 0.0) == (g1 > 0.0)) return nan;
-  double x0 = std::log(p0), x1 = std::log(p1);
-  int side = 0;
-  for (int i = 0; i < 100 && std::abs(x1 - x0) > 1e-8; ++i) {
-    const double x = x1 - g1 * (x1 - x0) / (g1 - g0);
-    const double g = gap(std::exp(x));
-    if (std::abs(g) < 1e-12) return std::exp(x);
-    if ((g > 0.0) == (g1 > 0.0)) {
-      x1 = x, g1 = g;
-      if (side == 1) g0 *= 0.5;
-      side = 1;
-    } else {
-      x0 = x1, g0 = g1;
-      x1 = x, g1 = g;
-      side = -1;
-    }
-  }
-  return std::exp(0.5 * (x0 + x1));
 }
 
 std::vector<double> MultiLevelSolver::entry_nominal_pressures() const {

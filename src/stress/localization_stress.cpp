@@ -142,65 +142,30 @@ StressTensor uniform_disc_axis_stress(double p, double radius, double z, double 
   return s;
 }
 
-std::vector<double> localization_pressure_map(const Lattice& lattice,
-                                              const SingleLevelSolution& solution,
-                                              const PeriodicGrid& grid, int subsamples) {
+namespace {
+
+/// A spot laid on the map: its centre in the cell, radius and tabulated pressure.
+struct MapSpot {
+  Vec2 centre;
+  double a;
+  const SpotPressureTable* table;
+};
+
+/// Checks that `grid` is the lattice's rectangular cell and returns the cell.
+RectangularCell map_cell(const Lattice& lattice, const PeriodicGrid& grid, const char* caller) {
   const RectangularCell cell = rectangular_cell(lattice);
   if (std::abs(cell.lx - grid.lx) > 1e-9 * cell.lx || std::abs(cell.ly - grid.ly) > 1e-9 * cell.ly)
-    throw std::invalid_argument("localization_pressure_map: the grid " + format_value(grid.lx) +
+    throw std::invalid_argument(std::string(caller) + ": the grid " + format_value(grid.lx) +
                                 " x " + format_value(grid.ly) +
                                 " must be the lattice's rectangular cell, " +
                                 format_value(cell.lx) + " x " + format_value(cell.ly));
-  const SpotPressureTable table(solution.pressure);
-  const double a = solution.contact_radius;
-  const int n = std::max(1, subsamples);
-  std::vector<double> p(grid.size(), 0.0);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < grid.nx; ++i)
-    for (int j = 0; j < grid.ny; ++j) {
-      double sum = 0.0;
-      for (int si = 0; si < n; ++si)
-        for (int sj = 0; sj < n; ++sj) {
-          const double x = (i + (si + 0.5) / n) * grid.dx(), y = (j + (sj + 0.5) / n) * grid.dy();
-          for (const Vec2& c : cell.centres)
-            for (int u = -1; u <= 1; ++u)
-              for (int v = -1; v <= 1; ++v) {
-                const double dx = x - c[0] - u * grid.lx, dy = y - c[1] - v * grid.ly;
-                const double r = std::sqrt(dx * dx + dy * dy);
-                if (r < a) sum += table(r, std::atan2(dy, dx));
-              }
-        }
-      p[static_cast<std::size_t>(i) * grid.ny + j] = sum / (n * n);
-    }
-  return p;
+  return cell;
 }
 
-std::vector<double> multi_level_pressure_map(const Problem& problem,
-                                             const MultiLevelSolution& solution,
-                                             const PeriodicGrid& grid, int subsamples) {
-  const RectangularCell cell = rectangular_cell(problem.lattice);
-  if (std::abs(cell.lx - grid.lx) > 1e-9 * cell.lx || std::abs(cell.ly - grid.ly) > 1e-9 * cell.ly)
-    throw std::invalid_argument(
-        "multi_level_pressure_map: the grid must be the lattice's "
-        "rectangular cell");
-  struct Source {
-    Vec2 centre;
-    double a;
-    const SpotPressureTable* table;
-  };
-  std::vector<SpotPressureTable> tables;
-  tables.reserve(solution.levels.size());
-  std::vector<int> table_of(solution.levels.size(), -1);
-  for (std::size_t m = 0; m < solution.levels.size(); ++m)
-    if (solution.levels[m].in_contact) {
-      table_of[m] = static_cast<int>(tables.size());
-      tables.emplace_back(solution.levels[m].pressure);
-    }
-  std::vector<Source> sources;
-  for (const CellIndenter& c : cell_indenters(problem, cell))
-    if (table_of[c.site] >= 0)
-      sources.push_back(
-          {c.position, solution.levels[c.site].contact_radius, &tables[table_of[c.site]]});
+/// The spots' pressure on the pixels, each pixel the mean of n x n point values (the spots and
+/// their periodic images in the eight neighbouring cells).
+std::vector<double> pressure_map(const std::vector<MapSpot>& spots, const PeriodicGrid& grid,
+                                 int subsamples) {
   const int n = std::max(1, subsamples);
   std::vector<double> p(grid.size(), 0.0);
 #pragma omp parallel for schedule(static)
@@ -210,7 +175,7 @@ std::vector<double> multi_level_pressure_map(const Problem& problem,
       for (int si = 0; si < n; ++si)
         for (int sj = 0; sj < n; ++sj) {
           const double x = (i + (si + 0.5) / n) * grid.dx(), y = (j + (sj + 0.5) / n) * grid.dy();
-          for (const Source& c : sources)
+          for (const MapSpot& c : spots)
             for (int u = -1; u <= 1; ++u)
               for (int v = -1; v <= 1; ++v) {
                 const double dx = x - c.centre[0] - u * grid.lx, dy = y - c.centre[1] - v * grid.ly;
@@ -221,6 +186,38 @@ std::vector<double> multi_level_pressure_map(const Problem& problem,
       p[static_cast<std::size_t>(i) * grid.ny + j] = sum / (n * n);
     }
   return p;
+}
+
+}  // namespace
+
+std::vector<double> localization_pressure_map(const Lattice& lattice,
+                                              const SingleLevelSolution& solution,
+                                              const PeriodicGrid& grid, int subsamples) {
+  const RectangularCell cell = map_cell(lattice, grid, "localization_pressure_map");
+  const SpotPressureTable table(solution.pressure);
+  std::vector<MapSpot> spots;
+  for (const Vec2& c : cell.centres) spots.push_back({c, solution.contact_radius, &table});
+  return pressure_map(spots, grid, subsamples);
+}
+
+std::vector<double> multi_level_pressure_map(const Problem& problem,
+                                             const MultiLevelSolution& solution,
+                                             const PeriodicGrid& grid, int subsamples) {
+  const RectangularCell cell = map_cell(problem.lattice, grid, "multi_level_pressure_map");
+  std::vector<SpotPressureTable> tables;
+  tables.reserve(solution.levels.size());
+  std::vector<int> table_of(solution.levels.size(), -1);
+  for (std::size_t m = 0; m < solution.levels.size(); ++m)
+    if (solution.levels[m].in_contact) {
+      table_of[m] = static_cast<int>(tables.size());
+      tables.emplace_back(solution.levels[m].pressure);
+    }
+  std::vector<MapSpot> spots;
+  for (const CellIndenter& c : cell_indenters(problem, cell))
+    if (table_of[c.site] >= 0)
+      spots.push_back(
+          {c.position, solution.levels[c.site].contact_radius, &tables[table_of[c.site]]});
+  return pressure_map(spots, grid, subsamples);
 }
 
 SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions options) {

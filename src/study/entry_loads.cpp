@@ -7,6 +7,7 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/surface.hpp"
+#include "pericontact/localization/log_root.hpp"
 
 namespace pericontact {
 namespace {
@@ -40,33 +41,13 @@ double fft_entry(const Problem& problem, std::size_t m, double start, const Solv
     const double w = interpolate_periodic(r.field.grid, r.field.displacement, apex[0], apex[1]);
     return (w + depth - r.figures.approach) / depth;
   };
-  // Bracket from the start, then regula falsi (Illinois) in ln pbar.
-  double p0 = start, g0 = gap(p0);
-  const double factor = g0 > 0.0 ? 1.25 : 0.8;
-  double p1 = p0 * factor, g1 = gap(p1);
-  for (int i = 0; i < 40 && (g0 > 0.0) == (g1 > 0.0); ++i) {
-    p0 = p1, g0 = g1;
-    p1 *= factor;
-    g1 = gap(p1);
-  }
-  if ((g0 > 0.0) == (g1 > 0.0)) return kNaN;
-  double x0 = std::log(p0), x1 = std::log(p1);
-  int side = 0;
-  for (int i = 0; i < 60 && std::abs(x1 - x0) > 1e-5; ++i) {
-    const double x = x1 - g1 * (x1 - x0) / (g1 - g0);
-    const double g = gap(std::exp(x));
-    if (std::abs(g) < 1e-10) return std::exp(x);
-    if ((g > 0.0) == (g1 > 0.0)) {
-      x1 = x, g1 = g;
-      if (side == 1) g0 *= 0.5;
-      side = 1;
-    } else {
-      x0 = x1, g0 = g1;
-      x1 = x, g1 = g;
-      side = -1;
-    }
-  }
-  return std::exp(x1 - g1 * (x1 - x0) / (g1 - g0));
+  LogRootOptions root;
+  root.growth = 1.25;
+  root.growth_steps = 40;
+  root.x_tolerance = 1e-5;
+  root.g_tolerance = 1e-10;
+  root.max_iterations = 60;
+  return log_root(gap, start, root);
 }
 
 }  // namespace
