@@ -123,7 +123,7 @@ TEST(MultiLevel, EquilibriumOfEveryLevel) {
       for (const LevelSolution& level : s.levels) {
         ASSERT_TRUE(level.in_contact);
         total += level.load_per_indenter;
-        // the interpolant against the nodes' sum: the discretisation's own error, a few 1e-6
+        // the interpolant on another grid against the nodes' sum: measured 4e-8
         EXPECT_NEAR(integrate_level(level), level.load_per_indenter,
                     2e-5 * level.load_per_indenter);
       }
@@ -296,7 +296,7 @@ TEST(MultiLevel, ASquareCheckerboardOfEqualHeightsIsTheTurnedSquareLattice) {
     for (const int rings : {1, 2}) {
       const Solution a = solve(board, load, method(Method::localization, rings, far));
       const Solution b = solve(turned, load, method(Method::localization, rings, far));
-      // measured 1e-11 apart
+      // measured 7e-13 apart
       EXPECT_NEAR(a.sites[0].contact_radius, b.contact_radius, 1e-8 * b.contact_radius);
       EXPECT_NEAR(a.sites[1].contact_radius, b.contact_radius, 1e-8 * b.contact_radius);
       EXPECT_NEAR(a.max_pressure, b.max_pressure, 1e-8 * b.max_pressure);

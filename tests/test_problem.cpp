@@ -185,8 +185,9 @@ TEST(Problem, TheLocalizationMethodOnTheEqualHeightBasisIsTheCombinedLattice) {
       const Solution s = solve(single, load, options);
       const Solution t = solve(basis, load, options);
       ASSERT_TRUE(t.multi_level != nullptr);
-      // the same discrete equations on other node orbits: measured 1e-10 apart (nominal); the
-      // lattice far field's circle of point loads may take a site on its rim or not: 3e-6
+      // the same discrete equations on other node orbits: measured 8e-13 apart (nominal); with
+      // the lattice far field 1.2e-8 here, and 3e-6 at l = 1 (a site on the rim of the point
+      // loads' circle may be taken or not as the positions round)
       const double tolerance = far == FarField::nominal ? 1e-8 : 2e-5;
       expect_same(s, t, tolerance);
       for (const SiteSolution& site : t.sites) {
