@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -56,7 +58,17 @@ struct Arguments {
   std::string case_file;
   std::string output;
   std::optional<int> rings;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE[,VALUE...], in order
   bool quiet = false;
+};
+
+/// One case of a command: the case read with the overrides, its output folder, and (for a
+/// family of --set values) the values that tell it from the others.
+struct Run {
+  pc::Case input;
+  std::string dir;
+  std::string label;                     ///< "lattice.pitch=0.25" (empty for a single case)
+  std::vector<std::string> assignments;  ///< every KEY=VALUE applied
 };
 
 std::string output_folder(const Arguments& args) {
@@ -64,22 +76,108 @@ std::string output_folder(const Arguments& args) {
   return (fs::path("out") / fs::path(args.case_file).stem()).string();
 }
 
-/// Reads the case and applies the command-line overrides. Throws InputError.
-pc::Case load_case(const Arguments& args) {
-  pc::Case input = pc::read_case_file(args.case_file);
-  if (args.rings) {
-    input.solver.localization.rings = *args.rings;
-    input.resolved["solver"]["rings"] = *args.rings;
-    input.resolved["solver"]["rings_from_command_line"] = true;
+/// `text` split at the commas outside brackets and quotes: "0.25,0.5" -> two values, but
+/// "[256, 448]" and "\"a,b\"" stay whole.
+std::vector<std::string> split_values(const std::string& text) {
+  std::vector<std::string> out(1);
+  int depth = 0;
+  char quote = 0;
+  for (const char c : text) {
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    } else if (c == ',' && depth == 0) {
+      out.emplace_back();
+      continue;
+    }
+    out.back() += c;
   }
-  return input;
+  return out;
 }
 
-/// The case of a command that solves its [load] by one method (solve, stress): the load must
-/// be given (`why` says what for) and solver.method must not be "both".
-pc::Case load_one_method_case(const Arguments& args, const std::string& command,
-                              const std::string& why) {
-  pc::Case input = load_case(args);
+/// A folder name from "key=value": the characters a path cannot hold replaced.
+std::string folder_name(const std::string& assignment) {
+  std::string out;
+  for (const char c : assignment) {
+    if (c == '/' || c == '\\' || c == ' ' || c == '"' || c == '\'') continue;
+    out += c;
+  }
+  return out;
+}
+
+/// Reads the case once per combination of the --set values (one case without lists) and
+/// applies --rings. Every case is read and checked before any runs: a bad value stops the
+/// command with nothing written. Throws InputError naming the key.
+std::vector<Run> load_runs(const Arguments& args) {
+  struct Setting {
+    std::string key;
+    std::vector<std::string> values;
+  };
+  std::vector<Setting> settings;
+  for (const std::string& text : args.sets) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw pc::InputError("--set", "\"" + text + "\"",
+                           "KEY=VALUE with a dotted key of the case file, e.g. "
+                           "--set lattice.pitch=0.2 or --set lattice.pitch=0.25,0.5,1 (one run "
+                           "per value)");
+    Setting setting{text.substr(0, eq), split_values(text.substr(eq + 1))};
+    for (const std::string& v : setting.values)
+      if (v.empty())
+        throw pc::InputError(setting.key, "\"" + text.substr(eq + 1) + "\"",
+                             "--set needs a value after '=' (and between commas)");
+    settings.push_back(std::move(setting));
+  }
+  const pc::CaseTables tables = pc::read_case_tables(args.case_file);
+  const std::string folder = pc::case_folder(args.case_file);
+  const std::string base_dir = output_folder(args);
+  // Every combination, the last setting varying fastest.
+  std::size_t combinations = 1;
+  for (const Setting& s : settings) combinations *= s.values.size();
+  constexpr std::size_t kMaxRuns = 10000;
+  if (combinations > kMaxRuns)
+    throw pc::InputError("--set", std::to_string(combinations) + " combinations",
+                         "at most " + std::to_string(kMaxRuns) + " runs in one command");
+  std::vector<Run> runs;
+  for (std::size_t c = 0; c < combinations; ++c) {
+    pc::CaseTables changed = tables;
+    std::string label;
+    std::vector<std::string> assignments;
+    fs::path dir = base_dir;
+    std::size_t rest = c, stride = combinations;
+    for (const Setting& s : settings) {
+      stride /= s.values.size();
+      const std::string& value = s.values[rest / stride];
+      rest %= stride;
+      pc::set_case_key(changed, s.key, pc::parse_case_value(value));
+      const std::string assignment = s.key + "=" + value;
+      assignments.push_back(assignment);
+      if (s.values.size() > 1) {
+        label += (label.empty() ? "" : " ") + assignment;
+        dir /= folder_name(assignment);
+      }
+    }
+    Run run{pc::read_case(changed, folder, args.case_file), dir.string(), label, assignments};
+    if (!run.assignments.empty()) run.input.resolved["set"] = run.assignments;
+    if (args.rings) {
+      run.input.solver.localization.rings = *args.rings;
+      run.input.resolved["solver"]["rings"] = *args.rings;
+      run.input.resolved["solver"]["rings_from_command_line"] = true;
+    }
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
+/// A command that solves its [load] by one method (solve, stress): the load must be given
+/// (`why` says what for) and solver.method must not be "both". Throws InputError.
+void check_one_method_case(const pc::Case& input, const std::string& command,
+                           const std::string& why) {
   if (!input.load)
     throw pc::InputError("load", "(missing)", "`pericontact " + command + "` needs " + why);
   if (input.solver.method == pc::Method::both) {
@@ -88,7 +186,6 @@ pc::Case load_one_method_case(const Arguments& args, const std::string& command,
                              "` runs one method: \"localization\" or \"fft\"; to run both on "
                              "one case use `pericontact compare`");
   }
-  return input;
 }
 
 /// A load beyond the localization model: the library's message, the largest value of the load
@@ -121,13 +218,20 @@ int converged_or_warn(const pc::Solution& solution) {
 
 constexpr int kProgressWidth = 78;
 
-/// Progress on a terminal (stderr), one line rewritten in place: `prefix` + message + " ...";
-/// empty (no output) with --quiet or when stderr is not a terminal.
+/// Progress on a terminal (stderr), one line rewritten in place: the elapsed time, `prefix` +
+/// message; nothing for the first half second (quick solves stay silent), and nothing at all
+/// with --quiet or when stderr is not a terminal.
 pc::Progress progress_printer(const Arguments& args, const std::string& prefix) {
   if (args.quiet || isatty(fileno(stderr)) == 0) return {};
-  return [prefix](const std::string& message) {
+  const auto start = std::chrono::steady_clock::now();
+  return [prefix, start](const std::string& message) {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (seconds < 0.5) return;
+    char elapsed[32];
+    std::snprintf(elapsed, sizeof elapsed, "[%6.1f s] ", seconds);
     std::fprintf(stderr, "\r%-*.*s", kProgressWidth, kProgressWidth,
-                 (prefix + message + " ...").c_str());
+                 (elapsed + prefix + message).c_str());
     std::fflush(stderr);
   };
 }
@@ -137,12 +241,15 @@ void clear_progress(const Arguments& args) {
     std::fprintf(stderr, "\r%*s\r", kProgressWidth, "");
 }
 
-int run_solve(const Arguments& args) {
-  const pc::Case input =
-      load_one_method_case(args, "solve",
-                           "a [load] table with one of load_per_indenter, nominal_pressure, "
-                           "contact_radius, P_prime, pbar_prime, approach");
-  const std::string dir = output_folder(args);
+void check_solve(const pc::Case& input) {
+  check_one_method_case(input, "solve",
+                        "a [load] table with one of load_per_indenter, nominal_pressure, "
+                        "contact_radius, P_prime, pbar_prime, approach");
+}
+
+int run_solve(const Arguments& args, const Run& run) {
+  const pc::Case& input = run.input;
+  const std::string& dir = run.dir;
   std::optional<pc::Solution> solution;
   try {
     solution = pc::solve(input.problem, input.load->spec, input.solver,
@@ -166,14 +273,17 @@ int run_solve(const Arguments& args) {
   return code;
 }
 
-int run_compare(const Arguments& args) {
-  const pc::Case input = load_case(args);
+void check_compare(const pc::Case& input) {
   if (!input.load) {
     throw pc::InputError("load", "(missing)",
                          "`pericontact compare` needs a [load] table with load_per_indenter, "
                          "nominal_pressure, P_prime or pbar_prime");
   }
-  const std::string dir = output_folder(args);
+}
+
+int run_compare(const Arguments& args, const Run& run) {
+  const pc::Case& input = run.input;
+  const std::string& dir = run.dir;
   const pc::Comparison c = pc::compare(input.problem, input.load->spec, input.solver,
                                        progress_printer(args, "fft: solving on the "));
   clear_progress(args);
@@ -226,15 +336,18 @@ int run_compare(const Arguments& args) {
   return code;
 }
 
-int run_sweep(const Arguments& args) {
-  const pc::Case input = load_case(args);
+void check_sweep(const pc::Case& input) {
   if (!input.sweep) {
     throw pc::InputError("sweep", "(missing)",
                          "`pericontact sweep` needs a [sweep] table: quantity and either from, "
                          "to, points (spacing) or values");
   }
+}
+
+int run_sweep(const Arguments& args, const Run& run) {
+  const pc::Case& input = run.input;
+  const std::string& dir = run.dir;
   const pc::SweepSpec& spec = *input.sweep;
-  const std::string dir = output_folder(args);
   const pc::Sweep sweep = pc::sweep(input.problem, spec.quantity, spec.values, input.solver,
                                     progress_printer(args, "sweep "));
   clear_progress(args);
@@ -260,10 +373,13 @@ int run_sweep(const Arguments& args) {
   return code;
 }
 
-int run_stress(const Arguments& args) {
-  const pc::Case input = load_one_method_case(
-      args, "stress", "a [load] table: the stresses are those under that load");
-  const std::string dir = output_folder(args);
+void check_stress(const pc::Case& input) {
+  check_one_method_case(input, "stress", "a [load] table: the stresses are those under that load");
+}
+
+int run_stress(const Arguments& args, const Run& run) {
+  const pc::Case& input = run.input;
+  const std::string& dir = run.dir;
   std::optional<pc::StressReport> report;
   try {
     report = pc::stress_report(input.problem, input.load->spec, input.solver, input.stress,
@@ -312,6 +428,40 @@ int run_stress(const Arguments& args) {
   return code;
 }
 
+/// Runs a command on every case of the command line: all are read and checked first, then run
+/// in turn (a family of --set values into one sub-folder each, listed in DIR/runs.json). The
+/// exit code is the worst of the runs'.
+int run_all(const Arguments& args, void (*check)(const pc::Case&),
+            int (*command)(const Arguments&, const Run&)) {
+  const std::vector<Run> runs = load_runs(args);
+  for (const Run& run : runs) {
+    try {
+      check(run.input);
+    } catch (const pc::InputError& error) {
+      if (run.label.empty()) throw;
+      throw pc::InputError(error.key(), error.value(), error.allowed() + " (run " + run.label + ")");
+    }
+  }
+  if (runs.size() == 1) return command(args, runs.front());
+  int worst = kExitOk;
+  nlohmann::json index = {{"case", args.case_file}, {"runs", nlohmann::json::array()}};
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const Run& run = runs[k];
+    if (!args.quiet)
+      std::printf("%s== run %zu of %zu: %s -> %s\n", k > 0 ? "\n" : "", k + 1, runs.size(),
+                  run.label.c_str(), run.dir.c_str());
+    std::fflush(stdout);
+    const int code = command(args, run);
+    worst = std::max(worst, code);
+    index["runs"].push_back({{"folder", fs::relative(run.dir, output_folder(args)).string()},
+                             {"set", run.assignments},
+                             {"exit_code", code}});
+  }
+  pc::write_files_atomically(output_folder(args), {{"runs.json", index.dump(2) + "\n"}});
+  if (!args.quiet) std::printf("\nwrote %s/runs.json: %zu runs\n", output_folder(args).c_str(), runs.size());
+  return worst;
+}
+
 void add_common_options(CLI::App& command, Arguments& args) {
   command.add_option("case", args.case_file, "The case file (TOML), see docs/input.md")
       ->required()
@@ -325,8 +475,17 @@ void add_common_options(CLI::App& command, Arguments& args) {
                   "Override solver.rings: neighbour shells treated exactly (0 ... 1000)")
       ->check(CLI::NonNegativeNumber)
       ->type_name("N");
+  command
+      .add_option("--set", args.sets,
+                  "Change a key of the case file, validated like the file's own (repeatable):\n"
+                  "--set lattice.pitch=0.2 --set level[2].height=-0.01; values in TOML syntax\n"
+                  "(bare words are strings). Comma-separated values run one case per value\n"
+                  "(every combination for several such keys), each into DIR/KEY=VALUE/")
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command.add_flag("-q,--quiet", args.quiet,
-                   "Print nothing on success (errors still go to stderr)");
+                   "Print nothing on success and no progress (errors still go to stderr)");
 }
 
 /// Parses the command line and runs the subcommand; returns the exit code.
@@ -462,10 +621,10 @@ int run_cli(int argc, char** argv) {
   }
 
   try {
-    if (solve->parsed()) return run_solve(solve_args);
-    if (compare->parsed()) return run_compare(compare_args);
-    if (stress->parsed()) return run_stress(stress_args);
-    return run_sweep(sweep_args);
+    if (solve->parsed()) return run_all(solve_args, check_solve, run_solve);
+    if (compare->parsed()) return run_all(compare_args, check_compare, run_compare);
+    if (stress->parsed()) return run_all(stress_args, check_stress, run_stress);
+    return run_all(sweep_args, check_sweep, run_sweep);
   } catch (const pc::InputError& library_error) {
     const pc::InputError error = pc::in_case_terms(library_error);
     std::fprintf(stderr,

@@ -486,6 +486,67 @@ TEST(CaseReader, LibraryErrorsAreGivenTheCaseFilesKeys) {
   }
 }
 
+// The case as tables (the form --set and the Python module change): a key set there reads as
+// the same key written in the file; a new [load] quantity replaces the old one; a level is
+// reachable by its index; a bad path is refused naming it.
+TEST(CaseTables, SetKeyReadsAsTheKeyWrittenInTheFile) {
+  CaseText text;
+  CaseTables tables = parse_case_tables(text.text());
+  set_case_key(tables, "lattice.pitch", parse_case_value("0.2"));
+  set_case_key(tables, "load.P_prime", parse_case_value("0.0044"));
+  set_case_key(tables, "solver.grid", parse_case_value("[64, 112]"));
+  set_case_key(tables, "solver.method", parse_case_value("fft"));  // a bare word: a string
+  const Case changed = read_case(tables, ".", "<tables>");
+  const Case written = read_case_string(
+      with_lattice("kind = \"hexagonal\"\npitch = 0.2\n")
+          .text()
+          .replace(text.text().find("load_per_indenter"), 26, "P_prime = 0.0044") +
+      "[solver]\ngrid = [64, 112]\nmethod = \"fft\"\n");
+  EXPECT_DOUBLE_EQ(changed.problem.lattice.nearest_distance(),
+                   written.problem.lattice.nearest_distance());
+  EXPECT_EQ(changed.load->quantity, LoadQuantity::P_prime);
+  EXPECT_DOUBLE_EQ(changed.load->spec.value, written.load->spec.value);
+  EXPECT_EQ(changed.solver.fft.nx, 64);
+  EXPECT_EQ(changed.solver.fft.ny, 112);
+  EXPECT_EQ(changed.solver.method, Method::fft);
+  EXPECT_EQ(changed.resolved["lattice"], written.resolved["lattice"]);
+}
+
+TEST(CaseTables, LevelsAreReachableByIndex) {
+  CaseText text;
+  text.rest = "[[level]]\nheight = 0.0\n[[level]]\nheight = -0.01\n";
+  CaseTables tables = parse_case_tables(text.text());
+  set_case_key(tables, "level[2].height", parse_case_value("-0.02"));
+  set_case_key(tables, "level[3].height", parse_case_value("-0.03"));  // the next level: added
+  const Case c = read_case(tables, ".", "<tables>");
+  ASSERT_EQ(c.problem.basis.size(), 3U);
+  EXPECT_DOUBLE_EQ(c.problem.basis[1].height, -0.02);
+  EXPECT_DOUBLE_EQ(c.problem.basis[2].height, -0.03);
+  try {
+    set_case_key(tables, "level[5].height", 0.0);
+    FAIL() << "level[5] of 3 accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.key(), "level[5].height");
+  }
+  for (const char* bad : {"lattice..pitch", "level[0].height", "level[x].height", ""}) {
+    EXPECT_THROW(set_case_key(tables, bad, 1.0), InputError) << bad;
+  }
+}
+
+TEST(CaseTables, AValueOfTheWrongKindIsNamedLikeTheFilesOwn) {
+  CaseTables tables = parse_case_tables(CaseText{}.text());
+  set_case_key(tables, "lattice.pitch", parse_case_value("abc"));
+  try {
+    read_case(tables, ".", "<tables>");
+    FAIL() << "pitch = \"abc\" accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.key(), "lattice.pitch");
+    EXPECT_EQ(error.value(), "\"abc\"");
+  }
+  set_case_key(tables, "lattice.pitch", nullptr);
+  EXPECT_THROW(read_case(tables, ".", "<tables>"), InputError);
+}
+
 // Every shipped example stays valid.
 class ExampleTest : public ::testing::TestWithParam<std::string> {};
 

@@ -485,6 +485,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     const double g_norm = std::max(
         0.0, sums.v_shifted_sq - 2.0 * d * (sums.v_sum - sums.count * shift) + sums.count * d * d);
     residual = std::sqrt(g_norm / sums.count) / h_scale;
+    if (monitor_) monitor_(report.iterations, residual);
     if (residual < options_.tolerance && clean) {
       // Direct corrections leave the load slightly off: put it back and go on if that matters.
       if (load_controlled && std::abs(sums.p_sum - total_load) > 1e-13 * total_load) {

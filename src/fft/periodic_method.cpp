@@ -195,6 +195,16 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   }
   const auto run = [&](const HeightMap& surface, const std::vector<double>& first) {
     PeriodicContactSolver solver(surface, modulus, options.solver);
+    if (progress) {
+      // Every 25th iteration: where the conjugate gradients are, for runs of seconds.
+      const std::string grid =
+          "grid " + std::to_string(surface.grid.nx) + " x " + std::to_string(surface.grid.ny);
+      solver.set_monitor([&progress, grid](int iteration, double residual) {
+        if (iteration > 0 && iteration % 25 == 0)
+          progress(grid + ", iteration " + std::to_string(iteration) + ", residual " +
+                   format_value(residual, 2));
+      });
+    }
     return load.kind == LoadKind::approach ? solver.solve_approach(load.value, first)
                                            : solver.solve_nominal_pressure(nominal, first);
   };

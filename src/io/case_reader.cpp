@@ -15,6 +15,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -1186,6 +1187,124 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   return result;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The case's tables as JSON (for front ends that build or change a case: --set, Python)
+
+/// A TOML node as JSON: tables become objects (in the file's order), arrays arrays, dates and
+/// times their TOML text.
+CaseTables to_json(const toml::node& node) {
+  if (const auto* s = node.as_string()) return s->get();
+  if (const auto* i = node.as_integer()) return i->get();
+  if (const auto* f = node.as_floating_point()) return f->get();
+  if (const auto* b = node.as_boolean()) return b->get();
+  if (const auto* array = node.as_array()) {
+    CaseTables out = CaseTables::array();
+    for (const toml::node& element : *array) out.push_back(to_json(element));
+    return out;
+  }
+  if (const auto* table = node.as_table()) {
+    CaseTables out = CaseTables::object();
+    for (auto&& [key, value] : *table) out[std::string(key.str())] = to_json(value);
+    return out;
+  }
+  std::ostringstream text;
+  node.visit([&text](const auto& leaf) {
+    if constexpr (toml::is_date<decltype(leaf)> || toml::is_time<decltype(leaf)> ||
+                  toml::is_date_time<decltype(leaf)>)
+      text << leaf;
+  });
+  return text.str();
+}
+
+/// A JSON value as a TOML node; `key` names it in errors (null has no TOML form).
+std::unique_ptr<toml::node> to_toml(const CaseTables& value, const std::string& key) {
+  switch (value.type()) {
+    case CaseTables::value_t::object: {
+      auto table = std::make_unique<toml::table>();
+      for (const auto& [name, element] : value.items()) {
+        const std::string inner = key.empty() ? name : key + "." + name;
+        table->insert_or_assign(name, std::move(*to_toml(element, inner)));
+      }
+      return table;
+    }
+    case CaseTables::value_t::array: {
+      auto array = std::make_unique<toml::array>();
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        auto element = to_toml(value[i], key + "[" + std::to_string(i + 1) + "]");
+        if (element->is_table()) {
+          array->push_back(std::move(*element->as_table()));
+        } else if (element->is_array()) {
+          array->push_back(std::move(*element->as_array()));
+        } else if (element->is_string()) {
+          array->push_back(element->as_string()->get());
+        } else if (element->is_integer()) {
+          array->push_back(element->as_integer()->get());
+        } else if (element->is_floating_point()) {
+          array->push_back(element->as_floating_point()->get());
+        } else {
+          array->push_back(element->as_boolean()->get());
+        }
+      }
+      return array;
+    }
+    case CaseTables::value_t::string:
+      return std::make_unique<toml::value<std::string>>(value.get<std::string>());
+    case CaseTables::value_t::boolean:
+      return std::make_unique<toml::value<bool>>(value.get<bool>());
+    case CaseTables::value_t::number_integer:
+      return std::make_unique<toml::value<std::int64_t>>(value.get<std::int64_t>());
+    case CaseTables::value_t::number_unsigned: {
+      const auto v = value.get<std::uint64_t>();
+      if (v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+        throw InputError(key, std::to_string(v), "an integer must be below 2^63");
+      return std::make_unique<toml::value<std::int64_t>>(static_cast<std::int64_t>(v));
+    }
+    case CaseTables::value_t::number_float:
+      return std::make_unique<toml::value<double>>(value.get<double>());
+    default:
+      throw InputError(key.empty() ? "case" : key, "null",
+                       "a value is needed: a number, a string, true/false, an array or a table");
+  }
+}
+
+/// One step of a dotted key: a name and, for an array of tables, the 1-based element.
+struct KeyStep {
+  std::string name;
+  std::size_t element = 0;  ///< 0 = none
+};
+
+std::vector<KeyStep> key_steps(const std::string& key) {
+  const std::string allowed =
+      "a dotted key: table.key (\"lattice.pitch\"), level[m].key for the m-th [[level]] "
+      "(\"level[2].height\"), or a top-level key (\"title\")";
+  std::vector<KeyStep> steps;
+  std::size_t begin = 0;
+  while (begin <= key.size()) {
+    std::size_t end = key.find('.', begin);
+    if (end == std::string::npos) end = key.size();
+    std::string part = key.substr(begin, end - begin);
+    KeyStep step;
+    if (const auto open = part.find('['); open != std::string::npos) {
+      const auto close = part.find(']', open);
+      const std::string index = close == std::string::npos
+                                    ? std::string()
+                                    : part.substr(open + 1, close - open - 1);
+      const bool digits = !index.empty() && index.size() < 6 &&
+                          std::all_of(index.begin(), index.end(),
+                                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+      if (close != part.size() - 1 || !digits || std::stoul(index) == 0)
+        throw InputError("--set", in_quotes(key), allowed + "; elements count from 1");
+      step.element = std::stoul(index);
+      part.resize(open);
+    }
+    if (part.empty()) throw InputError("--set", in_quotes(key), allowed);
+    step.name = part;
+    steps.push_back(step);
+    begin = end + 1;
+  }
+  return steps;
+}
+
 /// Parses TOML, turning a syntax error into an InputError keyed by the source name.
 toml::table parse_toml(const std::string& text, const std::string& source) {
   try {
@@ -1224,21 +1343,95 @@ InputError in_case_terms(const InputError& error) {
   return error;
 }
 
-Case read_case_file(const std::string& path) {
+CaseTables parse_case_tables(const std::string& text, const std::string& source) {
+  return to_json(parse_toml(text, source));
+}
+
+CaseTables read_case_tables(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || fs::is_directory(path)) {
     throw InputError(path, "(cannot read)", "the case file must exist and be a readable file");
   }
   std::ostringstream text;
   text << in.rdbuf();
-  fs::path folder = fs::path(path).parent_path();
-  if (folder.empty()) folder = ".";
-  return read_case_table(parse_toml(text.str(), path), folder.string(), path);
+  return parse_case_tables(text.str(), path);
+}
+
+std::string case_folder(const std::string& path) {
+  const fs::path folder = fs::path(path).parent_path();
+  return folder.empty() ? std::string(".") : folder.string();
+}
+
+CaseTables parse_case_value(const std::string& text) {
+  // A TOML value as written on the right of "key = ..."; anything else is a bare string.
+  try {
+    const toml::table parsed = toml::parse("value = " + text);
+    if (const toml::node* node = parsed.get("value"); node != nullptr && parsed.size() == 1)
+      return to_json(*node);
+  } catch (const toml::parse_error&) {
+  }
+  return text;
+}
+
+void set_case_key(CaseTables& tables, const std::string& key, const CaseTables& value) {
+  if (!tables.is_object()) tables = CaseTables::object();
+  const std::vector<KeyStep> steps = key_steps(key);
+  CaseTables* at = &tables;
+  std::string walked;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const KeyStep& step = steps[k];
+    const bool last = k + 1 == steps.size();
+    if (!walked.empty()) walked.push_back('.');
+    walked.append(step.name);
+    if (!at->is_object())
+      throw InputError(key, value.dump(), "'" + walked + "' is inside a value that is not a table");
+    CaseTables& slot = (*at)[step.name];
+    if (step.element > 0) {
+      if (slot.is_null()) slot = CaseTables::array();
+      if (!slot.is_array())
+        throw InputError(key, value.dump(),
+                         "'" + step.name + "' is not an array of tables ([[" + step.name + "]])");
+      if (step.element > slot.size() + 1)
+        throw InputError(key, value.dump(),
+                         "the case has " + std::to_string(slot.size()) + " [[" + step.name +
+                             "]] tables: elements 1 ... " + std::to_string(slot.size() + 1) +
+                             " (the next one adds a table)");
+      if (step.element == slot.size() + 1) slot.push_back(CaseTables::object());
+      walked.push_back('[');
+      walked.append(std::to_string(step.element));
+      walked.push_back(']');
+      at = &slot[step.element - 1];
+      if (last) *at = value;
+      continue;
+    }
+    if (last) {
+      // [load] holds one quantity: a new one replaces the one given.
+      if (k == 1 && steps[0].name == "load" && steps[0].element == 0 &&
+          std::find(kLoadKeys.begin(), kLoadKeys.end(), step.name) != kLoadKeys.end())
+        for (const std::string& other : kLoadKeys)
+          if (other != step.name) at->erase(other);
+      (*at)[step.name] = value;
+      return;
+    }
+    if (slot.is_null()) slot = CaseTables::object();
+    at = &slot;
+  }
+}
+
+Case read_case(const CaseTables& tables, const std::string& base_dir, const std::string& source) {
+  if (!tables.is_object())
+    throw InputError(source, tables.dump(), "a case is a table of tables ([material], ...)");
+  const std::unique_ptr<toml::node> root = to_toml(tables, "");
+  return read_case_table(*root->as_table(), base_dir, source);
+}
+
+Case read_case_file(const std::string& path) {
+  return read_case(read_case_tables(path), case_folder(path), path);
 }
 
 Case read_case_string(const std::string& text, const std::string& base_dir) {
   const std::string source = "<string>";
-  return read_case_table(parse_toml(text, source), base_dir, source);
+  return read_case(parse_case_tables(text, source), base_dir, source);
 }
 
 }  // namespace pericontact

@@ -3,6 +3,7 @@
 /// elastic half-space, discretised on the pixels of a rectangular cell (boundary elements),
 /// the elastic response applied by FFT, the constrained problem solved by the conjugate-gradient
 /// method of Polonsky & Keer (1999).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -89,6 +90,12 @@ class PeriodicContactSolver {
   /// The Fourier multiplier of the kernel at mode (i, j) of the r2c layout, times E*.
   double kernel_multiplier(int i, int j) const;
 
+  /// Called with the iteration count and the relative residual after each iteration's
+  /// residual is known (progress reports; empty = none). It must not throw unless the solve is
+  /// to be abandoned.
+  using Monitor = std::function<void(int iterations, double residual)>;
+  void set_monitor(Monitor monitor) { monitor_ = std::move(monitor); }
+
   const HeightMap& surface() const { return surface_; }
   /// Bytes held by the solver's arrays (height map, work arrays, spectrum, kernel, plans excluded).
   std::size_t memory_bytes() const;
@@ -103,6 +110,7 @@ class PeriodicContactSolver {
   FftOptions options_;
   std::unique_ptr<Impl> impl_;
   double setup_seconds_ = 0.0;
+  Monitor monitor_;
 };
 
 }  // namespace pericontact

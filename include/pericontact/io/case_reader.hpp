@@ -57,6 +57,30 @@ LoadSpec load_from_key(const Problem& problem, const std::string& key, double va
 /// are already dotted ("lattice.vectors", "load.contact_radius") stay as they are.
 InputError in_case_terms(const InputError& error);
 
+/// A case's tables as data, in the order written: TOML tables as JSON objects, [[level]] as an
+/// array of objects, integers and floating-point numbers kept apart. Front ends that build or
+/// change a case (the command line's --set, the Python module) work on this form.
+using CaseTables = nlohmann::ordered_json;
+
+/// The tables of a case file, parsed but not yet validated. Throws InputError for a file that
+/// cannot be read or is not TOML.
+CaseTables read_case_tables(const std::string& path);
+/// The same for TOML text; `source` names it in messages.
+CaseTables parse_case_tables(const std::string& text, const std::string& source = "<string>");
+/// A value as written on the command line: TOML syntax (0.2, 1e-3, "text", [256, 448], true);
+/// anything that is not a TOML value is taken as a bare string (sphere).
+CaseTables parse_case_value(const std::string& text);
+/// Sets the dotted `key` ("lattice.pitch", "level[2].height", "title") to `value`, creating the
+/// tables on the way (and the next [[level]] for level[k+1]). A quantity of [load] replaces
+/// the one given. The key itself is checked when the case is read. Throws InputError for a key
+/// that cannot be a path (naming it).
+void set_case_key(CaseTables& tables, const std::string& key, const CaseTables& value);
+/// Reads and validates a case from its tables, exactly as from the file; relative paths are
+/// taken relative to `base_dir`, and `source` names the case in the output.
+Case read_case(const CaseTables& tables, const std::string& base_dir, const std::string& source);
+/// The folder relative paths of a case file are taken from ("." for a bare file name).
+std::string case_folder(const std::string& path);
+
 /// Reads and validates a case file. Relative paths inside (a profile table, a height map) are
 /// taken relative to the file's folder. Throws InputError naming the key, the value and what is
 /// allowed.
