@@ -4,6 +4,7 @@ project(pericontact VERSION 0.1.0 LANGUAGES CXX
 
 option(PERICONTACT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PERICONTACT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PERICONTACT_BUILD_PYTHON "Build the Python module (pybind11, Debian's python3)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -99,6 +100,10 @@ set_target_properties(pericontact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 add_executable(pericontact_library_example examples/library/seed_fig4.cpp)
 target_link_libraries(pericontact_library_example PRIVATE pericontact::pericontact)
 
+if(PERICONTACT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(PERICONTACT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -120,4 +125,5 @@ install(EXPORT pericontactTargets NAMESPACE pericontact::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pericontact)
 
 message(STATUS "pericontact ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, "
-               "tests ${PERICONTACT_BUILD_TESTS}, benchmarks ${PERICONTACT_BUILD_BENCHMARKS}")
+               "tests ${PERICONTACT_BUILD_TESTS}, benchmarks ${PERICONTACT_BUILD_BENCHMARKS}, "
+               "python ${PERICONTACT_BUILD_PYTHON}")

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libfftw3-dev
   python3-numpy python3-vtk9
+  python3-dev pybind11-dev python3-matplotlib python3-pytest
 )
 
 missing=()

@@ -543,8 +543,13 @@ TEST(CaseTables, AValueOfTheWrongKindIsNamedLikeTheFilesOwn) {
     EXPECT_EQ(error.key(), "lattice.pitch");
     EXPECT_EQ(error.value(), "\"abc\"");
   }
-  set_case_key(tables, "lattice.pitch", nullptr);
-  EXPECT_THROW(read_case(tables, ".", "<tables>"), InputError);
+  set_case_key(tables, "lattice.pitch", nullptr);  // removed: the pitch is required
+  try {
+    read_case(tables, ".", "<tables>");
+    FAIL() << "a lattice without pitch accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.key(), "lattice.pitch");
+  }
 }
 
 // Every shipped example stays valid.

@@ -1410,7 +1410,11 @@ void set_case_key(CaseTables& tables, const std::string& key, const CaseTables& 
           std::find(kLoadKeys.begin(), kLoadKeys.end(), step.name) != kLoadKeys.end())
         for (const std::string& other : kLoadKeys)
           if (other != step.name) at->erase(other);
-      (*at)[step.name] = value;
+      if (value.is_null()) {
+        at->erase(step.name);  // null removes the key (its default applies)
+      } else {
+        (*at)[step.name] = value;
+      }
       return;
     }
     if (slot.is_null()) slot = CaseTables::object();
