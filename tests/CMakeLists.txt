@@ -46,3 +46,21 @@ add_dependencies(test_multi_level_cli pericontact)
 add_test(NAME LibraryExample.SeedFig4 COMMAND pericontact_library_example)
 set_tests_properties(LibraryExample.SeedFig4 PROPERTIES PASS_REGULAR_EXPRESSION
                      "a/l: localization 0.45[0-9]+, exact 0.45" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+# The Python suite (tests/python): the module against the command line and the seed's figures.
+# One ctest entry per file, so that ctest -j runs them side by side.
+if(PERICONTACT_BUILD_PYTHON)
+  foreach(suite IN ITEMS test_api test_cli_set test_figures)
+    add_test(NAME python.${suite}
+             COMMAND ${PERICONTACT_PYTHON} -m pytest -q -p no:cacheprovider
+                     ${PROJECT_SOURCE_DIR}/tests/python/${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES TIMEOUT 900 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PERICONTACT_EXE=$<TARGET_FILE:pericontact>;OMP_WAIT_POLICY=PASSIVE;MPLBACKEND=Agg")
+  endforeach()
+  # The notebook-style example runs and finds the seed's Fig. 5 behaviour.
+  add_test(NAME python.example_fig5_family
+           COMMAND ${PERICONTACT_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/fig5_family.py)
+  set_tests_properties(python.example_fig5_family PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;OMP_WAIT_POLICY=PASSIVE"
+    PASS_REGULAR_EXPRESSION "l' = 0.5 +a' from 0.0[0-9]+ to 0.2[0-9]+")
+endif()

@@ -88,23 +88,23 @@ def _fft_lines(comparison):
 
 def fig3(out, plt):
     """Pressure for a' = 0.1, l' = 0.2 (a/l at the model's limit) with n = 0, 1, 2 shells."""
-    data, notes = {}, []
+    data = {}
     fig, ax = plt.subplots(figsize=(6, 4.2))
     a = 0.0999  # a/l = 0.4995: just inside the localization model (a/l = 0.5 is its limit)
     load = None
-    for n, style in ((0, ":"), (1, "-"), (2, "--")):
+    for n, style in ((0, ":"), (1, "-"), (2, "--"), (3, "-.")):
         r = pc.solve(_sphere_case(0.2, "contact_radius", a, rings=n))
         rho, pn, pg, ph = _profiles(r)
         data["rho_n%d" % n] = rho
         data["p_neighbour_n%d" % n] = pn
         data["p_gap_n%d" % n] = pg
+        data["P_prime_n%d" % n] = [math.pi / 2 * r.load_per_indenter]
         ax.plot(rho, pn, "k" + style, label="n = %d, toward a neighbour" % n)
-        if n > 0:
+        if n in (1, 2):
             ax.plot(rho, pg, style, color="tab:blue", label="n = %d, toward the gap" % n)
         if n == 1:
             load = r.load_per_indenter
             data["p_hertz"] = ph
-        notes.append("n=%d P'=%.5g" % (n, math.pi / 2 * r.load_per_indenter))
     c = pc.compare(_sphere_case(0.2, "load_per_indenter", load, rings=1))
     for k, (theta, (rho, p)) in enumerate(sorted(_fft_lines(c).items())):
         data["rho_fft_%d" % k], data["p_fft_%d" % k] = rho, p
@@ -114,7 +114,7 @@ def fig3(out, plt):
     ax.plot(data["rho_n1"], data["p_hertz"], "--", color="gray", label="Hertz, same load")
     ax.set_xlabel(r"$\rho = r/R$")
     ax.set_ylabel(r"$p' = \pi p / (2E^*)$")
-    ax.set_title("Fig. 3: a' = 0.1, l' = 0.2 (a/l = 0.4995), shells n = 0, 1, 2", fontsize=10)
+    ax.set_title("Fig. 3: a' = 0.1, l' = 0.2 (a/l = 0.4995), shells n = 0 ... 3", fontsize=10)
     ax.legend(fontsize=7)
     return fig, data
 
@@ -165,6 +165,12 @@ def fig5(out, plt):
         for name in ("pbar_prime", "a_over_R", "hertz_a_over_R", "a_over_l",
                      "relative_difference_contact_area", "relative_difference_contact_radius"):
             data["%s_%d" % (name, curve)] = s[name]
+        # Hertz's area error relative to the periodic area, and relative to Hertz's own (the
+        # seed's "error of Hertz's theory" may mean either).
+        d = s["relative_difference_contact_area"]
+        data["hertz_area_error_over_periodic_%d" % curve] = d
+        data["hertz_area_error_over_hertz_%d" % curve] = d / (1.0 + d)
+        data["hertz_a_over_l_%d" % curve] = s["hertz_a_over_R"] / pitch
         ax.plot(pbar, s["a_over_R"], "-", color=color, label="%d: l' = %g" % (curve, pitch))
         ax.plot(pbar, s["hertz_a_over_R"], "--", color=color, lw=0.9)
         exact = pc.sweep(case, "pbar_prime", pbar[4::12], method="fft", points_per_radius=24)

@@ -1,0 +1,239 @@
+"""The Python module against the command line and against physics.
+
+The module and the CLI are two front ends of one library: for every shipped example the
+Python summary must be the CLI's summary.json; a case given as dicts must solve as the same
+case written in TOML; errors name the key. The numbers checked against physics are the seed's
+(Fig. 4's a/l) and Hertz's closed form."""
+import glob
+import json
+import math
+import os
+import threading
+
+import numpy as np
+import pytest
+
+import pericontact as pc
+from conftest import EXAMPLES, run_cli, without_timings
+
+EXAMPLE_FILES = sorted(glob.glob(os.path.join(EXAMPLES, "*.toml")))
+
+FIG4_TABLES = {
+    "material": {"contact_modulus": 1.0},
+    "lattice": {"kind": "hexagonal", "pitch": 0.25},
+    "indenter": {"shape": "sphere", "radius": 1.0},
+    "load": {"P_prime": 0.0044},
+}
+
+FIG4_TOML = """
+[material]
+contact_modulus = 1.0
+[lattice]
+kind = "hexagonal"
+pitch = 0.25
+[indenter]
+shape = "sphere"
+radius = 1.0
+[load]
+P_prime = 0.0044
+"""
+
+
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=os.path.basename)
+def test_solve_summary_equals_the_cli_summary(path, tmp_path):
+    code, _, err = run_cli("solve", path, "-q", "-o", tmp_path)
+    assert code == 0, err
+    with open(tmp_path / "summary.json") as f:
+        cli = json.load(f)
+    result = pc.solve(pc.Case.from_file(path))
+    assert without_timings(result.summary()) == without_timings(cli)
+    assert result.converged
+    # The attributes are the summary's keys.
+    assert result.contact_radius == cli["contact_radius"]
+    assert result.contact_area_fraction == cli["contact_area_fraction"]
+    # The files the module writes are the CLI's.
+    assert sorted(result.files()) == sorted(os.listdir(tmp_path))
+
+
+def test_a_dict_case_solves_as_the_same_toml_case():
+    from_dict = pc.solve(pc.Case(FIG4_TABLES)).summary()
+    from_toml = pc.solve(pc.Case.from_toml(FIG4_TOML)).summary()
+    for s in (from_dict, from_toml):
+        s.pop("source")
+        s["input"].pop("source")
+    assert without_timings(from_dict) == without_timings(from_toml)
+    # The seed's Fig. 4, curve 2: a/l = 0.45 at l' = 0.25, P' = 0.0044.
+    assert from_dict["dimensionless"]["a_over_l"] == pytest.approx(0.45, abs=0.005)
+
+
+def test_hertz_reference_is_the_closed_form():
+    r = pc.solve(pc.Case(FIG4_TABLES).with_({"lattice.pitch": 1.0}))
+    p_prime = r.dimensionless["P_prime"]
+    assert p_prime == pytest.approx(0.0044, rel=1e-12)
+    # a' = (3 P' / (2 pi))^(1/3), p'_max = a' (SEED-NOTES, units)
+    hertz_a = (3 * p_prime / (2 * math.pi)) ** (1 / 3)
+    assert r.isolated["contact_radius"] == pytest.approx(hertz_a, rel=1e-10)
+    assert math.pi / 2 * r.isolated["max_pressure"] == pytest.approx(hertz_a, rel=1e-10)
+    # At l' = 1 (a/l = 0.128) the array is nearly Hertzian (Fig. 4, curve 1).
+    assert r.contact_radius == pytest.approx(hertz_a, rel=0.01)
+
+
+def test_set_and_with_change_keys_and_validate_them():
+    case = pc.Case(FIG4_TABLES)
+    other = case.with_({"lattice.pitch": 1.0})
+    assert case.get("lattice.pitch") == 0.25 and other.get("lattice.pitch") == 1.0
+    case.set("load.pbar_prime", 0.05)  # replaces P_prime
+    assert case.get("load") == {"pbar_prime": 0.05}
+    with pytest.raises(pc.InputError) as error:
+        case.set("lattice.pich", 0.3)
+    assert error.value.key == "lattice.pich"
+    assert "did you mean 'pitch'" in str(error.value)
+    assert case.get("lattice.pich") is None  # the failed change left the case as it was
+    with pytest.raises(pc.InputError) as error:
+        case.set("lattice.pitch", -1)
+    assert isinstance(error.value, ValueError)
+    assert error.value.key == "lattice.pitch" and error.value.value == "-1"
+    assert case.get("lattice.pitch") == 0.25
+
+
+def test_every_level_is_reachable():
+    case = pc.Case.from_file(os.path.join(EXAMPLES, "seed_fig6.toml"))
+    assert case.levels == 3
+    assert case.get("level[2].height") == -0.014
+    r = pc.solve(case)
+    assert len(r.levels) == 3
+    # Lowering level 3 further takes load off it: its radius falls (monotone in the height).
+    lower = pc.solve(case.with_({"level[3].height": -0.045}))
+    assert lower.levels[2]["contact_radius"] < r.levels[2]["contact_radius"]
+    # Level by level, the polar pressure grid and the profiles.
+    for m in (1, 2, 3):
+        grid = r.polar(level=m, radii=11, angles=12)
+        assert grid["pressure"].shape == (11, 12)
+        assert grid["r"][-1] == pytest.approx(r.levels[m - 1]["contact_radius"])
+        assert r.profile(m) is not None
+    with pytest.raises(pc.InputError):
+        r.polar(level=4)
+
+
+def test_errors_name_the_key():
+    with pytest.raises(pc.InputError) as error:
+        pc.Case({**FIG4_TABLES, "lattice": {"kind": "hexagonall", "pitch": 0.25}})
+    assert error.value.key == "lattice.kind"
+    with pytest.raises(pc.InputError) as error:
+        pc.solve(pc.Case(FIG4_TABLES), rings=-1)
+    assert error.value.key == "solver.rings"
+    with pytest.raises(pc.InputError) as error:
+        pc.Case({**FIG4_TABLES, "load": {"P_prime": None}})
+    assert error.value.key == "load.P_prime"
+    with pytest.raises(pc.InputError) as error:
+        pc.Case({**FIG4_TABLES, "lattice": {"kind": "hexagonal", "pitch": object()}})
+    assert error.value.key == "lattice.pitch"
+    with pytest.raises(pc.InputError):
+        pc.Case.from_file(os.path.join(EXAMPLES, "no_such_case.toml"))
+    with pytest.raises(pc.InputError) as error:
+        pc.Case.from_toml("[lattice\nkind = 1")
+    assert "line 1" in str(error.value)
+
+
+def test_the_model_limit_raises_with_the_largest_load():
+    case = pc.Case(FIG4_TABLES).with_({"load.P_prime": 0.1})
+    with pytest.raises(pc.ModelLimitError) as error:
+        pc.solve(case)
+    largest = error.value.largest["P_prime"]
+    assert 0.0044 < largest < 0.1
+    # Just below the largest load the model solves, with a just below l/2.
+    r = pc.solve(case.with_({"load.P_prime": 0.999 * largest}))
+    assert r.dimensionless["a_over_l"] == pytest.approx(0.5, abs=0.01)
+    # The exact method takes the load the model refuses.
+    assert pc.solve(case, method="fft", grid=[64, 112]).converged
+
+
+def test_sweep_columns_are_the_curve_csv_columns(tmp_path):
+    path = os.path.join(EXAMPLES, "seed_fig5_sweep.toml")
+    code, _, err = run_cli("sweep", path, "-q", "-o", tmp_path, "--set", "sweep.points=8")
+    assert code == 0, err
+    with open(tmp_path / "curve.csv") as f:
+        header = f.readline().strip().split(",")
+    s = pc.sweep(pc.Case.from_file(path).with_({"sweep.points": 8}))
+    assert list(s.columns) == header
+    cli = np.genfromtxt(tmp_path / "curve.csv", delimiter=",", names=True, dtype=None,
+                        encoding=None)
+    np.testing.assert_allclose(s["contact_radius"], cli["contact_radius"], rtol=1e-9)
+    # An explicit quantity and values: a grows with the load, Hertz's column is the closed form.
+    values = np.linspace(0.005, 0.1, 6)
+    s = pc.sweep(pc.Case(FIG4_TABLES), "pbar_prime", values)
+    assert np.all(np.diff(s["contact_radius"]) > 0)
+    np.testing.assert_allclose(s["pbar_prime"], values, rtol=1e-12)
+    np.testing.assert_allclose(s["hertz_a_over_R"], (3 * s["P_prime"] / (2 * np.pi)) ** (1 / 3),
+                               rtol=1e-10)
+    assert s.status == ["ok"] * 6
+    with pytest.raises(pc.InputError) as error:
+        pc.sweep(pc.Case(FIG4_TABLES), "pressure", values)
+    assert error.value.key == "quantity"
+
+
+def test_compare_is_comparison_json(tmp_path):
+    path = os.path.join(EXAMPLES, "compare_hexagonal.toml")
+    code, _, err = run_cli("compare", path, "-q", "-o", tmp_path)
+    assert code == 0, err
+    with open(tmp_path / "comparison.json") as f:
+        cli = json.load(f)
+    c = pc.compare(pc.Case.from_file(path))
+    assert without_timings(dict(c)) == without_timings(cli)
+    # The two methods agree on the radius to the method's validated 0.2 % (docs/validation.md).
+    assert abs(c["contact_radius"]["relative_difference"]) < 2e-3
+    assert c.fft.method == "fft" and c.localization.method == "localization"
+
+
+def test_stress_profiles_and_maxima(tmp_path):
+    path = os.path.join(EXAMPLES, "stress_fig7.toml")
+    st = pc.stress(pc.Case.from_file(path), yield_stress=None, planes=[0.08], points=61)
+    pbar = st.solution.nominal_pressure
+    centre = st.profiles["spot_centre"]
+    assert set(centre) >= {"z", "sxx", "szz", "tau_max", "von_mises"}
+    # Deep below the surface the stress is that of the nominal pressure: szz -> -pbar.
+    assert centre["szz"][-1] == pytest.approx(-pbar, rel=0.02)
+    # The largest tau_max of the report is at least the largest on the spot's axis.
+    assert st.maxima["tau_max"]["max"] >= centre["tau_max"].max() * (1 - 1e-9)
+    assert st.yield_onset is None
+    assert st.planes[0].shape[0] == 12
+    st.write(tmp_path)
+    assert (tmp_path / "summary.json").is_file() and (tmp_path / "plane_1.npy").is_file()
+
+
+def test_fft_fields_are_arrays_and_the_load_is_met():
+    r = pc.solve(pc.Case(FIG4_TABLES), method="fft", grid=(64, 112))
+    p = r.pressure
+    assert p.shape == (64, 112) and r.x.shape == (64,) and r.y.shape == (112,)
+    assert p.min() >= 0.0
+    # The mean pressure over the cell is the nominal pressure (equilibrium).
+    assert p.mean() == pytest.approx(r.nominal_pressure, rel=1e-9)
+    # Where there is pressure the gap is closed.
+    assert np.all(r.fields["gap"][p > 0] < 1e-9 * r.contact_radius)
+
+
+def test_progress_callback_and_threads():
+    messages = []
+    pc.solve(pc.Case(FIG4_TABLES), method="fft", grid=(64, 112), progress=messages.append)
+    assert any("grid 64 x 112" in m for m in messages)
+    # Two threads solving at once give what one gives alone (the GIL is released; no shared
+    # state between solves).
+    cases = [pc.Case(FIG4_TABLES).with_({"lattice.pitch": p}) for p in (0.25, 0.5)]
+    alone = [pc.solve(c, method="fft", grid=(64, 112)).contact_radius for c in cases]
+    together = [None, None]
+
+    def work(k):
+        together[k] = pc.solve(cases[k], method="fft", grid=(64, 112)).contact_radius
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in (0, 1)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert together == alone
+
+
+def test_help_teaches():
+    for f in (pc.solve, pc.sweep, pc.compare, pc.stress, pc.Case, pc.Case.set, pc.Result):
+        assert f.__doc__ and len(f.__doc__) > 100, f
+    assert "key" in pc.InputError.__doc__
