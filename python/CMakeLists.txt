@@ -30,10 +30,10 @@ endforeach()
 add_custom_target(pericontact_python_files ALL DEPENDS ${copied})
 add_dependencies(pericontact_python pericontact_python_files)
 
-include(GNUInstallDirs)
-# `cmake --install`: into the interpreter's dist-packages under the prefix.
+# `cmake --install`: into the interpreter's dist-packages under the prefix (on the path of
+# Debian's python3 for the default prefix /usr/local).
 set(PERICONTACT_PYTHON_INSTALL_DIR
-    "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages"
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE PATH "Where `cmake --install` puts the package pericontact (relative to the prefix)")
 install(TARGETS pericontact_python LIBRARY DESTINATION ${PERICONTACT_PYTHON_INSTALL_DIR}/pericontact)
 install(FILES ${PERICONTACT_PY_SOURCES} DESTINATION ${PERICONTACT_PYTHON_INSTALL_DIR}/pericontact)
