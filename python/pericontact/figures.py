@@ -281,12 +281,23 @@ def fig8(out, plt):
         st = pc.stress(_sphere_case(pitch, "contact_radius", a), planes=[0.08], max_depth=0.3,
                        points=31, map_grid=[60, 104])
         x, y, tau = _tiled_plane(st, pitch)
-        cs = ax.contour(x, y, tau.T, levels=12, cmap="viridis")
+        levels = np.linspace(tau.min(), tau.max(), 12)
+        cs = ax.contour(x, y, tau.T, levels=levels, cmap="viridis")
         ax.clabel(cs, fontsize=6, fmt="%.2f")
+        # The exact solution at the same load per indenter, dashed on the same levels.
+        exact = pc.stress(_sphere_case(pitch, "load_per_indenter", st.solution.load_per_indenter,
+                                       points_per_radius=16),
+                          method="fft", planes=[0.08], max_depth=0.3, points=31)
+        xe, ye, tau_e = _tiled_plane(exact, pitch)
+        ax.contour(xe, ye, tau_e.T, levels=levels, cmap="viridis", linestyles="dashed",
+                   linewidths=0.7)
+        data["tau_max_over_pbar_max_fft_%s" % label] = [float(tau_e.max())]
+        data["tau_max_over_pbar_min_fft_%s" % label] = [float(tau_e.min())]
         ax.set_aspect("equal")
         ax.set_xlabel("x/R")
         ax.set_ylabel("y/R")
-        ax.set_title("Fig. 8%s: z/R = 0.08, a' = %g, l' = %g" % (label, a, pitch), fontsize=9)
+        ax.set_title("Fig. 8%s: z/R = 0.08, a' = %g, l' = %g\nsolid localization, dashed exact"
+                     % (label, a, pitch), fontsize=9)
         data["x_%s" % label] = x
         data["y_%s" % label] = y
         data["tau_max_over_pbar_max_%s" % label] = [float(tau.max())]

@@ -78,3 +78,9 @@ def test_a_list_inside_brackets_is_one_value(tmp_path):
     with open(tmp_path / "summary.json") as f:
         summary = json.load(f)
     assert summary["input"]["solver"]["grid"] == [64, 112]
+
+
+def test_help_teaches_set():
+    code, out, _ = run_cli("solve", "--help")
+    assert code == 0
+    assert "--set KEY=VALUE" in out and "lattice.pitch=0.2" in out

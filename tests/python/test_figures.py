@@ -82,3 +82,12 @@ def test_applicability_map_errors_grow_with_density(made):
     assert np.all(np.abs(m["nominal_model_area_error"]) < np.abs(m["hertz_area_error"]))
     # Hertz's tau_max / p0 for nu = 0.3 (Johnson): 0.31.
     assert m["hertz_tau_max_over_p0"][0] == pytest.approx(0.31, abs=0.005)
+
+
+def test_fig8_maps_of_both_methods_agree(made):
+    fig8 = read(made / "fig8.csv")
+    # The largest tau_max / pbar on the plane z/R = 0.08: the localization map against the
+    # exact one, sparse (a) and at the touching limit (b).
+    for label in ("a", "b"):
+        assert fig8["tau_max_over_pbar_max_%s" % label][0] == pytest.approx(
+            fig8["tau_max_over_pbar_max_fft_%s" % label][0], rel=0.01)
