@@ -8,8 +8,9 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <algorithm>
+#include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -17,6 +18,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "console.hpp"
@@ -76,16 +78,32 @@ std::string output_folder(const Arguments& args) {
   return (fs::path("out") / fs::path(args.case_file).stem()).string();
 }
 
-/// `text` split at the commas outside brackets and quotes: "0.25,0.5" -> two values, but
-/// "[256, 448]" and "\"a,b\"" stay whole.
+/// `text` without leading and trailing blanks.
+std::string trimmed(const std::string& text) {
+  const auto begin = text.find_first_not_of(" \t");
+  if (begin == std::string::npos) return "";
+  return text.substr(begin, text.find_last_not_of(" \t") - begin + 1);
+}
+
+/// `text` split at the commas outside brackets and quoted strings, each value trimmed:
+/// "0.25, 0.5" -> two values, but "[256, 448]" and "\"a,b\"" stay whole. A quote opens a
+/// string only at the start of a value or inside brackets (an apostrophe in a bare word is a
+/// letter); a backslash escapes the next character inside "...".
 std::vector<std::string> split_values(const std::string& text) {
   std::vector<std::string> out(1);
   int depth = 0;
   char quote = 0;
+  bool escaped = false;
   for (const char c : text) {
     if (quote != 0) {
-      if (c == quote) quote = 0;
-    } else if (c == '"' || c == '\'') {
+      if (escaped) {
+        escaped = false;
+      } else if (c == '\\' && quote == '"') {
+        escaped = true;
+      } else if (c == quote) {
+        quote = 0;
+      }
+    } else if ((c == '"' || c == '\'') && (depth > 0 || trimmed(out.back()).empty())) {
       quote = c;
     } else if (c == '[' || c == '{') {
       ++depth;
@@ -97,15 +115,19 @@ std::vector<std::string> split_values(const std::string& text) {
     }
     out.back() += c;
   }
+  for (std::string& value : out) value = trimmed(value);
   return out;
 }
 
-/// A folder name from "key=value": the characters a path cannot hold replaced.
+/// A folder name from "key=value": quotes dropped, the characters a path should not hold
+/// (separators, blanks, controls) replaced by '_'.
 std::string folder_name(const std::string& assignment) {
   std::string out;
   for (const char c : assignment) {
-    if (c == '/' || c == '\\' || c == ' ' || c == '"' || c == '\'') continue;
-    out += c;
+    if (c == '"' || c == '\'') continue;
+    const bool plain = std::isalnum(static_cast<unsigned char>(c)) != 0 ||
+                       std::string_view("=.,+-_[]()").find(c) != std::string_view::npos;
+    out += plain ? c : '_';
   }
   return out;
 }
@@ -126,11 +148,15 @@ std::vector<Run> load_runs(const Arguments& args) {
                            "KEY=VALUE with a dotted key of the case file, e.g. "
                            "--set lattice.pitch=0.2 or --set lattice.pitch=0.25,0.5,1 (one run "
                            "per value)");
-    Setting setting{text.substr(0, eq), split_values(text.substr(eq + 1))};
+    Setting setting{trimmed(text.substr(0, eq)), split_values(text.substr(eq + 1))};
     for (const std::string& v : setting.values)
       if (v.empty())
         throw pc::InputError(setting.key, "\"" + text.substr(eq + 1) + "\"",
                              "--set needs a value after '=' (and between commas)");
+    for (const Setting& earlier : settings)
+      if (earlier.key == setting.key && (earlier.values.size() > 1 || setting.values.size() > 1))
+        throw pc::InputError(setting.key, "given twice",
+                             "a key with a list of values (one run each) may be set once");
     settings.push_back(std::move(setting));
   }
   const pc::CaseTables tables = pc::read_case_tables(args.case_file);
@@ -170,6 +196,17 @@ std::vector<Run> load_runs(const Arguments& args) {
       run.input.resolved["solver"]["rings_from_command_line"] = true;
     }
     runs.push_back(std::move(run));
+  }
+  // Each run its own folder: two values that name one folder would overwrite each other.
+  for (std::size_t a = 0; a < runs.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b)
+      if (runs[a].dir == runs[b].dir)
+        throw pc::InputError(
+            "--set", "\"" + runs[a].label + "\"",
+            "two runs would share the folder " + runs[a].dir + ": give each value once");
+    if (fs::path(runs[a].dir).filename().string().size() > 200)
+      throw pc::InputError("--set", "\"" + runs[a].label.substr(0, 60) + "...\"",
+                           "the run's folder name would be longer than 200 characters");
   }
   return runs;
 }
@@ -439,7 +476,8 @@ int run_all(const Arguments& args, void (*check)(const pc::Case&),
       check(run.input);
     } catch (const pc::InputError& error) {
       if (run.label.empty()) throw;
-      throw pc::InputError(error.key(), error.value(), error.allowed() + " (run " + run.label + ")");
+      throw pc::InputError(error.key(), error.value(),
+                           error.allowed() + " (run " + run.label + ")");
     }
   }
   if (runs.size() == 1) return command(args, runs.front());
@@ -451,14 +489,29 @@ int run_all(const Arguments& args, void (*check)(const pc::Case&),
       std::printf("%s== run %zu of %zu: %s -> %s\n", k > 0 ? "\n" : "", k + 1, runs.size(),
                   run.label.c_str(), run.dir.c_str());
     std::fflush(stdout);
-    const int code = command(args, run);
+    // One run's failure is reported and recorded; the others go on.
+    int code = kExitFailure;
+    try {
+      code = command(args, run);
+    } catch (const pc::InputError& library_error) {
+      std::fprintf(stderr, "pericontact: input error (run %s): %s\n", run.label.c_str(),
+                   pc::in_case_terms(library_error).what());
+      code = kExitInput;
+    } catch (const pc::ModelLimitError& error) {
+      std::fprintf(stderr, "pericontact: model limit (run %s): %s\n", run.label.c_str(),
+                   error.what());
+      code = kExitModelLimit;
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "pericontact: error (run %s): %s\n", run.label.c_str(), error.what());
+    }
     worst = std::max(worst, code);
     index["runs"].push_back({{"folder", fs::relative(run.dir, output_folder(args)).string()},
                              {"set", run.assignments},
                              {"exit_code", code}});
   }
   pc::write_files_atomically(output_folder(args), {{"runs.json", index.dump(2) + "\n"}});
-  if (!args.quiet) std::printf("\nwrote %s/runs.json: %zu runs\n", output_folder(args).c_str(), runs.size());
+  if (!args.quiet)
+    std::printf("\nwrote %s/runs.json: %zu runs\n", output_folder(args).c_str(), runs.size());
   return worst;
 }
 

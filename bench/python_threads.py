@@ -32,14 +32,19 @@ def once(options):
     return time.perf_counter() - start
 
 
-def pair(options):
-    threads = [threading.Thread(target=pc.solve, args=(CASE,), kwargs=options) for _ in range(2)]
+def side_by_side(workers):
+    """The wall time of `workers` (threads or processes) started together."""
     start = time.perf_counter()
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
     return time.perf_counter() - start
+
+
+def pair(options):
+    return side_by_side([threading.Thread(target=pc.solve, args=(CASE,), kwargs=options)
+                         for _ in range(2)])
 
 
 def _solve_in_process(options):
@@ -51,13 +56,8 @@ def processes(options):
     and memory bandwidth, clock), which no GIL can cause."""
     import multiprocessing
     context = multiprocessing.get_context("fork")
-    workers = [context.Process(target=_solve_in_process, args=(options,)) for _ in range(2)]
-    start = time.perf_counter()
-    for w in workers:
-        w.start()
-    for w in workers:
-        w.join()
-    return time.perf_counter() - start
+    return side_by_side([context.Process(target=_solve_in_process, args=(options,))
+                         for _ in range(2)])
 
 
 def main():

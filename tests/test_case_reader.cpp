@@ -497,11 +497,11 @@ TEST(CaseTables, SetKeyReadsAsTheKeyWrittenInTheFile) {
   set_case_key(tables, "solver.grid", parse_case_value("[64, 112]"));
   set_case_key(tables, "solver.method", parse_case_value("fft"));  // a bare word: a string
   const Case changed = read_case(tables, ".", "<tables>");
-  const Case written = read_case_string(
-      with_lattice("kind = \"hexagonal\"\npitch = 0.2\n")
-          .text()
-          .replace(text.text().find("load_per_indenter"), 26, "P_prime = 0.0044") +
-      "[solver]\ngrid = [64, 112]\nmethod = \"fft\"\n");
+  const Case written =
+      read_case_string(with_lattice("kind = \"hexagonal\"\npitch = 0.2\n")
+                           .text()
+                           .replace(text.text().find("load_per_indenter"), 26, "P_prime = 0.0044") +
+                       "[solver]\ngrid = [64, 112]\nmethod = \"fft\"\n");
   EXPECT_DOUBLE_EQ(changed.problem.lattice.nearest_distance(),
                    written.problem.lattice.nearest_distance());
   EXPECT_EQ(changed.load->quantity, LoadQuantity::P_prime);
@@ -531,6 +531,13 @@ TEST(CaseTables, LevelsAreReachableByIndex) {
   for (const char* bad : {"lattice..pitch", "level[0].height", "level[x].height", ""}) {
     EXPECT_THROW(set_case_key(tables, bad, 1.0), InputError) << bad;
   }
+  // A level is a table: a number in its place is refused, naming the element.
+  try {
+    set_case_key(tables, "level[1]", 5);
+    FAIL() << "level[1] = 5 accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.key(), "level[1]");
+  }
 }
 
 TEST(CaseTables, AValueOfTheWrongKindIsNamedLikeTheFilesOwn) {
@@ -543,6 +550,10 @@ TEST(CaseTables, AValueOfTheWrongKindIsNamedLikeTheFilesOwn) {
     EXPECT_EQ(error.key(), "lattice.pitch");
     EXPECT_EQ(error.value(), "\"abc\"");
   }
+  // Removing a load quantity the case does not give leaves its own.
+  set_case_key(tables, "lattice.pitch", 0.3);
+  set_case_key(tables, "load.P_prime", nullptr);
+  EXPECT_EQ(read_case(tables, ".", "<tables>").load->quantity, LoadQuantity::load_per_indenter);
   set_case_key(tables, "lattice.pitch", nullptr);  // removed: the pitch is required
   try {
     read_case(tables, ".", "<tables>");

@@ -322,6 +322,11 @@ class Result(_Files):
         """The localization method's pressure on the spot of ``level`` (1-based) on a polar grid
         about its centre: {"r": radii, "theta": angles, "pressure": (radii, angles)}. Zero out
         of contact; empty for the FFT method."""
+        if not isinstance(level, int) or level < 1:
+            raise _input_error("level", repr(level), "levels count from 1")
+        if radii < 2 or angles < 1:
+            raise _input_error("radii" if radii < 2 else "angles", repr(min(radii, angles)),
+                               "radii >= 2 and angles >= 1")
         return self._handle.polar(level - 1, radii, angles)
 
     @property
@@ -520,6 +525,8 @@ def sweep(case, quantity=None, values=None, progress=None, **solver):
     elif values is None:
         raise _input_error("values", "(missing)", "the values of %s to solve at" % quantity)
     values = [float(v) for v in np.ravel(np.asarray(values, dtype=float))]
+    if not values:
+        raise _input_error("values", "[]", "at least one value of %s" % quantity)
     return Sweep(case, _run(_core.sweep, progress, case._handle, quantity, values), quantity,
                  values)
 

@@ -62,7 +62,12 @@ py::object to_python(const Json& j) {
 }
 
 /// A Python value as case tables; `where` names it in errors (InputError, so the key is named).
-pc::CaseTables to_tables(py::handle value, const std::string& where) {
+pc::CaseTables to_tables(py::handle value, const std::string& where, int depth = 0) {
+  constexpr int kMaxDepth = 32;  // a case is a few tables deep; more is a cycle or a mistake
+  if (depth > kMaxDepth)
+    throw pc::InputError(where, "(nested " + std::to_string(depth) + " deep)",
+                         "at most " + std::to_string(kMaxDepth) +
+                             " levels of lists and dicts (a list that holds itself?)");
   if (value.is_none()) return nullptr;
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
   if (py::isinstance<py::int_>(value)) {
@@ -79,19 +84,20 @@ pc::CaseTables to_tables(py::handle value, const std::string& where) {
     pc::CaseTables out = pc::CaseTables::object();
     for (const auto& [key, element] : value.cast<py::dict>()) {
       const std::string name = py::str(key).cast<std::string>();
-      out[name] = to_tables(element, where.empty() ? name : where + "." + name);
+      out[name] = to_tables(element, where.empty() ? name : where + "." + name, depth + 1);
     }
     return out;
   }
   // NumPy arrays and scalars: their Python equivalents.
   if (py::hasattr(value, "tolist") && !py::isinstance<py::list>(value))
-    return to_tables(value.attr("tolist")(), where);
-  if (py::hasattr(value, "__fspath__")) return to_tables(value.attr("__fspath__")(), where);
+    return to_tables(value.attr("tolist")(), where, depth + 1);
+  if (py::hasattr(value, "__fspath__"))
+    return to_tables(value.attr("__fspath__")(), where, depth + 1);
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     pc::CaseTables out = pc::CaseTables::array();
     std::size_t k = 0;
     for (const auto element : value) {
-      out.push_back(to_tables(element, where + "[" + std::to_string(++k) + "]"));
+      out.push_back(to_tables(element, where + "[" + std::to_string(++k) + "]", depth + 1));
     }
     return out;
   }
@@ -126,8 +132,8 @@ struct CaseHandle {
 
 CaseHandle read_case(const py::dict& tables, const std::string& base_dir,
                      const std::string& source) {
-  return CaseHandle{std::make_shared<const pc::Case>(
-      pc::read_case(to_tables(tables, ""), base_dir, source))};
+  return CaseHandle{
+      std::make_shared<const pc::Case>(pc::read_case(to_tables(tables, ""), base_dir, source))};
 }
 
 py::list files_list(const std::vector<pc::OutputFile>& files) {
@@ -191,7 +197,8 @@ struct SolutionHandle {
     radii = std::max(radii, 2);
     angles = std::max(angles, 1);
     py::array_t<double> r(radii), theta(angles);
-    py::array_t<double> pressure({static_cast<py::ssize_t>(radii), static_cast<py::ssize_t>(angles)});
+    py::array_t<double> pressure(
+        {static_cast<py::ssize_t>(radii), static_cast<py::ssize_t>(angles)});
     for (int i = 0; i < radii; ++i) r.mutable_at(i) = a * i / (radii - 1.0);
     for (int j = 0; j < angles; ++j) theta.mutable_at(j) = 2.0 * std::numbers::pi * j / angles;
     for (int i = 0; i < radii; ++i)
@@ -239,9 +246,9 @@ struct StressHandle {
 /// The case's load, or an InputError naming [load] for a study that needs it.
 const pc::LoadSpec& case_load(const pc::Case& input, const std::string& study) {
   if (!input.load)
-    throw pc::InputError("load", "(missing)",
-                         study + " needs a [load] table with one of " +
-                             pc::join(pc::load_quantity_names()));
+    throw pc::InputError(
+        "load", "(missing)",
+        study + " needs a [load] table with one of " + pc::join(pc::load_quantity_names()));
   return input.load->spec;
 }
 
@@ -267,8 +274,7 @@ PYBIND11_MODULE(_core, m) {
       error.attr("allowed") = e.allowed();
       PyErr_SetObject(input_error.ptr(), error.ptr());
     } catch (const pc::ModelLimitError& e) {
-      py::object error =
-          py::reinterpret_borrow<py::object>(model_limit_error.ptr())(e.what());
+      py::object error = py::reinterpret_borrow<py::object>(model_limit_error.ptr())(e.what());
       py::dict largest;
       for (const std::string& q : pc::load_quantity_names())
         if (std::isfinite(e.largest(q))) largest[py::str(q)] = e.largest(q);
@@ -277,23 +283,27 @@ PYBIND11_MODULE(_core, m) {
     }
   });
 
-  m.def("read_tables", [](const std::string& path) { return to_python(pc::read_case_tables(path)); },
-        py::arg("path"));
-  m.def("parse_tables",
-        [](const std::string& text, const std::string& source) {
-          return to_python(pc::parse_case_tables(text, source));
-        },
-        py::arg("text"), py::arg("source") = "<string>");
-  m.def("parse_value", [](const std::string& text) { return to_python(pc::parse_case_value(text)); },
-        py::arg("text"));
+  m.def(
+      "read_tables", [](const std::string& path) { return to_python(pc::read_case_tables(path)); },
+      py::arg("path"));
+  m.def(
+      "parse_tables",
+      [](const std::string& text, const std::string& source) {
+        return to_python(pc::parse_case_tables(text, source));
+      },
+      py::arg("text"), py::arg("source") = "<string>");
+  m.def(
+      "parse_value", [](const std::string& text) { return to_python(pc::parse_case_value(text)); },
+      py::arg("text"));
   m.def("case_folder", &pc::case_folder, py::arg("path"));
-  m.def("set_key",
-        [](const py::dict& tables, const std::string& key, const py::object& value) {
-          pc::CaseTables t = to_tables(tables, "");
-          pc::set_case_key(t, key, to_tables(value, key));
-          return to_python(t);
-        },
-        py::arg("tables"), py::arg("key"), py::arg("value"));
+  m.def(
+      "set_key",
+      [](const py::dict& tables, const std::string& key, const py::object& value) {
+        pc::CaseTables t = to_tables(tables, "");
+        pc::set_case_key(t, key, to_tables(value, key));
+        return to_python(t);
+      },
+      py::arg("tables"), py::arg("key"), py::arg("value"));
 
   py::class_<CaseHandle>(m, "CaseHandle")
       .def(py::init(&read_case), py::arg("tables"), py::arg("base_dir"), py::arg("source"))
@@ -305,11 +315,12 @@ PYBIND11_MODULE(_core, m) {
                                           ? c.input->problem.basis.size()
                                           : std::size_t{0};
                              })
-      .def_property_readonly("has_load", [](const CaseHandle& c) { return c.input->load.has_value(); })
+      .def_property_readonly("has_load",
+                             [](const CaseHandle& c) { return c.input->load.has_value(); })
       .def_property_readonly("has_sweep",
                              [](const CaseHandle& c) { return c.input->sweep.has_value(); })
-      .def_property_readonly("method",
-                             [](const CaseHandle& c) { return pc::to_string(c.input->solver.method); })
+      .def_property_readonly(
+          "method", [](const CaseHandle& c) { return pc::to_string(c.input->solver.method); })
       .def_property_readonly("sweep_quantity",
                              [](const CaseHandle& c) -> py::object {
                                if (!c.input->sweep) return py::none();
@@ -326,14 +337,15 @@ PYBIND11_MODULE(_core, m) {
       .def("polar", &SolutionHandle::polar, py::arg("level"), py::arg("radii"), py::arg("angles"))
       .def_property_readonly("converged",
                              [](const SolutionHandle& s) { return s.solution.converged(); })
-      .def_property_readonly("method",
-                             [](const SolutionHandle& s) { return pc::to_string(s.solution.method); })
+      .def_property_readonly(
+          "method", [](const SolutionHandle& s) { return pc::to_string(s.solution.method); })
       .def_property_readonly("message", [](const SolutionHandle& s) { return s.solution.message; });
 
   py::class_<SweepHandle>(m, "SweepHandle")
       .def("columns", &SweepHandle::columns)
       .def("files", &SweepHandle::files)
-      .def_property_readonly("beyond_model", [](const SweepHandle& s) { return s.sweep.beyond_model(); })
+      .def_property_readonly("beyond_model",
+                             [](const SweepHandle& s) { return s.sweep.beyond_model(); })
       .def_property_readonly("not_converged",
                              [](const SweepHandle& s) { return s.sweep.not_converged(); })
       .def_property_readonly("largest_value",
@@ -342,7 +354,10 @@ PYBIND11_MODULE(_core, m) {
   py::class_<CompareHandle>(m, "CompareHandle")
       .def("json", &CompareHandle::json)
       .def("files", &CompareHandle::files)
-      .def("fft", [](const CompareHandle& c) { return SolutionHandle{c.input, c.comparison.fft}; })
+      .def("fft",
+           [](const CompareHandle& c) {
+             return SolutionHandle{c.input, c.comparison.fft};
+           })
       .def("localization", [](const CompareHandle& c) -> py::object {
         if (!c.comparison.localization) return py::none();
         return py::cast(SolutionHandle{c.input, *c.comparison.localization});
@@ -350,7 +365,9 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<StressHandle>(m, "StressHandle")
       .def("files", &StressHandle::files)
-      .def("solution", [](const StressHandle& s) { return SolutionHandle{s.input, s.report.solution}; });
+      .def("solution", [](const StressHandle& s) {
+        return SolutionHandle{s.input, s.report.solution};
+      });
 
   // The studies: each releases the GIL while it computes (the progress callback takes it back).
   m.def(
@@ -398,8 +415,8 @@ PYBIND11_MODULE(_core, m) {
                                "stress runs one method: \"localization\" or \"fft\"");
         pc::Progress report = make_progress(progress);
         py::gil_scoped_release release;
-        return StressHandle{c.input, pc::stress_report(input.problem, load, input.solver,
-                                                       input.stress, report)};
+        return StressHandle{
+            c.input, pc::stress_report(input.problem, load, input.solver, input.stress, report)};
       },
       py::arg("case"), py::arg("progress"));
   m.def(

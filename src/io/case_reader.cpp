@@ -1286,18 +1286,18 @@ std::vector<KeyStep> key_steps(const std::string& key) {
     KeyStep step;
     if (const auto open = part.find('['); open != std::string::npos) {
       const auto close = part.find(']', open);
-      const std::string index = close == std::string::npos
-                                    ? std::string()
-                                    : part.substr(open + 1, close - open - 1);
-      const bool digits = !index.empty() && index.size() < 6 &&
-                          std::all_of(index.begin(), index.end(),
-                                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+      const std::string index =
+          close == std::string::npos ? std::string() : part.substr(open + 1, close - open - 1);
+      const bool digits =
+          !index.empty() && index.size() < 6 && std::all_of(index.begin(), index.end(), [](char c) {
+            return std::isdigit(static_cast<unsigned char>(c));
+          });
       if (close != part.size() - 1 || !digits || std::stoul(index) == 0)
-        throw InputError("--set", in_quotes(key), allowed + "; elements count from 1");
+        throw InputError(key, "(the key)", allowed + "; elements count from 1");
       step.element = std::stoul(index);
       part.resize(open);
     }
-    if (part.empty()) throw InputError("--set", in_quotes(key), allowed);
+    if (part.empty()) throw InputError(key.empty() ? "(empty key)" : key, "(the key)", allowed);
     step.name = part;
     steps.push_back(step);
     begin = end + 1;
@@ -1396,6 +1396,13 @@ void set_case_key(CaseTables& tables, const std::string& key, const CaseTables& 
                          "the case has " + std::to_string(slot.size()) + " [[" + step.name +
                              "]] tables: elements 1 ... " + std::to_string(slot.size() + 1) +
                              " (the next one adds a table)");
+      if (last && !value.is_object())
+        throw InputError(key, value.dump(),
+                         "an element of [[" + step.name +
+                             "]] is a table: set its keys one by "
+                             "one (" +
+                             step.name + "[" + std::to_string(step.element) +
+                             "].height = ...), or give the whole table");
       if (step.element == slot.size() + 1) slot.push_back(CaseTables::object());
       walked.push_back('[');
       walked.append(std::to_string(step.element));
@@ -1406,7 +1413,7 @@ void set_case_key(CaseTables& tables, const std::string& key, const CaseTables& 
     }
     if (last) {
       // [load] holds one quantity: a new one replaces the one given.
-      if (k == 1 && steps[0].name == "load" && steps[0].element == 0 &&
+      if (k == 1 && steps[0].name == "load" && steps[0].element == 0 && !value.is_null() &&
           std::find(kLoadKeys.begin(), kLoadKeys.end(), step.name) != kLoadKeys.end())
         for (const std::string& other : kLoadKeys)
           if (other != step.name) at->erase(other);

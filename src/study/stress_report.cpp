@@ -193,10 +193,13 @@ YieldOnset yield_onset(const Problem& problem, const SolverOptions& options,
       p = lo, at = at_lo;
       prev_p = 0.0;
       continue;
-    } catch (const std::exception& error) {
+    } catch (const std::invalid_argument& error) {  // a load a method refuses
       out.note = "the search stopped at pbar = " + format_value(next) + ": " + error.what();
       break;
-    }
+    } catch (const std::runtime_error& error) {  // a solve that failed
+      out.note = "the search stopped at pbar = " + format_value(next) + ": " + error.what();
+      break;
+    }  // anything else (a progress callback that stops the run, no memory) goes to the caller
   }
   if (out.reached) {
     out.load_per_indenter = !problem.has_indenters() ? std::numeric_limits<double>::quiet_NaN()

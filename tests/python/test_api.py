@@ -9,6 +9,7 @@ import json
 import math
 import os
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -84,6 +85,8 @@ def test_set_and_with_change_keys_and_validate_them():
     assert case.get("lattice.pitch") == 0.25 and other.get("lattice.pitch") == 1.0
     case.set("load.pbar_prime", 0.05)  # replaces P_prime
     assert case.get("load") == {"pbar_prime": 0.05}
+    case.set("load.P_prime", None)  # removing a quantity the case does not give: no change
+    assert case.get("load") == {"pbar_prime": 0.05}
     with pytest.raises(pc.InputError) as error:
         case.set("lattice.pich", 0.3)
     assert error.value.key == "lattice.pich"
@@ -111,8 +114,10 @@ def test_every_level_is_reachable():
         assert grid["pressure"].shape == (11, 12)
         assert grid["r"][-1] == pytest.approx(r.levels[m - 1]["contact_radius"])
         assert r.profile(m) is not None
-    with pytest.raises(pc.InputError):
-        r.polar(level=4)
+    for bad in (0, 4):
+        with pytest.raises(pc.InputError) as error:
+            r.polar(level=bad)
+        assert error.value.key == "level"
 
 
 def test_errors_name_the_key():
@@ -128,6 +133,14 @@ def test_errors_name_the_key():
     with pytest.raises(pc.InputError) as error:
         pc.Case({**FIG4_TABLES, "lattice": {"kind": "hexagonal", "pitch": object()}})
     assert error.value.key == "lattice.pitch"
+    nested = []
+    nested.append(nested)
+    with pytest.raises(pc.InputError) as error:
+        pc.Case(FIG4_TABLES).set("solver.grid", nested)
+    assert error.value.key.startswith("solver.grid")
+    with pytest.raises(pc.InputError) as error:
+        pc.Case(FIG4_TABLES).set("lattice..pitch", 1)
+    assert error.value.key == "lattice..pitch"
     with pytest.raises(pc.InputError):
         pc.Case.from_file(os.path.join(EXAMPLES, "no_such_case.toml"))
     with pytest.raises(pc.InputError) as error:
@@ -170,6 +183,9 @@ def test_sweep_columns_are_the_curve_csv_columns(tmp_path):
     with pytest.raises(pc.InputError) as error:
         pc.sweep(pc.Case(FIG4_TABLES), "pressure", values)
     assert error.value.key == "quantity"
+    with pytest.raises(pc.InputError) as error:
+        pc.sweep(pc.Case(FIG4_TABLES), "pbar_prime", [])
+    assert error.value.key == "values"
 
 
 def test_compare_is_comparison_json(tmp_path):
@@ -214,8 +230,10 @@ def test_fft_fields_are_arrays_and_the_load_is_met():
 
 def test_progress_callback_and_threads():
     messages = []
-    pc.solve(pc.Case(FIG4_TABLES), method="fft", grid=(64, 112), progress=messages.append)
-    assert any("grid 64 x 112" in m for m in messages)
+    pc.solve(pc.Case(FIG4_TABLES), method="fft", grid=(256, 448), progress=messages.append)
+    assert any("grid 256 x 448" in m for m in messages)
+    # Long FFT solves report their iteration and residual.
+    assert any("iteration 25, residual" in m for m in messages), messages
     # Two threads solving at once give what one gives alone (the GIL is released; no shared
     # state between solves).
     cases = [pc.Case(FIG4_TABLES).with_({"lattice.pitch": p}) for p in (0.25, 0.5)]
@@ -231,6 +249,37 @@ def test_progress_callback_and_threads():
     for t in threads:
         t.join()
     assert together == alone
+
+
+def test_the_gil_is_released_while_solving():
+    # While another thread solves, this one keeps running: no pause of this thread is more
+    # than a fraction of the solve's time (holding the GIL would stop it for the whole solve).
+    case = pc.Case(FIG4_TABLES)
+    worker = threading.Thread(target=pc.solve, args=(case,),
+                              kwargs=dict(method="fft", grid=(256, 448), error_estimate=False))
+    start = time.perf_counter()
+    worker.start()
+    stamps = []
+    while worker.is_alive():
+        stamps.append(time.perf_counter())
+    worker.join()
+    solve_time = time.perf_counter() - start
+    assert solve_time > 0.05
+    longest_pause = max(np.diff([start] + stamps + [time.perf_counter()]))
+    assert longest_pause < 0.5 * solve_time, (longest_pause, solve_time)
+
+
+def test_an_exception_in_the_progress_callback_stops_the_study():
+    class Stop(Exception):
+        pass
+
+    def stop_at_the_yield_search(message):
+        if "yield" in message:
+            raise Stop(message)
+
+    case = pc.Case.from_file(os.path.join(EXAMPLES, "stress_fig7.toml"))
+    with pytest.raises(Stop):
+        pc.stress(case, planes=None, progress=stop_at_the_yield_search)
 
 
 def test_help_teaches():

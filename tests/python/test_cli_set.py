@@ -33,7 +33,7 @@ def test_bad_set_exits_two_naming_the_key_and_writes_nothing(tmp_path):
     out = tmp_path / "out"
     for args, key in ((["--set", "lattice.pich=0.3"], "lattice.pich"),
                       (["--set", "lattice.pitch=abc"], "lattice.pitch"),
-                      (["--set", "lattice.pitch"], "--set"),
+                      (["--set", "lattice.pitch"], "--set = \"lattice.pitch\""),
                       (["--set", "lattice.pitch=0.25,-1"], "lattice.pitch")):
         code, _, err = run_cli("solve", FIG4, "-o", out, *args)
         assert code == 2, args
@@ -69,6 +69,26 @@ def test_several_lists_run_every_combination(tmp_path):
         runs = json.load(f)["runs"]
     assert len(runs) == 4
     assert os.path.isfile(tmp_path / "lattice.pitch=1" / "load.P_prime=0.002" / "summary.json")
+
+
+def test_runs_that_would_share_a_folder_are_refused(tmp_path):
+    for args in (["--set", "lattice.pitch=0.25,0.25"],
+                 ["--set", "lattice.pitch=0.25,0.5", "--set", "lattice.pitch=1"]):
+        code, _, err = run_cli("solve", FIG4, "-q", "-o", tmp_path / "out", *args)
+        assert code == 2 and "lattice.pitch" in err, err
+        assert not (tmp_path / "out").exists()
+
+
+def test_a_run_beyond_the_model_does_not_stop_the_family(tmp_path):
+    # P' = 0.1 at l' = 0.25 is beyond the localization model (exit 3); the other run is solved
+    # and runs.json records both.
+    code, _, err = run_cli("solve", FIG4, "-q", "-o", tmp_path, "--set", "load.P_prime=0.1,0.001")
+    assert code == 3, err
+    with open(tmp_path / "runs.json") as f:
+        runs = json.load(f)["runs"]
+    assert [r["exit_code"] for r in runs] == [3, 0]
+    assert os.path.isfile(tmp_path / "load.P_prime=0.001" / "summary.json")
+    assert not os.path.exists(tmp_path / "load.P_prime=0.1")
 
 
 def test_a_list_inside_brackets_is_one_value(tmp_path):

@@ -72,8 +72,8 @@ CaseTables parse_case_tables(const std::string& text, const std::string& source 
 CaseTables parse_case_value(const std::string& text);
 /// Sets the dotted `key` ("lattice.pitch", "level[2].height", "title") to `value`, creating the
 /// tables on the way (and the next [[level]] for level[k+1]). A quantity of [load] replaces
-/// the one given; a null value removes the key. The key itself is checked when the case is read. Throws InputError for a key
-/// that cannot be a path (naming it).
+/// the one given; a null value removes the key. The key itself is checked when the case is read.
+/// Throws InputError for a key that cannot be a path (naming it).
 void set_case_key(CaseTables& tables, const std::string& key, const CaseTables& value);
 /// Reads and validates a case from its tables, exactly as from the file; relative paths are
 /// taken relative to `base_dir`, and `source` names the case in the output.
