@@ -290,7 +290,7 @@ int run_solve(const Arguments& args, const Run& run) {
   std::optional<pc::Solution> solution;
   try {
     solution = pc::solve(input.problem, input.load->spec, input.solver,
-                         progress_printer(args, "fft: solving on the "));
+                         progress_printer(args, "fft: "));
   } catch (const pc::ModelLimitError& error) {
     return report_model_limit(input, error);
   }
@@ -322,7 +322,7 @@ int run_compare(const Arguments& args, const Run& run) {
   const pc::Case& input = run.input;
   const std::string& dir = run.dir;
   const pc::Comparison c = pc::compare(input.problem, input.load->spec, input.solver,
-                                       progress_printer(args, "fft: solving on the "));
+                                       progress_printer(args, "fft: "));
   clear_progress(args);
   pc::write_files_atomically(dir, pc::comparison_files(input, c));
   int code = converged_or_warn(c.fft);

@@ -232,7 +232,7 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
   if (stress.yield_stress) check_yield_onset(problem, stress);  // before any solve
   StressReport report;
   const Progress solving =
-      progress ? Progress([&](const std::string& m) { progress("solving on the " + m); })
+      progress ? Progress([&](const std::string& m) { progress("solving: " + m); })
                : Progress();
   report.solution = solve(problem, load, options, solving);
   const StressField field(problem, report.solution, stress.field);
