@@ -242,6 +242,9 @@ int report_model_limit(const pc::Case& input, const pc::ModelLimitError& error) 
 /// A solve that did not converge: a warning (with the key to raise where the iteration limit
 /// stopped it), and exit code 4 for the command.
 int converged_or_warn(const pc::Solution& solution) {
+  for (const std::string& warning : solution.warnings)
+    std::fprintf(stderr, "pericontact: warning (%s method): %s\n",
+                 pc::to_string(solution.method).c_str(), warning.c_str());
   if (solution.converged()) return kExitOk;
   std::string hint = "; raise solver.max_iterations";
   if (solution.fft) {
@@ -289,8 +292,8 @@ int run_solve(const Arguments& args, const Run& run) {
   const std::string& dir = run.dir;
   std::optional<pc::Solution> solution;
   try {
-    solution = pc::solve(input.problem, input.load->spec, input.solver,
-                         progress_printer(args, "fft: "));
+    solution =
+        pc::solve(input.problem, input.load->spec, input.solver, progress_printer(args, "fft: "));
   } catch (const pc::ModelLimitError& error) {
     return report_model_limit(input, error);
   }
@@ -321,8 +324,8 @@ void check_compare(const pc::Case& input) {
 int run_compare(const Arguments& args, const Run& run) {
   const pc::Case& input = run.input;
   const std::string& dir = run.dir;
-  const pc::Comparison c = pc::compare(input.problem, input.load->spec, input.solver,
-                                       progress_printer(args, "fft: "));
+  const pc::Comparison c =
+      pc::compare(input.problem, input.load->spec, input.solver, progress_printer(args, "fft: "));
   clear_progress(args);
   pc::write_files_atomically(dir, pc::comparison_files(input, c));
   int code = converged_or_warn(c.fft);

@@ -24,6 +24,7 @@ set(PERICONTACT_TESTS
   test_multi_level
   test_multi_level_cli
   test_studies
+  test_hardening_cli
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)
@@ -41,6 +42,7 @@ add_dependencies(test_cli pericontact)
 add_dependencies(test_fft_cli pericontact)
 add_dependencies(test_stress_cli pericontact)
 add_dependencies(test_multi_level_cli pericontact)
+add_dependencies(test_hardening_cli pericontact)
 
 # The library example of the README runs and prints the seed's Fig. 4 value.
 add_test(NAME LibraryExample.SeedFig4 COMMAND pericontact_library_example)

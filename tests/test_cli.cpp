@@ -179,12 +179,12 @@ TEST_F(CliTest, SweepWritesOneRowPerValue) {
 }
 
 TEST_F(CliTest, SweepBeyondTouchingKeepsTheSolvedPointsAndMarksTheRest) {
-  // A load per indenter of 1 would need a contact radius far beyond l/2 = 0.25: that row keeps
+  // A load per indenter of 0.1 would need a contact radius far beyond l/2 = 0.25: that row keeps
   // its load, nan elsewhere and the status beyond_model; the points below are solved, and the
   // command succeeds with a warning that counts the points beyond the model.
   write("touching.toml", std::string(kSphereCase) +
                              "[sweep]\nquantity = \"load_per_indenter\"\n"
-                             "values = [0.001, 0.002, 1.0]\n");
+                             "values = [0.001, 0.002, 0.1]\n");
   const Outcome r = run("sweep touching.toml --output results");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("1 of 3 points are beyond the localization model"), std::string::npos)
@@ -215,13 +215,13 @@ TEST_F(CliTest, SweepBeyondTouchingKeepsTheSolvedPointsAndMarksTheRest) {
   }
   EXPECT_DOUBLE_EQ(std::stod(rows[0][at("load_per_indenter")]), 0.001);  // the load asked for
   EXPECT_EQ(rows[2][at("status")], "beyond_model");
-  EXPECT_EQ(rows[2][at("load_per_indenter")], "1");  // the swept quantity is always filled
+  EXPECT_EQ(rows[2][at("load_per_indenter")], "0.1");  // the swept quantity is always filled
   EXPECT_EQ(rows[2][at("contact_radius")], "nan");
   EXPECT_EQ(rows[2][at("nominal_pressure")], "nan");
 }
 
 TEST_F(CliTest, SolveBeyondTouchingExitsThree) {
-  write("heavy.toml", std::string(kSphereCase) + "[load]\nP_prime = 1.0\n");
+  write("heavy.toml", std::string(kSphereCase) + "[load]\nP_prime = 0.2\n");
   const Outcome r = run("solve heavy.toml");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_FALSE(fs::exists(folder() / "out"));

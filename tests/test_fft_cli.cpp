@@ -363,7 +363,7 @@ TEST_F(CliTest, SmallGridsMalformedMapsAndHeightMapSweeps) {
   write("sweep.toml",
         "[material]\ncontact_modulus = 1.0\n[surface]\nfile = \"map.csv\"\n"
         "size = [1, 1]\n[sweep]\nquantity = \"nominal_pressure\"\n"
-        "values = [0.5, 1.0]\n");
+        "values = [0.5, 0.9]\n");
   const Outcome sweep = run("sweep sweep.toml -o sweep -q");
   ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
   const std::string curve = read_text(folder() / "sweep" / "curve.csv");

@@ -50,6 +50,13 @@ class ModelLimitError : public std::runtime_error {
   std::vector<std::pair<std::string, double>> largest_;
 };
 
+/// A solution that is not a contact (a negative load or pressure on a spot beyond round-off):
+/// the method does not hold for this profile and load. Refused like a load beyond the model.
+class NotAContactError : public ModelLimitError {
+ public:
+  using ModelLimitError::ModelLimitError;
+};
+
 /// Formats a double for messages: `digits` significant digits (%g), 10 by default, enough to be
 /// recognisable in an error message.
 std::string format_value(double value, int digits = 10);

@@ -237,6 +237,19 @@ Indenter Indenter::table(std::vector<double> radius, std::vector<double> height,
                            format_value(radius[i - 1]) + " then " + format_value(radius[i]) + ")");
   const double base = height[0];
   for (double& h : height) h -= base;
+  // The spot is a disc about the axis: the profile must rise (or stay level) from the axis.
+  for (std::size_t i = 1; i < height.size(); ++i)
+    if (height[i] < height[i - 1])
+      throw InputError(key, source,
+                       "row " + std::to_string(i + 1) +
+                           ": the profile falls with r (f = " + format_value(height[i - 1] + base) +
+                           " then " + format_value(height[i] + base) +
+                           "); an indenter's profile must not fall from its axis outward "
+                           "(f(r) non-decreasing), or the contact is no disc about the axis");
+  if (height.back() <= 0.0)
+    throw InputError(key, source,
+                     "the profile is level (f the same at every radius): that is a flat punch; "
+                     "use shape = \"flat\" with its radius");
   auto spline = std::make_shared<Spline>();
   spline->x = std::move(radius);
   spline->y = std::move(height);

@@ -90,9 +90,16 @@ void check_load_value(LoadQuantity quantity, double value) {
     throw InputError(key, format_value(value), "a load must be a finite number > 0");
 }
 
-LoadSpec to_load(const Problem& problem, LoadQuantity quantity, double value) {
-  check_load_value(quantity, value);
-  check_load_quantity(problem, quantity);
+namespace {
+
+/// The nominal pressures linear elasticity and double precision carry, as fractions of E*:
+/// above E* the strains are of order one; below 1e-12 E* the displacements drown in round-off
+/// against the surface's own heights.
+constexpr double kLowestPressure = 1e-12;
+constexpr double kHighestPressure = 1.0;
+
+/// The load as the solvers take it, converted but not checked.
+LoadSpec to_load_unchecked(const Problem& problem, LoadQuantity quantity, double value) {
   const double modulus = problem.material.contact_modulus;
   switch (quantity) {
     case LoadQuantity::load_per_indenter:
@@ -116,6 +123,39 @@ LoadSpec to_load(const Problem& problem, LoadQuantity quantity, double value) {
       return {LoadKind::nominal_pressure, 2.0 * modulus * value / std::numbers::pi};
   }
   return {LoadKind::load_per_indenter, value};
+}
+
+/// Refuses a load whose nominal pressure is outside [1e-12 E*, E*) (`value` as given).
+LoadSpec checked_magnitude(const Problem& problem, LoadQuantity quantity, double value,
+                           LoadSpec load) {
+  double pbar = std::numeric_limits<double>::quiet_NaN();
+  if (load.kind == LoadKind::nominal_pressure) pbar = load.value;
+  if (load.kind == LoadKind::load_per_indenter && problem.has_indenters())
+    pbar = load.value * problem.indenter_density();
+  const double modulus = problem.material.contact_modulus;
+  if (std::isfinite(pbar) &&
+      !(pbar >= kLowestPressure * modulus && pbar < kHighestPressure * modulus)) {
+    const std::string what =
+        quantity == LoadQuantity::nominal_pressure
+            ? std::string("the nominal pressure")
+            : "the nominal pressure it gives, pbar = " + format_value(pbar, 4) + ",";
+    throw InputError(to_string(quantity), format_value(value),
+                     what + " must lie between 1e-12 E* and E* (E* = " + format_value(modulus) +
+                         "): " +
+                         (pbar >= kHighestPressure * modulus
+                              ? "strains of order one are outside linear elasticity"
+                              : "so small a load is lost in round-off against the surface's "
+                                "heights; scale the problem's units"));
+  }
+  return load;
+}
+
+}  // namespace
+
+LoadSpec to_load(const Problem& problem, LoadQuantity quantity, double value) {
+  check_load_value(quantity, value);
+  check_load_quantity(problem, quantity);
+  return checked_magnitude(problem, quantity, value, to_load_unchecked(problem, quantity, value));
 }
 
 double load_quantity_at(const Problem& problem, LoadQuantity quantity, double pbar) {

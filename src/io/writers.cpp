@@ -277,6 +277,7 @@ Json summary_json(const Case& input, const Solution& solution) {
       {"source", input.source},
       {"converged", solution.converged()},
       {"status", to_string(solution.status)},
+      {"warnings", solution.warnings},
       {"contact_radius", json_number(solution.contact_radius)},
       {"load_per_indenter", json_number(solution.load_per_indenter)},
       {"nominal_pressure", json_number(solution.nominal_pressure)},

@@ -308,6 +308,10 @@ std::shared_ptr<SpotPressure::State> find_radius(const SpotSystem& system, doubl
   double h0 = residual(a0, s0);
   update_bracket(a0, h0);
   if (std::abs(h0) <= tolerance) return s0;
+  if (iterations >= system.options().max_iterations) {  // no second solve allowed
+    converged = false;
+    return s0;
+  }
   // Second point: P(a) = rho P_0(a), P_0 the nominal-pressure model, with rho frozen at a0.
   const double rho = s0->load / nominal_model_load(problem, a0);
   double a1 = nominal_model_radius(problem, target / rho, 0.999 * a_limit);

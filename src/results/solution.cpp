@@ -49,6 +49,41 @@ DimensionlessGroups groups(const Problem& problem, const Solution& s) {
 }
 
 /// The quantities every method derives the same way.
+/// Where a result lies outside the range in which its method was validated, a warning that
+/// says so and what to do (docs/validation.md has the ranges).
+void add_warnings(const Problem& problem, Solution& s) {
+  const auto percent = [](double x) { return format_value(100.0 * x, 3) + " %"; };
+  if (s.method == Method::localization) {
+    if (s.centre_pressure_spread && *s.centre_pressure_spread > kValidatedCentreSpread)
+      s.warnings.push_back(
+          "the localization method's pressure at the spot centre differs by " +
+          percent(*s.centre_pressure_spread) + " between directions (validated up to " +
+          percent(kValidatedCentreSpread) +
+          "): max_pressure is the largest of them, too high by about half the spread against the "
+          "exact solution; read "
+          "centre_pressure (the mean over the directions), or run `pericontact compare` or the "
+          "FFT method (solver.method = \"fft\")");
+    double closest = 0.0;  // the largest spot radius over the touching radius
+    for (const SiteSolution& site : s.sites)
+      if (site.contact_radius > 0.0) closest = std::max(closest, site.contact_radius);
+    if (problem.has_indenters() && std::isfinite(s.touching_radius) && s.touching_radius > 0.0 &&
+        closest > kValidatedTouching * s.touching_radius)
+      s.warnings.push_back(
+          "the spots nearly touch (a = " + percent(closest / s.touching_radius) +
+          " of the touching radius; the localization method was validated against the exact "
+          "solution up to " +
+          percent(kValidatedTouching) +
+          ", a/l = 0.46 on one level): the spots are no longer circles; run `pericontact "
+          "compare` or the FFT method (solver.method = \"fft\")");
+  }
+  if (s.dimensionless.sphere && s.dimensionless.a_over_R > kSmallSlope)
+    s.warnings.push_back("a/R = " + format_value(s.dimensionless.a_over_R, 3) +
+                         " is beyond the small slopes of half-space theory (a/R up to " +
+                         format_value(kSmallSlope) +
+                         "): the results are those of the linear theory, not of the real "
+                         "geometry; lower the load or use larger spheres");
+}
+
 void derive(const Problem& problem, Solution& s) {
   s.relative_difference =
       differences(s.contact_radius, s.max_pressure, s.mean_pressure, s.isolated);
@@ -72,6 +107,7 @@ void derive(const Problem& problem, Solution& s) {
     site.relative_difference =
         differences(site.contact_radius, site.max_pressure, mean, site.isolated);
   }
+  add_warnings(problem, s);
 }
 
 }  // namespace
@@ -108,7 +144,8 @@ Solution localization_solution(const Problem& problem, SingleLevelSolution solut
   if (!report.converged) {
     s.status = SolveStatus::not_converged;
     s.message = "the contact radius did not meet the load to the load tolerance within " +
-                std::to_string(report.iterations) + " linear solves (the iteration limit)";
+                std::to_string(report.iterations) + " linear solve" +
+                (report.iterations == 1 ? "" : "s") + " (the iteration limit)";
   }
   s.contact_radius = solution.contact_radius;
   s.load_per_indenter = solution.load_per_indenter;
@@ -148,7 +185,8 @@ Solution localization_solution(const Problem& problem, MultiLevelSolution soluti
     s.message =
         "the contact radii did not meet the load and the height differences to the "
         "load tolerance within " +
-        std::to_string(report.iterations) + " linear solves (the iteration limit)";
+        std::to_string(report.iterations) + " linear solve" + (report.iterations == 1 ? "" : "s") +
+        " (the iteration limit)";
   }
   const LevelSolution& top = solution.levels[solution.reference_level];
   double radius_sum = 0.0, area = 0.0, peak = -1.0;

@@ -28,14 +28,48 @@ LocalizationMethod::LocalizationMethod(const Problem& problem, const Localizatio
     single_ = std::make_shared<const LocalizationSolver>(problem, options);
 }
 
+namespace {
+
+/// A solution whose spot carries a negative load or pressure (beyond round-off) is not a
+/// contact: it is refused, never reported. `level` names the spot for several levels.
+void check_contact(double load, const SpotPressure& pressure, const std::string& level) {
+  const std::vector<double>& p = pressure.node_pressure();
+  double largest = 0.0, least = 0.0;
+  for (const double v : p) {
+    largest = std::max(largest, std::abs(v));
+    least = std::min(least, v);
+  }
+  if (load > 0.0 && least >= -1e-6 * largest) return;
+  throw NotAContactError(
+      "the localization method's solution is not a contact" + level + ": " +
+      (load > 0.0 ? "the pressure falls to " + format_value(least, 3) + " (" +
+                        format_value(-100.0 * least / largest, 2) + " % of the peak) on the spot"
+                  : "the load on the spot is " + format_value(load, 3)) +
+      ". The localization method holds for profiles that rise from the axis and loads that keep "
+      "the pressure positive; the FFT method (solver.method = \"fft\") solves the contact "
+      "exactly");
+}
+
+}  // namespace
+
 Solution LocalizationMethod::solve(const LoadSpec& load, const Solution* guess,
                                    double radius_guess) const {
-  if (multi_)
-    return localization_solution(problem_,
-                                 multi_->solve(load, guess ? guess->multi_level.get() : nullptr));
+  if (multi_) {
+    Solution s = localization_solution(
+        problem_, multi_->solve(load, guess ? guess->multi_level.get() : nullptr));
+    for (std::size_t m = 0; m < s.multi_level->levels.size(); ++m) {
+      const LevelSolution& level = s.multi_level->levels[m];
+      if (level.in_contact)
+        check_contact(level.load_per_indenter, level.pressure,
+                      " on level " + std::to_string(m + 1));
+    }
+    return s;
+  }
   double radius = radius_guess;
   if (radius <= 0.0 && guess && guess->contact_radius > 0.0) radius = guess->contact_radius;
-  return localization_solution(problem_, single_->solve(load, radius));
+  Solution s = localization_solution(problem_, single_->solve(load, radius));
+  check_contact(s.load_per_indenter, s.localization->pressure, "");
+  return s;
 }
 
 double LocalizationMethod::touching_radius() const {
@@ -58,6 +92,8 @@ Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions
       Solution s = method.solve(load);
       if (levels) attach_entry_loads(s, entry_loads(problem, options, progress));
       return s;
+    } catch (const NotAContactError&) {
+      throw;  // no load of this case is a contact: no largest load to give
     } catch (const ModelLimitError& error) {
       // The same error, with the largest value of every load quantity the model carries.
       std::vector<std::pair<std::string, double>> largest;

@@ -149,11 +149,11 @@ def test_errors_name_the_key():
 
 
 def test_the_model_limit_raises_with_the_largest_load():
-    case = pc.Case(FIG4_TABLES).with_({"load.P_prime": 0.1})
+    case = pc.Case(FIG4_TABLES).with_({"load.P_prime": 0.03})
     with pytest.raises(pc.ModelLimitError) as error:
         pc.solve(case)
     largest = error.value.largest["P_prime"]
-    assert 0.0044 < largest < 0.1
+    assert 0.0044 < largest < 0.03
     # Just below the largest load the model solves, with a just below l/2.
     r = pc.solve(case.with_({"load.P_prime": 0.999 * largest}))
     assert r.dimensionless["a_over_l"] == pytest.approx(0.5, abs=0.01)

@@ -80,15 +80,15 @@ def test_runs_that_would_share_a_folder_are_refused(tmp_path):
 
 
 def test_a_run_beyond_the_model_does_not_stop_the_family(tmp_path):
-    # P' = 0.1 at l' = 0.25 is beyond the localization model (exit 3); the other run is solved
+    # P' = 0.03 at l' = 0.25 is beyond the localization model (exit 3); the other run is solved
     # and runs.json records both.
-    code, _, err = run_cli("solve", FIG4, "-q", "-o", tmp_path, "--set", "load.P_prime=0.1,0.001")
+    code, _, err = run_cli("solve", FIG4, "-q", "-o", tmp_path, "--set", "load.P_prime=0.03,0.001")
     assert code == 3, err
     with open(tmp_path / "runs.json") as f:
         runs = json.load(f)["runs"]
     assert [r["exit_code"] for r in runs] == [3, 0]
     assert os.path.isfile(tmp_path / "load.P_prime=0.001" / "summary.json")
-    assert not os.path.exists(tmp_path / "load.P_prime=0.1")
+    assert not os.path.exists(tmp_path / "load.P_prime=0.03")
 
 
 def test_a_list_inside_brackets_is_one_value(tmp_path):

@@ -127,6 +127,11 @@ struct Solution {
   std::vector<SiteSolution> sites;  ///< one per site of the basis; empty for a height map
   /// Several sites: the rigid approach of the independent-asperity model  [length].
   std::optional<double> independent_approach;
+  /// Where the result lies outside the range in which its method was validated: what and what
+  /// to do (the localization method's centre-pressure spread above kValidatedCentreSpread,
+  /// spots beyond kValidatedTouching of the touching radius, spheres with a/R above
+  /// kSmallSlope).
+  std::vector<std::string> warnings;
   int iterations = 0;    ///< linear solves (localization) or conjugate-gradient iterations (FFT)
   double seconds = 0.0;  ///< the solve's time
 
@@ -137,6 +142,13 @@ struct Solution {
 
   bool converged() const { return status == SolveStatus::converged; }
 };
+
+/// The validated ranges behind Solution::warnings: the localization method's centre-pressure
+/// spread, its spot radius over the touching radius (a/l = 0.46 on one level), and a/R of
+/// half-space theory's small slopes.
+constexpr double kValidatedCentreSpread = 0.05;
+constexpr double kValidatedTouching = 0.92;
+constexpr double kSmallSlope = 0.3;
 
 /// The localization method's solution as a Solution.
 Solution localization_solution(const Problem& problem, SingleLevelSolution solution);

@@ -1,0 +1,113 @@
+/// The command line on hostile input, as a user would meet it: no silent wrong answer (a
+/// profile or load that gives no contact is refused), no absurd magnitude solved, results
+/// outside the validated ranges flagged, and the exit code of every failure non-zero.
+#include <string>
+
+#include "cli_fixture.hpp"
+
+namespace {
+
+using namespace cli_fixture;
+
+const char* const kHexagonal =
+    "[material]\ncontact_modulus = 1.0\n"
+    "[lattice]\nkind = \"hexagonal\"\npitch = 0.25\n";
+const char* const kSphere = "[indenter]\nshape = \"sphere\"\nradius = 1.0\n";
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST_F(CliTest, AProfileThatFallsFromTheAxisIsRefused) {
+  // f = -r^2/2: the "indenter" is a cup; no disc of contact about the axis exists.
+  std::string table = "r,f\n";
+  for (int k = 0; k < 20; ++k) {
+    const double r = 0.05 * k;
+    table += std::to_string(r) + "," + std::to_string(-0.5 * r * r) + "\n";
+  }
+  write("cup.csv", table);
+  write("cup.toml", std::string(kHexagonal) +
+                        "[indenter]\nshape = \"table\"\nfile = \"cup.csv\"\n"
+                        "[load]\nload_per_indenter = 0.005\n");
+  for (const char* command : {"solve", "stress"}) {
+    const Outcome r = run(std::string(command) + " cup.toml -o out");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(has(r.err, "indenter.file")) << r.err;
+    EXPECT_TRUE(has(r.err, "falls")) << r.err;
+    EXPECT_FALSE(fs::exists(folder() / "out"));
+  }
+}
+
+TEST_F(CliTest, ASolutionWithNegativePressureIsRefusedAsBeyondTheModel) {
+  // A profile that rises and then stays level: a spot wider than the rise would need tension
+  // at its edge. The localization method must refuse it (exit 3), not print it.
+  std::string table = "r,f\n";
+  for (int k = 0; k < 41; ++k) {
+    const double r = 0.01 * k;
+    table += std::to_string(r) + "," + std::to_string(r < 0.1 ? 0.5 * r * r : 0.005) + "\n";
+  }
+  write("plateau.csv", table);
+  write("plateau.toml", std::string(kHexagonal) +
+                            "[indenter]\nshape = \"table\"\nfile = \"plateau.csv\"\n"
+                            "[load]\ncontact_radius = 0.11\n");
+  const Outcome r = run("solve plateau.toml -o out");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_TRUE(has(r.err, "not a contact")) << r.err;
+  EXPECT_FALSE(fs::exists(folder() / "out"));
+}
+
+TEST_F(CliTest, AbsurdLoadMagnitudesAreRefusedNamingTheKey) {
+  for (const char* load : {"nominal_pressure = 1e-300", "nominal_pressure = 1e100",
+                           "load_per_indenter = 1e50", "pbar_prime = 2.0"}) {
+    for (const char* method : {"localization", "fft"}) {
+      write("absurd.toml", std::string(kHexagonal) + kSphere + "[load]\n" + load +
+                               "\n[solver]\nmethod = \"" + method + "\"\n");
+      const Outcome r = run("solve absurd.toml -o out");
+      EXPECT_EQ(r.exit_code, 2) << load << " " << method << ": " << r.err;
+      const std::string key =
+          std::string("load.") + std::string(load).substr(0, std::string(load).find(' '));
+      EXPECT_TRUE(has(r.err, key)) << r.err;
+      EXPECT_TRUE(has(r.err, "E*")) << r.err;
+      EXPECT_FALSE(fs::exists(folder() / "out"));
+    }
+  }
+}
+
+TEST_F(CliTest, TheIterationLimitIsTheNumberOfSolvesDone) {
+  write("one.toml", std::string(kHexagonal) + kSphere +
+                        "[load]\nP_prime = 0.0044\n[solver]\nmax_iterations = 1\n");
+  const Outcome r = run("solve one.toml -o out -q");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_TRUE(has(r.err, "within 1 linear solve ")) << r.err;
+}
+
+TEST_F(CliTest, ResultsOutsideTheValidatedRangesCarryWarnings) {
+  // l' = 0.2 at P' = 0.0044: a/l = 0.499 and a centre-pressure spread of 19 %.
+  write("dense.toml",
+        "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"hexagonal\"\npitch = 0.2\n" +
+            std::string(kSphere) + "[load]\nP_prime = 0.0044\n");
+  const Outcome dense = run("solve dense.toml -o dense -q");
+  ASSERT_EQ(dense.exit_code, 0) << dense.err;
+  EXPECT_TRUE(has(dense.err, "differs by 18.7 %")) << dense.err;
+  EXPECT_TRUE(has(dense.err, "nearly touch")) << dense.err;
+  const std::string summary = read_text(folder() / "dense" / "summary.json");
+  EXPECT_TRUE(has(summary, "\"warnings\": [")) << summary;
+  EXPECT_TRUE(has(summary, "pericontact compare")) << summary;
+  // a/R = 0.71: beyond the small slopes of half-space theory, for either method.
+  write("steep.toml",
+        "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"hexagonal\"\npitch = 4.0\n" +
+            std::string(kSphere) + "[load]\ncontact_radius = 0.71\n");
+  const Outcome steep = run("solve steep.toml -o steep -q");
+  ASSERT_EQ(steep.exit_code, 0) << steep.err;
+  EXPECT_TRUE(has(steep.err, "a/R = 0.71")) << steep.err;
+  // A sparse array well inside every range: no warning.
+  write("sparse.toml",
+        "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"hexagonal\"\npitch = 1.0\n" +
+            std::string(kSphere) + "[load]\nP_prime = 0.0044\n");
+  const Outcome sparse = run("solve sparse.toml -o sparse -q");
+  ASSERT_EQ(sparse.exit_code, 0) << sparse.err;
+  EXPECT_EQ(sparse.err, "");
+  EXPECT_TRUE(has(read_text(folder() / "sparse" / "summary.json"), "\"warnings\": []"));
+}
+
+}  // namespace
