@@ -59,6 +59,7 @@ add_library(pericontact_lib
   src/study/stress_report.cpp
   src/io/case_reader.cpp
   src/io/writers.cpp
+  src/io/output_folder.cpp
   src/io/field_io.cpp
   src/io/height_map_reader.cpp
   src/io/numeric_table.cpp

@@ -5,6 +5,7 @@
 /// Exit codes: 0 success, 1 unexpected failure, 2 bad input (case file or command line),
 /// 3 the load is beyond the model's limit (the contact spots would touch), 4 a solver did not
 /// converge (the outputs are written, marked "converged": false).
+#include <pthread.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -12,6 +13,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -19,11 +21,13 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "console.hpp"
 #include "pericontact/error.hpp"
 #include "pericontact/io/case_reader.hpp"
+#include "pericontact/io/output_folder.hpp"
 #include "pericontact/io/writers.hpp"
 #include "pericontact/study/compare.hpp"
 #include "pericontact/study/solve.hpp"
@@ -62,6 +66,7 @@ struct Arguments {
   std::optional<int> rings;
   std::vector<std::string> sets;  ///< --set KEY=VALUE[,VALUE...], in order
   bool quiet = false;
+  bool force = false;  ///< replace an output folder that holds files pericontact did not write
 };
 
 /// One case of a command: the case read with the overrides, its output folder, and (for a
@@ -71,7 +76,17 @@ struct Run {
   std::string dir;
   std::string label;                     ///< "lattice.pitch=0.25" (empty for a single case)
   std::vector<std::string> assignments;  ///< every KEY=VALUE applied
+  std::string prefix;                    ///< its sub-folder in the output (empty: the folder)
+  pc::OutputFolder* out = nullptr;       ///< where its files go (set by run_all)
 };
+
+/// Writes a run's files into the output; a single run's output is then swapped in at once (a
+/// family's when every run is done).
+void emit(const Run& run, const std::vector<pc::OutputFile>& files) {
+  for (const auto& [name, content] : files)
+    run.out->write(run.prefix.empty() ? name : run.prefix + "/" + name, content);
+  if (run.prefix.empty()) run.out->commit();
+}
 
 std::string output_folder(const Arguments& args) {
   if (!args.output.empty()) return args.output;
@@ -188,7 +203,9 @@ std::vector<Run> load_runs(const Arguments& args) {
         dir /= folder_name(assignment);
       }
     }
-    Run run{pc::read_case(changed, folder, args.case_file), dir.string(), label, assignments};
+    Run run{pc::read_case(changed, folder, args.case_file), dir.string(), label, assignments,
+            fs::relative(dir, base_dir).generic_string(),   nullptr};
+    if (run.prefix == ".") run.prefix.clear();
     if (!run.assignments.empty()) run.input.resolved["set"] = run.assignments;
     if (args.rings) {
       run.input.solver.localization.rings = *args.rings;
@@ -299,7 +316,7 @@ int run_solve(const Arguments& args, const Run& run) {
   }
   clear_progress(args);
   const std::vector<pc::OutputFile> files = pc::solution_files(input, *solution);
-  pc::write_files_atomically(dir, files);
+  emit(run, files);
   const int code = converged_or_warn(*solution);
   if (!args.quiet) {
     if (solution->localization) print_localization(input, *solution);
@@ -327,7 +344,7 @@ int run_compare(const Arguments& args, const Run& run) {
   const pc::Comparison c =
       pc::compare(input.problem, input.load->spec, input.solver, progress_printer(args, "fft: "));
   clear_progress(args);
-  pc::write_files_atomically(dir, pc::comparison_files(input, c));
+  emit(run, pc::comparison_files(input, c));
   int code = converged_or_warn(c.fft);
   if (c.localization && converged_or_warn(*c.localization) != kExitOk) code = kExitNotConverged;
   if (args.quiet) return code;
@@ -391,7 +408,7 @@ int run_sweep(const Arguments& args, const Run& run) {
   const pc::Sweep sweep = pc::sweep(input.problem, spec.quantity, spec.values, input.solver,
                                     progress_printer(args, "sweep "));
   clear_progress(args);
-  pc::write_files_atomically(dir, pc::sweep_files(input, sweep));
+  emit(run, pc::sweep_files(input, sweep));
   const std::string name = pc::to_string(spec.quantity);
   if (const int beyond = sweep.beyond_model(); beyond > 0) {
     const double largest = sweep.largest_value;
@@ -430,7 +447,7 @@ int run_stress(const Arguments& args, const Run& run) {
   }
   clear_progress(args);
   const std::vector<pc::OutputFile> files = pc::stress_files(input, *report);
-  pc::write_files_atomically(dir, files);
+  emit(run, files);
   const int code = converged_or_warn(report->solution);
   if (args.quiet) return code;
   print_problem(input);
@@ -473,7 +490,10 @@ int run_stress(const Arguments& args, const Run& run) {
 /// exit code is the worst of the runs'.
 int run_all(const Arguments& args, void (*check)(const pc::Case&),
             int (*command)(const Arguments&, const Run&)) {
-  const std::vector<Run> runs = load_runs(args);
+  std::vector<Run> runs = load_runs(args);
+  // The output folder is checked (and its staging folder made) before anything is solved.
+  pc::OutputFolder out(output_folder(args), args.force);
+  for (Run& run : runs) run.out = &out;
   for (const Run& run : runs) {
     try {
       check(run.input);
@@ -512,7 +532,8 @@ int run_all(const Arguments& args, void (*check)(const pc::Case&),
                              {"set", run.assignments},
                              {"exit_code", code}});
   }
-  pc::write_files_atomically(output_folder(args), {{"runs.json", index.dump(2) + "\n"}});
+  out.write("runs.json", index.dump(2) + "\n");
+  out.commit();
   if (!args.quiet)
     std::printf("\nwrote %s/runs.json: %zu runs\n", output_folder(args).c_str(), runs.size());
   return worst;
@@ -540,6 +561,9 @@ void add_common_options(CLI::App& command, Arguments& args) {
       ->type_name("KEY=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command.add_flag("--force", args.force,
+                   "Replace the output folder even where it holds files pericontact did not\n"
+                   "write (a run always replaces its folder whole)");
   command.add_flag("-q,--quiet", args.quiet,
                    "Print nothing on success and no progress (errors still go to stderr)");
 }
@@ -682,7 +706,8 @@ int run_cli(int argc, char** argv) {
     if (stress->parsed()) return run_all(stress_args, check_stress, run_stress);
     return run_all(sweep_args, check_sweep, run_sweep);
   } catch (const pc::InputError& library_error) {
-    const pc::InputError error = pc::in_case_terms(library_error);
+    pc::InputError error = pc::in_case_terms(library_error);
+    if (error.key() == "output") error = pc::InputError("--output", error.value(), error.allowed());
     std::fprintf(stderr,
                  "pericontact: input error: %s\n  (keys and allowed values: docs/input.md)\n",
                  error.what());
@@ -698,7 +723,32 @@ int run_cli(int argc, char** argv) {
 
 }  // namespace
 
+namespace {
+
+/// SIGINT, SIGTERM and SIGHUP go to one thread of their own (blocked everywhere else, before
+/// any other thread exists): it removes the output being staged, says so and ends the process
+/// with 128 + the signal (130 for Ctrl-C, 143 for SIGTERM). Nothing half-written is left.
+void handle_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
+  if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) return;
+  std::thread([set] {
+    int signal = 0;
+    if (sigwait(&set, &signal) != 0) return;
+    pc::abandon_output_folders();
+    const char* name = signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "SIGHUP";
+    std::fprintf(stderr, "\npericontact: stopped by %s; no output was written\n", name);
+    std::_Exit(128 + signal);
+  }).detach();
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  handle_signals();
   try {
     return run_cli(argc, argv);
   } catch (const std::exception& error) {

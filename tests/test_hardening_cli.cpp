@@ -111,3 +111,91 @@ TEST_F(CliTest, ResultsOutsideTheValidatedRangesCarryWarnings) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Names in `dir` and its parent that a staged output would leave behind.
+int leftovers(const fs::path& dir) {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().filename().string().find(".tmp-") != std::string::npos) ++n;
+  return n;
+}
+
+const char* const kFftCase =
+    "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"hexagonal\"\npitch = 0.5\n"
+    "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\npbar_prime = 0.12\n";
+
+TEST_F(CliTest, ARunReplacesItsFolderWhole) {
+  // An FFT run, then a localization run into the same folder: no .npy or .vti of the first
+  // stays beside the second's summary.
+  write("fft.toml", std::string(kFftCase) + "[solver]\nmethod = \"fft\"\ngrid = [32, 56]\n");
+  write("local.toml", kFftCase);
+  ASSERT_EQ(run("solve fft.toml -o out -q").exit_code, 0);
+  ASSERT_TRUE(fs::exists(folder() / "out" / "pressure.npy"));
+  const Outcome second = run("solve local.toml -o out -q");
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_FALSE(fs::exists(folder() / "out" / "pressure.npy"));
+  EXPECT_FALSE(fs::exists(folder() / "out" / "fields.vti"));
+  EXPECT_TRUE(fs::exists(folder() / "out" / "pressure_profile.csv"));
+  // A stress run with a map, then one without: the old map goes.
+  write("map.toml", std::string(kFftCase) + "[stress]\nplanes = [0.05]\npoints = 11\n");
+  write("nomap.toml", std::string(kFftCase) + "[stress]\npoints = 11\n");
+  ASSERT_EQ(run("stress map.toml -o st -q").exit_code, 0);
+  ASSERT_TRUE(fs::exists(folder() / "st" / "plane_1.npy"));
+  ASSERT_EQ(run("stress nomap.toml -o st -q").exit_code, 0);
+  EXPECT_FALSE(fs::exists(folder() / "st" / "plane_1.npy"));
+  EXPECT_FALSE(fs::exists(folder() / "st" / "plane_1.vti"));
+  EXPECT_EQ(leftovers(folder()), 0);
+}
+
+TEST_F(CliTest, AFolderWithFilesOfItsOwnIsNeverEmptiedSilently) {
+  write("case.toml", kFftCase);
+  fs::create_directories(folder() / "mine");
+  write("mine/notes.txt", "my notes\n");
+  const Outcome refused = run("solve case.toml -o mine");
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_TRUE(has(refused.err, "--output")) << refused.err;
+  EXPECT_TRUE(has(refused.err, "notes.txt")) << refused.err;
+  EXPECT_TRUE(has(refused.err, "--force")) << refused.err;
+  EXPECT_TRUE(fs::exists(folder() / "mine" / "notes.txt"));
+  // A folder in place of one of the outputs, inside a previous run's folder: refused before
+  // anything is solved, the previous run's files as they were.
+  ASSERT_EQ(run("solve case.toml -o prev -q").exit_code, 0);
+  const std::string summary = read_text(folder() / "prev" / "summary.json");
+  fs::remove(folder() / "prev" / "pressure.csv");
+  fs::create_directories(folder() / "prev" / "pressure.csv");
+  const Outcome blocked = run("solve case.toml -o prev -q");
+  EXPECT_EQ(blocked.exit_code, 2) << blocked.err;
+  EXPECT_TRUE(read_text(folder() / "prev" / "summary.json") == summary);
+  // --force replaces the folder whole.
+  const Outcome forced = run("solve case.toml -o mine --force -q");
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_FALSE(fs::exists(folder() / "mine" / "notes.txt"));
+  EXPECT_TRUE(fs::exists(folder() / "mine" / "summary.json"));
+  // Never the current folder, even forced.
+  EXPECT_EQ(run("solve case.toml -o . --force -q").exit_code, 2);
+  EXPECT_TRUE(fs::exists(folder() / "case.toml"));
+  EXPECT_EQ(leftovers(folder()), 0);
+}
+
+TEST_F(CliTest, ASignalLeavesThePreviousFolderAndNoTemporaryFiles) {
+  // A first run's folder, then a long run into it stopped by SIGINT and SIGTERM.
+  write("case.toml", kFftCase);
+  ASSERT_EQ(run("solve case.toml -o out -q").exit_code, 0);
+  const std::string summary = read_text(folder() / "out" / "summary.json");
+  write("long.toml", std::string(kFftCase) + "[solver]\nmethod = \"fft\"\ngrid = [1536, 2646]\n");
+  for (const auto& [signal, code] : {std::pair<const char*, int>{"INT", 130}, {"TERM", 143}}) {
+    const std::string command = "cd '" + folder().string() + "' && timeout --preserve-status -s " +
+                                signal + " 1 '" + PERICONTACT_EXE +
+                                "' solve long.toml -o out -q > /dev/null 2> signal.txt";
+    const int status = std::system(command.c_str());
+    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, code)
+        << read_text(folder() / "signal.txt");
+    EXPECT_TRUE(has(read_text(folder() / "signal.txt"), "no output was written"));
+    EXPECT_TRUE(read_text(folder() / "out" / "summary.json") == summary);
+    EXPECT_EQ(leftovers(folder()), 0);
+  }
+}
+
+}  // namespace

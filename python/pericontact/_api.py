@@ -244,9 +244,11 @@ class _Files:
             self._files = dict(self._handle.files())
         return self._files
 
-    def write(self, folder):
-        """Writes the command line's files into ``folder`` (created), each one whole."""
-        _core.write_files(os.fspath(folder), list(self.files().items()))
+    def write(self, folder, force=False):
+        """Writes the command line's files into ``folder`` as one unit: the folder is replaced
+        whole (the previous run's files go). A folder holding files pericontact did not write
+        is refused (:class:`InputError`, key "output") unless ``force``."""
+        _core.write_files(os.fspath(folder), list(self.files().items()), force)
         return folder
 
 

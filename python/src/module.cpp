@@ -421,14 +421,14 @@ PYBIND11_MODULE(_core, m) {
       py::arg("case"), py::arg("progress"));
   m.def(
       "write_files",
-      [](const std::string& dir, const py::list& files) {
+      [](const std::string& dir, const py::list& files, bool force) {
         std::vector<pc::OutputFile> out;
         for (const auto item : files) {
           const auto pair = item.cast<py::tuple>();
           out.emplace_back(pair[0].cast<std::string>(), pair[1].cast<std::string>());
         }
         py::gil_scoped_release release;
-        pc::write_files_atomically(dir, out);
+        pc::write_output_folder(dir, out, force);
       },
-      py::arg("dir"), py::arg("files"));
+      py::arg("dir"), py::arg("files"), py::arg("force") = false);
 }

@@ -60,15 +60,6 @@ std::string csv_header(const std::vector<std::string>& columns) {
   return out + '\n';
 }
 
-std::string random_suffix() {
-  static std::mt19937_64 engine{std::random_device{}()};
-  static const char* digits = "0123456789abcdef";
-  std::string suffix;
-  std::uint64_t bits = engine();
-  for (int i = 0; i < 8; ++i, bits >>= 4) suffix += digits[bits & 0xF];
-  return suffix;
-}
-
 Json isolated_json(const std::optional<IsolatedReference>& iso) {
   if (!iso)
     return {{"name", "none"},
@@ -556,46 +547,6 @@ std::vector<OutputFile> stress_files(const Case& input, const StressReport& repo
                                                    stacked(v.fields))});
   }
   return files;
-}
-
-void write_files_atomically(const std::string& dir, const std::vector<OutputFile>& files) {
-  const fs::path folder(dir);
-  std::error_code error;
-  const bool existed = fs::exists(folder, error);
-  fs::create_directories(folder, error);
-  if (error || !fs::is_directory(folder)) {
-    throw std::runtime_error("cannot create the output folder " + folder.string() +
-                             (error ? ": " + error.message() : ""));
-  }
-  std::vector<fs::path> temporaries;
-  const auto fail = [&](const fs::path& path, const std::string& why) {
-    std::error_code ignored;
-    for (const auto& temporary : temporaries) fs::remove(temporary, ignored);
-    if (!existed) fs::remove(folder, ignored);  // only removes it if still empty
-    throw std::runtime_error("cannot write " + path.string() + ": " + why);
-  };
-  // Write everything under temporary names first, then rename: a failure part-way leaves
-  // neither half-written files nor a mixture of old and new results.
-  for (const auto& [name, content] : files) {
-    const fs::path target = folder / name;
-    const fs::path temporary = folder / (name + ".tmp-" + random_suffix());
-    temporaries.push_back(temporary);
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) fail(target, "cannot open " + temporary.string());
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) fail(target, "write error");
-  }
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    const fs::path target = folder / files[i].first;
-    fs::rename(temporaries[i], target, error);
-    if (error) {
-      std::vector<fs::path> remaining(temporaries.begin() + static_cast<std::ptrdiff_t>(i),
-                                      temporaries.end());
-      temporaries = std::move(remaining);
-      fail(target, error.message());
-    }
-  }
 }
 
 std::string pressure_grid_csv(const SingleLevelSolution& solution, int radii, int angles) {

@@ -53,7 +53,8 @@ def test_solve_summary_equals_the_cli_summary(path, tmp_path):
     assert result.contact_radius == cli["contact_radius"]
     assert result.contact_area_fraction == cli["contact_area_fraction"]
     # The files the module writes are the CLI's.
-    assert sorted(result.files()) == sorted(os.listdir(tmp_path))
+    assert sorted(result.files()) == sorted(n for n in os.listdir(tmp_path)
+                                            if n != ".pericontact")
 
 
 def test_a_dict_case_solves_as_the_same_toml_case():

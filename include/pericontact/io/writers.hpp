@@ -7,15 +7,13 @@
 #include <vector>
 
 #include "pericontact/io/case_reader.hpp"
+#include "pericontact/io/output_folder.hpp"
 #include "pericontact/results/solution.hpp"
 #include "pericontact/study/compare.hpp"
 #include "pericontact/study/stress_report.hpp"
 #include "pericontact/study/sweep.hpp"
 
 namespace pericontact {
-
-/// A file to write: its name in the output folder and its content.
-using OutputFile = std::pair<std::string, std::string>;
 
 /// A JSON number, or null where the value is not finite (NaN, infinity).
 nlohmann::json json_number(double value);
@@ -49,10 +47,6 @@ std::vector<OutputFile> comparison_files(const Case& input, const Comparison& co
 std::vector<OutputFile> stress_files(const Case& input, const StressReport& report);
 /// The "stress" object of that summary.json.
 nlohmann::json stress_json(const Case& input, const StressReport& report);
-
-/// Writes `files` into `dir`, creating it. Every file is first written to a temporary name and
-/// renamed, so a failure leaves no half-written file behind.
-void write_files_atomically(const std::string& dir, const std::vector<OutputFile>& files);
 
 /// Pressure on the spot on a polar grid: columns r, theta, x, y, pressure.
 std::string pressure_grid_csv(const SingleLevelSolution& solution, int radii = 41, int angles = 72);

@@ -1,0 +1,61 @@
+#pragma once
+/// A run's output folder as one unit: every file is written into a staging folder beside the
+/// target, and the staging folder then takes the target's place at once (the previous run's
+/// files go as a whole, never mixed with the new ones). A folder that holds files pericontact
+/// did not write is refused unless forced. A manifest (.pericontact) in each output folder
+/// lists what pericontact wrote there.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pericontact {
+
+/// A file to write: its name in the output folder (sub-folders with '/') and its content.
+using OutputFile = std::pair<std::string, std::string>;
+
+/// The manifest's file name inside every output folder.
+inline constexpr const char* kOutputManifest = ".pericontact";
+
+class OutputFolder {
+ public:
+  /// Throws InputError (key "output") where `dir` cannot take a run's output: a file, the
+  /// current folder or one above it, or (unless `force`) a folder that holds files pericontact
+  /// did not write (naming a few of them). Nothing is changed.
+  static void check(const std::string& dir, bool force);
+
+  /// Checks `dir` and creates the staging folder beside it (its parent folders as needed).
+  /// Throws InputError as check() does, std::runtime_error where the folder cannot be made.
+  OutputFolder(std::string dir, bool force);
+  /// Removes the staging folder unless committed.
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  /// Writes one file into the staging folder. Throws std::runtime_error naming the path and
+  /// the system's reason ("No space left on device").
+  void write(const std::string& name, const std::string& content);
+  void write(const std::vector<OutputFile>& files);
+  /// Swaps the staging folder in for the target, which then holds exactly what was written
+  /// (and the manifest). Throws std::runtime_error, leaving the previous folder as it was.
+  void commit();
+
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+  std::string staging_;
+  std::vector<std::string> written_;
+  std::vector<std::string> created_;  ///< parent folders made for the staging folder, deepest first
+  bool committed_ = false;
+};
+
+/// Writes `files` into `dir` as one unit (OutputFolder: check, write, commit).
+void write_output_folder(const std::string& dir, const std::vector<OutputFile>& files,
+                         bool force = false);
+
+/// Removes every staging folder not yet committed, waiting for a file being written to finish.
+/// For a signal-handling thread that then ends the process: nothing half-written is left.
+void abandon_output_folders() noexcept;
+
+}  // namespace pericontact

@@ -1,0 +1,239 @@
+#include "pericontact/io/output_folder.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "pericontact/error.hpp"
+#include "pericontact/version.hpp"
+
+namespace pericontact {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The staging folders not yet committed, and the lock that keeps a write, a commit and their
+/// abandonment (on a signal) apart.
+std::mutex& registry_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+std::set<std::string>& registry() {
+  static std::set<std::string> staging;
+  return staging;
+}
+
+std::string unique_suffix() {
+  static std::mt19937_64 generator{std::random_device{}()};
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  char text[40];
+  std::snprintf(text, sizeof text, "%d-%016llx", static_cast<int>(::getpid()),
+                static_cast<unsigned long long>(generator()));
+  return text;
+}
+
+std::string system_error(int code) { return std::strerror(code); }
+
+/// The paths (relative, '/'-separated) a manifest lists; empty without one.
+std::set<std::string> manifest_of(const fs::path& dir) {
+  std::set<std::string> out;
+  std::ifstream in(dir / kOutputManifest);
+  if (!in) return out;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    for (const auto& name : j.at("files")) out.insert(name.get<std::string>());
+  } catch (const std::exception&) {
+    out.clear();  // not a manifest of ours: every file counts as foreign
+  }
+  return out;
+}
+
+/// Files and folders under `dir` that its manifest does not list (a folder is listed where a
+/// listed file lies in it).
+std::vector<std::string> foreign_entries(const fs::path& dir) {
+  const std::set<std::string> listed = manifest_of(dir);
+  std::vector<std::string> foreign;
+  std::error_code error;
+  for (auto it = fs::recursive_directory_iterator(dir, error);
+       !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
+    const std::string name = fs::relative(it->path(), dir, error).generic_string();
+    if (name == kOutputManifest) continue;
+    if (listed.count(name) != 0 && !it->is_directory()) continue;  // a listed file, as written
+    const bool folder_of_listed =
+        it->is_directory() && std::any_of(listed.begin(), listed.end(), [&](const std::string& f) {
+          return f.rfind(name + "/", 0) == 0;
+        });
+    if (folder_of_listed) continue;
+    foreign.push_back(name);
+    if (it->is_directory()) it.disable_recursion_pending();
+  }
+  return foreign;
+}
+
+/// Writes `content` to `path` with the system's own error on failure (a full disk says so).
+void write_file(const fs::path& path, const std::string& content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error("cannot write " + path.string() + ": " + system_error(errno));
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int code = errno;
+      ::close(fd);
+      throw std::runtime_error("cannot write " + path.string() + ": " + system_error(code));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0)
+    throw std::runtime_error("cannot write " + path.string() + ": " + system_error(errno));
+}
+
+}  // namespace
+
+void OutputFolder::check(const std::string& dir, bool force) {
+  const std::string key = "output";
+  if (dir.empty()) throw InputError(key, "\"\"", "a folder name");
+  const fs::path target(dir);
+  std::error_code error;
+  if (!fs::exists(target, error)) return;
+  if (!fs::is_directory(target, error))
+    throw InputError(key, dir, "is a file, not a folder: give a folder for the results");
+  // The current folder or one above it cannot be replaced.
+  const fs::path here = fs::weakly_canonical(fs::current_path(error), error);
+  const fs::path there = fs::weakly_canonical(target, error);
+  const auto [end, rest] = std::mismatch(there.begin(), there.end(), here.begin(), here.end());
+  if (end == there.end())
+    throw InputError(key, dir,
+                     "is the current folder or one above it: give a folder of the run's own "
+                     "(a run's folder is replaced whole)");
+  if (force) return;
+  const std::vector<std::string> foreign = foreign_entries(target);
+  if (foreign.empty()) return;
+  std::string names;
+  for (std::size_t k = 0; k < std::min<std::size_t>(foreign.size(), 3); ++k)
+    names += (k > 0 ? ", " : "") + foreign[k];
+  if (foreign.size() > 3) names += " and " + std::to_string(foreign.size() - 3) + " more";
+  throw InputError(key, dir,
+                   "holds files pericontact did not write (" + names +
+                       "); a run replaces its folder whole: give another folder, move them "
+                       "away, or pass --force to replace the folder with them");
+}
+
+OutputFolder::OutputFolder(std::string dir, bool force) : dir_(std::move(dir)) {
+  check(dir_, force);
+  const fs::path target = fs::absolute(fs::path(dir_)).lexically_normal();
+  fs::path parent = target.parent_path();
+  std::error_code error;
+  // The folders made for the staging folder go again if nothing is committed.
+  for (fs::path p = parent; !p.empty() && !fs::exists(p, error); p = p.parent_path()) {
+    created_.push_back(p.string());
+    if (p == p.parent_path()) break;
+  }
+  fs::create_directories(parent, error);
+  if (error)
+    throw std::runtime_error("cannot create the output folder's parent " + parent.string() + ": " +
+                             error.message());
+  const std::string name = target.filename().empty() ? target.parent_path().filename().string()
+                                                     : target.filename().string();
+  staging_ = (parent / ("." + name + ".tmp-" + unique_suffix())).string();
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  if (::mkdir(staging_.c_str(), 0755) != 0)
+    throw std::runtime_error("cannot create " + staging_ + ": " + system_error(errno));
+  registry().insert(staging_);
+}
+
+OutputFolder::~OutputFolder() {
+  if (committed_) return;
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+  registry().erase(staging_);
+  for (const std::string& folder : created_) fs::remove(folder, ignored);  // only if empty
+}
+
+void OutputFolder::write(const std::string& name, const std::string& content) {
+  if (committed_) throw std::logic_error("OutputFolder::write after commit");
+  const fs::path relative = fs::path(name).lexically_normal();
+  if (relative.empty() || relative.is_absolute() || *relative.begin() == "..")
+    throw std::invalid_argument("an output file's name must stay inside the folder: " + name);
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  if (registry().count(staging_) == 0)
+    throw std::runtime_error("the output was abandoned (the run is being stopped)");
+  const fs::path path = fs::path(staging_) / relative;
+  std::error_code error;
+  fs::create_directories(path.parent_path(), error);
+  if (error)
+    throw std::runtime_error("cannot create " + path.parent_path().string() + ": " +
+                             error.message());
+  write_file(path, content);
+  written_.push_back(relative.generic_string());
+}
+
+void OutputFolder::write(const std::vector<OutputFile>& files) {
+  for (const auto& [name, content] : files) write(name, content);
+}
+
+void OutputFolder::commit() {
+  if (committed_) return;
+  nlohmann::json manifest = {{"written_by", std::string("pericontact ") + version},
+                             {"files", written_}};
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  if (registry().count(staging_) == 0)
+    throw std::runtime_error("the output was abandoned (the run is being stopped)");
+  write_file(fs::path(staging_) / kOutputManifest, manifest.dump(2) + "\n");
+  const fs::path target = fs::absolute(fs::path(dir_)).lexically_normal();
+  std::error_code error;
+  if (fs::exists(target, error)) {
+    // Atomic exchange where the file system has it; else two renames with a way back.
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
+      const std::string old = staging_ + ".old";
+      if (::rename(target.c_str(), old.c_str()) != 0)
+        throw std::runtime_error("cannot replace " + target.string() + ": " + system_error(errno));
+      if (::rename(staging_.c_str(), target.c_str()) != 0) {
+        const int code = errno;
+        ::rename(old.c_str(), target.c_str());
+        throw std::runtime_error("cannot replace " + target.string() + ": " + system_error(code));
+      }
+      fs::remove_all(old, error);
+    }
+    fs::remove_all(staging_, error);  // the previous run's files, now in the staging place
+  } else if (::rename(staging_.c_str(), target.c_str()) != 0) {
+    throw std::runtime_error("cannot create " + target.string() + ": " + system_error(errno));
+  }
+  registry().erase(staging_);
+  committed_ = true;
+}
+
+void write_output_folder(const std::string& dir, const std::vector<OutputFile>& files, bool force) {
+  OutputFolder out(dir, force);
+  out.write(files);
+  out.commit();
+}
+
+void abandon_output_folders() noexcept {
+  try {
+    const std::lock_guard<std::mutex> lock(registry_mutex());
+    std::error_code ignored;
+    for (const std::string& staging : registry()) fs::remove_all(staging, ignored);
+    registry().clear();
+  } catch (...) {
+  }
+}
+
+}  // namespace pericontact
