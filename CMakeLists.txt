@@ -30,6 +30,7 @@ configure_file(include/pericontact/version.hpp.in
 
 add_library(pericontact_lib
   src/error.cpp
+  src/resources.cpp
   src/geometry/lattice.cpp
   src/geometry/indenter.cpp
   src/geometry/material.cpp

@@ -29,6 +29,7 @@
 #include "pericontact/io/case_reader.hpp"
 #include "pericontact/io/output_folder.hpp"
 #include "pericontact/io/writers.hpp"
+#include "pericontact/resources.hpp"
 #include "pericontact/study/compare.hpp"
 #include "pericontact/study/solve.hpp"
 #include "pericontact/study/stress_report.hpp"
@@ -66,8 +67,33 @@ struct Arguments {
   std::optional<int> rings;
   std::vector<std::string> sets;  ///< --set KEY=VALUE[,VALUE...], in order
   bool quiet = false;
-  bool force = false;  ///< replace an output folder that holds files pericontact did not write
+  bool force = false;      ///< replace an output folder that holds files pericontact did not write
+  std::string max_memory;  ///< --max-memory SIZE ("8G", "500M", bytes); empty = the default
 };
+
+/// Bytes from "12G", "500M", "1.5GB", "64k" or a plain number. Throws InputError.
+double parse_size(const std::string& text) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  std::string unit = text.substr(used);
+  for (char& c : unit) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (!unit.empty() && unit.back() == 'B') unit.pop_back();
+  const double scale = unit.empty()  ? 1.0
+                       : unit == "K" ? 1e3
+                       : unit == "M" ? 1e6
+                       : unit == "G" ? 1e9
+                       : unit == "T" ? 1e12
+                                     : -1.0;
+  if (used == 0 || scale < 0.0 || !(value > 0.0) || !std::isfinite(value))
+    throw pc::InputError("--max-memory", "\"" + text.substr(0, 40) + "\"",
+                         "a size > 0: bytes, or with k, M, G, T (e.g. 8G, 500M)");
+  return value * scale;
+}
 
 /// One case of a command: the case read with the overrides, its output folder, and (for a
 /// family of --set values) the values that tell it from the others.
@@ -490,6 +516,7 @@ int run_stress(const Arguments& args, const Run& run) {
 /// exit code is the worst of the runs'.
 int run_all(const Arguments& args, void (*check)(const pc::Case&),
             int (*command)(const Arguments&, const Run&)) {
+  if (!args.max_memory.empty()) pc::set_memory_limit(parse_size(args.max_memory));
   std::vector<Run> runs = load_runs(args);
   // The output folder is checked (and its staging folder made) before anything is solved.
   pc::OutputFolder out(output_folder(args), args.force);
@@ -549,9 +576,14 @@ void add_common_options(CLI::App& command, Arguments& args) {
       ->type_name("DIR");
   command
       .add_option("--rings", args.rings,
-                  "Override solver.rings: neighbour shells treated exactly (0 ... 1000)")
-      ->check(CLI::NonNegativeNumber)
+                  "Override solver.rings: neighbour shells treated exactly (0 ... 200)")
+      ->check(CLI::Range(0, 200))
       ->type_name("N");
+  command
+      .add_option("--max-memory", args.max_memory,
+                  "Memory a request may take (default: half the machine's), e.g. 8G, 500M;\n"
+                  "larger requests are refused before they start (exit 2)")
+      ->type_name("SIZE");
   command
       .add_option("--set", args.sets,
                   "Change a key of the case file, validated like the file's own (repeatable):\n"

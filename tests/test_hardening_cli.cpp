@@ -1,6 +1,9 @@
 /// The command line on hostile input, as a user would meet it: no silent wrong answer (a
 /// profile or load that gives no contact is refused), no absurd magnitude solved, results
 /// outside the validated ranges flagged, and the exit code of every failure non-zero.
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_fixture.hpp"
@@ -196,6 +199,58 @@ TEST_F(CliTest, ASignalLeavesThePreviousFolderAndNoTemporaryFiles) {
     EXPECT_TRUE(read_text(folder() / "out" / "summary.json") == summary);
     EXPECT_EQ(leftovers(folder()), 0);
   }
+}
+
+}  // namespace
+
+namespace {
+
+const char* const kSeedCase =
+    "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"hexagonal\"\npitch = 0.25\n"
+    "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\nP_prime = 0.0044\n";
+
+TEST_F(CliTest, RequestsBeyondTheResourcesAreRefusedBeforeTheyStart) {
+  write("case.toml", kSeedCase);
+  struct Request {
+    std::string arguments, key;
+  };
+  const Request requests[] = {
+      // 1000 x 10000 localization nodes: terabytes of dense system.
+      {"solve case.toml --set solver.radial_nodes=1000 --set solver.angular_nodes=10000",
+       "solver.angular_nodes"},
+      {"solve case.toml --rings 1001", "--rings"},
+      {"solve case.toml --rings 2000000000", "--rings"},
+      {"solve case.toml --set solver.rings=1000", "solver.rings"},
+      // An FFT grid beyond the memory limit set on the command line.
+      {"solve case.toml --set solver.method=fft --set solver.grid=[4096,4096] --max-memory 1G",
+       "solver.grid"},
+      {"stress case.toml --set stress.planes=[0.05] --set stress.map_grid=[4000,4000]",
+       "stress.map_grid"},
+      {"solve case.toml --max-memory lots", "--max-memory"},
+  };
+  for (const Request& request : requests) {
+    const auto start = std::chrono::steady_clock::now();
+    const Outcome r = run(request.arguments + " -o out");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.exit_code, 2) << request.arguments << ": " << r.err;
+    EXPECT_TRUE(has(r.err, request.key)) << request.arguments << ": " << r.err;
+    EXPECT_FALSE(fs::exists(folder() / "out")) << request.arguments;
+    EXPECT_LT(seconds, 30.0) << request.arguments;  // refused up front, not after the work
+  }
+}
+
+TEST_F(CliTest, AnAutomaticGridIsCappedWithAWarning) {
+  // The sparse isolated-Hertz example at 32 points per radius would want 2e7 pixels.
+  const Outcome r = run("compare '" + example("hertz_isolated.toml") + "' -o out -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.err, "capped at")) << r.err;
+  const std::string summary = read_text(folder() / "out" / "summary_fft.json");
+  EXPECT_TRUE(has(summary, "capped at"));
+  // Even capped, the exact solver agrees with the localization method (Hertz's own radius
+  // at this density) to its discretisation error.
+  const auto comparison = nlohmann::json::parse(read_text(folder() / "out" / "comparison.json"));
+  EXPECT_LT(std::abs(comparison["contact_radius"]["relative_difference"].get<double>()), 0.01);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/surface.hpp"
 #include "pericontact/localization/multi_level_solver.hpp"
+#include "pericontact/resources.hpp"
 
 namespace pericontact {
 namespace {
@@ -146,8 +147,15 @@ PeriodicGrid choose_grid(const Problem& problem, const FftMethodOptions& options
                          " (at most 16384 per side and 2^25 in all); lower points_per_radius or "
                          "give solver.grid = [nx, ny]");
   }
-  grid.nx = smooth_size(std::max(8, static_cast<int>(nx)));
-  grid.ny = smooth_size(std::max(8, static_cast<int>(ny)));
+  double scale = 1.0;  // an automatic grid beyond kMaxAutomaticPixels is coarsened to it
+  if (nx * ny > static_cast<double>(kMaxAutomaticPixels))
+    scale = std::sqrt(static_cast<double>(kMaxAutomaticPixels) / (nx * ny));
+  grid.nx = smooth_size(std::max(8, static_cast<int>(nx * scale)));
+  grid.ny = smooth_size(std::max(8, static_cast<int>(ny * scale)));
+  while (static_cast<std::int64_t>(grid.nx) * grid.ny > kMaxAutomaticPixels) {
+    grid.nx = smooth_size(grid.nx * 15 / 16);
+    grid.ny = smooth_size(grid.ny * 15 / 16);
+  }
   return grid;
 }
 
@@ -173,8 +181,31 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                           : radius_hint > 0.0 ? radius_hint
                                               : grid_radius_estimate(problem, load);
     const PeriodicGrid grid = choose_grid(problem, options, radius);
+    if (options.nx == 0) {
+      const double dx = radius / options.points_per_radius;
+      const double wanted = std::ceil(cell.lx / dx) * std::ceil(cell.ly / dx);
+      if (wanted > static_cast<double>(kMaxAutomaticPixels))
+        result.grid_note =
+            "the grid for points_per_radius = " + format_value(options.points_per_radius) +
+            " would have " + format_value(wanted, 3) + " pixels; it was capped at " +
+            std::to_string(grid.nx) + " x " + std::to_string(grid.ny) + " (about " +
+            format_value(radius / (cell.lx / grid.nx), 3) +
+            " points per radius): the discretisation error says what that costs; "
+            "give solver.grid = [nx, ny] for a finer one";
+    }
+    check_resources(options.nx > 0 ? "grid" : "points_per_radius",
+                    options.nx > 0 ? std::to_string(options.nx) + " x " + std::to_string(options.ny)
+                                   : format_value(options.points_per_radius),
+                    kFftBytesPerPixel * static_cast<double>(grid.size()), 0.0,
+                    "the FFT solve on " + std::to_string(grid.nx) + " x " +
+                        std::to_string(grid.ny) + " pixels");
     result.surface = lattice_surface(problem, grid.nx, grid.ny);
   } else {
+    const PeriodicGrid& g = problem.height_map->grid;
+    check_resources("surface.file", std::to_string(g.nx) + " x " + std::to_string(g.ny),
+                    kFftBytesPerPixel * static_cast<double>(g.size()), 0.0,
+                    "the FFT solve of the height map's " + std::to_string(g.nx) + " x " +
+                        std::to_string(g.ny) + " pixels");
     result.surface = *problem.height_map;
   }
   switch (load.kind) {

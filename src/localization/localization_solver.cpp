@@ -24,6 +24,7 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/localization/quadrature.hpp"
+#include "pericontact/resources.hpp"
 #include "spot_discretisation.hpp"
 #include "spot_pressure_state.hpp"
 
@@ -58,6 +59,30 @@ class SpotSystem {
                               res.clustering, problem.lattice.shells(1).front().points);
     const int nt = static_cast<int>(nodes.theta.size());
     res_.angular = nt;
+    {
+      // Before anything large is made: the dense system (U^2, factorised in place beside the
+      // matrix) and its assembly over every node of every exact spot (U N (K + 1) kernels).
+      const double n = static_cast<double>(res.radial) * nt;
+      const double u =
+          static_cast<double>(res.radial) * static_cast<double>(nodes.representative.size());
+      const double bytes = 16.0 * u * u + 64.0 * n * (count + 1.0);
+      // (measured: about 300 operations a node pair and spot; about 8 solves for a load)
+      const double work = 300.0 * u * n * (count + 1.0) + 8.0 * u * u * u / 3.0;
+      const bool shells = count > 6 * 50;
+      const std::string key = shells                      ? "rings"
+                              : options.angular_nodes > 0 ? "angular_nodes"
+                              : options.radial_nodes > 0  ? "radial_nodes"
+                                                          : "points";
+      const std::string value = shells                   ? std::to_string(options.rings)
+                                : key == "angular_nodes" ? std::to_string(options.angular_nodes)
+                                : key == "radial_nodes"
+                                    ? std::to_string(options.radial_nodes)
+                                    : std::to_string(res.radial) + " x " + std::to_string(nt);
+      check_resources(key, value, bytes, work,
+                      "the localization system of " + std::to_string(res.radial) + " x " +
+                          std::to_string(nt) + " nodes with " + std::to_string(count) +
+                          " exact neighbour spots");
+    }
     theta_ = nodes.theta;
     theta_weight_ = nodes.weight;
     orbit_of_angle_ = nodes.orbit;
@@ -206,9 +231,11 @@ std::string to_string(FarField far_field) {
 }
 
 void LocalizationOptions::validate() const {
-  if (rings < 0 || rings > 1000)
+  if (rings < 0 || rings > 200)
     throw InputError("rings", std::to_string(rings),
-                     "must be an integer in [0, 1000] (neighbour shells treated exactly)");
+                     "must be an integer in [0, 200] (neighbour shells treated exactly; 200 "
+                     "shells, 2538 spots on a hexagonal lattice, take seconds, and beyond a few "
+                     "shells the results no longer change)");
   if (radial_nodes != 0 && (radial_nodes < 2 || radial_nodes > 1000))
     throw InputError("radial_nodes", std::to_string(radial_nodes),
                      "must be 0 (automatic) or an integer in [2, 1000]");

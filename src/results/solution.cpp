@@ -108,6 +108,7 @@ void derive(const Problem& problem, Solution& s) {
         differences(site.contact_radius, site.max_pressure, mean, site.isolated);
   }
   add_warnings(problem, s);
+  if (s.fft && !s.fft->grid_note.empty()) s.warnings.push_back(s.fft->grid_note);
 }
 
 }  // namespace

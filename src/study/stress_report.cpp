@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "pericontact/error.hpp"
+#include "pericontact/resources.hpp"
 
 namespace pericontact {
 
@@ -232,8 +233,7 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
   if (stress.yield_stress) check_yield_onset(problem, stress);  // before any solve
   StressReport report;
   const Progress solving =
-      progress ? Progress([&](const std::string& m) { progress("solving: " + m); })
-               : Progress();
+      progress ? Progress([&](const std::string& m) { progress("solving: " + m); }) : Progress();
   report.solution = solve(problem, load, options, solving);
   const StressField field(problem, report.solution, stress.field);
   report.halfspace_nu = problem.material.halfspace_nu;
@@ -254,6 +254,39 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
                            std::to_string(stress.volume_depths) +
                            "), more than 2^24 = 16777216; use fewer depths or a coarser "
                            "map grid");
+  }
+
+  {
+    // The request's work and memory before any stress is computed. Measured: a point of the
+    // localization method's field about 7e4 operations (70 us; its near-region quadrature over
+    // the spot nodes and the exact neighbours), of the FFT method's a plane 12 fields of one
+    // transform each; each point's 12 doubles are kept.
+    const double profiles = 2.0 + static_cast<double>(stress.profile_points.size()) +
+                            (problem.basis.size() > 1 ? problem.basis.size() : 0.0);
+    const double plane_points = static_cast<double>(nx * ny);
+    const double planes = static_cast<double>(stress.planes.size()) +
+                          (stress.volume ? static_cast<double>(stress.volume_depths) : 0.0);
+    const bool fft = report.solution.method == Method::fft;
+    const double per_point = fft ? 0.0 : 7e4;
+    const double plane_work =
+        fft ? 12.0 * 5.0 * plane_points * std::log2(std::max(2.0, plane_points))
+            : per_point * plane_points;
+    const double work = profiles * stress.points * (fft ? 2e3 : per_point) + planes * plane_work;
+    const double bytes = 8.0 * 12.0 * (plane_points * planes + profiles * stress.points) * 2.0;
+    const std::string key = stress.volume            ? "volume_depths"
+                            : !stress.planes.empty() ? "map_grid"
+                                                     : "points";
+    const std::string value = key == "volume_depths" ? std::to_string(stress.volume_depths)
+                              : key == "map_grid"
+                                  ? std::to_string(grid.nx) + " x " + std::to_string(grid.ny)
+                                  : std::to_string(stress.points);
+    check_resources(key, value, bytes, work,
+                    "the stresses at " +
+                        format_value(profiles * stress.points + planes * plane_points, 3) +
+                        " points (" + format_value(profiles, 3) + " profiles of " +
+                        std::to_string(stress.points) + " depths, " + format_value(planes, 3) +
+                        " planes of " + std::to_string(grid.nx) + " x " + std::to_string(grid.ny) +
+                        ") by the " + to_string(report.solution.method) + " method");
   }
 
   std::vector<double> depths(stress.points);

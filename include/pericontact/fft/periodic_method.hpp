@@ -1,6 +1,7 @@
 #pragma once
 /// The FFT method applied to a case: grid choice, the solve (with a coarser grid for the error
 /// estimate), spots, and the same summary as the localization method.
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -50,7 +51,17 @@ struct PeriodicResult {
   std::optional<PeriodicFigures> coarse;
   PeriodicGrid coarse_grid;
   double total_seconds = 0.0;
+  /// Where the grid chosen from points_per_radius was capped at kMaxAutomaticPixels: what it
+  /// would have been.
+  std::string grid_note;
 };
+
+/// The most pixels a grid chosen from points_per_radius may have (2^21, 1448 x 1448); finer grids
+/// are given with solver.grid.
+inline constexpr std::int64_t kMaxAutomaticPixels = std::int64_t{1} << 21;
+/// The memory of an FFT solve and its outputs per pixel  [bytes]: the solver's arrays, the
+/// coarse grid's, the fields and their files.
+inline constexpr double kFftBytesPerPixel = 8.0 * 40.0;
 
 /// The contact radius a lattice problem's grid is built for: the localization method's (with
 /// `localization`), else, beyond it or for a basis of several sites, half the nearest indenter
