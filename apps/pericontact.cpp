@@ -271,8 +271,19 @@ void check_one_method_case(const pc::Case& input, const std::string& command,
 /// A load beyond the localization model: the library's message, the largest value of the load
 /// key the model carries, and that nothing was written. Returns exit code 3.
 int report_model_limit(const pc::Case& input, const pc::ModelLimitError& error) {
-  std::fprintf(stderr, "pericontact: model limit: %s\n", error.what());
+  // The user's own key first; the library's converted load keeps its name without "load.",
+  // which is not a key the case gave.
   const pc::LoadQuantity quantity = input.load->quantity;
+  std::string message = error.what();
+  for (const std::string& name : pc::load_quantity_names()) {
+    if (name == pc::to_string(quantity)) continue;
+    for (auto at = message.find("load." + name); at != std::string::npos;
+         at = message.find("load." + name, at))
+      message.erase(at, 5);
+  }
+  std::fprintf(stderr, "pericontact: model limit: load.%s = %s: %s\n",
+               pc::to_string(quantity).c_str(), pc::format_value(input.load->value).c_str(),
+               message.c_str());
   const double largest = error.largest(pc::to_string(quantity));
   if (std::isfinite(largest)) {
     std::fprintf(stderr, "  the largest load.%s the model carries is about %s.\n",
@@ -725,6 +736,18 @@ int run_cli(int argc, char** argv) {
           "Example: pericontact stress examples/stress_fig7.toml\n\n") +
       kExitCodes);
 
+  // A mistyped command: say which one was meant.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string given = argv[1];
+    const std::vector<std::string> commands = {"solve", "sweep", "compare", "stress"};
+    if (std::find(commands.begin(), commands.end(), given) == commands.end()) {
+      std::fprintf(stderr,
+                   "pericontact: unknown command '%s'; %scommands: %s (pericontact --help)\n",
+                   given.substr(0, 40).c_str(), pc::did_you_mean(given, commands).c_str(),
+                   pc::join(commands).c_str());
+      return kExitInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -254,3 +254,62 @@ TEST_F(CliTest, AnAutomaticGridIsCappedWithAWarning) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CliTest, SmallOnesAsTheUserMeetsThem) {
+  write("case.toml", kSeedCase);
+  // A mistyped command gets a suggestion.
+  const Outcome typo = run("solv case.toml");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_TRUE(has(typo.err, "did you mean 'solve'")) << typo.err;
+  // The model limit names the user's own key, not the converted one.
+  const Outcome limit = run("solve case.toml --set load.P_prime=0.03 -o out");
+  EXPECT_EQ(limit.exit_code, 3) << limit.err;
+  EXPECT_TRUE(has(limit.err, "load.P_prime = 0.03")) << limit.err;
+  EXPECT_FALSE(has(limit.err, "load.load_per_indenter")) << limit.err;
+  // A long bad token is cut in the message.
+  const std::string token(300, 'x');
+  const Outcome long_token = run("solve case.toml --set lattice.kind=" + token + " -o out");
+  EXPECT_EQ(long_token.exit_code, 2);
+  EXPECT_TRUE(has(long_token.err, "(302 characters)")) << long_token.err;  // with its quotes
+  EXPECT_LT(long_token.err.size(), 600U) << long_token.err;
+  // A range's end is a number, not 309 digits.
+  const Outcome range = run("solve case.toml --rings -1");
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_TRUE(has(range.err, "0 to 200")) << range.err;
+  // FFT spot centroids lie in the cell, [0, lx) x [0, ly).
+  const Outcome fft = run("solve '" + example("fft_dense_hexagonal.toml") + "' -o fft -q");
+  ASSERT_EQ(fft.exit_code, 0) << fft.err;
+  const auto summary = nlohmann::json::parse(read_text(folder() / "fft" / "summary.json"));
+  for (const auto& spot : summary["spots"]) {
+    EXPECT_GE(spot["centroid"][0].get<double>(), 0.0);
+    EXPECT_LT(spot["centroid"][0].get<double>(), summary["cell"]["lx"].get<double>());
+    EXPECT_GE(spot["centroid"][1].get<double>(), 0.0);
+    EXPECT_LT(spot["centroid"][1].get<double>(), summary["cell"]["ly"].get<double>());
+  }
+}
+
+TEST_F(CliTest, ALongProfileTableIsTheShapeItTabulates) {
+  // 200 000 rows of f = r^2 / 2: the sphere of radius 1, within the table's rounding.
+  std::string table = "r,f\n";
+  table.reserve(200000 * 30);
+  char row[64];
+  for (int k = 0; k < 200000; ++k) {
+    const double r = k / 199999.0;
+    std::snprintf(row, sizeof row, "%.9g,%.9g\n", r, 0.5 * r * r);
+    table += row;
+  }
+  write("long.csv", table);
+  write("table.toml", std::string(kHexagonal) +
+                          "[indenter]\nshape = \"table\"\nfile = \"long.csv\"\n"
+                          "[load]\nload_per_indenter = 0.005\n");
+  write("sphere.toml", std::string(kHexagonal) + kSphere + "[load]\nload_per_indenter = 0.005\n");
+  ASSERT_EQ(run("solve table.toml -o t -q").exit_code, 0);
+  ASSERT_EQ(run("solve sphere.toml -o s -q").exit_code, 0);
+  const auto t = nlohmann::json::parse(read_text(folder() / "t" / "summary.json"));
+  const auto s = nlohmann::json::parse(read_text(folder() / "s" / "summary.json"));
+  EXPECT_NEAR(t["contact_radius"].get<double>() / s["contact_radius"].get<double>(), 1.0, 1e-5);
+}
+
+}  // namespace

@@ -13,7 +13,7 @@ namespace pericontact {
 class InputError : public std::invalid_argument {
  public:
   InputError(const std::string& key, const std::string& value, const std::string& allowed)
-      : std::invalid_argument(key + " = " + value + ": " + allowed),
+      : std::invalid_argument(shortened(key) + " = " + shortened(value) + ": " + allowed),
         key_(key),
         value_(value),
         allowed_(allowed) {}
@@ -23,6 +23,12 @@ class InputError : public std::invalid_argument {
   const std::string& value() const { return value_; }
   /// What would have been accepted.
   const std::string& allowed() const { return allowed_; }
+  /// `text` cut to its first 60 characters and its length where it is longer than 80 (a long
+  /// bad token is not echoed whole).
+  static std::string shortened(const std::string& text) {
+    if (text.size() <= 80) return text;
+    return text.substr(0, 60) + "... (" + std::to_string(text.size()) + " characters)";
+  }
 
  private:
   std::string key_;

@@ -156,7 +156,28 @@ struct Indenter::Spline {
     }
     return sum;
   }
+  /// Knots above which g is integrated on the spline resampled at this many knots: the work
+  /// stays linear in the table's length (1025 values of g, each over every knot, took 24 s for
+  /// 200 000 rows), and the curvature of so dense a table is mostly its rounding noise.
+  static constexpr std::size_t kMaxLaplacianKnots = 2049;
+
   void tabulate_g() {
+    if (x.size() > kMaxLaplacianKnots) {
+      Spline coarse;
+      coarse.x.resize(kMaxLaplacianKnots);
+      coarse.y.resize(kMaxLaplacianKnots);
+      for (std::size_t k = 0; k < kMaxLaplacianKnots; ++k) {
+        coarse.x[k] = x.back() * static_cast<double>(k) / (kMaxLaplacianKnots - 1);
+        double df = 0.0, d2f = 0.0;
+        evaluate(coarse.x[k], coarse.y[k], df, d2f);
+      }
+      coarse.second = second_derivatives(coarse.x, coarse.y, true);
+      coarse.tabulate_g();
+      gx = std::move(coarse.gx);
+      gy = std::move(coarse.gy);
+      gsecond = std::move(coarse.gsecond);
+      return;
+    }
     const int n = 1024;
     gx.resize(n + 1);
     gy.resize(n + 1);

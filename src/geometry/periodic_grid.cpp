@@ -7,7 +7,8 @@ namespace pericontact {
 
 double periodic_coordinate(double x, double period) {
   const double r = std::fmod(x, period);
-  return r < 0.0 ? r + period : r;
+  const double wrapped = r < 0.0 ? r + period : r;
+  return wrapped >= period ? 0.0 : wrapped;  // -1e-17 + period rounds to the period itself
 }
 
 double periodic_offset(double d, double period) { return d - period * std::round(d / period); }
