@@ -5,6 +5,22 @@ project(pericontact VERSION 0.1.0 LANGUAGES CXX
 option(PERICONTACT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PERICONTACT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PERICONTACT_BUILD_PYTHON "Build the Python module (pybind11, Debian's python3)" ON)
+option(PERICONTACT_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+option(PERICONTACT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (Clang; sanitizers on)" OFF)
+
+if(PERICONTACT_SANITIZE OR PERICONTACT_BUILD_FUZZERS)
+  # Every unit instrumented; undefined behaviour stops the program (a test or fuzz run fails).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PERICONTACT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PERICONTACT_BUILD_FUZZERS needs Clang (libFuzzer): "
+                        "-DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -104,6 +120,10 @@ target_link_libraries(pericontact_library_example PRIVATE pericontact::periconta
 
 if(PERICONTACT_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+
+if(PERICONTACT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(PERICONTACT_BUILD_TESTS)

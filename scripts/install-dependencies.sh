@@ -10,6 +10,7 @@ packages=(
   libfftw3-dev
   python3-numpy python3-vtk9
   python3-dev pybind11-dev python3-matplotlib python3-pytest
+  clang-14 libclang-rt-14-dev libomp-14-dev
 )
 
 missing=()

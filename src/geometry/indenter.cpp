@@ -189,7 +189,11 @@ struct Indenter::Spline {
   }
   double g(double t) const {
     const double h = gx[1] - gx[0];
-    std::size_t i = std::min(static_cast<std::size_t>(t / h), gx.size() - 2);
+    const double q = t / h;  // (compared before the cast: a huge or NaN q has no index)
+    const double last = static_cast<double>(gx.size() - 2);
+    const std::size_t i = q >= 0.0 && q < last ? static_cast<std::size_t>(q)
+                          : q >= last          ? gx.size() - 2
+                                               : 0;
     const double A = (gx[i + 1] - t) / h;
     const double B = (t - gx[i]) / h;
     return A * gy[i] + B * gy[i + 1] +

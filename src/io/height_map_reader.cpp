@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -92,6 +93,15 @@ void read_npy(const std::string& path, const std::string& key, int& nx, int& ny,
     in.read(reinterpret_cast<char*>(bytes), 4);
     header_length = bytes[0] | (bytes[1] << 8) | (bytes[2] << 16) | (std::uint32_t(bytes[3]) << 24);
   }
+  // Nothing is allocated for more than the file holds (a header's length and a shape are the
+  // file's own claims).
+  std::error_code size_error;
+  const auto file_size = std::filesystem::file_size(path, size_error);
+  const std::uintmax_t after_length = major == 1 ? 10 : 12;
+  if (size_error || header_length > file_size - std::min<std::uintmax_t>(file_size, after_length))
+    bad_file(key, path,
+             "ends inside its .npy header (the header claims " + std::to_string(header_length) +
+                 " bytes)");
   std::string header_text(header_length, ' ');
   in.read(header_text.data(), header_length);
   if (!in) bad_file(key, path, "ends inside its .npy header");
@@ -128,6 +138,8 @@ void read_npy(const std::string& path, const std::string& key, int& nx, int& ny,
   if (item == 0) {
     bad_file(key, path, "dtype '" + d + "' is not supported (float64, float32, int64, int32)");
   }
+  if (count * item > file_size - std::min<std::uintmax_t>(file_size, after_length + header_length))
+    bad_file(key, path, "holds fewer values than its shape says");
   std::vector<char> raw(count * item);
   in.read(raw.data(), static_cast<std::streamsize>(raw.size()));
   if (!in) bad_file(key, path, "holds fewer values than its shape says");
