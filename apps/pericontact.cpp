@@ -587,8 +587,8 @@ void add_common_options(CLI::App& command, Arguments& args) {
       ->type_name("DIR");
   command
       .add_option("--rings", args.rings,
-                  "Override solver.rings: neighbour shells treated exactly (0 ... 200)")
-      ->check(CLI::Range(0, 200))
+                  "Override solver.rings: neighbour shells treated exactly (0 ... 100)")
+      ->check(CLI::Range(0, 100))
       ->type_name("N");
   command
       .add_option("--max-memory", args.max_memory,

@@ -247,10 +247,13 @@ TEST_F(CliTest, AnAutomaticGridIsCappedWithAWarning) {
   EXPECT_TRUE(has(r.err, "capped at")) << r.err;
   const std::string summary = read_text(folder() / "out" / "summary_fft.json");
   EXPECT_TRUE(has(summary, "capped at"));
-  // Even capped, the exact solver agrees with the localization method (Hertz's own radius
-  // at this density) to its discretisation error.
+  // Capped, the exact solver agrees with the localization method (Hertz's own radius at this
+  // density) to within the discretisation error it estimates for itself.
   const auto comparison = nlohmann::json::parse(read_text(folder() / "out" / "comparison.json"));
-  EXPECT_LT(std::abs(comparison["contact_radius"]["relative_difference"].get<double>()), 0.01);
+  const auto& radius = comparison["contact_radius"];
+  EXPECT_LT(std::abs(radius["relative_difference"].get<double>()),
+            2.0 * std::abs(radius["fft_discretisation_error"].get<double>()));
+  EXPECT_LT(std::abs(radius["relative_difference"].get<double>()), 0.03);
 }
 
 }  // namespace
@@ -277,7 +280,7 @@ TEST_F(CliTest, SmallOnesAsTheUserMeetsThem) {
   // A range's end is a number, not 309 digits.
   const Outcome range = run("solve case.toml --rings -1");
   EXPECT_EQ(range.exit_code, 2);
-  EXPECT_TRUE(has(range.err, "0 to 200")) << range.err;
+  EXPECT_TRUE(has(range.err, "0 to 100")) << range.err;
   // FFT spot centroids lie in the cell, [0, lx) x [0, ly).
   const Outcome fft = run("solve '" + example("fft_dense_hexagonal.toml") + "' -o fft -q");
   ASSERT_EQ(fft.exit_code, 0) << fft.err;

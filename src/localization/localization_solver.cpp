@@ -231,10 +231,10 @@ std::string to_string(FarField far_field) {
 }
 
 void LocalizationOptions::validate() const {
-  if (rings < 0 || rings > 200)
+  if (rings < 0 || rings > 100)
     throw InputError("rings", std::to_string(rings),
-                     "must be an integer in [0, 200] (neighbour shells treated exactly; 200 "
-                     "shells, 2538 spots on a hexagonal lattice, take seconds, and beyond a few "
+                     "must be an integer in [0, 100] (neighbour shells treated exactly; 100 "
+                     "shells, 1164 spots on a hexagonal lattice, take seconds, and beyond a few "
                      "shells the results no longer change)");
   if (radial_nodes != 0 && (radial_nodes < 2 || radial_nodes > 1000))
     throw InputError("radial_nodes", std::to_string(radial_nodes),

@@ -56,9 +56,9 @@ struct PeriodicResult {
   std::string grid_note;
 };
 
-/// The most pixels a grid chosen from points_per_radius may have (2^21, 1448 x 1448); finer grids
+/// The most pixels a grid chosen from points_per_radius may have (2^20, 1024 x 1024); finer grids
 /// are given with solver.grid.
-inline constexpr std::int64_t kMaxAutomaticPixels = std::int64_t{1} << 21;
+inline constexpr std::int64_t kMaxAutomaticPixels = std::int64_t{1} << 20;
 /// The memory of an FFT solve and its outputs per pixel  [bytes]: the solver's arrays, the
 /// coarse grid's, the fields and their files.
 inline constexpr double kFftBytesPerPixel = 8.0 * 40.0;

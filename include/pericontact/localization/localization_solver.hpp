@@ -25,7 +25,7 @@ std::string to_string(FarField far_field);
 
 /// Discretisation and iteration controls of the localization solver.
 struct LocalizationOptions {
-  int rings = 1;          ///< n, neighbour shells treated exactly, 0 ... 200 (0 = nominal
+  int rings = 1;          ///< n, neighbour shells treated exactly, 0 ... 100 (0 = nominal
                           ///< pressure only)
   int radial_nodes = 0;   ///< Gauss–Legendre nodes in r on [0, a], 2 ... 1000; 0 = chosen from
                           ///< a / d
