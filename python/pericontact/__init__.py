@@ -22,8 +22,9 @@ Figures of the seed paper: ``python3 -m pericontact.figures``; plots of a comman
 """
 
 from ._api import (Case, Comparison, InputError, ModelLimitError, Result, Stress, Sweep,
-                   compare, solve, stress, sweep)
+                   compare, memory_limit, set_memory_limit, solve, stress, sweep)
 from ._core import version as __version__
 
 __all__ = ["Case", "Comparison", "InputError", "ModelLimitError", "Result", "Stress", "Sweep",
-           "compare", "solve", "stress", "sweep", "__version__"]
+           "compare", "memory_limit", "set_memory_limit", "solve", "stress", "sweep",
+           "__version__"]

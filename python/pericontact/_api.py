@@ -483,6 +483,22 @@ class Stress(_Files):
 
 
 # ---------------------------------------------------------------------------------------------
+# Resources
+
+def set_memory_limit(bytes_):
+    """Sets the memory a request may take, in bytes (the command line's ``--max-memory``); 0
+    restores the default, half the machine's memory. Requests estimated above it (a localization
+    system, an FFT grid, stress maps) raise :class:`InputError` naming the key before they
+    start."""
+    _core.set_memory_limit(float(bytes_))
+
+
+def memory_limit():
+    """The memory a request may take, in bytes (see :func:`set_memory_limit`)."""
+    return _core.memory_limit()
+
+
+# ---------------------------------------------------------------------------------------------
 # Studies
 
 def solve(case, method=None, progress=None, **solver):

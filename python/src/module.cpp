@@ -17,6 +17,7 @@
 #include "pericontact/error.hpp"
 #include "pericontact/io/case_reader.hpp"
 #include "pericontact/io/writers.hpp"
+#include "pericontact/resources.hpp"
 #include "pericontact/study/compare.hpp"
 #include "pericontact/study/solve.hpp"
 #include "pericontact/study/stress_report.hpp"
@@ -296,6 +297,8 @@ PYBIND11_MODULE(_core, m) {
       "parse_value", [](const std::string& text) { return to_python(pc::parse_case_value(text)); },
       py::arg("text"));
   m.def("case_folder", &pc::case_folder, py::arg("path"));
+  m.def("set_memory_limit", &pc::set_memory_limit, py::arg("bytes"));
+  m.def("memory_limit", &pc::memory_limit);
   m.def(
       "set_key",
       [](const py::dict& tables, const std::string& key, const py::object& value) {

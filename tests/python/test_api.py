@@ -283,6 +283,30 @@ def test_an_exception_in_the_progress_callback_stops_the_study():
         pc.stress(case, planes=None, progress=stop_at_the_yield_search)
 
 
+def test_the_memory_limit_refuses_a_grid_up_front():
+    case = pc.Case(FIG4_TABLES)
+    try:
+        pc.set_memory_limit(10e6)
+        with pytest.raises(pc.InputError) as error:
+            pc.solve(case, method="fft", grid=(512, 896))
+        assert error.value.key == "solver.grid" and "memory" in str(error.value)
+    finally:
+        pc.set_memory_limit(0)
+    assert pc.memory_limit() > 10e6
+    assert pc.solve(case, method="fft", grid=(64, 112)).converged
+
+
+def test_write_replaces_the_folder_whole_and_refuses_foreign_files(tmp_path):
+    r = pc.solve(pc.Case(FIG4_TABLES))
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine" / "notes.txt").write_text("mine")
+    with pytest.raises(pc.InputError) as error:
+        r.write(tmp_path / "mine")
+    assert error.value.key == "output" and "notes.txt" in str(error.value)
+    r.write(tmp_path / "mine", force=True)
+    assert sorted(os.listdir(tmp_path / "mine")) == sorted(list(r.files()) + [".pericontact"])
+
+
 def test_help_teaches():
     for f in (pc.solve, pc.sweep, pc.compare, pc.stress, pc.Case, pc.Case.set, pc.Result):
         assert f.__doc__ and len(f.__doc__) > 100, f
