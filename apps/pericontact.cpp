@@ -455,6 +455,19 @@ int run_sweep(const Arguments& args, const Run& run) {
                  "beyond_model, nan in curve.csv\n",
                  beyond, sweep.points.size(), name.c_str(), show(largest, "n/a", 3).c_str());
   }
+  std::size_t warned = 0;
+  const std::string* first = nullptr;
+  for (const pc::SweepPoint& point : sweep.points)
+    for (const std::optional<pc::Solution>* s : {&point.localization, &point.fft})
+      if (*s && !(*s)->warnings.empty()) {
+        ++warned;
+        if (first == nullptr) first = &(*s)->warnings.front();
+      }
+  if (warned > 0)
+    std::fprintf(stderr,
+                 "pericontact: warning: %zu solutions of the sweep lie outside their method's "
+                 "validated range (listed in sweep.json's \"warnings\"); the first: %s\n",
+                 warned, first->c_str());
   int code = kExitOk;
   if (const int failed = sweep.not_converged(); failed > 0) {
     std::fprintf(stderr,

@@ -316,3 +316,22 @@ TEST_F(CliTest, ALongProfileTableIsTheShapeItTabulates) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CliTest, ASweepListsItsPointsOutsideTheValidatedRanges) {
+  // l' = 0.2: the denser points of the seed's Fig. 5 curve 3 come near touching.
+  write("sweep.toml",
+        "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"hexagonal\"\npitch = 0.2\n" +
+            std::string(kSphere) +
+            "[sweep]\nquantity = \"pbar_prime\"\nvalues = [0.005, 0.1, 0.12]\n");
+  const Outcome r = run("sweep sweep.toml -o out -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.err, "outside their method's validated range")) << r.err;
+  const auto summary = nlohmann::json::parse(read_text(folder() / "out" / "sweep.json"));
+  ASSERT_FALSE(summary["warnings"].empty());
+  for (const auto& point : summary["warnings"])
+    EXPECT_GT(point["value"].get<double>(), 0.005);  // the sparse point is inside every range
+}
+
+}  // namespace

@@ -362,6 +362,15 @@ std::vector<OutputFile> sweep_files(const Case& input, const Sweep& sweep) {
     }
     summary["entry_loads"] = entries;
   }
+  // The points whose results lie outside their method's validated range, with the warnings.
+  Json warned = Json::array();
+  for (const SweepPoint& point : sweep.points)
+    for (const std::optional<Solution>* s : {&point.localization, &point.fft})
+      if (*s && !(*s)->warnings.empty())
+        warned.push_back({{"value", json_number(point.value)},
+                          {"method", to_string((*s)->method)},
+                          {"warnings", (*s)->warnings}});
+  summary["warnings"] = warned;
   return {{"curve.csv", curve_csv(table)}, {"sweep.json", summary.dump(2) + "\n"}};
 }
 
