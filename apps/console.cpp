@@ -96,6 +96,18 @@ void print_groups(const pc::DimensionlessGroups& g) {
               group(g.pbar_prime).c_str(), group(g.p_max_prime).c_str());
 }
 
+/// The localization solver's report line: nodes, unknowns, the exact neighbours (`where` they
+/// are counted), the solves (`solves` names them) and the time.
+static void print_solver(const pc::LocalizationReport& report, const char* where,
+                         const char* solves) {
+  std::printf(
+      "\nsolver: %d x %d nodes, %d unknowns (symmetry order %d), %d neighbours exact %s = %s, "
+      "%d %s, %s s\n",
+      report.radial_nodes, report.angular_nodes, report.unknowns, report.symmetry_order,
+      report.neighbours, where, show(report.outer_radius, "n/a", 4).c_str(), report.iterations,
+      solves, show(report.seconds, "n/a", 3).c_str());
+}
+
 void print_localization(const pc::Case& input, const pc::Solution& s) {
   const pc::LocalizationReport& report = s.localization->report;
   const auto unbounded = [](double value) { return show(value, "unbounded"); };
@@ -126,12 +138,7 @@ void print_localization(const pc::Case& input, const pc::Solution& s) {
               percent(s.relative_difference.max_pressure).c_str());
   std::printf("  (percentages: (isolated - periodic) / periodic)\n");
   print_groups(s.dimensionless);
-  std::printf(
-      "\nsolver: %d x %d nodes, %d unknowns (symmetry order %d), %d neighbours exact inside "
-      "A_n = %s, %d iterations, %s s\n",
-      report.radial_nodes, report.angular_nodes, report.unknowns, report.symmetry_order,
-      report.neighbours, show(report.outer_radius, "n/a", 4).c_str(), report.iterations,
-      show(report.seconds, "n/a", 3).c_str());
+  print_solver(report, "inside A_n", "iterations");
 }
 
 void print_multi_level(const pc::Case& input, const pc::Solution& s) {
@@ -147,12 +154,7 @@ void print_multi_level(const pc::Case& input, const pc::Solution& s) {
   std::printf("  contact area fraction          = %s\n", show(s.contact_area_fraction).c_str());
   print_levels(s);
   print_groups(s.dimensionless);
-  std::printf(
-      "\nsolver: %d x %d nodes, %d unknowns (symmetry order %d), %d neighbours exact around the "
-      "highest level inside A = %s, %d linear solves, %s s\n",
-      report.radial_nodes, report.angular_nodes, report.unknowns, report.symmetry_order,
-      report.neighbours, show(report.outer_radius, "n/a", 4).c_str(), report.iterations,
-      show(report.seconds, "n/a", 3).c_str());
+  print_solver(report, "around the highest level inside A", "linear solves");
 }
 
 void print_fft(const pc::Case& input, const pc::Solution& s) {
