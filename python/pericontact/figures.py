@@ -24,6 +24,7 @@ import time
 import numpy as np
 
 from . import _api as pc
+from .plot import _pyplot
 
 SQRT3 = math.sqrt(3.0)
 NU = 0.3
@@ -58,13 +59,6 @@ def _write_csv(path, columns):
                 else:
                     row.append("")
             writer.writerow(row)
-
-
-def _pyplot():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
 
 
 def _profiles(result):
