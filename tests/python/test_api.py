@@ -253,8 +253,10 @@ def test_progress_callback_and_threads():
 
 
 def test_the_gil_is_released_while_solving():
-    # While another thread solves, this one keeps running: no pause of this thread is more
-    # than a fraction of the solve's time (holding the GIL would stop it for the whole solve).
+    # While another thread solves, this one keeps running. Holding the GIL would stop it for
+    # the whole solve but Python's 5 ms switch interval (a pause of about 100 % of the solve);
+    # the bound of 80 % leaves room for the system descheduling this thread while ctest runs
+    # other suites on both cores (50 % failed once so).
     case = pc.Case(FIG4_TABLES)
     worker = threading.Thread(target=pc.solve, args=(case,),
                               kwargs=dict(method="fft", grid=(256, 448), error_estimate=False))
@@ -267,7 +269,7 @@ def test_the_gil_is_released_while_solving():
     solve_time = time.perf_counter() - start
     assert solve_time > 0.05
     longest_pause = max(np.diff([start] + stamps + [time.perf_counter()]))
-    assert longest_pause < 0.5 * solve_time, (longest_pause, solve_time)
+    assert longest_pause < 0.8 * solve_time, (longest_pause, solve_time)
 
 
 def test_an_exception_in_the_progress_callback_stops_the_study():
