@@ -25,3 +25,8 @@ target_link_libraries(method_agreement PRIVATE pericontact::pericontact)
 # Prints the stress tables of docs/validation.md (two methods; blend widths).
 add_executable(stress_agreement stress_agreement.cpp)
 target_link_libraries(stress_agreement PRIVATE pericontact::pericontact)
+
+# Prints the time of one FFT pair on a grid: the unit of the time-to-solution measures.
+add_executable(fft_pair_time fft_pair_time.cpp)
+target_include_directories(fft_pair_time PRIVATE ${FFTW3_INCLUDE_DIR})
+target_link_libraries(fft_pair_time PRIVATE ${FFTW3_OMP_LIBRARY} ${FFTW3_LIBRARY} OpenMP::OpenMP_CXX)
