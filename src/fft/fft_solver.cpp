@@ -39,9 +39,10 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr std::size_t kThreadedPixels = std::size_t{1} << 16;
 constexpr std::size_t kMeasuredPixels = std::size_t{1} << 18;
-/// Up to this many changed points are applied by direct summation (each costs about one pass
-/// over the grid, against a convolution and a pass for a refresh).
-constexpr std::size_t kDirectPoints = 32;
+/// Up to this many changed points are applied by direct summation: each costs a pass over the
+/// grid with the influence column, a refresh costs a convolution (about ten passes) and a pass.
+/// (measured on the seed case at 1024 x 1764: 8 points per correction at most is the fastest)
+constexpr std::size_t kDirectPoints = 8;
 
 void init_fftw_threads() {
   static std::once_flag once;
@@ -124,14 +125,16 @@ struct PeriodicContactSolver::Impl {
   int nx, ny, nyh;
   std::size_t n, nh;
   FftwBuffer<double> p, v, t;  ///< pressure, displacement plus height, search direction
-  FftwBuffer<double> column;   ///< K e_0: displacement of unit pressure on pixel (0, 0)
+  /// K e_0: displacement of unit pressure on pixel (0, 0), made at the first direct correction
+  std::vector<double> column;
   FftwBuffer<fftw_complex> spectrum;
-  FftwBuffer<double> kernel;     ///< multiplier / (E* N) on the half spectrum
+  /// multiplier / (E* N) for |i| <= nx / 2 (it depends on |qx|): row i of the half spectrum
+  /// takes row min(i, nx - i)
+  FftwBuffer<double> kernel;
   std::vector<double> weight_j;  ///< Parseval weights of the half-spectrum columns
-  fftw_plan forward = nullptr;   ///< 2-D r2c, t -> spectrum
-  fftw_plan backward = nullptr;  ///< 2-D c2r, spectrum -> v (refreshes, displacement())
-  // The same transforms split into passes for the fused iteration (planned for one thread;
-  // the threads run rows and column blocks side by side).
+  // Every transform is split into passes: rows along y, blocks of columns along x (planned
+  // for one thread; the threads run rows and column blocks side by side). The iteration fuses
+  // its element-wise work into them; convolve() runs them plain.
   struct RowBuffer {
     FftwBuffer<double> real;
     FftwBuffer<fftw_complex> half;
@@ -154,13 +157,12 @@ struct PeriodicContactSolver::Impl {
         p(n),
         v(n),
         t(n),
-        column(n),
         spectrum(nh),
-        kernel(nh) {}
+        kernel(static_cast<std::size_t>(nx_ / 2 + 1) * (ny_ / 2 + 1)) {}
   ~Impl() {
     std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-    for (fftw_plan plan : {forward, backward, row_forward, row_backward, column_forward,
-                           column_backward, tail_forward, tail_backward}) {
+    for (fftw_plan plan : {row_forward, row_backward, column_forward, column_backward, tail_forward,
+                           tail_backward}) {
       if (plan) fftw_destroy_plan(plan);
     }
   }
@@ -169,10 +171,11 @@ struct PeriodicContactSolver::Impl {
   /// part of Parseval's sum for in.K in (the kernel holds 1/N).
   double multiply(int i, int j0, int j1, double scale) {
     const std::size_t row = static_cast<std::size_t>(i) * nyh;
+    const double* multiplier = kernel.data + static_cast<std::size_t>(std::min(i, nx - i)) * nyh;
     double energy = 0.0;
     for (int j = j0; j < j1; ++j) {
       fftw_complex& c = spectrum.data[row + j];
-      const double k = scale * kernel.data[row + j];
+      const double k = scale * multiplier[j];
       energy += weight_j[j] * k * (c[0] * c[0] + c[1] * c[1]);
       c[0] *= k;
       c[1] *= k;
@@ -180,20 +183,60 @@ struct PeriodicContactSolver::Impl {
     return energy;
   }
 
-  /// out = scale K in (one convolution; `in` is kept); returns scale in.K in (Parseval).
-  double convolve(double* in, double* out, double scale = 1.0) {
-    fftw_execute_dft_r2c(forward, in, spectrum.data);
+  /// Transforms columns [j0, j0 + width) along x, multiplies them by scale times the kernel and
+  /// transforms them back; returns their part of Parseval's sum.
+  double column_block(int j0, int width, double scale) {
+    fftw_complex* at = spectrum.data + j0;
+    fftw_execute_dft(width == block ? column_forward : tail_forward, at, at);
     double energy = 0.0;
-    const int rows = nx;
-#pragma omp parallel for reduction(+ : energy) num_threads(threads) schedule(static)
-    for (int i = 0; i < rows; ++i) energy += multiply(i, 0, nyh, scale);
-    fftw_execute_dft_c2r(backward, spectrum.data, out);
+    for (int i = 0; i < nx; ++i) energy += multiply(i, j0, j0 + width, scale);
+    fftw_execute_dft(width == block ? column_backward : tail_backward, at, at);
     return energy;
+  }
+
+  /// out = scale K in (one convolution; `in` is kept, `out` may be `in`); returns scale in.K in
+  /// (Parseval).
+  double convolve(const double* in, double* out, double scale = 1.0) {
+    double energy = 0.0;
+    const int blocks = (nyh + block - 1) / block;
+#pragma omp parallel num_threads(threads)
+    {
+      RowBuffer& b = *buffers[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+      for (int i = 0; i < nx; ++i) {
+        std::memcpy(b.real.data, in + static_cast<std::size_t>(i) * ny, sizeof(double) * ny);
+        fftw_execute_dft_r2c(row_forward, b.real.data, b.half.data);
+        std::memcpy(spectrum.data + static_cast<std::size_t>(i) * nyh, b.half.data,
+                    sizeof(fftw_complex) * nyh);
+      }
+#pragma omp for schedule(static) reduction(+ : energy)
+      for (int k = 0; k < blocks; ++k)
+        energy += column_block(k * block, std::min(block, nyh - k * block), scale);
+#pragma omp for schedule(static)
+      for (int i = 0; i < nx; ++i) {
+        std::memcpy(b.half.data, spectrum.data + static_cast<std::size_t>(i) * nyh,
+                    sizeof(fftw_complex) * nyh);
+        fftw_execute_dft_c2r(row_backward, b.half.data, b.real.data);
+        std::memcpy(out + static_cast<std::size_t>(i) * ny, b.real.data, sizeof(double) * ny);
+      }
+    }
+    return energy;
+  }
+
+  /// The influence column K e_0 (one convolution, the first time it is needed).
+  const double* influence_column() {
+    if (column.empty()) {
+      column.assign(n, 0.0);
+      column[0] = 1.0;
+      convolve(column.data(), column.data());
+    }
+    return column.data();
   }
 
   /// v += sum_k delta_k K e_{i_k}: the displacement of a few changed pressures, by direct
   /// summation with the periodic influence column (K is translation invariant on the torus).
   void add_point_responses(double* out, const std::vector<std::pair<std::size_t, double>>& points) {
+    const double* influence = influence_column();
     const std::ptrdiff_t rows = nx;
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (std::ptrdiff_t i = 0; i < rows; ++i) {
@@ -201,7 +244,7 @@ struct PeriodicContactSolver::Impl {
       for (const auto& [index, delta] : points) {
         const int pi = static_cast<int>(index / ny), pj = static_cast<int>(index % ny);
         const int di = static_cast<int>((i - pi + nx) % nx);
-        const double* g = column.data + static_cast<std::size_t>(di) * ny;
+        const double* g = influence + static_cast<std::size_t>(di) * ny;
         // row[j] += delta * g[(j - pj) mod ny], in two contiguous runs
         const int split = pj;
         for (int j = split; j < ny; ++j) row[j] += delta * g[j - split];
@@ -237,14 +280,12 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
   {
     std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     init_fftw_threads();
-    fftw_plan_with_nthreads(m.threads);
-    // Measured plans are up to 1.8 times faster from 512 x 512 on, and cost about a second
-    // (FFTW keeps them as wisdom for the rest of the process); small grids use estimated plans.
-    fftw_set_timelimit(2.0);
+    load_fftw_wisdom();
+    // Only one-dimensional transforms are planned: measuring them costs milliseconds to a few
+    // tenths of a second on the largest grids (and nothing with wisdom), small grids use
+    // estimated plans.
+    fftw_set_timelimit(1.0);
     const unsigned flags = g.size() < kMeasuredPixels ? FFTW_ESTIMATE : FFTW_MEASURE;
-    m.forward = fftw_plan_dft_r2c_2d(g.nx, g.ny, m.t.data, m.spectrum.data, flags);
-    m.backward = fftw_plan_dft_c2r_2d(g.nx, g.ny, m.spectrum.data, m.v.data, flags);
-    if (!m.forward || !m.backward) throw std::runtime_error("FFTW could not make a plan");
     for (int k = 0; k < m.threads; ++k)
       m.buffers.push_back(std::make_unique<Impl::RowBuffer>(g.ny, m.nyh));
     fftw_plan_with_nthreads(1);
@@ -272,14 +313,15 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
         (tail > 0 && (!m.tail_forward || !m.tail_backward))) {
       throw std::runtime_error("FFTW could not make a plan");
     }
+    if (flags == FFTW_MEASURE) save_fftw_wisdom();
   }
   m.weight_j.assign(m.nyh, 2.0);
   m.weight_j[0] = 1.0;
   if (g.ny % 2 == 0) m.weight_j[m.nyh - 1] = 1.0;
   const double scale = 1.0 / (modulus_ * static_cast<double>(m.n));
-  // The multiplier depends on |qx| and |qy| only: the pixel kernel is summed once per pair.
+  // The multiplier depends on |qx| and |qy| only: it is kept for i <= nx / 2.
   const int half_x = g.nx / 2;
-  std::vector<double> quarter(static_cast<std::size_t>(half_x + 1) * m.nyh);
+  double* quarter = m.kernel.data;
 #pragma omp parallel for num_threads(m.threads) schedule(dynamic, 4)
   for (int i = 0; i <= half_x; ++i) {
     for (int j = 0; j < m.nyh; ++j) {
@@ -290,19 +332,9 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
         value = options_.kernel == FftKernel::spectral ? 2.0 / std::hypot(qx, qy)
                                                        : pixel_multiplier(qx, qy, g.dx(), g.dy());
       }
-      quarter[static_cast<std::size_t>(i) * m.nyh + j] = value;
+      quarter[static_cast<std::size_t>(i) * m.nyh + j] = scale * value;
     }
   }
-  for (int i = 0; i < g.nx; ++i) {
-    const int ia = i <= half_x ? i : g.nx - i;
-    for (int j = 0; j < m.nyh; ++j) {
-      m.kernel[static_cast<std::size_t>(i) * m.nyh + j] =
-          scale * quarter[static_cast<std::size_t>(ia) * m.nyh + j];
-    }
-  }
-  std::fill(m.t.data, m.t.data + m.n, 0.0);
-  m.t[0] = 1.0;
-  m.convolve(m.t.data, m.column.data);
   setup_seconds_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
 }
@@ -310,19 +342,21 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
 PeriodicContactSolver::~PeriodicContactSolver() = default;
 
 double PeriodicContactSolver::kernel_multiplier(int i, int j) const {
-  return impl_->kernel[static_cast<std::size_t>(i) * impl_->nyh + j] * modulus_ *
+  const int row = std::min(i, impl_->nx - i);
+  return impl_->kernel[static_cast<std::size_t>(row) * impl_->nyh + j] * modulus_ *
          static_cast<double>(impl_->n);
 }
 
 std::size_t PeriodicContactSolver::memory_bytes() const {
   const Impl& m = *impl_;
-  return sizeof(double) * (surface_.height.size() + 4 * m.n + m.nh) + sizeof(fftw_complex) * m.nh;
+  return sizeof(double) * (surface_.height.size() + 3 * m.n + m.column.size() +
+                           static_cast<std::size_t>(m.nx / 2 + 1) * m.nyh) +
+         sizeof(fftw_complex) * m.nh;
 }
 
 void PeriodicContactSolver::transform_pair() {
   Impl& m = *impl_;
-  fftw_execute_dft_r2c(m.forward, m.t.data, m.spectrum.data);
-  fftw_execute_dft_c2r(m.backward, m.spectrum.data, m.v.data);
+  m.convolve(m.t.data, m.v.data);
 }
 
 std::vector<double> PeriodicContactSolver::displacement(const std::vector<double>& pressure) {
@@ -545,12 +579,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
       // Stage 2: along x, block by block: forward, multiplier with Parseval's t.Kt, inverse.
 #pragma omp for schedule(static) reduction(+ : tkt)
       for (int b = 0; b < blocks; ++b) {
-        const int j0 = b * block;
-        const int width = std::min(block, nyh - j0);
-        fftw_complex* at = m.spectrum.data + j0;
-        fftw_execute_dft(width == block ? m.column_forward : m.tail_forward, at, at);
-        for (int i = 0; i < nx; ++i) tkt += m.multiply(i, j0, j0 + width, 1.0);
-        fftw_execute_dft(width == block ? m.column_backward : m.tail_backward, at, at);
+        tkt += m.column_block(b * block, std::min(block, nyh - b * block), 1.0);
       }
 #pragma omp single
       tau = tkt > 0.0 ? et / tkt : 0.0;
