@@ -109,8 +109,8 @@ struct Run {
 /// Writes a run's files into the output; a single run's output is then swapped in at once (a
 /// family's when every run is done).
 void emit(const Run& run, const std::vector<pc::OutputFile>& files) {
-  for (const auto& [name, content] : files)
-    run.out->write(run.prefix.empty() ? name : run.prefix + "/" + name, content);
+  for (const pc::OutputFile& file : files)
+    run.out->write(run.prefix.empty() ? file.name : run.prefix + "/" + file.name, file);
   if (run.prefix.empty()) run.out->commit();
 }
 
@@ -361,7 +361,7 @@ int run_solve(const Arguments& args, const Run& run) {
     if (solution->fft) print_fft(input, *solution);
     std::printf("wrote %s:", dir.c_str());
     for (std::size_t k = 0; k < files.size(); ++k)
-      std::printf("%s %s", k > 0 ? "," : "", files[k].first.c_str());
+      std::printf("%s %s", k > 0 ? "," : "", files[k].name.c_str());
     std::printf("\n");
   }
   return code;

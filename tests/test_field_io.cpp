@@ -172,25 +172,38 @@ TEST_F(FieldIoTest, NpyBytesFollowFormatOnePointZero) {
   }
 }
 
-TEST_F(FieldIoTest, VtiBinaryIsOneBase64StreamOfCountAndData) {
-  // 1 x 1 grid: base64 of UInt64 8 followed by the double 0.0; 1 x 2 grid: UInt64 16, then
-  // 1.0 and -2.5 (known answers from Python's base64 and struct modules).
-  PeriodicGrid grid;
-  grid.nx = 1;
-  grid.ny = 1;
-  const std::vector<double> zero = {0.0};
-  const std::string one_point = vti_text(grid, {{"z", &zero}});
-  EXPECT_NE(one_point.find(">\n          CAAAAAAAAAAAAAAAAAAAAA==\n"), std::string::npos)
-      << one_point;
-
-  grid.ny = 2;
-  const std::vector<double> two = {1.0, -2.5};
-  const std::string two_points = vti_text(grid, {{"z", &two}});
-  EXPECT_NE(two_points.find(">\n          EAAAAAAAAAAAAAAAAADwPwAAAAAAAATA\n"), std::string::npos)
-      << two_points;
-  EXPECT_NE(two_points.find("header_type=\"UInt64\""), std::string::npos);
-  EXPECT_NE(two_points.find("WholeExtent=\"0 0 0 1 0 0\""), std::string::npos) << two_points;
-  EXPECT_NE(two_points.find("Spacing=\"1 0.5 1\""), std::string::npos) << two_points;
+TEST_F(FieldIoTest, VtiAppendedDataIsEachArraysCountThenItsValuesXFastest) {
+  // A 2 x 3 grid with two fields: the appended section holds, for each field, the UInt64 byte
+  // count 48 and then the six values in VTK's order (x fastest), at the offsets the DataArray
+  // elements give.
+  PeriodicGrid grid{1.0, 1.5, 2, 3};
+  const std::vector<double> a = {0.0, 1.0, 2.0, 10.0, 11.0, 12.0};  // a(i, j) = 10 i + j
+  const std::vector<double> b = {-1.0, -2.0, -3.0, -4.0, -5.0, -6.0};
+  const std::string text = vti_text(grid, {{"a", &a}, {"b", &b}});
+  EXPECT_NE(text.find("format=\"appended\" offset=\"0\""), std::string::npos) << text;
+  EXPECT_NE(text.find("format=\"appended\" offset=\"56\""), std::string::npos) << text;
+  EXPECT_NE(text.find("WholeExtent=\"0 1 0 2 0 0\""), std::string::npos) << text;
+  const std::string marker = "<AppendedData encoding=\"raw\">\n   _";
+  const std::size_t start = text.find(marker);
+  ASSERT_NE(start, std::string::npos) << text;
+  const std::size_t data = start + marker.size();
+  ASSERT_GE(text.size(), data + 2 * 56);
+  EXPECT_EQ(read_le(text, data, 8), 48u);
+  EXPECT_EQ(read_le(text, data + 56, 8), 48u);
+  const auto value = [&](std::size_t at) {
+    const std::uint64_t bits = read_le(text, at, 8);
+    double v = 0.0;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  };
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 2; ++i) {
+      const std::size_t id = static_cast<std::size_t>(i + 2 * j);  // VTK point id
+      EXPECT_EQ(value(data + 8 + 8 * id), a[static_cast<std::size_t>(i * 3 + j)]);
+      EXPECT_EQ(value(data + 56 + 8 + 8 * id), b[static_cast<std::size_t>(i * 3 + j)]);
+    }
+  }
+  EXPECT_EQ(text.substr(data + 2 * 56), "\n  </AppendedData>\n</VTKFile>\n");
 }
 
 TEST_F(FieldIoTest, NumpyAndVtkReadTheValuesBackAtTheirIndices) {

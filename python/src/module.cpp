@@ -139,7 +139,8 @@ CaseHandle read_case(const py::dict& tables, const std::string& base_dir,
 
 py::list files_list(const std::vector<pc::OutputFile>& files) {
   py::list out;
-  for (const auto& [name, content] : files) out.append(py::make_tuple(name, py::bytes(content)));
+  for (const pc::OutputFile& file : files)
+    out.append(py::make_tuple(file.name, py::bytes(file.bytes())));
   return out;
 }
 
@@ -428,7 +429,7 @@ PYBIND11_MODULE(_core, m) {
         std::vector<pc::OutputFile> out;
         for (const auto item : files) {
           const auto pair = item.cast<py::tuple>();
-          out.emplace_back(pair[0].cast<std::string>(), pair[1].cast<std::string>());
+          out.push_back({pair[0].cast<std::string>(), pair[1].cast<std::string>()});
         }
         py::gil_scoped_release release;
         pc::write_output_folder(dir, out, force);

@@ -34,8 +34,9 @@ namespace {
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTables = {"material", "lattice", "indenter", "level", "surface",
-                                          "load",     "solver",  "sweep",    "stress"};
+const std::vector<std::string> kTables = {"material", "lattice", "indenter", "level",  "surface",
+                                          "load",     "solver",  "sweep",    "stress", "output"};
+const std::vector<std::string> kOutputKeys = {"fields", "formats"};
 const std::vector<std::string> kTopLevelKeys = {"title"};
 const std::vector<std::string> kMaterialKeys = {
     "contact_modulus", "halfspace_nu", "halfspace_poisson", "indenter_E",
@@ -830,6 +831,43 @@ double array_number(const toml::node& element, const std::string& key, const std
   throw InputError(key, whole, allowed + "; " + node_text(element) + " is not a finite number");
 }
 
+/// A list of distinct strings, each one of `choices` (an empty list is allowed).
+std::vector<std::string> string_list(const Section& section, const std::string& key,
+                                     const std::vector<std::string>& choices,
+                                     const std::vector<std::string>& fallback) {
+  const toml::node* n = section.node(key);
+  if (n == nullptr) return fallback;
+  const std::string allowed = "must be a list of distinct names from " + join(choices) + ", e.g. " +
+                              key + " = [\"" + choices.front() + "\"]";
+  const auto* array = n->as_array();
+  if (array == nullptr) throw InputError(section.dotted(key), node_text(*n), allowed);
+  std::vector<std::string> out;
+  for (const auto& element : *array) {
+    const auto* text = element.as_string();
+    if (text == nullptr) throw InputError(section.dotted(key), node_text(*n), allowed);
+    const std::string name(text->get());
+    if (std::find(choices.begin(), choices.end(), name) == choices.end())
+      throw InputError(
+          section.dotted(key), node_text(*n),
+          in_quotes(name) + " is not one of them; " + did_you_mean(name, choices) + allowed);
+    if (std::find(out.begin(), out.end(), name) != out.end())
+      throw InputError(section.dotted(key), node_text(*n),
+                       in_quotes(name) + " is given twice; " + allowed);
+    out.push_back(name);
+  }
+  return out;
+}
+
+/// [output]: which grid fields are written, in which formats.
+OutputOptions read_output(const Section& section, Json& resolved) {
+  section.check_keys(kOutputKeys);
+  OutputOptions out;
+  out.fields = string_list(section, "fields", output_field_names(), out.fields);
+  out.formats = string_list(section, "formats", output_format_names(), out.formats);
+  resolved = {{"fields", out.fields}, {"formats", out.formats}};
+  return out;
+}
+
 /// [stress]; `poisson_ratio` receives the half-space's Poisson ratio: the material's, or
 /// stress.poisson_ratio (the old name of material.halfspace_nu), which must then agree with it.
 StressReportOptions read_stress(const Section& section, const Section& material_section,
@@ -1166,6 +1204,9 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   problem.material.halfspace_nu = poisson_ratio;
   material_json["halfspace_nu"] = poisson_ratio;
 
+  Json output_json;
+  OutputOptions output = read_output(Section(sub_table(root, "output"), "output"), output_json);
+
   resolved["material"] = material_json;
   resolved["lattice"] = lattice_json;
   resolved["indenter"] = indenter_json;
@@ -1175,6 +1216,7 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   resolved["solver"] = solver_json;
   resolved["sweep"] = sweep_json;
   if (sub_table(root, "stress") != nullptr) resolved["stress"] = stress_json;
+  if (sub_table(root, "output") != nullptr) resolved["output"] = output_json;
   resolved["source"] = source;
   Case result{std::move(problem),
               load,
@@ -1182,6 +1224,7 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
               surface,
               std::move(sweep),
               std::move(stress),
+              std::move(output),
               std::move(resolved),
               std::move(source)};
   return result;
@@ -1324,6 +1367,24 @@ toml::table parse_toml(const std::string& text, const std::string& source) {
 LoadSpec load_from_key(const Problem& problem, const std::string& key, double value) {
   return keyed("load." + key, format_value(value),
                [&] { return to_load(problem, load_quantity(key, "load"), value); });
+}
+
+const std::vector<std::string>& output_field_names() {
+  static const std::vector<std::string> names = {"pressure", "gap", "displacement", "height"};
+  return names;
+}
+
+const std::vector<std::string>& output_format_names() {
+  static const std::vector<std::string> names = {"npy", "vti"};
+  return names;
+}
+
+bool OutputOptions::writes_field(const std::string& name) const {
+  return std::find(fields.begin(), fields.end(), name) != fields.end();
+}
+
+bool OutputOptions::writes_format(const std::string& name) const {
+  return std::find(formats.begin(), formats.end(), name) != formats.end();
 }
 
 InputError in_case_terms(const InputError& error) {

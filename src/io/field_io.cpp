@@ -1,10 +1,11 @@
-/// Grid fields on disk: NumPy .npy (format 1.0) and VTK XML ImageData (.vti, inline binary).
+/// Grid fields on disk: NumPy .npy (format 1.0) and VTK XML ImageData (.vti, raw appended).
 ///
 /// Both writers produce the bytes explicitly (little-endian regardless of the host), so the
 /// output is the same on every platform.
 #include "pericontact/io/field_io.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -37,34 +38,6 @@ std::string g17(double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.17g", value);
   return buffer;
-}
-
-/// Standard base64 (RFC 4648 alphabet, '=' padding, no line breaks).
-std::string base64(const std::string& bytes) {
-  static constexpr char kAlphabet[] =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  std::size_t k = 0;
-  for (; k + 3 <= bytes.size(); k += 3) {
-    const std::uint32_t triple = (std::uint32_t{static_cast<unsigned char>(bytes[k])} << 16) |
-                                 (std::uint32_t{static_cast<unsigned char>(bytes[k + 1])} << 8) |
-                                 std::uint32_t{static_cast<unsigned char>(bytes[k + 2])};
-    out.push_back(kAlphabet[(triple >> 18) & 0x3f]);
-    out.push_back(kAlphabet[(triple >> 12) & 0x3f]);
-    out.push_back(kAlphabet[(triple >> 6) & 0x3f]);
-    out.push_back(kAlphabet[triple & 0x3f]);
-  }
-  const std::size_t rest = bytes.size() - k;
-  if (rest > 0) {
-    std::uint32_t triple = std::uint32_t{static_cast<unsigned char>(bytes[k])} << 16;
-    if (rest == 2) triple |= std::uint32_t{static_cast<unsigned char>(bytes[k + 1])} << 8;
-    out.push_back(kAlphabet[(triple >> 18) & 0x3f]);
-    out.push_back(kAlphabet[(triple >> 12) & 0x3f]);
-    out.push_back(rest == 2 ? kAlphabet[(triple >> 6) & 0x3f] : '=');
-    out.push_back('=');
-  }
-  return out;
 }
 
 /// `text` with the XML special characters replaced by entities (for attribute values).
@@ -113,17 +86,38 @@ void check_size(const PeriodicGrid& grid, const std::vector<double>& values, con
 
 }  // namespace
 
-std::string npy_array_bytes(const std::vector<std::size_t>& shape,
-                            const std::vector<double>& values) {
+namespace {
+
+/// Writes `count` doubles little-endian (as they are on a little-endian host).
+void put_doubles(ByteSink& sink, const double* values, std::size_t count) {
+  if constexpr (std::endian::native == std::endian::little) {
+    sink.write(values, sizeof(double) * count);
+  } else {
+    std::string bytes;
+    bytes.reserve(8 * count);
+    for (std::size_t k = 0; k < count; ++k) put_double(bytes, values[k]);
+    sink.write(bytes);
+  }
+}
+
+}  // namespace
+
+void write_npy(ByteSink& sink, const std::vector<std::size_t>& shape,
+               const std::vector<const std::vector<double>*>& parts) {
   std::size_t count = 1;
   std::string dims;
   for (const std::size_t n : shape) {
     count *= n;
     dims += std::to_string(n) + ", ";
   }
-  if (shape.empty() || count != values.size()) {
+  std::size_t values = 0;
+  for (const std::vector<double>* part : parts) {
+    if (part == nullptr) throw std::invalid_argument("write_npy: a part has no values");
+    values += part->size();
+  }
+  if (shape.empty() || count != values) {
     throw std::invalid_argument("npy_array_bytes: the shape holds " + std::to_string(count) +
-                                " values, the data " + std::to_string(values.size()));
+                                " values, the data " + std::to_string(values));
   }
   if (shape.size() > 1)
     dims.erase(dims.size() - 2);  // (n,) keeps its comma
@@ -140,14 +134,20 @@ std::string npy_array_bytes(const std::vector<std::size_t>& shape,
   header.push_back('\n');
   if (header.size() > 0xffffu) throw std::invalid_argument("npy_bytes: header too long");
   std::string out;
-  out.reserve(padded + 8 * values.size());
   out += "\x93NUMPY";
   out.push_back('\x01');
   out.push_back('\x00');
   put_le(out, header.size(), 2);
   out += header;
-  for (const double v : values) put_double(out, v);
-  return out;
+  sink.write(out);
+  for (const std::vector<double>* part : parts) put_doubles(sink, part->data(), part->size());
+}
+
+std::string npy_array_bytes(const std::vector<std::size_t>& shape,
+                            const std::vector<double>& values) {
+  StringSink sink;
+  write_npy(sink, shape, {&values});
+  return std::move(sink.text);
 }
 
 std::string npy_bytes(const PeriodicGrid& grid, const std::vector<double>& values) {
@@ -157,11 +157,9 @@ std::string npy_bytes(const PeriodicGrid& grid, const std::vector<double>& value
                          values);
 }
 
-namespace {
-
-/// The .vti text for fields on nx x ny x nz points, value(i, j, k) = values[(i ny + j) nz + k].
-std::string image_data(const PeriodicGrid& grid, int nz, double dz, double z0,
-                       const std::vector<NamedField>& fields, const char* who) {
+void write_vti(ByteSink& sink, const PeriodicGrid& grid, int nz, double dz, double z0,
+               const std::vector<NamedField>& fields) {
+  const char* who = "write_vti";
   check_dimensions(grid, who);
   if (!(std::isfinite(grid.lx) && grid.lx > 0.0 && std::isfinite(grid.ly) && grid.ly > 0.0)) {
     throw std::invalid_argument(std::string(who) + ": cell size " + g17(grid.lx) + " x " +
@@ -174,6 +172,7 @@ std::string image_data(const PeriodicGrid& grid, int nz, double dz, double z0,
   const auto nx = static_cast<std::size_t>(grid.nx);
   const auto ny = static_cast<std::size_t>(grid.ny);
   const auto nk = static_cast<std::size_t>(nz);
+  const std::size_t count = nx * ny * nk;
   std::set<std::string> names;
   for (const NamedField& field : fields) {
     if (field.name.empty()) {
@@ -186,10 +185,10 @@ std::string image_data(const PeriodicGrid& grid, int nz, double dz, double z0,
     if (field.values == nullptr) {
       throw std::invalid_argument(std::string(who) + ": field '" + field.name + "' has no values");
     }
-    if (field.values->size() != nx * ny * nk) {
+    if (field.values->size() != count) {
       throw std::invalid_argument(std::string(who) + ": field '" + field.name + "' has " +
                                   std::to_string(field.values->size()) +
-                                  " values, the grid needs " + std::to_string(nx * ny * nk));
+                                  " values, the grid needs " + std::to_string(count));
     }
   }
   const double dx = grid.dx();
@@ -209,38 +208,51 @@ std::string image_data(const PeriodicGrid& grid, int nz, double dz, double z0,
   } else {
     out += "      <PointData Scalars=\"" + xml_escaped(fields.front().name) + "\">\n";
   }
-  for (const NamedField& field : fields) {
-    const std::vector<double>& values = *field.values;
-    // One base64 stream: the UInt64 byte count, then the values with x fastest and z slowest
-    // (VTK point id i + nx (j + ny k) holds value(i, j, k)).
-    std::string raw;
-    raw.reserve(8 + 8 * values.size());
-    put_le(raw, 8 * static_cast<std::uint64_t>(values.size()), 8);
-    for (std::size_t k = 0; k < nk; ++k)
-      for (std::size_t j = 0; j < ny; ++j)
-        for (std::size_t i = 0; i < nx; ++i) put_double(raw, values[(i * ny + j) * nk + k]);
-    out += "        <DataArray type=\"Float64\" Name=\"" + xml_escaped(field.name) +
-           "\" NumberOfComponents=\"1\" format=\"binary\">\n";
-    out += "          " + base64(raw) + "\n";
-    out += "        </DataArray>\n";
+  const std::uint64_t array_bytes = 8 * static_cast<std::uint64_t>(count);
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    out += "        <DataArray type=\"Float64\" Name=\"" + xml_escaped(fields[f].name) +
+           "\" NumberOfComponents=\"1\" format=\"appended\" offset=\"" +
+           std::to_string(f * (8 + array_bytes)) + "\"/>\n";
   }
   out += "      </PointData>\n";
   out += "      <CellData>\n      </CellData>\n";
   out += "    </Piece>\n";
   out += "  </ImageData>\n";
-  out += "</VTKFile>\n";
-  return out;
+  out += "  <AppendedData encoding=\"raw\">\n   _";
+  sink.write(out);
+  // Each array: its UInt64 byte count, then the values with x fastest and z slowest (VTK point
+  // id i + nx (j + ny k) holds value(i, j, k)), transposed through a buffer of a few rows.
+  const std::size_t rows = std::max<std::size_t>(1, std::min<std::size_t>(ny, 32768 / nx + 1));
+  std::vector<double> buffer(rows * nx);
+  for (const NamedField& field : fields) {
+    std::string length;
+    put_le(length, array_bytes, 8);
+    sink.write(length);
+    const std::vector<double>& values = *field.values;
+    for (std::size_t k = 0; k < nk; ++k) {
+      for (std::size_t j0 = 0; j0 < ny; j0 += rows) {
+        const std::size_t j1 = std::min(ny, j0 + rows);
+        for (std::size_t i = 0; i < nx; ++i)
+          for (std::size_t j = j0; j < j1; ++j)
+            buffer[(j - j0) * nx + i] = values[(i * ny + j) * nk + k];
+        put_doubles(sink, buffer.data(), (j1 - j0) * nx);
+      }
+    }
+  }
+  sink.write(std::string("\n  </AppendedData>\n</VTKFile>\n"));
 }
 
-}  // namespace
-
 std::string vti_text(const PeriodicGrid& grid, const std::vector<NamedField>& fields, double z) {
-  return image_data(grid, 1, std::max(grid.dx(), grid.dy()), z, fields, "vti_text");
+  StringSink sink;
+  write_vti(sink, grid, 1, std::max(grid.dx(), grid.dy()), z, fields);
+  return std::move(sink.text);
 }
 
 std::string vti_volume_text(const PeriodicGrid& grid, int nz, double dz,
                             const std::vector<NamedField>& fields) {
-  return image_data(grid, nz, dz, 0.0, fields, "vti_volume_text");
+  StringSink sink;
+  write_vti(sink, grid, nz, dz, 0.0, fields);
+  return std::move(sink.text);
 }
 
 }  // namespace pericontact

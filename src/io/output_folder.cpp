@@ -85,23 +85,72 @@ std::vector<std::string> foreign_entries(const fs::path& dir) {
 }
 
 /// Writes `content` to `path` with the system's own error on failure (a full disk says so).
-void write_file(const fs::path& path, const std::string& content) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0)
-    throw std::runtime_error("cannot write " + path.string() + ": " + system_error(errno));
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int code = errno;
-      ::close(fd);
-      throw std::runtime_error("cannot write " + path.string() + ": " + system_error(code));
-    }
-    done += static_cast<std::size_t>(n);
+/// Buffered writes to a file descriptor; errors throw naming the path and the system's reason.
+class FileSink : public ByteSink {
+ public:
+  using ByteSink::write;
+  explicit FileSink(const fs::path& path) : path_(path) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) fail(errno);
+    buffer_.reserve(kBuffer);
   }
-  if (::close(fd) != 0)
-    throw std::runtime_error("cannot write " + path.string() + ": " + system_error(errno));
+  ~FileSink() override {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FileSink(const FileSink&) = delete;
+  FileSink& operator=(const FileSink&) = delete;
+  void write(const void* data, std::size_t bytes) override {
+    const char* at = static_cast<const char*>(data);
+    if (buffer_.size() + bytes > kBuffer) flush();
+    if (bytes >= kBuffer) {
+      put(at, bytes);
+    } else {
+      buffer_.insert(buffer_.end(), at, at + bytes);
+    }
+  }
+  void close() {
+    flush();
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) fail(errno);
+  }
+
+ private:
+  static constexpr std::size_t kBuffer = std::size_t{1} << 20;
+  [[noreturn]] void fail(int code) {
+    throw std::runtime_error("cannot write " + path_.string() + ": " + system_error(code));
+  }
+  void flush() {
+    put(buffer_.data(), buffer_.size());
+    buffer_.clear();
+  }
+  void put(const char* data, std::size_t bytes) {
+    std::size_t done = 0;
+    while (done < bytes) {
+      const ssize_t n = ::write(fd_, data + done, bytes - done);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        fail(errno);
+      }
+      done += static_cast<std::size_t>(n);
+    }
+  }
+  fs::path path_;
+  int fd_ = -1;
+  std::vector<char> buffer_;
+};
+
+void write_file(const fs::path& path, const OutputFile& file) {
+  FileSink sink(path);
+  if (file.stream)
+    file.stream(sink);
+  else
+    sink.write(file.content);
+  sink.close();
+}
+
+void write_file(const fs::path& path, const std::string& content) {
+  write_file(path, OutputFile{"", content});
 }
 
 }  // namespace
@@ -167,7 +216,18 @@ OutputFolder::~OutputFolder() {
   for (const std::string& folder : created_) fs::remove(folder, ignored);  // only if empty
 }
 
+std::string OutputFile::bytes() const {
+  if (!stream) return content;
+  StringSink sink;
+  stream(sink);
+  return std::move(sink.text);
+}
+
 void OutputFolder::write(const std::string& name, const std::string& content) {
+  write(name, OutputFile{name, content});
+}
+
+void OutputFolder::write(const std::string& name, const OutputFile& file) {
   if (committed_) throw std::logic_error("OutputFolder::write after commit");
   const fs::path relative = fs::path(name).lexically_normal();
   if (relative.empty() || relative.is_absolute() || *relative.begin() == "..")
@@ -181,12 +241,12 @@ void OutputFolder::write(const std::string& name, const std::string& content) {
   if (error)
     throw std::runtime_error("cannot create " + path.parent_path().string() + ": " +
                              error.message());
-  write_file(path, content);
+  write_file(path, file);
   written_.push_back(relative.generic_string());
 }
 
 void OutputFolder::write(const std::vector<OutputFile>& files) {
-  for (const auto& [name, content] : files) write(name, content);
+  for (const OutputFile& file : files) write(file.name, file);
 }
 
 void OutputFolder::commit() {

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -204,21 +205,58 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
   j["discretisation_error"] = error;
 }
 
-/// The grid fields of an FFT solution as .npy files and one .vti file.
-std::vector<OutputFile> field_files(const PeriodicResult& result) {
+/// A grid field to write: its values, or (for a height with unreachable points) a shared copy.
+struct GridField {
+  std::string name;
+  std::shared_ptr<const std::vector<double>> values;
+};
+
+/// The grid fields of an FFT solution that [output] asks for, as .npy files and one .vti file,
+/// streamed from the solution when written (the solution must outlive the files).
+std::vector<OutputFile> field_files(const PeriodicResult& result, const OutputOptions& output) {
   const FftSolution& f = result.field;
-  std::vector<double> height = result.surface.height;
-  for (double& h : height) {
-    if (!reachable_height(f.grid, h)) h = kNaN;  // off a punch
+  const auto borrowed = [](const std::vector<double>& values) {
+    return std::shared_ptr<const std::vector<double>>(&values, [](const std::vector<double>*) {});
+  };
+  std::vector<GridField> fields;
+  for (const std::string& name : output.fields) {
+    if (name == "pressure") fields.push_back({name, borrowed(f.pressure)});
+    if (name == "gap") fields.push_back({name, borrowed(f.gap)});
+    if (name == "displacement") fields.push_back({name, borrowed(f.displacement)});
+    if (name == "height") {
+      const std::vector<double>& h = result.surface.height;
+      const bool all_reachable = std::all_of(
+          h.begin(), h.end(), [&](double value) { return reachable_height(f.grid, value); });
+      if (all_reachable) {
+        fields.push_back({name, borrowed(h)});
+      } else {
+        auto copy = std::make_shared<std::vector<double>>(h);
+        for (double& value : *copy)
+          if (!reachable_height(f.grid, value)) value = kNaN;  // off a punch
+        fields.push_back({name, copy});
+      }
+    }
   }
-  return {{"pressure.npy", npy_bytes(f.grid, f.pressure)},
-          {"gap.npy", npy_bytes(f.grid, f.gap)},
-          {"displacement.npy", npy_bytes(f.grid, f.displacement)},
-          {"height.npy", npy_bytes(f.grid, height)},
-          {"fields.vti", vti_text(f.grid, {{"pressure", &f.pressure},
-                                           {"gap", &f.gap},
-                                           {"displacement", &f.displacement},
-                                           {"height", &height}})}};
+  std::vector<OutputFile> files;
+  const PeriodicGrid grid = f.grid;
+  const std::vector<std::size_t> shape = {static_cast<std::size_t>(grid.nx),
+                                          static_cast<std::size_t>(grid.ny)};
+  if (output.writes_format("npy")) {
+    for (const GridField& field : fields) {
+      files.push_back({field.name + ".npy", "", [shape, values = field.values](ByteSink& sink) {
+                         write_npy(sink, shape, {values.get()});
+                       }});
+    }
+  }
+  if (output.writes_format("vti") && !fields.empty()) {
+    files.push_back({"fields.vti", "", [grid, fields](ByteSink& sink) {
+                       std::vector<NamedField> named;
+                       for (const GridField& field : fields)
+                         named.push_back({field.name, field.values.get()});
+                       write_vti(sink, grid, 1, std::max(grid.dx(), grid.dy()), 0.0, named);
+                     }});
+  }
+  return files;
 }
 
 }  // namespace
@@ -315,7 +353,7 @@ std::vector<OutputFile> solution_files(const Case& input, const Solution& soluti
                          level_profile_csv(input.problem, *solution.multi_level, m)});
   }
   if (solution.fft) {
-    for (auto& file : field_files(*solution.fft)) files.push_back(std::move(file));
+    for (auto& file : field_files(*solution.fft, input.output)) files.push_back(std::move(file));
   }
   return files;
 }
@@ -460,13 +498,11 @@ std::vector<NamedField> named(const std::vector<std::vector<double>>& columns) {
   return fields;
 }
 
-std::vector<double> stacked(const std::vector<std::vector<double>>& columns) {
-  std::vector<double> out;
-  std::size_t size = 0;
-  for (const auto& c : columns) size += c.size();
-  out.reserve(size);
-  for (const auto& c : columns) out.insert(out.end(), c.begin(), c.end());
-  return out;
+/// The columns as the parts of one array stacked along its first axis.
+std::vector<const std::vector<double>*> stacked(const std::vector<std::vector<double>>& columns) {
+  std::vector<const std::vector<double>*> parts;
+  for (const auto& c : columns) parts.push_back(&c);
+  return parts;
 }
 
 Json point_json(const StressPoint& p) {
@@ -543,17 +579,31 @@ std::vector<OutputFile> stress_files(const Case& input, const StressReport& repo
   const PeriodicGrid& grid = report.map_grid;
   const auto nx = static_cast<std::size_t>(grid.nx), ny = static_cast<std::size_t>(grid.ny);
   const std::size_t nf = stress_field_names().size();
+  const bool vti = input.output.writes_format("vti"), npy = input.output.writes_format("npy");
   for (std::size_t k = 0; k < report.planes.size(); ++k) {
     const StressMap& map = report.planes[k];
     const std::string stem = "plane_" + std::to_string(k + 1);
-    files.push_back({stem + ".vti", vti_text(grid, named(map.fields), map.z)});
-    files.push_back({stem + ".npy", npy_array_bytes({nf, nx, ny}, stacked(map.fields))});
+    if (vti)
+      files.push_back({stem + ".vti", "", [&grid, &map](ByteSink& sink) {
+                         write_vti(sink, grid, 1, std::max(grid.dx(), grid.dy()), map.z,
+                                   named(map.fields));
+                       }});
+    if (npy)
+      files.push_back({stem + ".npy", "", [nf, nx, ny, &map](ByteSink& sink) {
+                         write_npy(sink, {nf, nx, ny}, stacked(map.fields));
+                       }});
   }
   if (report.volume) {
     const StressVolume& v = *report.volume;
-    files.push_back({"volume.vti", vti_volume_text(grid, v.depths, v.dz, named(v.fields))});
-    files.push_back({"volume.npy", npy_array_bytes({nf, nx, ny, static_cast<std::size_t>(v.depths)},
-                                                   stacked(v.fields))});
+    if (vti)
+      files.push_back({"volume.vti", "", [&grid, &v](ByteSink& sink) {
+                         write_vti(sink, grid, v.depths, v.dz, 0.0, named(v.fields));
+                       }});
+    if (npy)
+      files.push_back(
+          {"volume.npy", "", [nf, nx, ny, &v](ByteSink& sink) {
+             write_npy(sink, {nf, nx, ny, static_cast<std::size_t>(v.depths)}, stacked(v.fields));
+           }});
   }
   return files;
 }

@@ -34,6 +34,20 @@ struct SurfaceInput {
   double ly = 0.0;
 };
 
+/// The grid fields an FFT solution can write ("pressure", "gap", "displacement", "height").
+const std::vector<std::string>& output_field_names();
+/// The formats of grid fields and stress maps ("npy", "vti").
+const std::vector<std::string>& output_format_names();
+
+/// [output]: what the grid fields of an FFT solution (and the stress maps and volume) are
+/// written as. The defaults write every field in both formats.
+struct OutputOptions {
+  std::vector<std::string> fields = output_field_names();
+  std::vector<std::string> formats = output_format_names();
+  bool writes_field(const std::string& name) const;
+  bool writes_format(const std::string& name) const;
+};
+
 /// Everything a case file describes.
 struct Case {
   /// The material and the surface: a lattice of indenters, or the [surface] height map (read).
@@ -43,6 +57,7 @@ struct Case {
   std::optional<SurfaceInput> surface;  ///< from [surface]
   std::optional<SweepSpec> sweep;       ///< from [sweep]; required by `sweep`
   StressReportOptions stress;           ///< from [stress] (defaults where it is absent)
+  OutputOptions output;                 ///< from [output] (defaults where it is absent)
   nlohmann::json resolved;              ///< the input with defaults filled in, for the output
   std::string source;                   ///< file name, or "<string>"
 };

@@ -4,6 +4,8 @@
 /// files go as a whole, never mixed with the new ones). A folder that holds files pericontact
 /// did not write is refused unless forced. A manifest (.pericontact) in each output folder
 /// lists what pericontact wrote there.
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -11,8 +13,34 @@
 
 namespace pericontact {
 
-/// A file to write: its name in the output folder (sub-folders with '/') and its content.
-using OutputFile = std::pair<std::string, std::string>;
+/// Where the bytes of a streamed file go.
+class ByteSink {
+ public:
+  virtual ~ByteSink() = default;
+  virtual void write(const void* data, std::size_t bytes) = 0;
+  void write(const std::string& text) { write(text.data(), text.size()); }
+};
+
+/// A sink that collects the bytes in a string.
+class StringSink : public ByteSink {
+ public:
+  using ByteSink::write;
+  void write(const void* data, std::size_t bytes) override {
+    text.append(static_cast<const char*>(data), bytes);
+  }
+  std::string text;
+};
+
+/// A file to write: its name in the output folder (sub-folders with '/') and its bytes, given
+/// as `content` or, for large arrays, as `stream`, which writes them to a sink when the file is
+/// written (it refers to the result it came from, which must outlive the file).
+struct OutputFile {
+  std::string name;
+  std::string content;
+  std::function<void(ByteSink&)> stream = {};
+  /// The file's bytes in memory (content, or what stream writes).
+  std::string bytes() const;
+};
 
 /// The manifest's file name inside every output folder.
 inline constexpr const char* kOutputManifest = ".pericontact";
@@ -35,6 +63,8 @@ class OutputFolder {
   /// Writes one file into the staging folder. Throws std::runtime_error naming the path and
   /// the system's reason ("No space left on device").
   void write(const std::string& name, const std::string& content);
+  /// Writes a file, streamed where it has a stream (through a buffer of 1 MiB).
+  void write(const std::string& name, const OutputFile& file);
   void write(const std::vector<OutputFile>& files);
   /// Swaps the staging folder in for the target, which then holds exactly what was written
   /// (and the manifest). Throws std::runtime_error, leaving the previous folder as it was.
