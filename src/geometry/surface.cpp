@@ -101,28 +101,41 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
   // A table must reach from a pixel to its nearest indenter wherever no other site covers the
   // pixel: the farthest such distance, per site (0 where none is missing).
   std::vector<double> missing(sites, 0.0);
-  std::vector<double> nearest(sites);
-  for (int i = 0; i < nx; ++i) {
-    for (int j = 0; j < ny; ++j) {
-      const double x = map.grid.x(i), y = map.grid.y(j);
-      double h = cap;
-      for (std::size_t s = 0; s < sites; ++s) {
-        double d = std::numeric_limits<double>::infinity();
-        for (const Vec2& c : centres[s]) d = std::min(d, std::hypot(x - c[0], y - c[1]));
-        nearest[s] = d;
-        const Indenter& indenter = basis[s].indenter;
-        double hs = d <= indenter.max_radius() ? indenter.height(d) + (top - basis[s].height) : cap;
-        if (!std::isfinite(hs) || hs > cap) hs = cap;
-        h = std::min(h, hs);
+  const bool threaded = map.grid.size() >= (std::size_t{1} << 16);
+#pragma omp parallel if (threaded)
+  {
+    std::vector<double> nearest(sites), missed(sites, 0.0);
+#pragma omp for schedule(static)
+    for (int i = 0; i < nx; ++i) {
+      const double x = map.grid.x(i);
+      for (int j = 0; j < ny; ++j) {
+        const double y = map.grid.y(j);
+        double h = cap;
+        for (std::size_t s = 0; s < sites; ++s) {
+          double d2 = std::numeric_limits<double>::infinity();
+          for (const Vec2& c : centres[s]) {
+            const double ex = x - c[0], ey = y - c[1];
+            d2 = std::min(d2, ex * ex + ey * ey);
+          }
+          const double d = std::sqrt(d2);
+          nearest[s] = d;
+          const Indenter& indenter = basis[s].indenter;
+          double hs =
+              d <= indenter.max_radius() ? indenter.height(d) + (top - basis[s].height) : cap;
+          if (!std::isfinite(hs) || hs > cap) hs = cap;
+          h = std::min(h, hs);
+        }
+        if (h == cap) {
+          for (std::size_t s = 0; s < sites; ++s)
+            if (basis[s].indenter.kind() == ShapeKind::table &&
+                nearest[s] > basis[s].indenter.max_radius())
+              missed[s] = std::max(missed[s], nearest[s]);
+        }
+        map.height[static_cast<std::size_t>(i) * ny + j] = h;
       }
-      if (h == cap) {
-        for (std::size_t s = 0; s < sites; ++s)
-          if (basis[s].indenter.kind() == ShapeKind::table &&
-              nearest[s] > basis[s].indenter.max_radius())
-            missing[s] = std::max(missing[s], nearest[s]);
-      }
-      map.height[static_cast<std::size_t>(i) * ny + j] = h;
     }
+#pragma omp critical
+    for (std::size_t s = 0; s < sites; ++s) missing[s] = std::max(missing[s], missed[s]);
   }
   for (std::size_t s = 0; s < sites; ++s) {
     if (missing[s] == 0.0) continue;
