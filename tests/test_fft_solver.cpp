@@ -453,6 +453,43 @@ TEST(Equilibrium, LoadAndApproachControlAgree) {
   record("approach_control_set_changes", set_changes);
 }
 
+// The preconditioned and the plain conjugate gradients are two iterations for one discrete
+// problem: both controls give the same field, and the preconditioner needs far fewer
+// iterations (measured on this 192 x 160 random surface to 1e-11: 34 against 108 under load
+// control, 38 under approach control).
+TEST(Preconditioner, SameSolutionAsPlainConjugateGradientsInFewerIterations) {
+  const double E = 1.0;
+  const PeriodicGrid grid{1.2, 1.0, 192, 160};
+  const auto modes = random_modes(11, 1e-3);
+  const HeightMap map = modal_surface(grid, modes);
+  const double pbar = 0.15 * complete_contact_bound(grid, modes, E);
+  FftOptions plain_options = options(FftKernel::spectral, 1e-11);
+  plain_options.preconditioner = false;
+  PeriodicContactSolver plain(map, E, plain_options);
+  PeriodicContactSolver preconditioned(map, E, options(FftKernel::spectral, 1e-11));
+  for (const bool load_control : {true, false}) {
+    const FftSolution a = plain.solve_nominal_pressure(pbar);
+    const FftSolution b = load_control ? preconditioned.solve_nominal_pressure(pbar)
+                                       : preconditioned.solve_approach(a.approach);
+    ASSERT_TRUE(a.report.converged);
+    ASSERT_TRUE(b.report.converged);
+    ASSERT_GT(a.pixel_area_fraction, 0.05);
+    ASSERT_LT(a.pixel_area_fraction, 0.6);
+    double dp = 0.0;
+    for (std::size_t k = 0; k < grid.size(); ++k)
+      dp = std::max(dp, std::abs(a.pressure[k] - b.pressure[k]));
+    EXPECT_LT(dp, 1e-7 * a.max_pressure) << (load_control ? "load" : "approach") << " control";
+    EXPECT_NEAR(b.nominal_pressure / pbar, 1.0, load_control ? 1e-12 : 1e-7);
+    EXPECT_GT(b.report.preconditioner_convolutions, 0);
+    EXPECT_LT(2 * b.report.iterations, a.report.iterations)
+        << b.report.iterations << " preconditioned, " << a.report.iterations << " plain";
+    record(load_control ? "iterations_plain_load" : "iterations_plain_approach",
+           a.report.iterations);
+    record(load_control ? "iterations_preconditioned_load" : "iterations_preconditioned_approach",
+           b.report.iterations);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // 6. Lattice surfaces: the grid's parity and the array's origin do not matter beyond the
 // discretisation. Square lattice, pitch 1, spheres R = 1, Hertz radius 0.2 (25.6 pixels on

@@ -19,6 +19,7 @@
 
 #include <fftw3.h>
 #include <omp.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <chrono>
@@ -49,14 +50,33 @@ void init_fftw_threads() {
   std::call_once(once, [] { fftw_init_threads(); });
 }
 
+/// Arrays of 4 MiB and more are asked for in huge pages: the first touch of a fresh small page
+/// costs a fault each (about 15 % of a whole solve at 1024 x 1764).
+constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+
 template <class T>
 struct FftwBuffer {
   T* data = nullptr;
   explicit FftwBuffer(std::size_t n) {
-    data = static_cast<T*>(fftw_malloc(sizeof(T) * std::max<std::size_t>(n, 1)));
-    if (data == nullptr) throw std::bad_alloc();
+    const std::size_t bytes = sizeof(T) * std::max<std::size_t>(n, 1);
+    if (bytes >= 2 * kHugePageBytes) {
+      void* memory = nullptr;
+      if (::posix_memalign(&memory, kHugePageBytes, bytes) != 0) throw std::bad_alloc();
+      ::madvise(memory, bytes, MADV_HUGEPAGE);  // a hint: ignored where unsupported
+      data = static_cast<T*>(memory);
+    } else {
+      data = static_cast<T*>(fftw_malloc(bytes));
+      if (data == nullptr) throw std::bad_alloc();
+    }
+    huge = bytes >= 2 * kHugePageBytes;
   }
-  ~FftwBuffer() { fftw_free(data); }
+  ~FftwBuffer() {
+    if (huge)
+      std::free(data);
+    else
+      fftw_free(data);
+  }
+  bool huge = false;
   FftwBuffer(const FftwBuffer&) = delete;
   FftwBuffer& operator=(const FftwBuffer&) = delete;
   T& operator[](std::size_t i) { return data[i]; }
@@ -131,6 +151,11 @@ struct PeriodicContactSolver::Impl {
   /// multiplier / (E* N) for |i| <= nx / 2 (it depends on |qx|): row i of the half spectrum
   /// takes row min(i, nx - i)
   FftwBuffer<double> kernel;
+  /// The preconditioner's multiplier 1 / (kernel N^2), laid out as the kernel: the inverse of
+  /// the elastic response on the whole cell (E* |q| / 2 for the spectral kernel), and at q = 0
+  /// the stiffness of the cell's longest wave
+  std::vector<double> inverse;
+  std::vector<double> z;         ///< the preconditioned residual on the contact set (empty: none)
   std::vector<double> weight_j;  ///< Parseval weights of the half-spectrum columns
   // Every transform is split into passes: rows along y, blocks of columns along x (planned
   // for one thread; the threads run rows and column blocks side by side). The iteration fuses
@@ -169,9 +194,9 @@ struct PeriodicContactSolver::Impl {
 
   /// Multiplies columns [j0, j1) of spectrum row i by scale times the kernel; returns that
   /// part of Parseval's sum for in.K in (the kernel holds 1/N).
-  double multiply(int i, int j0, int j1, double scale) {
+  double multiply(int i, int j0, int j1, double scale, const double* table) {
     const std::size_t row = static_cast<std::size_t>(i) * nyh;
-    const double* multiplier = kernel.data + static_cast<std::size_t>(std::min(i, nx - i)) * nyh;
+    const double* multiplier = table + static_cast<std::size_t>(std::min(i, nx - i)) * nyh;
     double energy = 0.0;
     for (int j = j0; j < j1; ++j) {
       fftw_complex& c = spectrum.data[row + j];
@@ -183,13 +208,15 @@ struct PeriodicContactSolver::Impl {
     return energy;
   }
 
-  /// Transforms columns [j0, j0 + width) along x, multiplies them by scale times the kernel and
-  /// transforms them back; returns their part of Parseval's sum.
-  double column_block(int j0, int width, double scale) {
+  /// Transforms columns [j0, j0 + width) along x, multiplies them by scale times the kernel (or
+  /// the preconditioner's multiplier, `table`) and transforms them back; returns their part of
+  /// Parseval's sum.
+  double column_block(int j0, int width, double scale, const double* table = nullptr) {
     fftw_complex* at = spectrum.data + j0;
     fftw_execute_dft(width == block ? column_forward : tail_forward, at, at);
     double energy = 0.0;
-    for (int i = 0; i < nx; ++i) energy += multiply(i, j0, j0 + width, scale);
+    const double* multipliers = table != nullptr ? table : kernel.data;
+    for (int i = 0; i < nx; ++i) energy += multiply(i, j0, j0 + width, scale, multipliers);
     fftw_execute_dft(width == block ? column_backward : tail_backward, at, at);
     return energy;
   }
@@ -335,6 +362,14 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
       quarter[static_cast<std::size_t>(i) * m.nyh + j] = scale * value;
     }
   }
+  if (options_.preconditioner) {
+    const double n2 = static_cast<double>(m.n) * static_cast<double>(m.n);
+    const std::size_t size = static_cast<std::size_t>(half_x + 1) * m.nyh;
+    m.inverse.resize(size);
+    for (std::size_t k = 1; k < size; ++k) m.inverse[k] = 1.0 / (quarter[k] * n2);
+    m.inverse[0] = modulus_ * kPi / std::max(g.lx, g.ly) / static_cast<double>(m.n);
+    m.z.assign(m.n, 0.0);
+  }
   setup_seconds_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
 }
@@ -349,8 +384,8 @@ double PeriodicContactSolver::kernel_multiplier(int i, int j) const {
 
 std::size_t PeriodicContactSolver::memory_bytes() const {
   const Impl& m = *impl_;
-  return sizeof(double) * (surface_.height.size() + 3 * m.n + m.column.size() +
-                           static_cast<std::size_t>(m.nx / 2 + 1) * m.nyh) +
+  return sizeof(double) * (surface_.height.size() + 3 * m.n + m.column.size() + m.z.size() +
+                           m.inverse.size() + static_cast<std::size_t>(m.nx / 2 + 1) * m.nyh) +
          sizeof(fftw_complex) * m.nh;
 }
 
@@ -531,8 +566,66 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
       report.converged = true;
       break;
     }
-    const double beta = restart ? 0.0 : g_norm / g_old;
-    g_old = g_norm;
+    // The preconditioned residual z = P_I M (v - vbar) with M the inverse of the elastic
+    // response on the whole cell (one more convolution), of zero mean on I under load control;
+    // the conjugate-gradient scalars then use z.g in place of g.g.
+    const bool precondition = !m.z.empty();
+    double z_mean = 0.0, zg = g_norm;
+    if (precondition) {
+      double z_sum = 0.0, z_dot_g = 0.0;
+      const int nx = m.nx, ny = m.ny, nyh = m.nyh, block = m.block;
+      const int blocks = (nyh + block - 1) / block;
+      const double level = vbar;
+      double* z = m.z.data();
+#pragma omp parallel num_threads(threads)
+      {
+        Impl::RowBuffer& buffer = *m.buffers[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+        for (int i = 0; i < nx; ++i) {
+          fftw_complex* out = m.spectrum.data + static_cast<std::size_t>(i) * nyh;
+          if (row_contacts[static_cast<std::size_t>(i)] == 0) {
+            std::memset(out, 0, sizeof(fftw_complex) * nyh);
+            continue;
+          }
+          const std::size_t row = static_cast<std::size_t>(i) * ny;
+          for (int j = 0; j < ny; ++j) buffer.real[j] = p[row + j] > 0.0 ? v[row + j] - level : 0.0;
+          fftw_execute_dft_r2c(m.row_forward, buffer.real.data, buffer.half.data);
+          std::memcpy(out, buffer.half.data, sizeof(fftw_complex) * nyh);
+        }
+#pragma omp for schedule(static)
+        for (int b = 0; b < blocks; ++b)
+          m.column_block(b * block, std::min(block, nyh - b * block), 1.0, m.inverse.data());
+#pragma omp for schedule(static) reduction(+ : z_sum, z_dot_g)
+        for (int i = 0; i < nx; ++i) {
+          if (row_contacts[static_cast<std::size_t>(i)] == 0) continue;
+          const std::size_t row = static_cast<std::size_t>(i) * ny;
+          std::memcpy(buffer.half.data, m.spectrum.data + static_cast<std::size_t>(i) * nyh,
+                      sizeof(fftw_complex) * nyh);
+          fftw_execute_dft_c2r(m.row_backward, buffer.half.data, buffer.real.data);
+          for (int j = 0; j < ny; ++j) {
+            const std::size_t k = row + j;
+            if (p[k] > 0.0) {
+              const double zk = buffer.real[j];
+              z[k] = zk;
+              z_sum += zk;
+              z_dot_g += zk * (v[k] - level);
+            }
+          }
+        }
+      }
+      ++report.convolutions;
+      ++report.preconditioner_convolutions;
+      if (load_controlled) z_mean = z_sum / sums.count;
+      // sum over I of (z - zbar) g; the sum of g over I is zero under load control
+      zg = z_dot_g - z_mean * (sums.v_sum - sums.count * vbar);
+      if (!(zg > 0.0)) {  // rounding near convergence: fall back to steepest descent
+        z_mean = 0.0;
+        zg = g_norm;
+      }
+    }
+    const bool use_z = precondition && zg != g_norm;
+    const double beta = restart ? 0.0 : zg / g_old;
+    g_old = zg;
     restart = false;
 
     // The fused iteration (see the top of the file): stages 1, 2, 3 in one parallel region.
@@ -567,7 +660,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
           double ti = 0.0;
           if (p[k] > 0.0) {
             const double e = v[k] - vbar;
-            ti = e + beta * t[k] - t_shift;
+            ti = (use_z ? m.z[k] - z_mean : e) + beta * t[k] - t_shift;
             et += e * ti;
           }
           t[k] = ti;

@@ -227,11 +227,12 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   const auto run = [&](const HeightMap& surface, const std::vector<double>& first) {
     PeriodicContactSolver solver(surface, modulus, options.solver);
     if (progress) {
-      // Every 25th iteration: where the conjugate gradients are, for runs of seconds.
+      // Every 5th iteration (each costs about four FFT pairs): where the conjugate gradients
+      // are, for runs of seconds.
       const std::string grid =
           "grid " + std::to_string(surface.grid.nx) + " x " + std::to_string(surface.grid.ny);
       solver.set_monitor([&progress, grid](int iteration, double residual) {
-        if (iteration > 0 && iteration % 25 == 0)
+        if (iteration > 0 && iteration % 5 == 0)
           progress(grid + ", iteration " + std::to_string(iteration) + ", residual " +
                    format_value(residual, 2));
       });

@@ -234,7 +234,7 @@ def test_progress_callback_and_threads():
     pc.solve(pc.Case(FIG4_TABLES), method="fft", grid=(256, 448), progress=messages.append)
     assert any("grid 256 x 448" in m for m in messages)
     # Long FFT solves report their iteration and residual.
-    assert any("iteration 25, residual" in m for m in messages), messages
+    assert any("iteration 5, residual" in m for m in messages), messages
     # Two threads solving at once give what one gives alone (the GIL is released; no shared
     # state between solves).
     cases = [pc.Case(FIG4_TABLES).with_({"lattice.pitch": p}) for p in (0.25, 0.5)]

@@ -28,6 +28,10 @@ struct FftOptions {
   FftKernel kernel = FftKernel::spectral;
   double tolerance = 1e-8;     ///< on the relative residual (see FftReport::residual), 1e-12 ... 1
   int max_iterations = 20000;  ///< conjugate-gradient iterations at most, 1 ... 10^6
+  /// Preconditioned conjugate gradients: the residual on the contact set is multiplied by the
+  /// inverse of the elastic response on the whole cell (one more convolution per iteration,
+  /// about four times fewer iterations on large grids). false: Polonsky & Keer's plain method.
+  bool preconditioner = true;
   int threads = 0;  ///< threads of the transforms and loops, 0 ... 1024; 0 = all cores from
                     ///< 256 x 256 pixels on, one below
   /// Throws InputError naming the field ("tolerance", "max_iterations", "threads") where a value
@@ -37,8 +41,9 @@ struct FftOptions {
 
 /// What the solver did.
 struct FftReport {
-  int iterations = 0;              ///< conjugate-gradient iterations
-  int convolutions = 0;            ///< FFT convolutions (pairs of r2c + c2r transforms)
+  int iterations = 0;                   ///< conjugate-gradient iterations
+  int convolutions = 0;                 ///< FFT convolutions (pairs of r2c + c2r transforms)
+  int preconditioner_convolutions = 0;  ///< of which applied the preconditioner
   int direct_corrections = 0;      ///< iterations whose set change was applied by direct summation
   int refreshes = 0;               ///< recomputations of the displacement from the pressure
   double iteration_seconds = 0.0;  ///< time in the iterations proper (one convolution each)
