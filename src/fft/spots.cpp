@@ -43,6 +43,90 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
   const std::vector<double>& g = solution.gap;
   const auto index = [ny](int i, int j) { return static_cast<std::size_t>(i) * ny + j; };
 
+  const int di[4] = {1, -1, 0, 0};
+  const int dj[4] = {0, 0, 1, -1};
+  const auto pressure = [&](int i, int j) { return p[index((i + nx) % nx, (j + ny) % ny)]; };
+  // The area inside the spot's sub-pixel edge: the pixels' area with each boundary face moved
+  // from the pixel's edge to where the local edge law puts the contact edge along that grid
+  // line (rows and columns each give the area, as the sum of their chords; their mean is
+  // taken). The edge's normal is the direction in which p^2, linear in the distance from the
+  // edge, falls (central differences).
+  const auto subpixel_area = [&](const std::vector<std::size_t>& pixels) {
+    double along_x = 0.0, along_y = 0.0;
+    for (const std::size_t k : pixels) {
+      const int i = static_cast<int>(k / ny), j = static_cast<int>(k % ny);
+      double gx = 0.0, gy = 0.0;
+      bool gradient = false;
+      for (int d = 0; d < 4; ++d) {
+        const std::size_t q = index((i + di[d] + nx) % nx, (j + dj[d] + ny) % ny);
+        if (p[q] > 0.0) continue;
+        if (!gradient) {
+          const auto sq = [](double v) { return v * v; };
+          gx = (sq(pressure(i + 1, j)) - sq(pressure(i - 1, j))) / (2.0 * dx);
+          gy = (sq(pressure(i, j + 1)) - sq(pressure(i, j - 1))) / (2.0 * dy);
+          gradient = true;
+        }
+        const double norm = std::hypot(gx, gy);
+        // cosine between the grid line and the outward normal (where p falls)
+        const double cosine = norm > 0.0 ? -(di[d] * gx + dj[d] * gy) / norm : 1.0;
+        const double spacing = di[d] != 0 ? dx : dy;
+        // a grid line nearly along the edge says little about it: the edge stays midway
+        const double s = cosine < 0.3 ? 0.5 * spacing
+                                      : edge_offset(p[k] * cosine, g[q], contact_modulus, spacing);
+        (di[d] != 0 ? along_x : along_y) += s - 0.5 * spacing;
+      }
+    }
+    return static_cast<double>(pixels.size()) * dx * dy + 0.5 * (along_x * dy + along_y * dx);
+  };
+
+  // The area of a spot that is star-shaped about its centroid (cx, cy), (1/2) the integral of
+  // r(theta)^2 over the sub-pixel edge points of its boundary faces (on each face's grid line,
+  // the edge normal from the fall of p^2), taken in the order of their angle.
+  std::vector<std::pair<double, double>> edge_points;  // (angle, distance)
+  const auto star_area = [&](const std::vector<std::size_t>& pixels, double cx, double cy,
+                             const std::vector<std::int16_t>& wx,
+                             const std::vector<std::int16_t>& wy) {
+    edge_points.clear();
+    for (const std::size_t k : pixels) {
+      const int i = static_cast<int>(k / ny), j = static_cast<int>(k % ny);
+      const double x = grid.x(i) + wx[k] * grid.lx - cx;
+      const double y = grid.y(j) + wy[k] * grid.ly - cy;
+      double gx = 0.0, gy = 0.0;
+      bool gradient = false;
+      for (int d = 0; d < 4; ++d) {
+        const std::size_t q = index((i + di[d] + nx) % nx, (j + dj[d] + ny) % ny);
+        if (p[q] > 0.0) continue;
+        if (!gradient) {
+          const auto sq = [](double v) { return v * v; };
+          gx = (sq(pressure(i + 1, j)) - sq(pressure(i - 1, j))) / (2.0 * dx);
+          gy = (sq(pressure(i, j + 1)) - sq(pressure(i, j - 1))) / (2.0 * dy);
+          gradient = true;
+        }
+        const double norm = std::hypot(gx, gy);
+        const double cosine = norm > 0.0 ? -(di[d] * gx + dj[d] * gy) / norm : 1.0;
+        if (cosine < 0.5) continue;
+        const double spacing = di[d] != 0 ? dx : dy;
+        const double s = edge_offset(p[k] * cosine, g[q], contact_modulus, spacing);
+        const double ex = x + di[d] * s, ey = y + dj[d] * s;
+        edge_points.emplace_back(std::atan2(ey, ex), std::hypot(ex, ey));
+      }
+    }
+    if (edge_points.size() < 8) return kNaN;
+    std::sort(edge_points.begin(), edge_points.end());
+    double area = 0.0;
+    for (std::size_t k = 0; k < edge_points.size(); ++k) {
+      const auto& a = edge_points[k];
+      const auto& b = edge_points[(k + 1) % edge_points.size()];
+      double step = b.first - a.first;
+      if (k + 1 == edge_points.size()) step += 2.0 * std::numbers::pi;
+      if (step > 0.5 * std::numbers::pi) return kNaN;  // a gap: not star-shaped as seen
+      // (1/2) the integral of r^2 over the angle, by the trapezoidal rule: exact on a circle
+      // however few the points (a polygon through them would cut its arcs)
+      area += 0.25 * (a.second * a.second + b.second * b.second) * step;
+    }
+    return area;
+  };
+
   std::vector<std::int32_t> label(grid.size(), -1);
   // Unwrapped cell offsets of each pixel relative to its spot's seed, to detect wrap-around and
   // to average positions across the cell edge.
@@ -50,8 +134,6 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
   std::vector<Spot> spots;
   std::vector<std::size_t> queue;
   std::vector<std::size_t> members;
-  const int di[4] = {1, -1, 0, 0};
-  const int dj[4] = {0, 0, 1, -1};
 
   for (int i0 = 0; i0 < nx; ++i0) {
     for (int j0 = 0; j0 < ny; ++j0) {
@@ -101,10 +183,14 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
       const double cx = sx / spot.pixels, cy = sy / spot.pixels;
       spot.centroid = {periodic_coordinate(cx, grid.lx), periodic_coordinate(cy, grid.ly)};
       spot.subpixel_radius = kNaN;
+      spot.subpixel_area = subpixel ? subpixel_area(members) : kNaN;
+      const auto report_area = [&spot] {
+        spot.area = std::isfinite(spot.subpixel_area) ? spot.subpixel_area : spot.pixel_area;
+        spot.equivalent_radius = std::sqrt(spot.area / std::numbers::pi);
+      };
       if (spot.wraps) {
         spot.roundness = 0.0;
-        spot.equivalent_radius = spot.pixel_radius;
-        spot.area = std::numbers::pi * spot.pixel_radius * spot.pixel_radius;
+        report_area();
         spots.push_back(spot);
         continue;
       }
@@ -133,16 +219,14 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
         }
       }
       spot.roundness = spot.pixel_radius / (far + 0.5 * std::min(dx, dy));
+      if (subpixel && spot.roundness > 0.8) {
+        const double star = star_area(members, cx, cy, shift_x, shift_y);
+        if (std::isfinite(star)) spot.subpixel_area = star;
+      }
       if (subpixel && spot.roundness > 0.95 && edge_count > 0) {
         spot.subpixel_radius = edge_sum / edge_count;
       }
-      if (std::isfinite(spot.subpixel_radius)) {
-        spot.equivalent_radius = spot.subpixel_radius;
-        spot.area = std::numbers::pi * spot.equivalent_radius * spot.equivalent_radius;
-      } else {
-        spot.equivalent_radius = spot.pixel_radius;
-        spot.area = std::numbers::pi * spot.pixel_radius * spot.pixel_radius;
-      }
+      report_area();
       spots.push_back(spot);
     }
   }
