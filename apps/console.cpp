@@ -193,9 +193,23 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
                 percent(s.relative_difference.contact_radius).c_str());
   }
   if (input.problem.basis.size() > 1) print_levels(s);
-  std::printf(
-      "  (+-: difference from a grid of half the resolution, the discretisation error "
-      "estimate)\n");
+  if (s.discretisation_error) {
+    std::printf(
+        "  (+-: difference from a grid of half the resolution, the discretisation error "
+        "estimate)\n");
+  } else {
+    std::printf("  (no discretisation error estimate: %s)\n",
+                !input.solver.fft.error_estimate ? "solver.error_estimate = false"
+                : lattice                        ? "the grid is too small to halve"
+                          : "a height map needs even nx, ny >= 8 for the coarse grid");
+  }
+  if (result.grids.size() > 2) {
+    std::printf("  grids solved:");
+    for (std::size_t k = 0; k < result.grids.size(); ++k)
+      std::printf("%s %d x %d", k > 0 ? "," : "", result.grids[k].nx, result.grids[k].ny);
+    std::printf(" (refined toward solver.target_error = %s)\n",
+                show(input.solver.fft.target_error).c_str());
+  }
   std::printf(
       "\nsolver: %d iterations, %d convolutions, residual %s%s, %s s (setup %s s), %d "
       "threads\n",

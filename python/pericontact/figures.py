@@ -167,7 +167,8 @@ def fig5(out, plt):
         data["hertz_a_over_l_%d" % curve] = s["hertz_a_over_R"] / pitch
         ax.plot(pbar, s["a_over_R"], "-", color=color, label="%d: l' = %g" % (curve, pitch))
         ax.plot(pbar, s["hertz_a_over_R"], "--", color=color, lw=0.9)
-        exact = pc.sweep(case, "pbar_prime", pbar[4::12], method="fft", points_per_radius=24)
+        exact = pc.sweep(case, "pbar_prime", pbar[4::12], method="fft", points_per_radius=24,
+                         target_error=0)
         data["pbar_prime_fft_%d" % curve] = pbar[4::12]
         data["a_over_R_fft_%d" % curve] = exact["a_over_R"]
         ax.plot(pbar[4::12], exact["a_over_R"], "o", ms=4, mfc="none", color=color)
@@ -280,7 +281,7 @@ def fig8(out, plt):
         ax.clabel(cs, fontsize=6, fmt="%.2f")
         # The exact solution at the same load per indenter, dashed on the same levels.
         exact = pc.stress(_sphere_case(pitch, "load_per_indenter", st.solution.load_per_indenter,
-                                       points_per_radius=16),
+                                       points_per_radius=16, target_error=0),
                           method="fft", planes=[0.08], max_depth=0.3, points=31)
         xe, ye, tau_e = _tiled_plane(exact, pitch)
         ax.contour(xe, ye, tau_e.T, levels=levels, cmap="viridis", linestyles="dashed",
@@ -323,7 +324,10 @@ def applicability(out, plt):
         load = pc.solve(_sphere_case(pitch, "contact_radius", ratio * pitch)).load_per_indenter
         case = _sphere_case(pitch, "load_per_indenter", load)
         depth = {"max_depth": 0.6 * pitch, "points": 61, "planes": None}
-        exact = pc.stress(case.with_({"solver.points_per_radius": 24}), method="fft", **depth)
+        # One grid of 24 points per radius (no refinement): the stress fields cost in proportion
+        # to the grid, and the models' errors measured here are percents.
+        exact = pc.stress(case.with_({"solver.points_per_radius": 24, "solver.target_error": 0}),
+                          method="fft", **depth)
         model = pc.stress(case.with_({"solver.rings": 0}), method="localization", **depth)
         e, m = exact.solution, model.solution
         iso = e.isolated

@@ -78,6 +78,10 @@ void FftMethodOptions::validate() const {
                        "must be [nx, ny], two integers in [2, 16384] (pixels along x and y), at "
                        "most 2^25 = 33554432 in all");
   }
+  if (!(target_error == 0.0 || (target_error >= 1e-5 && target_error <= 0.5)))
+    throw InputError("target_error", format_value(target_error),
+                     "must be 0 (no grid refinement) or lie in [1e-5, 0.5] (the relative "
+                     "discretisation error aimed at)");
   if (!(points_per_radius >= 2.0 && points_per_radius <= 1024.0))
     throw InputError("points_per_radius", format_value(points_per_radius),
                      "must lie in [2, 1024] (pixels per contact radius)");
@@ -150,11 +154,12 @@ PeriodicGrid choose_grid(const Problem& problem, const FftMethodOptions& options
   double scale = 1.0;  // an automatic grid beyond kMaxAutomaticPixels is coarsened to it
   if (nx * ny > static_cast<double>(kMaxAutomaticPixels))
     scale = std::sqrt(static_cast<double>(kMaxAutomaticPixels) / (nx * ny));
-  grid.nx = smooth_size(std::max(8, static_cast<int>(nx * scale)));
-  grid.ny = smooth_size(std::max(8, static_cast<int>(ny * scale)));
+  const auto even = [](double n) { return 2 * smooth_size(std::max(4, static_cast<int>(n / 2))); };
+  grid.nx = even(nx * scale);
+  grid.ny = even(ny * scale);
   while (static_cast<std::int64_t>(grid.nx) * grid.ny > kMaxAutomaticPixels) {
-    grid.nx = smooth_size(grid.nx * 15 / 16);
-    grid.ny = smooth_size(grid.ny * 15 / 16);
+    grid.nx = even(grid.nx * 15.0 / 16.0);
+    grid.ny = even(grid.ny * 15.0 / 16.0);
   }
   return grid;
 }
@@ -245,8 +250,9 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   if (options.error_estimate) {
     HeightMap coarse;
     if (lattice && fine.nx >= 8 && fine.ny >= 8) {
-      const int cx = smooth_size((fine.nx + 1) / 2), cy = smooth_size((fine.ny + 1) / 2);
-      coarse = lattice_surface(problem, cx, cy);
+      // exactly half where the grid is even (every automatic grid), else the nearest fast size
+      const auto half = [](int n) { return n % 2 == 0 ? n / 2 : smooth_size((n + 1) / 2); };
+      coarse = lattice_surface(problem, half(fine.nx), half(fine.ny));
     } else if (!lattice && fine.nx % 2 == 0 && fine.ny % 2 == 0 && fine.nx >= 8 && fine.ny >= 8) {
       coarse = coarsen(result.surface);
     }
@@ -258,6 +264,7 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
       const FftSolution field = run(coarse, {});
       result.coarse = figures_of(field, find_spots(field, modulus, subpixel));
       result.coarse_grid = coarse.grid;
+      result.grids.push_back(coarse.grid);
       first = resample(field, fine);  // the coarse contact set starts the fine solve
     }
   }
@@ -265,8 +272,53 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
     progress("grid " + std::to_string(fine.nx) + " x " + std::to_string(fine.ny));
   }
   result.field = run(result.surface, first);
+  first = {};
   result.spots = find_spots(result.field, modulus, subpixel);
   result.figures = figures_of(result.field, result.spots);
+  result.grids.push_back(fine);
+
+  // Toward the target: double the grid while an estimate is above it, the last fine grid now
+  // the coarse one and its solution the start.
+  const bool refine = lattice && options.nx == 0 && result.coarse && options.target_error > 0.0;
+  while (refine) {
+    if (!result.field.report.converged) {  // its estimate says nothing: no finer grid
+      result.refinement_note = "the solve did not converge";
+      break;
+    }
+    const DiscretisationError e = discretisation_error(problem, result);
+    double worst = 0.0;
+    for (const double value : {e.contact_radius, e.contact_area_fraction, e.max_pressure})
+      if (std::isfinite(value)) worst = std::max(worst, value);
+    result.target_met = worst <= options.target_error;
+    if (*result.target_met) break;
+    const PeriodicGrid& now = result.field.grid;
+    const PeriodicGrid next{now.lx, now.ly, 2 * now.nx, 2 * now.ny};
+    const std::string size = std::to_string(next.nx) + " x " + std::to_string(next.ny);
+    if (static_cast<std::int64_t>(next.nx) * next.ny > kMaxRefinedPixels ||
+        next.nx > kMaxGridSide || next.ny > kMaxGridSide) {
+      result.refinement_note =
+          "the next grid, " + size + ", is beyond the refinement's cap of " + "2^22 pixels";
+      break;
+    }
+    try {
+      check_resources("target_error", format_value(options.target_error),
+                      kFftBytesPerPixel * static_cast<double>(next.size()), 0.0,
+                      "the FFT solve on " + size + " pixels");
+    } catch (const InputError& error) {
+      result.refinement_note = "the next grid, " + size + ", would not fit: " + error.allowed();
+      break;
+    }
+    first = resample(result.field, next);
+    result.coarse = result.figures;
+    result.coarse_grid = now;
+    result.surface = lattice_surface(problem, next.nx, next.ny);
+    if (progress) progress("grid " + size + " (refined toward target_error)");
+    result.field = run(result.surface, first);
+    first = {};
+    result.spots = find_spots(result.field, modulus, subpixel);
+    result.figures = figures_of(result.field, result.spots);
+    result.grids.push_back(next);
+  }
   if (lattice)
     result.load_per_indenter = result.field.nominal_pressure / problem.indenter_density();
   result.total_seconds =

@@ -61,7 +61,8 @@ const std::vector<std::string> kSolverKeys = {
     "max_iterations", "grid",           "points_per_radius",
     "kernel",         "tolerance",      "fft_max_iterations",
     "threads",        "error_estimate", "entry_loads",
-    "far_field",      "far_radius"};
+    "far_field",      "far_radius",     "target_error",
+    "preconditioner"};
 const std::vector<std::string> kSweepKeys = {"quantity", "from",    "to",
                                              "points",   "spacing", "values"};
 constexpr std::int64_t kMaxSweepPoints = 100000;
@@ -777,6 +778,9 @@ SolverOptions read_solver(const Section& section, Json& resolved, bool surface) 
   if (auto n = section.integer("fft_max_iterations")) fft.solver.max_iterations = clamped(*n);
   if (auto n = section.integer("threads")) fft.solver.threads = clamped(*n);
   if (auto estimate = section.boolean("error_estimate")) fft.error_estimate = *estimate;
+  if (auto target = section.number("target_error")) fft.target_error = *target;
+  if (auto preconditioner = section.boolean("preconditioner"))
+    fft.solver.preconditioner = *preconditioner;
   if (auto entry = section.boolean("entry_loads")) solver.entry_loads = *entry;
   if (auto n = section.integer("rings")) options.rings = clamped(*n);
   {
@@ -816,6 +820,8 @@ SolverOptions read_solver(const Section& section, Json& resolved, bool surface) 
       {"fft_max_iterations", fft.solver.max_iterations},
       {"threads", fft.solver.threads},
       {"error_estimate", fft.error_estimate},
+      {"target_error", fft.target_error},
+      {"preconditioner", fft.solver.preconditioner},
       {"entry_loads", solver.entry_loads}};
   return solver;
 }
@@ -1394,7 +1400,8 @@ InputError in_case_terms(const InputError& error) {
       "method",         "rings",     "radial_nodes",      "angular_nodes",
       "use_symmetry",   "far_field", "far_radius",        "load_tolerance",
       "max_iterations", "grid",      "points_per_radius", "kernel",
-      "tolerance",      "threads",   "error_estimate"};
+      "tolerance",      "threads",   "error_estimate",    "target_error",
+      "preconditioner"};
   const auto in = [&](const std::vector<std::string>& keys) {
     return std::find(keys.begin(), keys.end(), key) != keys.end();
   };

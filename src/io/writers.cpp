@@ -157,7 +157,11 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
       {"solve_seconds", json_number(report.seconds)},
       {"setup_seconds", json_number(report.setup_seconds)},
       {"total_seconds", json_number(result.total_seconds)},
-      {"threads", report.threads}};
+      {"threads", report.threads},
+      {"preconditioner", input.solver.fft.solver.preconditioner}};
+  Json grids = Json::array();
+  for (const PeriodicGrid& grid : result.grids) grids.push_back({grid.nx, grid.ny});
+  j["solver"]["grids"] = grids;
   Json spots = Json::array();
   for (const Spot& spot : result.spots) {
     spots.push_back(
@@ -166,6 +170,7 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
          {"pixel_area", spot.pixel_area},
          {"pixel_radius", spot.pixel_radius},
          {"subpixel_radius", json_number(spot.subpixel_radius)},
+         {"subpixel_area", json_number(spot.subpixel_area)},
          {"pixels", spot.pixels},
          {"load", spot.load},
          {"max_pressure", spot.max_pressure},
@@ -178,9 +183,12 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
   j["spots_per_cell"] = result.spots.size();
   if (solution.spots_joined) j["spots_joined"] = *solution.spots_joined;
   Json error = {{"method",
-                 "relative difference from the same solve on a grid of half the resolution; "
-                 "for pixel-counted areas (first order) the fine grid's error is about this "
-                 "large, for sub-pixel radii and the peak pressure it is an upper bound"}};
+                 "relative difference from the same solve on a grid of half the resolution "
+                 "(the last two grids of the refinement); the areas and radii are sub-pixel "
+                 "(better than first order), so this bounds the fine grid's error"},
+                {"target_error", input.solver.fft.target_error},
+                {"target_met", result.target_met ? Json(*result.target_met) : Json(nullptr)}};
+  if (!result.refinement_note.empty()) error["refinement_note"] = result.refinement_note;
   if (result.coarse && solution.discretisation_error) {
     const DiscretisationError& e = *solution.discretisation_error;
     error["coarse_grid"] = {result.coarse_grid.nx, result.coarse_grid.ny};

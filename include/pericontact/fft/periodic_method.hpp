@@ -23,6 +23,11 @@ struct FftMethodOptions {
   double points_per_radius = 32.0;  ///< pixels per estimated contact radius (lattices), 2 ... 1024
   FftOptions solver;                ///< the conjugate-gradient solver's controls
   bool error_estimate = true;       ///< also solve on a grid of half the resolution
+  /// The discretisation error the method aims at (0 = no refinement, else 1e-5 ... 0.5): while
+  /// the estimate of the contact radius, the area fraction or the peak pressure is above it, an
+  /// automatic grid (a lattice without solver.grid) is doubled along both axes, up to
+  /// kMaxRefinedPixels, each grid started from the last.
+  double target_error = 1e-3;
   /// Throws InputError naming the field ("grid", "points_per_radius", or the solver's) where a
   /// value is outside its range.
   void validate() const;
@@ -54,11 +59,20 @@ struct PeriodicResult {
   /// Where the grid chosen from points_per_radius was capped at kMaxAutomaticPixels: what it
   /// would have been.
   std::string grid_note;
+  /// Every grid solved, in order (the coarse grid first; the last is `field`'s).
+  std::vector<PeriodicGrid> grids;
+  /// Whether the estimates met FftMethodOptions::target_error; empty where no target applies
+  /// (no estimate, a grid or height map given, target 0).
+  std::optional<bool> target_met;
+  /// Why the refinement stopped short of the target (the cap, memory), or empty.
+  std::string refinement_note;
 };
 
 /// The most pixels a grid chosen from points_per_radius may have (2^20, 1024 x 1024); finer grids
 /// are given with solver.grid.
 inline constexpr std::int64_t kMaxAutomaticPixels = std::int64_t{1} << 20;
+/// The most pixels the refinement toward target_error goes to (2^22, 2048 x 2048).
+inline constexpr std::int64_t kMaxRefinedPixels = std::int64_t{1} << 22;
 /// The memory of an FFT solve and its outputs per pixel  [bytes]: the solver's arrays, the
 /// coarse grid's, the fields and their files.
 inline constexpr double kFftBytesPerPixel = 8.0 * 40.0;
@@ -71,7 +85,8 @@ double grid_radius_estimate(const Problem& problem, const LoadSpec& load,
                             const LocalizationOptions& localization = {});
 
 /// Chooses the grid for a lattice problem: points_per_radius pixels per estimated contact
-/// radius, sizes with prime factors 2, 3, 5, 7 only, pixels as square as the cell allows.
+/// radius, even sizes whose halves have prime factors 2, 3, 5, 7 only (so that the coarse grid
+/// of the error estimate is exactly half), pixels as square as the cell allows.
 /// A grid given in the options (nx, ny) is returned as it is.
 PeriodicGrid choose_grid(const Problem& problem, const FftMethodOptions& options,
                          double radius_estimate);

@@ -22,15 +22,15 @@ struct Spot {
   /// contact edge on the grid line of each boundary face (see edge_offset; the edge's normal
   /// from the fall of p^2). A spot that is star-shaped about its centroid (roundness > 0.8, no
   /// wrap-around) takes (1/2) the integral of r^2 over the angle about the centroid through
-  /// these edge points (trapezoidal rule); any other (merged, wrapping) the pixels' area with every boundary face moved to its
-  /// edge point, the mean of the row and column sums. NaN where the edge law does not hold
-  /// (subpixel = false)  [length^2].
+  /// these edge points (trapezoidal rule); any other (merged, wrapping) the pixels' area with every
+  /// boundary face moved to its edge point, the mean of the row and column sums. NaN where the edge
+  /// law does not hold (subpixel = false)  [length^2].
   double subpixel_area = 0.0;
   double area = 0.0;  ///< the spot's area as reported: subpixel_area where known, else pixel_area
   /// sqrt(area / pi), the radius of the circle of the spot's area  [length]
   double equivalent_radius = 0.0;
-  double load = 0.0;          ///< integral of p over the spot  [force]
-  double max_pressure = 0.0;  ///< [pressure]
+  double load = 0.0;               ///< integral of p over the spot  [force]
+  double max_pressure = 0.0;       ///< [pressure]
   Vec2 max_pressure_at{0.0, 0.0};  ///< pixel centre of the maximum  [length]
   Vec2 centroid{0.0, 0.0};         ///< area centroid, in [0, lx) x [0, ly)  [length]
   /// pixel_radius / (r_far + half a pixel), r_far the largest distance of a pixel centre from the
