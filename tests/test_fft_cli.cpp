@@ -384,6 +384,41 @@ TEST_F(CliTest, SmallGridsMalformedMapsAndHeightMapSweeps) {
 
 namespace {
 
+TEST_F(CliTest, FftwWisdomIsKeptInTheCacheFolderAndABadFileIsIgnored) {
+  // 512 x 512 pixels: measured plans, remembered in $XDG_CACHE_HOME/pericontact/fftw-wisdom.
+  write("grid.toml",
+        "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 1.0\n"
+        "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\nnominal_pressure = 0.05\n"
+        "[solver]\nmethod = \"fft\"\ngrid = [512, 512]\n[output]\nfields = []\n");
+  const fs::path cache = folder() / "cache";
+  const fs::path wisdom = cache / "pericontact" / "fftw-wisdom";
+  fs::create_directories(wisdom.parent_path());
+  write("cache/pericontact/fftw-wisdom", "not wisdom at all\n");
+  ::setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+  const Outcome first = run("solve grid.toml -o first -q");
+  const Outcome second = run("solve grid.toml -o second -q");
+  ::setenv("PERICONTACT_FFTW_WISDOM", "off", 1);
+  ::setenv("XDG_CACHE_HOME", (folder() / "unused").c_str(), 1);
+  const Outcome off = run("solve grid.toml -o off -q");
+  ::unsetenv("PERICONTACT_FFTW_WISDOM");
+  ::unsetenv("XDG_CACHE_HOME");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  ASSERT_EQ(off.exit_code, 0) << off.err;
+  // The unreadable file was ignored and replaced by FFTW's own.
+  EXPECT_EQ(read_text(wisdom).rfind("(fftw-3", 0), 0u) << read_text(wisdom).substr(0, 80);
+  EXPECT_FALSE(fs::exists(folder() / "unused"));
+  // With wisdom or without, the same solution (plans change the rounding only); no field files.
+  const Json a = read_json(folder() / "first" / "summary.json");
+  const Json b = read_json(folder() / "second" / "summary.json");
+  const Json c = read_json(folder() / "off" / "summary.json");
+  for (const Json* other : {&b, &c})
+    EXPECT_NEAR((*other)["contact_radius"].get<double>(), a["contact_radius"].get<double>(),
+                1e-9 * a["contact_radius"].get<double>());
+  EXPECT_FALSE(fs::exists(folder() / "first" / "pressure.npy"));
+  EXPECT_FALSE(fs::exists(folder() / "first" / "fields.vti"));
+}
+
 TEST_F(CliTest, ASolveThatDoesNotConvergeExitsFourAndSaysSoInItsOutputs) {
   // Two conjugate-gradient iterations cannot solve this contact: the outputs are written,
   // marked as not converged, and the exit code is 4.

@@ -45,11 +45,6 @@ constexpr std::size_t kMeasuredPixels = std::size_t{1} << 18;
 /// (measured on the seed case at 1024 x 1764: 8 points per correction at most is the fastest)
 constexpr std::size_t kDirectPoints = 8;
 
-void init_fftw_threads() {
-  static std::once_flag once;
-  std::call_once(once, [] { fftw_init_threads(); });
-}
-
 /// Arrays of 4 MiB and more are asked for in huge pages: the first touch of a fresh small page
 /// costs a fault each (about 15 % of a whole solve at 1024 x 1764).
 constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
@@ -306,8 +301,7 @@ PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_m
                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   {
     std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-    init_fftw_threads();
-    load_fftw_wisdom();
+    prepare_fftw_planner();
     // Only one-dimensional transforms are planned: measuring them costs milliseconds to a few
     // tenths of a second on the largest grids (and nothing with wisdom), small grids use
     // estimated plans.

@@ -51,10 +51,11 @@ std::string fftw_wisdom_path() {
   return (base / "pericontact" / "fftw-wisdom").string();
 }
 
-void load_fftw_wisdom() {
+void prepare_fftw_planner() {
   WisdomState& s = state();
   if (s.loaded) return;
   s.loaded = true;
+  fftw_init_threads();
   const std::string path = fftw_wisdom_path();
   // A file FFTW cannot parse leaves the wisdom as it was: the cache is then simply cold.
   if (!path.empty()) fftw_import_wisdom_from_filename(path.c_str());

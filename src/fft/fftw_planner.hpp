@@ -11,8 +11,11 @@
 namespace pericontact {
 std::mutex& fftw_planner_mutex();
 
-/// With the planner lock held: reads the wisdom file once per process.
-void load_fftw_wisdom();
+/// With the planner lock held, before any plan of the library: sets FFTW up for threads and
+/// reads the wisdom file, once per process. (The wisdom's header records the planner's set of
+/// algorithms, which fftw_init_threads() extends: a plan made before it would leave the
+/// planner unable to read, and then overwrite, the files of every other run.)
+void prepare_fftw_planner();
 /// With the planner lock held: writes the wisdom back if planning added to it. Two processes
 /// may write at once: each merges what the file holds, writes a file of its own beside it and
 /// renames it into place, so the file is always whole. Failures are ignored (a cache).

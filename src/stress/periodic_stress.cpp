@@ -61,6 +61,8 @@ PeriodicStress::PeriodicStress(const PeriodicGrid& grid, const std::vector<doubl
   std::vector<std::complex<double>> spectrum(static_cast<std::size_t>(nx) * nyh);
   {
     std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+    prepare_fftw_planner();
+    fftw_plan_with_nthreads(1);
     fftw_plan plan =
         fftw_plan_dft_r2c_2d(nx, ny, input.data(), reinterpret_cast<fftw_complex*>(spectrum.data()),
                              FFTW_ESTIMATE | FFTW_UNALIGNED);
@@ -169,6 +171,8 @@ std::array<std::vector<double>, 6> PeriodicStress::plane(double z) const {
   }
   std::array<std::vector<double>, 6> out;
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  prepare_fftw_planner();
+  fftw_plan_with_nthreads(1);
   for (int c = 0; c < 6; ++c) {
     out[c].resize(grid_.size());
     fftw_plan plan =
