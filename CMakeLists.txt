@@ -55,6 +55,7 @@ add_library(pericontact_lib
   src/geometry/problem.cpp
   src/geometry/periodic_grid.cpp
   src/geometry/surface.cpp
+  src/geometry/rough_surface.cpp
   src/localization/quadrature.cpp
   src/localization/spot_pressure.cpp
   src/localization/spot_discretisation.cpp

@@ -64,8 +64,17 @@ void print_problem(const pc::Case& input) {
   const pc::Problem& problem = input.problem;
   std::printf("pericontact %s: %s\n", pc::version, input.source.c_str());
   if (input.surface) {
-    std::printf("  surface   height map %s, cell %s x %s\n", input.surface->path.c_str(),
-                show(input.surface->lx).c_str(), show(input.surface->ly).c_str());
+    if (const auto& g = input.surface->generate) {
+      std::printf(
+          "  surface   self-affine, H = %s, rms slope %s, waves %s ... %s per side, seed %llu, "
+          "%d x %d pixels, cell %s x %s\n",
+          show(g->hurst).c_str(), show(g->rms_slope).c_str(), show(g->k_low).c_str(),
+          show(g->k_high).c_str(), static_cast<unsigned long long>(g->seed), g->nx, g->ny,
+          show(input.surface->lx).c_str(), show(input.surface->ly).c_str());
+    } else {
+      std::printf("  surface   height map %s, cell %s x %s\n", input.surface->path.c_str(),
+                  show(input.surface->lx).c_str(), show(input.surface->ly).c_str());
+    }
     std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
     return;
   }

@@ -53,7 +53,9 @@ const std::vector<std::string> kLevelKeys = {"height", "offset",      "shape",  
 constexpr std::size_t kMaxLevels = 64;
 /// The [load] keys: the library's load quantities.
 const std::vector<std::string>& kLoadKeys = load_quantity_names();
-const std::vector<std::string> kSurfaceKeys = {"file", "size"};
+const std::vector<std::string> kSurfaceKeys = {"file", "size", "generate"};
+const std::vector<std::string> kGenerateKeys = {"hurst", "rms_slope", "grid",  "seed",
+                                                "k_low", "roll_off",  "k_high"};
 const std::vector<std::string> kMethods = {"localization", "fft", "both"};
 const std::vector<std::string> kSolverKeys = {
     "method",         "rings",          "radial_nodes",
@@ -1050,13 +1052,22 @@ SurfaceInput read_surface(const Section& section, const std::string& base_dir, J
   section.check_keys(kSurfaceKeys);
   SurfaceInput surface;
   const auto file = section.string("file");
-  if (!file || file->empty()) {
-    throw InputError("surface.file", file ? "\"\"" : "(missing)",
-                     "required: the height map, a .npy file or a CSV file (one row per x index)");
+  const bool generated = section.has("generate");
+  if (generated && file) {
+    throw InputError("surface.generate", section.text("generate"),
+                     "a surface is read from surface.file or generated, not both: remove one");
   }
-  fs::path path(*file);
-  if (path.is_relative()) path = fs::path(base_dir) / path;
-  surface.path = path.string();
+  if (!generated && (!file || file->empty())) {
+    throw InputError("surface.file", file ? "\"\"" : "(missing)",
+                     "required: the height map, a .npy file or a CSV file (one row per x index), "
+                     "or surface.generate = {hurst = ..., rms_slope = ..., grid = [nx, ny], "
+                     "seed = ...} for a random self-affine surface");
+  }
+  if (file) {
+    fs::path path(*file);
+    if (path.is_relative()) path = fs::path(base_dir) / path;
+    surface.path = path.string();
+  }
   const toml::node* n = section.node("size");
   const std::string allowed = "required: [lx, ly], the cell's size along x and y, two numbers > 0";
   if (n == nullptr) throw InputError("surface.size", "(missing)", allowed);
@@ -1076,7 +1087,50 @@ SurfaceInput read_surface(const Section& section, const std::string& base_dir, J
       !std::isfinite(surface.ly)) {
     throw InputError("surface.size", node_text(*n), allowed);
   }
-  resolved = {{"file", *file}, {"path", surface.path}, {"size", {surface.lx, surface.ly}}};
+  if (!generated) {
+    resolved = {{"file", *file}, {"path", surface.path}, {"size", {surface.lx, surface.ly}}};
+    return surface;
+  }
+  const toml::node* g = section.node("generate");
+  const toml::table* table = g->as_table();
+  if (table == nullptr)
+    throw InputError("surface.generate", node_text(*g),
+                     "must be a table, e.g. generate = {hurst = 0.8, rms_slope = 0.1, grid = "
+                     "[1024, 1024], seed = 1}");
+  const Section gen(table, "surface.generate");
+  gen.check_keys(kGenerateKeys);
+  SelfAffineSurface spec;
+  spec.lx = surface.lx;
+  spec.ly = surface.ly;
+  if (!gen.has("grid"))
+    throw InputError("surface.generate.grid", "(missing)",
+                     "required: [nx, ny], the pixels of the generated map");
+  const auto grid =
+      gen.integer_pair("grid", 8, kMaxGridSide, "must be [nx, ny], two integers in [8, 16384]");
+  spec.nx = static_cast<int>(grid[0]);
+  spec.ny = static_cast<int>(grid[1]);
+  if (auto v = gen.number("hurst")) spec.hurst = *v;
+  if (auto v = gen.number("rms_slope")) spec.rms_slope = *v;
+  if (auto v = gen.number("k_low")) spec.k_low = *v;
+  spec.roll_off = spec.k_low;
+  if (auto v = gen.number("roll_off")) spec.roll_off = *v;
+  if (auto v = gen.number("k_high")) spec.k_high = *v;
+  if (auto v = gen.integer("seed")) {
+    if (*v < 0) throw InputError("surface.generate.seed", gen.text("seed"), "an integer >= 0");
+    spec.seed = static_cast<std::uint64_t>(*v);
+  }
+  validated(gen, [&] { spec.validate(); });
+  if (spec.k_high == 0.0) spec.k_high = 0.25 * std::min(spec.nx, spec.ny);
+  surface.generate = spec;
+  resolved = {{"generate",
+               {{"hurst", spec.hurst},
+                {"rms_slope", spec.rms_slope},
+                {"grid", {spec.nx, spec.ny}},
+                {"seed", spec.seed},
+                {"k_low", spec.k_low},
+                {"roll_off", spec.roll_off},
+                {"k_high", spec.k_high}}},
+              {"size", {surface.lx, surface.ly}}};
   return surface;
 }
 
@@ -1130,7 +1184,9 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
     }
     surface = read_surface(surface_section, base_dir, surface_json);
     // The height map is periodic on its cell: the cell is its lattice.
-    built = Problem(material, read_height_map(surface->path, surface->lx, surface->ly));
+    built = Problem(material, surface->generate
+                                  ? generate_surface(*surface->generate)
+                                  : read_height_map(surface->path, surface->lx, surface->ly));
     lattice_json = nullptr;
     indenter_json = nullptr;
   } else if (const toml::node* levels = root.get("level")) {

@@ -313,3 +313,53 @@ def test_help_teaches():
     for f in (pc.solve, pc.sweep, pc.compare, pc.stress, pc.Case, pc.Case.set, pc.Result):
         assert f.__doc__ and len(f.__doc__) > 100, f
     assert "key" in pc.InputError.__doc__
+
+
+def _generated(hurst, seed, grid=(256, 256), **extra):
+    spec = {"hurst": hurst, "rms_slope": 0.1, "grid": list(grid), "seed": seed}
+    spec.update(extra)
+    return pc.Case({"material": {"contact_modulus": 1.0},
+                    "surface": {"size": [1.0, 1.0], "generate": spec},
+                    "load": {"nominal_pressure": 0.004},
+                    "solver": {"method": "fft", "error_estimate": False}})
+
+
+def test_generated_surface_has_its_spectrum_slope_and_seed():
+    # A random self-affine surface: the rms gradient is the one asked for, the power spectrum
+    # falls as q^-2(1+H) over the band, and a seed gives one surface.
+    for hurst in (0.4, 0.8):
+        r = pc.solve(_generated(hurst, seed=3))
+        h = r.fields["height"]
+        n = h.shape[0]
+        assert h.min() == 0.0
+        z = -(h - h.mean())  # the topography, peaks high
+        spectrum = np.fft.fft2(z) / z.size
+        q = 2 * np.pi * np.fft.fftfreq(n, 1.0 / n)
+        qx, qy = np.meshgrid(q, q, indexing="ij")
+        q2 = qx ** 2 + qy ** 2
+        slope = math.sqrt(np.sum(np.abs(spectrum) ** 2 * q2))
+        assert slope == pytest.approx(0.1, rel=1e-9)
+        # Radially averaged power between 4 and 48 waves per side: log-log slope -2(1 + H).
+        k = np.sqrt(q2) / (2 * np.pi)
+        bins = np.geomspace(4, 48, 12)
+        power = [np.mean(np.abs(spectrum[(k >= a) & (k < b)]) ** 2)
+                 for a, b in zip(bins[:-1], bins[1:])]
+        centres = np.sqrt(bins[:-1] * bins[1:])
+        fit = np.polyfit(np.log(centres), np.log(power), 1)[0]
+        assert fit == pytest.approx(-2 * (1 + hurst), abs=0.25), fit
+        # Nothing above the band's upper end (a quarter of the grid: 64 waves per side).
+        assert np.max(np.abs(spectrum[k > 64.5])) < 1e-15 * np.max(np.abs(spectrum))
+    a = pc.solve(_generated(0.8, seed=5)).fields["height"]
+    b = pc.solve(_generated(0.8, seed=5)).fields["height"]
+    c = pc.solve(_generated(0.8, seed=6)).fields["height"]
+    assert np.array_equal(a, b)
+    assert not np.allclose(a, c)
+
+
+def test_generated_surface_errors_name_the_key():
+    with pytest.raises(pc.InputError) as error:
+        pc.solve(_generated(1.5, seed=1))
+    assert error.value.key == "surface.generate.hurst"
+    with pytest.raises(pc.InputError) as error:
+        pc.solve(_generated(0.8, seed=1, k_high=500))
+    assert error.value.key == "surface.generate.k_high"

@@ -9,6 +9,7 @@
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/load.hpp"
 #include "pericontact/geometry/problem.hpp"
+#include "pericontact/geometry/rough_surface.hpp"
 #include "pericontact/study/solve.hpp"
 #include "pericontact/study/stress_report.hpp"
 
@@ -27,9 +28,10 @@ struct SweepSpec {
   std::vector<double> values;  ///< the values of `quantity`, in input units, in order
 };
 
-/// Where a [surface] height map came from.
+/// Where a [surface] height map came from: a file, or the generator.
 struct SurfaceInput {
-  std::string path;  ///< resolved path of the .npy or CSV file
+  std::optional<SelfAffineSurface> generate;  ///< [surface] generate = {...}
+  std::string path;  ///< resolved path of the .npy or CSV file (empty when generated)
   double lx = 0.0;   ///< cell size  [length]
   double ly = 0.0;
 };
