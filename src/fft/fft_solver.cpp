@@ -139,7 +139,9 @@ std::string to_string(FftKernel kernel) {
 struct PeriodicContactSolver::Impl {
   int nx, ny, nyh;
   std::size_t n, nh;
-  FftwBuffer<double> p, v, t;  ///< pressure, displacement plus height, search direction
+  /// pressure, displacement plus height, search direction: handed to the solution at the end of
+  /// a solve (no copies), made again by the next
+  std::vector<double> p, v, t;
   /// K e_0: displacement of unit pressure on pixel (0, 0), made at the first direct correction
   std::vector<double> column;
   FftwBuffer<fftw_complex> spectrum;
@@ -174,9 +176,6 @@ struct PeriodicContactSolver::Impl {
         nyh(ny_ / 2 + 1),
         n(static_cast<std::size_t>(nx_) * ny_),
         nh(static_cast<std::size_t>(nx_) * (ny_ / 2 + 1)),
-        p(n),
-        v(n),
-        t(n),
         spectrum(nh),
         kernel(static_cast<std::size_t>(nx_ / 2 + 1) * (ny_ / 2 + 1)) {}
   ~Impl() {
@@ -278,13 +277,19 @@ struct PeriodicContactSolver::Impl {
 
 PeriodicContactSolver::PeriodicContactSolver(HeightMap surface, double contact_modulus,
                                              FftOptions options)
+    : PeriodicContactSolver(std::make_shared<const HeightMap>(std::move(surface)), contact_modulus,
+                            options) {}
+
+PeriodicContactSolver::PeriodicContactSolver(std::shared_ptr<const HeightMap> surface,
+                                             double contact_modulus, FftOptions options)
     : surface_(std::move(surface)), modulus_(contact_modulus), options_(options) {
-  const PeriodicGrid& g = surface_.grid;
+  if (!surface_) throw std::invalid_argument("PeriodicContactSolver: no surface");
+  const PeriodicGrid& g = surface_->grid;
   if (g.nx < 2 || g.ny < 1) {
     throw InputError("solver.grid", format_value(g.nx) + " x " + format_value(g.ny),
                      "at least 2 x 1 pixels");
   }
-  if (surface_.height.size() != g.size()) {
+  if (surface_->height.size() != g.size()) {
     throw std::invalid_argument("PeriodicContactSolver: height map size does not match its grid");
   }
   if (!(contact_modulus > 0.0) || !std::isfinite(contact_modulus)) {
@@ -378,39 +383,50 @@ double PeriodicContactSolver::kernel_multiplier(int i, int j) const {
 
 std::size_t PeriodicContactSolver::memory_bytes() const {
   const Impl& m = *impl_;
-  return sizeof(double) * (surface_.height.size() + 3 * m.n + m.column.size() + m.z.size() +
+  return sizeof(double) * (surface_->height.size() + 3 * m.n + m.column.size() + m.z.size() +
                            m.inverse.size() + static_cast<std::size_t>(m.nx / 2 + 1) * m.nyh) +
          sizeof(fftw_complex) * m.nh;
 }
 
 void PeriodicContactSolver::transform_pair() {
   Impl& m = *impl_;
-  m.convolve(m.t.data, m.v.data);
+  m.t.resize(m.n);
+  m.v.resize(m.n);
+  m.convolve(m.t.data(), m.v.data());
 }
 
 std::vector<double> PeriodicContactSolver::displacement(const std::vector<double>& pressure) {
   Impl& m = *impl_;
   if (pressure.size() != m.n) throw std::invalid_argument("displacement: wrong field size");
-  std::copy(pressure.begin(), pressure.end(), m.t.data);
-  m.convolve(m.t.data, m.v.data);  // both are scratch between solves
-  return std::vector<double>(m.v.data, m.v.data + m.n);
+  std::vector<double> out(m.n);
+  m.convolve(pressure.data(), out.data());
+  return out;
 }
 
 FftSolution PeriodicContactSolver::solve_nominal_pressure(double nominal_pressure,
                                                           const std::vector<double>& start) {
+  return solve_nominal_pressure(nominal_pressure, std::vector<double>(start));
+}
+
+FftSolution PeriodicContactSolver::solve_nominal_pressure(double nominal_pressure,
+                                                          std::vector<double>&& start) {
   if (!(nominal_pressure > 0.0) || !std::isfinite(nominal_pressure)) {
     throw InputError("load.nominal_pressure", format_value(nominal_pressure), "> 0");
   }
-  return solve(true, nominal_pressure, start);
+  return solve(true, nominal_pressure, std::move(start));
 }
 
 FftSolution PeriodicContactSolver::solve_approach(double approach,
                                                   const std::vector<double>& start) {
+  return solve_approach(approach, std::vector<double>(start));
+}
+
+FftSolution PeriodicContactSolver::solve_approach(double approach, std::vector<double>&& start) {
   if (!std::isfinite(approach)) throw InputError("load.approach", format_value(approach), "finite");
   // The displacement has zero mean, so the mean gap is mean(h) - delta: it must stay positive.
   double mean_height = 0.0;
-  for (const double value : surface_.height) mean_height += value;
-  mean_height /= static_cast<double>(surface_.height.size());
+  for (const double value : surface_->height) mean_height += value;
+  mean_height /= static_cast<double>(surface_->height.size());
   if (!(approach < mean_height * (1.0 - 1e-12))) {
     throw InputError("load.approach", format_value(approach),
                      "must be below the mean height of the surface above its lowest point, " +
@@ -418,18 +434,27 @@ FftSolution PeriodicContactSolver::solve_approach(double approach,
                          ", where the contact is complete (the mean gap is that mean minus the "
                          "approach); for complete contact give a nominal_pressure");
   }
-  return solve(false, approach, start);
+  return solve(false, approach, std::move(start));
 }
 
 FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
-                                         const std::vector<double>& start_pressure) {
+                                         std::vector<double>&& start_pressure) {
   Impl& m = *impl_;
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<double>& h = surface_.height;
+  const std::vector<double>& h = surface_->height;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(m.n);
-  double* p = m.p.data;
-  double* v = m.v.data;
-  double* t = m.t.data;
+  if (!start_pressure.empty() && start_pressure.size() != m.n) {
+    throw std::invalid_argument("start pressure: wrong size");
+  }
+  // The start becomes the pressure array; the work arrays of a previous solve went with it.
+  const bool given = !start_pressure.empty();
+  m.p = std::move(start_pressure);
+  m.p.resize(m.n);
+  m.v.resize(m.n);
+  m.t.resize(m.n);
+  double* p = m.p.data();
+  double* v = m.v.data();
+  double* t = m.t.data();
   const int threads = m.threads;
   FftReport report;
   report.threads = threads;
@@ -440,24 +465,21 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   double h_min = std::numeric_limits<double>::infinity(), h_max = -h_min;
   for (const double value : h) {
     h_min = std::min(h_min, value);
-    if (reachable_height(surface_.grid, value)) h_max = std::max(h_max, value);
+    if (reachable_height(surface_->grid, value)) h_max = std::max(h_max, value);
   }
   // A surface with no height variation where it can touch (a flat punch) takes the elastic
   // displacement scale instead: p-bar L / E* (load control) or the approach (approach control).
-  const double cell = std::sqrt(surface_.grid.lx * surface_.grid.ly);
+  const double cell = std::sqrt(surface_->grid.lx * surface_->grid.ly);
   const double elastic = load_controlled ? target * cell / modulus_ : std::abs(target - h_min);
   const double h_scale = std::max({h_max - h_min, elastic, std::numeric_limits<double>::min()});
 
   const double total_load = load_controlled ? target * static_cast<double>(m.n) : 0.0;
   // Start: uniform pressure (load control; its displacement is zero) or the overlap of the
   // undeformed surfaces, pressed with the stiffness of the cell's longest wave (approach).
-  if (!start_pressure.empty() && start_pressure.size() != m.n) {
-    throw std::invalid_argument("start pressure: wrong size");
-  }
   double start_sum = 0.0;
   if (load_controlled) {
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      p[i] = start_pressure.empty() ? target : std::max(0.0, start_pressure[i]);
+      p[i] = given ? std::max(0.0, p[i]) : target;
       start_sum += p[i];
     }
     if (!(start_sum > 0.0)) {  // an empty start: uniform instead
@@ -466,10 +488,10 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     }
   } else {
     // Every overlapping point starts in the set (a coarser grid may have missed a peak).
-    const double stiffness = modulus_ * kPi / std::max(surface_.grid.lx, surface_.grid.ly);
+    const double stiffness = modulus_ * kPi / std::max(surface_->grid.lx, surface_->grid.ly);
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       const double overlap = std::max(0.0, target - h[i]) * stiffness;
-      p[i] = start_pressure.empty() ? overlap : std::max(overlap, start_pressure[i]);
+      p[i] = given ? std::max(overlap, p[i]) : overlap;
     }
   }
 
@@ -746,19 +768,23 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   // The result, from a final exact v = K p + h.
   sums = refresh(sums.p_sum, 0.0);
   FftSolution out;
-  out.grid = surface_.grid;
-  out.pressure.assign(p, p + n);
-  out.displacement.resize(m.n);
-  out.gap.resize(m.n);
+  out.grid = surface_->grid;
   const double delta =
       load_controlled ? (sums.count > 0 ? sums.v_sum / sums.count : h_min) : target;
   double p_sum = 0.0, p_max = 0.0;
+  // The gap into t's array, the displacement in v's place: the arrays become the solution's.
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    out.displacement[i] = v[i] - h[i];
-    out.gap[i] = p[i] > 0.0 ? 0.0 : std::max(0.0, v[i] - delta);
+    t[i] = p[i] > 0.0 ? 0.0 : std::max(0.0, v[i] - delta);
+    v[i] -= h[i];
     p_sum += p[i];
     p_max = std::max(p_max, p[i]);
   }
+  out.pressure = std::move(m.p);
+  out.displacement = std::move(m.v);
+  out.gap = std::move(m.t);
+  m.p = {};
+  m.v = {};
+  m.t = {};
   out.nominal_pressure = p_sum / static_cast<double>(m.n);
   out.approach = delta;
   out.pixel_area_fraction = sums.count / static_cast<double>(m.n);

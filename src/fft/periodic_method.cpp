@@ -204,14 +204,14 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                     kFftBytesPerPixel * static_cast<double>(grid.size()), 0.0,
                     "the FFT solve on " + std::to_string(grid.nx) + " x " +
                         std::to_string(grid.ny) + " pixels");
-    result.surface = lattice_surface(problem, grid.nx, grid.ny);
+    result.surface = std::make_shared<const HeightMap>(lattice_surface(problem, grid.nx, grid.ny));
   } else {
     const PeriodicGrid& g = problem.height_map->grid;
     check_resources("surface.file", std::to_string(g.nx) + " x " + std::to_string(g.ny),
                     kFftBytesPerPixel * static_cast<double>(g.size()), 0.0,
                     "the FFT solve of the height map's " + std::to_string(g.nx) + " x " +
                         std::to_string(g.ny) + " pixels");
-    result.surface = *problem.height_map;
+    result.surface = problem.height_map;
   }
   switch (load.kind) {
     case LoadKind::nominal_pressure:
@@ -229,23 +229,24 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
       throw InputError("load.contact_radius", format_value(load.value),
                        "a prescribed contact radius is a load of the localization method only");
   }
-  const auto run = [&](const HeightMap& surface, const std::vector<double>& first) {
+  const auto run = [&](std::shared_ptr<const HeightMap> surface, std::vector<double>&& first) {
     PeriodicContactSolver solver(surface, modulus, options.solver);
     if (progress) {
       // Every 5th iteration (each costs about four FFT pairs): where the conjugate gradients
       // are, for runs of seconds.
       const std::string grid =
-          "grid " + std::to_string(surface.grid.nx) + " x " + std::to_string(surface.grid.ny);
+          "grid " + std::to_string(surface->grid.nx) + " x " + std::to_string(surface->grid.ny);
       solver.set_monitor([&progress, grid](int iteration, double residual) {
         if (iteration > 0 && iteration % 5 == 0)
           progress(grid + ", iteration " + std::to_string(iteration) + ", residual " +
                    format_value(residual, 2));
       });
     }
-    return load.kind == LoadKind::approach ? solver.solve_approach(load.value, first)
-                                           : solver.solve_nominal_pressure(nominal, first);
+    return load.kind == LoadKind::approach
+               ? solver.solve_approach(load.value, std::move(first))
+               : solver.solve_nominal_pressure(nominal, std::move(first));
   };
-  const PeriodicGrid& fine = result.surface.grid;
+  const PeriodicGrid fine = result.surface->grid;
   std::vector<double> first;
   if (options.error_estimate) {
     HeightMap coarse;
@@ -254,24 +255,25 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
       const auto half = [](int n) { return n % 2 == 0 ? n / 2 : smooth_size((n + 1) / 2); };
       coarse = lattice_surface(problem, half(fine.nx), half(fine.ny));
     } else if (!lattice && fine.nx % 2 == 0 && fine.ny % 2 == 0 && fine.nx >= 8 && fine.ny >= 8) {
-      coarse = coarsen(result.surface);
+      coarse = coarsen(*result.surface);
     }
     if (!coarse.height.empty()) {
       if (progress) {
         progress("coarse grid " + std::to_string(coarse.grid.nx) + " x " +
                  std::to_string(coarse.grid.ny) + " (error estimate)");
       }
-      const FftSolution field = run(coarse, {});
+      const PeriodicGrid coarse_grid = coarse.grid;
+      const FftSolution field = run(std::make_shared<const HeightMap>(std::move(coarse)), {});
       result.coarse = figures_of(field, find_spots(field, modulus, subpixel));
-      result.coarse_grid = coarse.grid;
-      result.grids.push_back(coarse.grid);
+      result.coarse_grid = coarse_grid;
+      result.grids.push_back(coarse_grid);
       first = resample(field, fine);  // the coarse contact set starts the fine solve
     }
   }
   if (progress) {
     progress("grid " + std::to_string(fine.nx) + " x " + std::to_string(fine.ny));
   }
-  result.field = run(result.surface, first);
+  result.field = run(result.surface, std::move(first));
   first = {};
   result.spots = find_spots(result.field, modulus, subpixel);
   result.figures = figures_of(result.field, result.spots);
@@ -291,7 +293,7 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
       if (std::isfinite(value)) worst = std::max(worst, value);
     result.target_met = worst <= options.target_error;
     if (*result.target_met) break;
-    const PeriodicGrid& now = result.field.grid;
+    const PeriodicGrid now = result.field.grid;
     const PeriodicGrid next{now.lx, now.ly, 2 * now.nx, 2 * now.ny};
     const std::string size = std::to_string(next.nx) + " x " + std::to_string(next.ny);
     if (static_cast<std::int64_t>(next.nx) * next.ny > kMaxRefinedPixels ||
@@ -311,9 +313,10 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
     first = resample(result.field, next);
     result.coarse = result.figures;
     result.coarse_grid = now;
-    result.surface = lattice_surface(problem, next.nx, next.ny);
+    result.field = {};  // its figures are kept: the fine grid's arrays can go
+    result.surface = std::make_shared<const HeightMap>(lattice_surface(problem, next.nx, next.ny));
     if (progress) progress("grid " + size + " (refined toward target_error)");
-    result.field = run(result.surface, first);
+    result.field = run(result.surface, std::move(first));
     first = {};
     result.spots = find_spots(result.field, modulus, subpixel);
     result.figures = figures_of(result.field, result.spots);

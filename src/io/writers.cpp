@@ -232,7 +232,7 @@ std::vector<OutputFile> field_files(const PeriodicResult& result, const OutputOp
     if (name == "gap") fields.push_back({name, borrowed(f.gap)});
     if (name == "displacement") fields.push_back({name, borrowed(f.displacement)});
     if (name == "height") {
-      const std::vector<double>& h = result.surface.height;
+      const std::vector<double>& h = result.surface->height;
       const bool all_reachable = std::all_of(
           h.begin(), h.end(), [&](double value) { return reachable_height(f.grid, value); });
       if (all_reachable) {

@@ -77,6 +77,9 @@ struct FftSolution {
 class PeriodicContactSolver {
  public:
   PeriodicContactSolver(HeightMap surface, double contact_modulus, FftOptions options = {});
+  /// The same for a map shared with the caller (no copy of it).
+  PeriodicContactSolver(std::shared_ptr<const HeightMap> surface, double contact_modulus,
+                        FftOptions options = {});
   ~PeriodicContactSolver();
   PeriodicContactSolver(const PeriodicContactSolver&) = delete;
   PeriodicContactSolver& operator=(const PeriodicContactSolver&) = delete;
@@ -87,8 +90,11 @@ class PeriodicContactSolver {
   /// localization method. By default the iteration starts from the uniform pressure.
   FftSolution solve_nominal_pressure(double nominal_pressure,
                                      const std::vector<double>& start = {});
+  /// The same with the start's array taken over as the solver's pressure (no copy).
+  FftSolution solve_nominal_pressure(double nominal_pressure, std::vector<double>&& start);
   /// Solves with the rigid approach delta prescribed (see FftSolution::approach).
   FftSolution solve_approach(double approach, const std::vector<double>& start = {});
+  FftSolution solve_approach(double approach, std::vector<double>&& start);
 
   /// w = K p for a pressure field on the grid (one convolution).
   std::vector<double> displacement(const std::vector<double>& pressure);
@@ -101,16 +107,18 @@ class PeriodicContactSolver {
   using Monitor = std::function<void(int iterations, double residual)>;
   void set_monitor(Monitor monitor) { monitor_ = std::move(monitor); }
 
-  const HeightMap& surface() const { return surface_; }
-  /// Bytes held by the solver's arrays (height map, work arrays, spectrum, kernel, plans excluded).
+  const HeightMap& surface() const { return *surface_; }
+  /// Bytes held by the solver's arrays (height map, work arrays, spectrum, kernel, plans
+  /// excluded), during a solve (the pressure, displacement and search direction then go to the
+  /// solution).
   std::size_t memory_bytes() const;
   /// Runs one r2c and one c2r transform of the solver's plans (for benchmarks).
   void transform_pair();
 
  private:
-  FftSolution solve(bool load_controlled, double target, const std::vector<double>& start);
+  FftSolution solve(bool load_controlled, double target, std::vector<double>&& start);
   struct Impl;
-  HeightMap surface_;
+  std::shared_ptr<const HeightMap> surface_;
   double modulus_;
   FftOptions options_;
   std::unique_ptr<Impl> impl_;

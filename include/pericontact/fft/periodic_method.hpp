@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,7 +47,8 @@ struct PeriodicFigures {
 
 /// The FFT solution of a case.
 struct PeriodicResult {
-  HeightMap surface;  ///< the surface solved (lattice surface or height map)
+  /// the surface solved (lattice surface, or the problem's height map itself)
+  std::shared_ptr<const HeightMap> surface;
   FftSolution field;
   std::vector<Spot> spots;
   PeriodicFigures figures;
