@@ -44,6 +44,10 @@ constexpr std::size_t kMeasuredPixels = std::size_t{1} << 18;
 /// grid with the influence column, a refresh costs a convolution (about ten passes) and a pass.
 /// (measured on the seed case at 1024 x 1764: 8 points per correction at most is the fastest)
 constexpr std::size_t kDirectPoints = 8;
+/// The conjugate directions restart when more than this fraction of the contact set joined in
+/// one step. (Restarting at every join, as Polonsky & Keer do, measured on a 1024 x 1024 rough
+/// surface at 10 % contact: 71 iterations; at 1 %: 35; never: 54. The seed case: 8, 9, 9.)
+constexpr double kRestartFraction = 0.01;
 
 /// Arrays of 4 MiB and more are asked for in huge pages: the first touch of a fresh small page
 /// costs a fault each (about 15 % of a whole solve at 1024 x 1764).
@@ -310,7 +314,7 @@ PeriodicContactSolver::PeriodicContactSolver(std::shared_ptr<const HeightMap> su
     // Only one-dimensional transforms are planned: measuring them costs milliseconds to a few
     // tenths of a second on the largest grids (and nothing with wisdom), small grids use
     // estimated plans.
-    fftw_set_timelimit(1.0);
+    fftw_set_timelimit(0.2);
     const unsigned flags = g.size() < kMeasuredPixels ? FFTW_ESTIMATE : FFTW_MEASURE;
     for (int k = 0; k < m.threads; ++k)
       m.buffers.push_back(std::make_unique<Impl::RowBuffer>(g.ny, m.nyh));
@@ -748,8 +752,9 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     shift = vbar;
     clean = changed == 0;
     // Keep the conjugate direction when points only left (their t entries are masked out by
-    // pass 1); start again from steepest descent when points joined (Polonsky & Keer).
-    if (joined > 0) restart = true;
+    // pass 1) or few joined; start again from steepest descent when many joined (Polonsky &
+    // Keer restart at every join).
+    if (static_cast<double>(joined) > kRestartFraction * count) restart = true;
     if (changed == 0) {
       sums = SetSums{count, v_sum, v_sq, t_sum, p_sum};
     } else if (static_cast<std::size_t>(changed) <= kDirectPoints) {
