@@ -15,6 +15,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <numbers>
@@ -815,7 +816,19 @@ void handle_signals() {
 
 }  // namespace
 
+/// OpenMP threads that spin while they wait take the cores from whatever else runs: on a busy
+/// machine a solve on two threads then ran 2.4 times slower than alone, against 1.8 times with
+/// threads that sleep (and no loss on an idle machine, measured at 1024 x 1024). The runtime
+/// reads OMP_WAIT_POLICY when it loads, before main: the process starts itself again with it
+/// set, unless the user set it.
+void prefer_passive_threads(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+  ::execv("/proc/self/exe", argv);  // returns only on failure: go on as we are
+}
+
 int main(int argc, char** argv) {
+  prefer_passive_threads(argv);
   handle_signals();
   try {
     return run_cli(argc, argv);

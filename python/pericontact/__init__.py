@@ -21,6 +21,13 @@ Figures of the seed paper: ``python3 -m pericontact.figures``; plots of a comman
 ``python3 -m pericontact.plot OUTDIR``.
 """
 
+import os as _os
+
+# OpenMP threads that sleep while they wait (the runtime reads this when the core module loads
+# it): spinning threads slow everything else on a busy machine, and gain nothing measurable on
+# an idle one. A value the user set is kept.
+_os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+
 from ._api import (Case, Comparison, InputError, ModelLimitError, Result, Stress, Sweep,
                    compare, memory_limit, set_memory_limit, solve, stress, sweep)
 from ._core import version as __version__
