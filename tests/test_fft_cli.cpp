@@ -384,6 +384,21 @@ TEST_F(CliTest, SmallGridsMalformedMapsAndHeightMapSweeps) {
 
 namespace {
 
+TEST_F(CliTest, AGridSideWithALargePrimeFactorIsWarnedAbout) {
+  write("prime.toml",
+        "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 1.0\n"
+        "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\nnominal_pressure = 0.05\n"
+        "[solver]\nmethod = \"fft\"\ngrid = [96, 97]\n");
+  const Outcome r = run("solve prime.toml -o out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // 97 is prime; 96 = 2^5 3 is not named. The nearest sizes of small primes: 96 and 98.
+  EXPECT_NE(r.err.find("side 97 has the prime factor 97"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("96 and 98"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("side 96"), std::string::npos) << r.err;
+  const Json summary = read_json(folder() / "out" / "summary.json");
+  EXPECT_NE(summary["warnings"].dump().find("prime factor 97"), std::string::npos);
+}
+
 TEST_F(CliTest, FftwWisdomIsKeptInTheCacheFolderAndABadFileIsIgnored) {
   // 512 x 512 pixels: measured plans, remembered in $XDG_CACHE_HOME/pericontact/fftw-wisdom.
   write("grid.toml",

@@ -88,6 +88,32 @@ void FftMethodOptions::validate() const {
   solver.validate();
 }
 
+int largest_prime_factor(int n) {
+  int largest = 1;
+  for (int f = 2; static_cast<long long>(f) * f <= n; ++f)
+    while (n % f == 0) {
+      largest = f;
+      n /= f;
+    }
+  return n > 1 ? std::max(largest, n) : largest;
+}
+
+std::string slow_size_note(const std::string& key, int nx, int ny) {
+  std::string out;
+  for (const int n : {nx, ny}) {
+    if (n < 2 || largest_prime_factor(n) <= 13) continue;
+    int below = n;
+    while (below > 2 && smooth_size(below) != below) --below;
+    if (!out.empty()) out += "; ";
+    out += key + " side " + std::to_string(n) + " has the prime factor " +
+           std::to_string(largest_prime_factor(n)) +
+           ": its transforms are several times slower than a size of small primes; the "
+           "nearest fast sizes are " +
+           std::to_string(below) + " and " + std::to_string(smooth_size(n));
+  }
+  return out;
+}
+
 double grid_radius_estimate(const Problem& problem, const LoadSpec& load,
                             const LocalizationOptions& localization) {
   const double half_pitch = 0.5 * problem.nearest_indenter_distance();
@@ -247,6 +273,9 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                : solver.solve_nominal_pressure(nominal, std::move(first));
   };
   const PeriodicGrid fine = result.surface->grid;
+  if (!lattice || options.nx > 0)
+    result.grid_size_note =
+        slow_size_note(lattice ? "solver.grid" : "the height map's", fine.nx, fine.ny);
   std::vector<double> first;
   if (options.error_estimate) {
     HeightMap coarse;

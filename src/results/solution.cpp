@@ -109,6 +109,7 @@ void derive(const Problem& problem, Solution& s) {
   }
   add_warnings(problem, s);
   if (s.fft && !s.fft->grid_note.empty()) s.warnings.push_back(s.fft->grid_note);
+  if (s.fft && !s.fft->grid_size_note.empty()) s.warnings.push_back(s.fft->grid_size_note);
   if (s.fft && s.fft->target_met && !*s.fft->target_met)
     s.warnings.push_back("the discretisation error estimate is above solver.target_error: " +
                          s.fft->refinement_note +

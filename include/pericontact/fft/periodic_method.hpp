@@ -61,6 +61,9 @@ struct PeriodicResult {
   /// Where the grid chosen from points_per_radius was capped at kMaxAutomaticPixels: what it
   /// would have been.
   std::string grid_note;
+  /// Where a grid given (solver.grid, a height map) has a large prime factor (above 13): how
+  /// much slower its transforms are and the nearest fast sizes.
+  std::string grid_size_note;
   /// Every grid solved, in order (the coarse grid first; the last is `field`'s).
   std::vector<PeriodicGrid> grids;
   /// Whether the estimates met FftMethodOptions::target_error; empty where no target applies
@@ -78,6 +81,12 @@ inline constexpr std::int64_t kMaxRefinedPixels = std::int64_t{1} << 22;
 /// The memory of an FFT solve and its outputs per pixel  [bytes]: the solver's arrays, the
 /// coarse grid's, the fields and their files.
 inline constexpr double kFftBytesPerPixel = 8.0 * 40.0;
+
+/// The largest prime factor of n (n >= 2).
+int largest_prime_factor(int n);
+/// A note on a grid side with a prime factor above 13 (slow transforms), naming `key` and the
+/// nearest sizes whose prime factors are 2, 3, 5, 7; empty for fast sizes.
+std::string slow_size_note(const std::string& key, int nx, int ny);
 
 /// The contact radius a lattice problem's grid is built for: the localization method's (with
 /// `localization`), else, beyond it or for a basis of several sites, half the nearest indenter
