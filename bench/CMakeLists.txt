@@ -30,3 +30,8 @@ target_link_libraries(stress_agreement PRIVATE pericontact::pericontact)
 add_executable(fft_pair_time fft_pair_time.cpp)
 target_include_directories(fft_pair_time PRIVATE ${FFTW3_INCLUDE_DIR})
 target_link_libraries(fft_pair_time PRIVATE ${FFTW3_OMP_LIBRARY} ${FFTW3_LIBRARY} OpenMP::OpenMP_CXX)
+
+# Prints the accuracy of the FFT method's defaults against extrapolated references
+# (docs/validation.md).
+add_executable(default_accuracy default_accuracy.cpp)
+target_link_libraries(default_accuracy PRIVATE pericontact::pericontact)

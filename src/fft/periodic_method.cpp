@@ -174,7 +174,7 @@ PeriodicGrid choose_grid(const Problem& problem, const FftMethodOptions& options
     throw InputError("solver.points_per_radius", format_value(ppr),
                      "the grid would be " + format_value(nx) + " x " + format_value(ny) +
                          " pixels for the estimated contact radius " + format_value(radius) +
-                         " (at most 16384 per side and 2^25 in all); lower points_per_radius or "
+                         " (at most 16384 per side); lower points_per_radius or "
                          "give solver.grid = [nx, ny]");
   }
   double scale = 1.0;  // an automatic grid beyond kMaxAutomaticPixels is coarsened to it

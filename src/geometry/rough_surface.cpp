@@ -54,7 +54,7 @@ void SelfAffineSurface::validate() const {
                      "the cell's sides must be positive and finite");
   if (!grid_shape_allowed(nx, ny, 8, 8))
     throw InputError("grid", "[" + std::to_string(nx) + ", " + std::to_string(ny) + "]",
-                     "must be [nx, ny], two integers in [8, 16384], at most 2^25 pixels");
+                     "must be [nx, ny], two integers in [8, 16384], at most 2^28 pixels");
   if (!(hurst > 0.0 && hurst <= 1.0))
     throw InputError("hurst", format_value(hurst), "the Hurst exponent must lie in (0, 1]");
   if (!(rms_slope > 0.0 && rms_slope <= 10.0))

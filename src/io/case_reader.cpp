@@ -753,7 +753,7 @@ SolverOptions read_solver(const Section& section, Json& resolved, bool surface) 
     const auto [nx, ny] = section.integer_pair("grid", 2, kMaxGridSide, allowed);
     if (!grid_shape_allowed(nx, ny)) {
       throw InputError("solver.grid", section.text("grid"),
-                       allowed + ", at most 2^25 = 33554432 in all");
+                       allowed + ", at most 2^28 = 268435456 in all");
     }
     if (section.has("points_per_radius")) {
       throw InputError("solver.points_per_radius", section.text("points_per_radius"),

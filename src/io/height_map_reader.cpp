@@ -121,7 +121,7 @@ void read_npy(const std::string& path, const std::string& key, int& nx, int& ny,
   if (!grid_shape_allowed(header.shape[0], header.shape[1], 2, 1)) {
     bad_file(key, path,
              "shape (" + std::to_string(header.shape[0]) + ", " + std::to_string(header.shape[1]) +
-                 ") is outside 2 ... 16384 by 1 ... 16384 pixels, 2^25 in all");
+                 ") is outside 2 ... 16384 by 1 ... 16384 pixels");
   }
   const std::string& d = header.descr;
   if (d.size() < 3 || d[0] == '>') {
@@ -169,7 +169,7 @@ void read_csv(const std::string& path, const std::string& key, int& nx, int& ny,
   const std::size_t columns = rows.front().values.size();
   if (!grid_shape_allowed(static_cast<std::int64_t>(rows.size()),
                           static_cast<std::int64_t>(columns), 0, 0)) {
-    bad_file(key, path, "holds more than 16384 rows or columns, or 2^25 values in all");
+    bad_file(key, path, "holds more than 16384 rows or columns");
   }
   values.clear();
   for (const NumericRow& row : rows) {

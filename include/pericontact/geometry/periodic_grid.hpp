@@ -22,9 +22,9 @@ struct PeriodicGrid {
 };
 
 /// The largest grids accepted anywhere (case files, height maps, the chosen grid): 16384 pixels
-/// per side and 2^25 in all.
+/// per side (2^28 in all).
 constexpr std::int64_t kMaxGridSide = 16384;
-constexpr std::int64_t kMaxGridPixels = std::int64_t{1} << 25;
+constexpr std::int64_t kMaxGridPixels = std::int64_t{1} << 28;
 /// Whether nx x ny pixels are within those limits and at least min_nx x min_ny.
 constexpr bool grid_shape_allowed(std::int64_t nx, std::int64_t ny, std::int64_t min_nx = 2,
                                   std::int64_t min_ny = 2) {
