@@ -9,7 +9,16 @@
 #include <fstream>
 #include <string>
 
+#include "pericontact/resources.hpp"
+
 namespace fuzz {
+
+/// Requests are checked against a memory limit of 256 MB, well inside the fuzzer's RSS limit:
+/// a hostile input asks for a huge grid or map and must be refused, not allocated.
+inline const bool limited = [] {
+  pericontact::set_memory_limit(256.0 * 1024 * 1024);
+  return true;
+}();
 
 inline const std::filesystem::path& folder() {
   static const std::filesystem::path dir = [] {

@@ -237,6 +237,18 @@ TEST(Westergaard, HalfWidthAndPressureProfile) {
           edge_offset(s.pressure[at(grid, left, 0)], s.gap[at(grid, left - 1, 0)], E, dx);
       const double a_edge = 0.5 * (a_right + a_left);
       EXPECT_NEAR(a_edge, a, 0.15 * dx);
+      // The same through find_spots: one strip that wraps around the cell along y, whose
+      // sub-pixel area (row and column sums of the faces moved to the edge) is 2 a ly.
+      const std::vector<Spot> spots = find_spots(s, E);
+      ASSERT_EQ(spots.size(), 1u);
+      EXPECT_TRUE(spots.front().wraps);
+      const double a_area = 0.5 * spots.front().area / grid.ly;
+      EXPECT_NEAR(a_area, a, 0.15 * dx);
+      // Its rows carry the whole correction (the normal lies along x): it is the two edges'
+      // estimate above, to the edge normal's rounding.
+      EXPECT_NEAR(a_area, a_edge, 0.01 * dx);
+      record(to_string(kernel) + "_" + std::to_string(ratio) + "_area_halfwidth_error_dx",
+             (a_area - a) / dx);
       // Pressure profile. At the edge, where p ~ sqrt(a - |x|), the edge pixels' pressure errs
       // by ~ peak sqrt(dx / a) times a fraction of a pixel's offset: measured 2.2e-2 (spectral)
       // and 2.0e-2 (pixel) of the peak at 0.1, 3.9e-3 and 5.0e-3 at 0.5; the bound

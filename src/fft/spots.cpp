@@ -48,9 +48,11 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
   const auto pressure = [&](int i, int j) { return p[index((i + nx) % nx, (j + ny) % ny)]; };
   // The area inside the spot's sub-pixel edge: the pixels' area with each boundary face moved
   // from the pixel's edge to where the local edge law puts the contact edge along that grid
-  // line (rows and columns each give the area, as the sum of their chords; their mean is
-  // taken). The edge's normal is the direction in which p^2, linear in the distance from the
-  // edge, falls (central differences).
+  // line. Rows alone give the area as the sum of their chords, and so do columns, each well
+  // where the edge crosses them steeply: each face's correction is weighted by the square of
+  // the normal's component along its line (a straight edge then gets the exact area from
+  // both together, a strip along y from its rows alone). The edge's normal is the direction in
+  // which p^2, linear in the distance from the edge, falls (central differences).
   const auto subpixel_area = [&](const std::vector<std::size_t>& pixels) {
     double along_x = 0.0, along_y = 0.0;
     for (const std::size_t k : pixels) {
@@ -73,10 +75,12 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
         // a grid line nearly along the edge says little about it: the edge stays midway
         const double s = cosine < 0.3 ? 0.5 * spacing
                                       : edge_offset(p[k] * cosine, g[q], contact_modulus, spacing);
-        (di[d] != 0 ? along_x : along_y) += s - 0.5 * spacing;
+        // weight: the square of the normal's component along the face's grid line
+        const double weight = norm > 0.0 ? cosine * cosine : 0.5;
+        (di[d] != 0 ? along_x : along_y) += weight * (s - 0.5 * spacing);
       }
     }
-    return static_cast<double>(pixels.size()) * dx * dy + 0.5 * (along_x * dy + along_y * dx);
+    return static_cast<double>(pixels.size()) * dx * dy + along_x * dy + along_y * dx;
   };
 
   // The area of a spot that is star-shaped about its centroid (cx, cy), (1/2) the integral of

@@ -27,6 +27,8 @@
 #include "numeric_table.hpp"
 #include "pericontact/error.hpp"
 #include "pericontact/io/height_map_reader.hpp"
+#include "pericontact/resources.hpp"
+#include "pericontact/fft/periodic_method.hpp"
 
 namespace pericontact {
 namespace {
@@ -1121,6 +1123,13 @@ SurfaceInput read_surface(const Section& section, const std::string& base_dir, J
   }
   validated(gen, [&] { spec.validate(); });
   if (spec.k_high == 0.0) spec.k_high = 0.25 * std::min(spec.nx, spec.ny);
+  // The map is made when the case is read, and solved afterwards: both must fit.
+  const double pixels = static_cast<double>(spec.nx) * static_cast<double>(spec.ny);
+  check_resources("surface.generate.grid",
+                  "[" + std::to_string(spec.nx) + ", " + std::to_string(spec.ny) + "]",
+                  kFftBytesPerPixel * pixels, 0.0,
+                  "a generated " + std::to_string(spec.nx) + " x " + std::to_string(spec.ny) +
+                      " surface and its FFT solve");
   surface.generate = spec;
   resolved = {{"generate",
                {{"hurst", spec.hurst},
