@@ -816,19 +816,29 @@ void handle_signals() {
 
 }  // namespace
 
-/// OpenMP threads that spin while they wait take the cores from whatever else runs: on a busy
-/// machine a solve on two threads then ran 2.4 times slower than alone, against 1.8 times with
-/// threads that sleep (and no loss on an idle machine, measured at 1024 x 1024). The runtime
-/// reads OMP_WAIT_POLICY when it loads, before main: the process starts itself again with it
-/// set, unless the user set it.
-void prefer_passive_threads(char** argv) {
-  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
-  ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
-  ::execv("/proc/self/exe", argv);  // returns only on failure: go on as we are
+/// The runtime's settings that the libraries read when they load, before main: the process
+/// starts itself again with them, once, where the user has not set them.
+/// - OMP_WAIT_POLICY=PASSIVE: OpenMP threads that spin while they wait take the cores from
+///   whatever else runs; on a busy machine a solve on two threads ran 2.4 times slower than
+///   alone, against 1.8 times with threads that sleep (no loss on an idle machine, 1024^2).
+/// - GLIBC_TUNABLES=glibc.malloc.hugetlb=1: large arrays in transparent huge pages. The first
+///   touch of every fresh 4 KiB page is a fault; at 1024 x 1764 they took about a fifth of a
+///   whole solve (1.08 s against 0.75-0.80 s with huge pages). Older C libraries ignore it.
+void tune_runtime(char** argv) {
+  bool changed = false;
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
+    ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    changed = true;
+  }
+  if (std::getenv("GLIBC_TUNABLES") == nullptr) {
+    ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+    changed = true;
+  }
+  if (changed) ::execv("/proc/self/exe", argv);  // returns only on failure: go on as we are
 }
 
 int main(int argc, char** argv) {
-  prefer_passive_threads(argv);
+  tune_runtime(argv);
   handle_signals();
   try {
     return run_cli(argc, argv);

@@ -2,8 +2,9 @@
 """Time to solution of `pericontact solve` with the FFT method, in FFT-pair times.
 
 The unit is the time of one FFT pair (a measured 2-D real-to-complex transform and its inverse,
-bench/fft_pair_time) on the same grid and threads, measured in the same run before and after
-the solves (their mean). Each case is run cold (an empty FFTW wisdom cache) and warm (the cache
+bench/fft_pair_time) on the same grid and threads, with the runtime settings pericontact gives
+itself (huge pages, sleeping threads), measured in the same run before and after the solves
+(their mean). Each case is run cold (an empty FFTW wisdom cache) and warm (the cache
 the cold run left), with every field written; the peak resident memory of the whole process is
 given in doubles per pixel.
 
@@ -58,8 +59,13 @@ threads = {threads}
 
 
 def pair_seconds(build, nx, ny, threads):
+    # the runtime settings pericontact gives itself (huge pages, sleeping threads), so that the
+    # pair is measured as the solver's transforms run
+    env = dict(os.environ)
+    env.setdefault("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1")
+    env.setdefault("OMP_WAIT_POLICY", "PASSIVE")
     out = subprocess.run([os.path.join(build, "bench", "fft_pair_time"), str(nx), str(ny),
-                          str(threads)], check=True, capture_output=True, text=True)
+                          str(threads)], check=True, capture_output=True, text=True, env=env)
     return float(out.stdout.strip())
 
 
