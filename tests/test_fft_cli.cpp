@@ -384,6 +384,62 @@ TEST_F(CliTest, SmallGridsMalformedMapsAndHeightMapSweeps) {
 
 namespace {
 
+TEST_F(CliTest, TheGridIsRefinedUntilTheEstimatesMeetTheTarget) {
+  // The seed's rounded hexagons (Fig. 4, curve 3) from 32 points per radius: each estimate is
+  // the difference from the grid before, every grid doubles the last.
+  write("dense.toml",
+        "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"hexagonal\"\npitch = 0.2\n"
+        "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\nP_prime = 0.0044\n"
+        "[solver]\nmethod = \"fft\"\n[output]\nfields = [\"pressure\"]\nformats = [\"npy\"]\n");
+  const Outcome r = run("solve dense.toml -o out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json summary = read_json(folder() / "out" / "summary.json");
+  const Json& grids = summary["solver"]["grids"];
+  ASSERT_GE(grids.size(), 3u) << grids.dump();
+  for (std::size_t k = 2; k < grids.size(); ++k) {
+    EXPECT_EQ(grids[k][0].get<int>(), 2 * grids[k - 1][0].get<int>());
+    EXPECT_EQ(grids[k][1].get<int>(), 2 * grids[k - 1][1].get<int>());
+  }
+  const Json& error = summary["discretisation_error"];
+  EXPECT_TRUE(error["target_met"].get<bool>());
+  for (const char* key : {"contact_radius", "contact_area_fraction", "max_pressure"})
+    EXPECT_LE(error[key].get<double>(), 1e-3) << key;
+  EXPECT_EQ(error["coarse_grid"], grids[grids.size() - 2]);
+  // The area fraction agrees with the converged value of docs/validation.md (0.91866, from
+  // 1280 x 2240) to the target.
+  EXPECT_NEAR(summary["contact_area_fraction"].get<double>(), 0.91866, 1e-3 * 0.91866);
+  // [output]: only the pressure, only as .npy.
+  EXPECT_TRUE(fs::exists(folder() / "out" / "pressure.npy"));
+  EXPECT_FALSE(fs::exists(folder() / "out" / "gap.npy"));
+  EXPECT_FALSE(fs::exists(folder() / "out" / "fields.vti"));
+  EXPECT_NE(r.out.find("grids solved:"), std::string::npos) << r.out;
+  // Without a target: the first grid and its half only.
+  const Outcome once = run("solve dense.toml -o once --set solver.target_error=0 -q");
+  ASSERT_EQ(once.exit_code, 0) << once.err;
+  EXPECT_EQ(read_json(folder() / "once" / "summary.json")["solver"]["grids"].size(), 2u);
+}
+
+TEST_F(CliTest, OutputAndTargetKeysAreChecked) {
+  write("c.toml",
+        "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 1.0\n"
+        "[indenter]\nshape = \"sphere\"\nradius = 1.0\n[load]\nnominal_pressure = 0.05\n"
+        "[solver]\nmethod = \"fft\"\n");
+  const struct {
+    const char* set;
+    const char* key;
+  } bad[] = {{"output.fields=[\\\"presure\\\"]", "output.fields"},
+             {"output.formats=[\\\"npy\\\",\\\"npy\\\"]", "output.formats"},
+             {"output.colour=1", "output.colour"},
+             {"solver.target_error=0.9", "solver.target_error"},
+             {"solver.target_error=1e-9", "solver.target_error"}};
+  for (const auto& b : bad) {
+    const Outcome r = run(std::string("solve c.toml -o out --set \"") + b.set + "\"");
+    EXPECT_EQ(r.exit_code, 2) << b.set << ": " << r.err;
+    EXPECT_NE(r.err.find(b.key), std::string::npos) << b.set << ": " << r.err;
+    EXPECT_FALSE(fs::exists(folder() / "out")) << b.set;
+  }
+}
+
 TEST_F(CliTest, AGridSideWithALargePrimeFactorIsWarnedAbout) {
   write("prime.toml",
         "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 1.0\n"

@@ -26,9 +26,9 @@
 
 #include "numeric_table.hpp"
 #include "pericontact/error.hpp"
+#include "pericontact/fft/periodic_method.hpp"
 #include "pericontact/io/height_map_reader.hpp"
 #include "pericontact/resources.hpp"
-#include "pericontact/fft/periodic_method.hpp"
 
 namespace pericontact {
 namespace {
@@ -859,7 +859,7 @@ std::vector<std::string> string_list(const Section& section, const std::string& 
     if (std::find(choices.begin(), choices.end(), name) == choices.end())
       throw InputError(
           section.dotted(key), node_text(*n),
-          in_quotes(name) + " is not one of them; " + did_you_mean(name, choices) + allowed);
+          in_quotes(name) + " is not allowed; " + did_you_mean(name, choices) + allowed);
     if (std::find(out.begin(), out.end(), name) != out.end())
       throw InputError(section.dotted(key), node_text(*n),
                        in_quotes(name) + " is given twice; " + allowed);
