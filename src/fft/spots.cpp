@@ -46,39 +46,44 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
   const int di[4] = {1, -1, 0, 0};
   const int dj[4] = {0, 0, 1, -1};
   const auto pressure = [&](int i, int j) { return p[index((i + nx) % nx, (j + ny) % ny)]; };
+  // Calls visit(d, q, cosine, oriented) for each face of pixel (i, j) toward an open pixel q
+  // (direction d): cosine between the face's grid line and the edge's outward normal, the
+  // direction in which p^2, linear in the distance from the edge, falls (central
+  // differences); `oriented` is false where p^2 has no gradient there (cosine 1 then).
+  const auto for_each_open_face = [&](int i, int j, const auto& visit) {
+    double gx = 0.0, gy = 0.0;
+    bool gradient = false;
+    for (int d = 0; d < 4; ++d) {
+      const std::size_t q = index((i + di[d] + nx) % nx, (j + dj[d] + ny) % ny);
+      if (p[q] > 0.0) continue;
+      if (!gradient) {
+        const auto sq = [](double v) { return v * v; };
+        gx = (sq(pressure(i + 1, j)) - sq(pressure(i - 1, j))) / (2.0 * dx);
+        gy = (sq(pressure(i, j + 1)) - sq(pressure(i, j - 1))) / (2.0 * dy);
+        gradient = true;
+      }
+      const double norm = std::hypot(gx, gy);
+      visit(d, q, norm > 0.0 ? -(di[d] * gx + dj[d] * gy) / norm : 1.0, norm > 0.0);
+    }
+  };
   // The area inside the spot's sub-pixel edge: the pixels' area with each boundary face moved
   // from the pixel's edge to where the local edge law puts the contact edge along that grid
   // line. Rows alone give the area as the sum of their chords, and so do columns, each well
   // where the edge crosses them steeply: each face's correction is weighted by the square of
   // the normal's component along its line (a straight edge then gets the exact area from
-  // both together, a strip along y from its rows alone). The edge's normal is the direction in
-  // which p^2, linear in the distance from the edge, falls (central differences).
+  // both together, a strip along y from its rows alone).
   const auto subpixel_area = [&](const std::vector<std::size_t>& pixels) {
     double along_x = 0.0, along_y = 0.0;
     for (const std::size_t k : pixels) {
       const int i = static_cast<int>(k / ny), j = static_cast<int>(k % ny);
-      double gx = 0.0, gy = 0.0;
-      bool gradient = false;
-      for (int d = 0; d < 4; ++d) {
-        const std::size_t q = index((i + di[d] + nx) % nx, (j + dj[d] + ny) % ny);
-        if (p[q] > 0.0) continue;
-        if (!gradient) {
-          const auto sq = [](double v) { return v * v; };
-          gx = (sq(pressure(i + 1, j)) - sq(pressure(i - 1, j))) / (2.0 * dx);
-          gy = (sq(pressure(i, j + 1)) - sq(pressure(i, j - 1))) / (2.0 * dy);
-          gradient = true;
-        }
-        const double norm = std::hypot(gx, gy);
-        // cosine between the grid line and the outward normal (where p falls)
-        const double cosine = norm > 0.0 ? -(di[d] * gx + dj[d] * gy) / norm : 1.0;
+      for_each_open_face(i, j, [&](int d, std::size_t q, double cosine, bool oriented) {
         const double spacing = di[d] != 0 ? dx : dy;
         // a grid line nearly along the edge says little about it: the edge stays midway
         const double s = cosine < 0.3 ? 0.5 * spacing
                                       : edge_offset(p[k] * cosine, g[q], contact_modulus, spacing);
-        // weight: the square of the normal's component along the face's grid line
-        const double weight = norm > 0.0 ? cosine * cosine : 0.5;
+        const double weight = oriented ? cosine * cosine : 0.5;
         (di[d] != 0 ? along_x : along_y) += weight * (s - 0.5 * spacing);
-      }
+      });
     }
     return static_cast<double>(pixels.size()) * dx * dy + along_x * dy + along_y * dx;
   };
@@ -95,25 +100,13 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
       const int i = static_cast<int>(k / ny), j = static_cast<int>(k % ny);
       const double x = grid.x(i) + wx[k] * grid.lx - cx;
       const double y = grid.y(j) + wy[k] * grid.ly - cy;
-      double gx = 0.0, gy = 0.0;
-      bool gradient = false;
-      for (int d = 0; d < 4; ++d) {
-        const std::size_t q = index((i + di[d] + nx) % nx, (j + dj[d] + ny) % ny);
-        if (p[q] > 0.0) continue;
-        if (!gradient) {
-          const auto sq = [](double v) { return v * v; };
-          gx = (sq(pressure(i + 1, j)) - sq(pressure(i - 1, j))) / (2.0 * dx);
-          gy = (sq(pressure(i, j + 1)) - sq(pressure(i, j - 1))) / (2.0 * dy);
-          gradient = true;
-        }
-        const double norm = std::hypot(gx, gy);
-        const double cosine = norm > 0.0 ? -(di[d] * gx + dj[d] * gy) / norm : 1.0;
-        if (cosine < 0.5) continue;
+      for_each_open_face(i, j, [&](int d, std::size_t q, double cosine, bool) {
+        if (cosine < 0.5) return;
         const double spacing = di[d] != 0 ? dx : dy;
         const double s = edge_offset(p[k] * cosine, g[q], contact_modulus, spacing);
         const double ex = x + di[d] * s, ey = y + dj[d] * s;
         edge_points.emplace_back(std::atan2(ey, ex), std::hypot(ex, ey));
-      }
+      });
     }
     if (edge_points.size() < 8) return kNaN;
     std::sort(edge_points.begin(), edge_points.end());
