@@ -6,6 +6,7 @@
 /// 3 the load is beyond the model's limit (the contact spots would touch), 4 a solver did not
 /// converge (the outputs are written, marked "converged": false).
 #include <pthread.h>
+#include <sys/auxv.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -825,6 +826,9 @@ void handle_signals() {
 ///   touch of every fresh 4 KiB page is a fault; at 1024 x 1764 they took about a fifth of a
 ///   whole solve (1.08 s against 0.75-0.80 s with huge pages). Older C libraries ignore it.
 void tune_runtime(char** argv) {
+  // once only, and never in a secure-execution process (the loader may drop the variables)
+  if (std::getenv("PERICONTACT_REEXEC") != nullptr || ::getauxval(AT_SECURE) != 0) return;
+  if (::setenv("PERICONTACT_REEXEC", "1", 1) != 0) return;
   bool changed = false;
   if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
     ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);

@@ -552,6 +552,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   double shift = h_min;
   SetSums sums = refresh(start_sum, shift);  // (approach control: the sum is not used)
   bool restart = true;  // beta = 0: steepest descent (at the start and after points joined)
+  bool used_z = false;  // the last direction came from the preconditioned residual
   bool clean = false;   // the last step changed no point of the set
   double g_old = 1.0;
   double residual = std::numeric_limits<double>::infinity();
@@ -590,6 +591,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     // response on the whole cell (one more convolution), of zero mean on I under load control;
     // the conjugate-gradient scalars then use z.g in place of g.g.
     const bool precondition = !m.z.empty();
+    bool use_z = precondition;
     double z_mean = 0.0, zg = g_norm;
     if (precondition) {
       double z_sum = 0.0, z_dot_g = 0.0;
@@ -641,9 +643,13 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
       if (!(zg > 0.0)) {  // rounding near convergence: fall back to steepest descent
         z_mean = 0.0;
         zg = g_norm;
+        use_z = false;
       }
     }
-    const bool use_z = precondition && zg != g_norm;
+    // beta compares this iteration's z.g with the last one's: a switch between z and g (the
+    // fallback above) restarts the directions, their scales differ
+    if (use_z != used_z) restart = true;
+    used_z = use_z;
     const double beta = restart ? 0.0 : zg / g_old;
     g_old = zg;
     restart = false;
@@ -755,6 +761,8 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     // pass 1) or few joined; start again from steepest descent when many joined (Polonsky &
     // Keer restart at every join).
     if (static_cast<double>(joined) > kRestartFraction * count) restart = true;
+    // A kept direction that was no descent direction (e.t <= 0 after a join): start again.
+    if (!(et > 0.0)) restart = true;
     if (changed == 0) {
       sums = SetSums{count, v_sum, v_sq, t_sum, p_sum};
     } else if (static_cast<std::size_t>(changed) <= kDirectPoints) {

@@ -1,6 +1,7 @@
 #include "fftw_planner.hpp"
 
 #include <fftw3.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -74,11 +75,22 @@ void save_fftw_wisdom() {
   if (error) return;
   // What another process wrote meanwhile joins ours (wisdom is a union of plans).
   fftw_import_wisdom_from_filename(path.c_str());
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  if (fftw_export_wisdom_to_filename(temporary.c_str()) == 0) {
+  // a file of our own (mkstemp: unique even across hosts sharing the folder)
+  std::string temporary = path + ".tmp.XXXXXX";
+  const int fd = ::mkstemp(temporary.data());
+  if (fd < 0) return;
+  FILE* file = ::fdopen(fd, "w");
+  if (file == nullptr) {
+    ::close(fd);
     std::remove(temporary.c_str());
     return;
   }
+  fftw_export_wisdom_to_file(file);
+  if (std::fclose(file) != 0) {
+    std::remove(temporary.c_str());
+    return;
+  }
+  ::chmod(temporary.c_str(), 0644);
   if (std::rename(temporary.c_str(), path.c_str()) != 0) std::remove(temporary.c_str());
   s.known = exported_wisdom();
 }

@@ -318,8 +318,16 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
     }
     const DiscretisationError e = discretisation_error(problem, result);
     double worst = 0.0;
+    int estimates = 0;
     for (const double value : {e.contact_radius, e.contact_area_fraction, e.max_pressure})
-      if (std::isfinite(value)) worst = std::max(worst, value);
+      if (std::isfinite(value)) {
+        worst = std::max(worst, value);
+        ++estimates;
+      }
+    if (estimates == 0) {  // nothing to judge the grid by (no contact, say)
+      result.refinement_note = "no estimate of the radius, area or peak pressure to refine by";
+      break;
+    }
     result.target_met = worst <= options.target_error;
     if (*result.target_met) break;
     const PeriodicGrid now = result.field.grid;
