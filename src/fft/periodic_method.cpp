@@ -15,7 +15,6 @@ namespace pericontact {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = std::numbers::pi;
 
 PeriodicFigures figures_of(const FftSolution& field, const std::vector<Spot>& spots) {
   PeriodicFigures f;

@@ -26,7 +26,7 @@ void put_le(std::string& out, std::uint64_t value, int bytes) {
 }
 
 /// Appends the IEEE 754 binary64 representation of `value`, little-endian.
-void put_double(std::string& out, double value) {
+[[maybe_unused]] void put_double(std::string& out, double value) {
   static_assert(sizeof(double) == sizeof(std::uint64_t));
   std::uint64_t bits = 0;
   std::memcpy(&bits, &value, sizeof bits);
