@@ -59,18 +59,6 @@ FftOptions options() {
   return o;
 }
 
-// Puts a smooth, positive field into the solver's transform input: transform_pair() transforms
-// whatever the work array t holds, which on a fresh solver is FFTW_MEASURE scratch.
-void prime(PeriodicContactSolver& solver) {
-  const PeriodicGrid& g = solver.surface().grid;
-  std::vector<double> field(g.size());
-  for (int i = 0; i < g.nx; ++i)
-    for (int j = 0; j < g.ny; ++j)
-      field[static_cast<std::size_t>(i) * g.ny + j] =
-          1.0 + 0.5 * std::cos(2.0 * kPi * g.x(i) / g.lx) * std::cos(2.0 * kPi * g.y(j) / g.ly);
-  benchmark::DoNotOptimize(solver.displacement(field));
-}
-
 // Mean seconds of one transform pair over kPairCalls calls (after two warm-up calls).
 double mean_pair_seconds(PeriodicContactSolver& solver) {
   solver.transform_pair();
@@ -84,7 +72,6 @@ double mean_pair_seconds(PeriodicContactSolver& solver) {
 void BM_TransformPair(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   PeriodicContactSolver solver(lattice_surface(square_problem(), n, n), kModulus, options());
-  prime(solver);
   for (auto _ : state) {
     solver.transform_pair();
     benchmark::ClobberMemory();

@@ -19,7 +19,6 @@
 
 #include <fftw3.h>
 #include <omp.h>
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <chrono>
@@ -49,33 +48,14 @@ constexpr std::size_t kDirectPoints = 8;
 /// surface at 10 % contact: 71 iterations; at 1 %: 35; never: 54. The seed case: 8, 9, 9.)
 constexpr double kRestartFraction = 0.01;
 
-/// Arrays of 4 MiB and more are asked for in huge pages: the first touch of a fresh small page
-/// costs a fault each (about 15 % of a whole solve at 1024 x 1764).
-constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
-
 template <class T>
 struct FftwBuffer {
   T* data = nullptr;
   explicit FftwBuffer(std::size_t n) {
-    const std::size_t bytes = sizeof(T) * std::max<std::size_t>(n, 1);
-    if (bytes >= 2 * kHugePageBytes) {
-      void* memory = nullptr;
-      if (::posix_memalign(&memory, kHugePageBytes, bytes) != 0) throw std::bad_alloc();
-      ::madvise(memory, bytes, MADV_HUGEPAGE);  // a hint: ignored where unsupported
-      data = static_cast<T*>(memory);
-    } else {
-      data = static_cast<T*>(fftw_malloc(bytes));
-      if (data == nullptr) throw std::bad_alloc();
-    }
-    huge = bytes >= 2 * kHugePageBytes;
+    data = static_cast<T*>(fftw_malloc(sizeof(T) * std::max<std::size_t>(n, 1)));
+    if (data == nullptr) throw std::bad_alloc();
   }
-  ~FftwBuffer() {
-    if (huge)
-      std::free(data);
-    else
-      fftw_free(data);
-  }
-  bool huge = false;
+  ~FftwBuffer() { fftw_free(data); }
   FftwBuffer(const FftwBuffer&) = delete;
   FftwBuffer& operator=(const FftwBuffer&) = delete;
   T& operator[](std::size_t i) { return data[i]; }

@@ -112,7 +112,7 @@ class PeriodicContactSolver {
   /// excluded), during a solve (the pressure, displacement and search direction then go to the
   /// solution).
   std::size_t memory_bytes() const;
-  /// Runs one r2c and one c2r transform of the solver's plans (for benchmarks).
+  /// Runs one convolution through the solver's split transforms (for benchmarks).
   void transform_pair();
 
  private:
