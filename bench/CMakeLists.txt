@@ -35,3 +35,7 @@ target_link_libraries(fft_pair_time PRIVATE ${FFTW3_OMP_LIBRARY} ${FFTW3_LIBRARY
 # (docs/validation.md).
 add_executable(default_accuracy default_accuracy.cpp)
 target_link_libraries(default_accuracy PRIVATE pericontact::pericontact)
+
+# Prints the sub-pixel area tables of docs/validation.md.
+add_executable(area_convergence area_convergence.cpp)
+target_link_libraries(area_convergence PRIVATE pericontact::pericontact)
