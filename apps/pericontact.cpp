@@ -820,8 +820,8 @@ void handle_signals() {
 /// The runtime's settings that the libraries read when they load, before main: the process
 /// starts itself again with them, once, where the user has not set them.
 /// - OMP_WAIT_POLICY=PASSIVE: OpenMP threads that spin while they wait take the cores from
-///   whatever else runs; on a busy machine a solve on two threads ran 2.4 times slower than
-///   alone, against 1.8 times with threads that sleep (no loss on an idle machine, 1024^2).
+///   whatever else runs; with one core busy a 1024^2 solve on two threads took 0.93-1.12 s
+///   spinning, 0.85 s sleeping, 0.49 s on the idle machine (where sleeping costs nothing).
 /// - GLIBC_TUNABLES=glibc.malloc.hugetlb=1: large arrays in transparent huge pages. The first
 ///   touch of every fresh 4 KiB page is a fault; at 1024 x 1764 they took about a fifth of a
 ///   whole solve (1.08 s against 0.75-0.80 s with huge pages). Older C libraries ignore it.
