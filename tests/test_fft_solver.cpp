@@ -490,8 +490,14 @@ TEST(Preconditioner, SameSolutionAsPlainConjugateGradientsInFewerIterations) {
     double dp = 0.0;
     for (std::size_t k = 0; k < grid.size(); ++k)
       dp = std::max(dp, std::abs(a.pressure[k] - b.pressure[k]));
+    // Both stop at a residual of 1e-11 of the height range: the fields then differ by that
+    // times the stiffness, far below the bound (measured 8.1e-10 and 8.8e-10 of the peak). Under
+    // approach control the load is an output, met to the residual (1e-7 allows for the edge
+    // pixels that may differ); under load control it is exact to rounding.
     EXPECT_LT(dp, 1e-7 * a.max_pressure) << (load_control ? "load" : "approach") << " control";
     EXPECT_NEAR(b.nominal_pressure / pbar, 1.0, load_control ? 1e-12 : 1e-7);
+    record(load_control ? "pressure_difference_load" : "pressure_difference_approach",
+           dp / a.max_pressure);
     EXPECT_GT(b.report.preconditioner_convolutions, 0);
     EXPECT_LT(2 * b.report.iterations, a.report.iterations)
         << b.report.iterations << " preconditioned, " << a.report.iterations << " plain";

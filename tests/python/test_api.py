@@ -338,7 +338,7 @@ def test_generated_surface_has_its_spectrum_slope_and_seed():
         qx, qy = np.meshgrid(q, q, indexing="ij")
         q2 = qx ** 2 + qy ** 2
         slope = math.sqrt(np.sum(np.abs(spectrum) ** 2 * q2))
-        assert slope == pytest.approx(0.1, rel=1e-9)
+        assert slope == pytest.approx(0.1, rel=1e-9)  # scaled to it exactly: rounding only
         # Radially averaged power between 4 and 48 waves per side: log-log slope -2(1 + H).
         k = np.sqrt(q2) / (2 * np.pi)
         bins = np.geomspace(4, 48, 12)
@@ -346,6 +346,8 @@ def test_generated_surface_has_its_spectrum_slope_and_seed():
                  for a, b in zip(bins[:-1], bins[1:])]
         centres = np.sqrt(bins[:-1] * bins[1:])
         fit = np.polyfit(np.log(centres), np.log(power), 1)[0]
+        # Each bin's mean power scatters as 1/sqrt(its modes) (about 50 in the lowest bin, 14 %),
+        # which moves a fitted slope by a tenth or two; measured here: 3e-3 (H = 0.4), 4e-4 (0.8).
         assert fit == pytest.approx(-2 * (1 + hurst), abs=0.25), fit
         # Nothing above the band's upper end (a quarter of the grid: 64 waves per side).
         assert np.max(np.abs(spectrum[k > 64.5])) < 1e-15 * np.max(np.abs(spectrum))
