@@ -76,6 +76,7 @@ add_library(pericontact_lib
   src/study/sweep.cpp
   src/study/stress_report.cpp
   src/io/case_reader.cpp
+  src/io/case_family.cpp
   src/io/writers.cpp
   src/io/output_folder.cpp
   src/io/field_io.cpp

@@ -28,6 +28,7 @@
 
 #include "console.hpp"
 #include "pericontact/error.hpp"
+#include "pericontact/io/case_family.hpp"
 #include "pericontact/io/case_reader.hpp"
 #include "pericontact/io/output_folder.hpp"
 #include "pericontact/io/writers.hpp"
@@ -97,23 +98,21 @@ double parse_size(const std::string& text) {
   return value * scale;
 }
 
-/// One case of a command: the case read with the overrides, its output folder, and (for a
-/// family of --set values) the values that tell it from the others.
+/// One case of a command: the family's run (its settings and sub-folder), its output folder.
 struct Run {
-  pc::Case input;
+  pc::CaseRun member;
   std::string dir;
-  std::string label;                     ///< "lattice.pitch=0.25" (empty for a single case)
-  std::vector<std::string> assignments;  ///< every KEY=VALUE applied
-  std::string prefix;                    ///< its sub-folder in the output (empty: the folder)
-  pc::OutputFolder* out = nullptr;       ///< where its files go (set by run_all)
+  pc::OutputFolder* out = nullptr;  ///< where its files go (set by run_all)
+  const std::string& label() const { return member.label; }
+  const std::string& prefix() const { return member.folder; }
 };
 
 /// Writes a run's files into the output; a single run's output is then swapped in at once (a
 /// family's when every run is done).
 void emit(const Run& run, const std::vector<pc::OutputFile>& files) {
   for (const pc::OutputFile& file : files)
-    run.out->write(run.prefix.empty() ? file.name : run.prefix + "/" + file.name, file);
-  if (run.prefix.empty()) run.out->commit();
+    run.out->write(run.prefix().empty() ? file.name : run.prefix() + "/" + file.name, file);
+  if (run.prefix().empty()) run.out->commit();
 }
 
 std::string output_folder(const Arguments& args) {
@@ -121,139 +120,12 @@ std::string output_folder(const Arguments& args) {
   return (fs::path("out") / fs::path(args.case_file).stem()).string();
 }
 
-/// `text` without leading and trailing blanks.
-std::string trimmed(const std::string& text) {
-  const auto begin = text.find_first_not_of(" \t");
-  if (begin == std::string::npos) return "";
-  return text.substr(begin, text.find_last_not_of(" \t") - begin + 1);
-}
-
-/// `text` split at the commas outside brackets and quoted strings, each value trimmed:
-/// "0.25, 0.5" -> two values, but "[256, 448]" and "\"a,b\"" stay whole. A quote opens a
-/// string only at the start of a value or inside brackets (an apostrophe in a bare word is a
-/// letter); a backslash escapes the next character inside "...".
-std::vector<std::string> split_values(const std::string& text) {
-  std::vector<std::string> out(1);
-  int depth = 0;
-  char quote = 0;
-  bool escaped = false;
-  for (const char c : text) {
-    if (quote != 0) {
-      if (escaped) {
-        escaped = false;
-      } else if (c == '\\' && quote == '"') {
-        escaped = true;
-      } else if (c == quote) {
-        quote = 0;
-      }
-    } else if ((c == '"' || c == '\'') && (depth > 0 || trimmed(out.back()).empty())) {
-      quote = c;
-    } else if (c == '[' || c == '{') {
-      ++depth;
-    } else if (c == ']' || c == '}') {
-      --depth;
-    } else if (c == ',' && depth == 0) {
-      out.emplace_back();
-      continue;
-    }
-    out.back() += c;
-  }
-  for (std::string& value : out) value = trimmed(value);
-  return out;
-}
-
-/// A folder name from "key=value": quotes dropped, the characters a path should not hold
-/// (separators, blanks, controls) replaced by '_'.
-std::string folder_name(const std::string& assignment) {
-  std::string out;
-  for (const char c : assignment) {
-    if (c == '"' || c == '\'') continue;
-    const bool plain = std::isalnum(static_cast<unsigned char>(c)) != 0 ||
-                       std::string_view("=.,+-_[]()").find(c) != std::string_view::npos;
-    out += plain ? c : '_';
-  }
-  return out;
-}
-
-/// Reads the case once per combination of the --set values (one case without lists) and
-/// applies --rings. Every case is read and checked before any runs: a bad value stops the
-/// command with nothing written. Throws InputError naming the key.
-std::vector<Run> load_runs(const Arguments& args) {
-  struct Setting {
-    std::string key;
-    std::vector<std::string> values;
-  };
-  std::vector<Setting> settings;
-  for (const std::string& text : args.sets) {
-    const auto eq = text.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw pc::InputError("--set", "\"" + text + "\"",
-                           "KEY=VALUE with a dotted key of the case file, e.g. "
-                           "--set lattice.pitch=0.2 or --set lattice.pitch=0.25,0.5,1 (one run "
-                           "per value)");
-    Setting setting{trimmed(text.substr(0, eq)), split_values(text.substr(eq + 1))};
-    for (const std::string& v : setting.values)
-      if (v.empty())
-        throw pc::InputError(setting.key, "\"" + text.substr(eq + 1) + "\"",
-                             "--set needs a value after '=' (and between commas)");
-    for (const Setting& earlier : settings)
-      if (earlier.key == setting.key && (earlier.values.size() > 1 || setting.values.size() > 1))
-        throw pc::InputError(setting.key, "given twice",
-                             "a key with a list of values (one run each) may be set once");
-    settings.push_back(std::move(setting));
-  }
-  const pc::CaseTables tables = pc::read_case_tables(args.case_file);
-  const std::string folder = pc::case_folder(args.case_file);
-  const std::string base_dir = output_folder(args);
-  // Every combination, the last setting varying fastest.
-  std::size_t combinations = 1;
-  for (const Setting& s : settings) combinations *= s.values.size();
-  constexpr std::size_t kMaxRuns = 10000;
-  if (combinations > kMaxRuns)
-    throw pc::InputError("--set", std::to_string(combinations) + " combinations",
-                         "at most " + std::to_string(kMaxRuns) + " runs in one command");
-  std::vector<Run> runs;
-  for (std::size_t c = 0; c < combinations; ++c) {
-    pc::CaseTables changed = tables;
-    std::string label;
-    std::vector<std::string> assignments;
-    fs::path dir = base_dir;
-    std::size_t rest = c, stride = combinations;
-    for (const Setting& s : settings) {
-      stride /= s.values.size();
-      const std::string& value = s.values[rest / stride];
-      rest %= stride;
-      pc::set_case_key(changed, s.key, pc::parse_case_value(value));
-      const std::string assignment = s.key + "=" + value;
-      assignments.push_back(assignment);
-      if (s.values.size() > 1) {
-        label += (label.empty() ? "" : " ") + assignment;
-        dir /= folder_name(assignment);
-      }
-    }
-    Run run{pc::read_case(changed, folder, args.case_file), dir.string(), label, assignments,
-            fs::relative(dir, base_dir).generic_string(),   nullptr};
-    if (run.prefix == ".") run.prefix.clear();
-    if (!run.assignments.empty()) run.input.resolved["set"] = run.assignments;
-    if (args.rings) {
-      run.input.solver.localization.rings = *args.rings;
-      run.input.resolved["solver"]["rings"] = *args.rings;
-      run.input.resolved["solver"]["rings_from_command_line"] = true;
-    }
-    runs.push_back(std::move(run));
-  }
-  // Each run its own folder: two values that name one folder would overwrite each other.
-  for (std::size_t a = 0; a < runs.size(); ++a) {
-    for (std::size_t b = 0; b < a; ++b)
-      if (runs[a].dir == runs[b].dir)
-        throw pc::InputError(
-            "--set", "\"" + runs[a].label + "\"",
-            "two runs would share the folder " + runs[a].dir + ": give each value once");
-    if (fs::path(runs[a].dir).filename().string().size() > 200)
-      throw pc::InputError("--set", "\"" + runs[a].label.substr(0, 60) + "...\"",
-                           "the run's folder name would be longer than 200 characters");
-  }
-  return runs;
+/// --rings on the command line, over solver.rings.
+void apply_rings(const Arguments& args, pc::Case& input) {
+  if (!args.rings) return;
+  input.solver.localization.rings = *args.rings;
+  input.resolved["solver"]["rings"] = *args.rings;
+  input.resolved["solver"]["rings_from_command_line"] = true;
 }
 
 /// A command that solves its [load] by one method (solve, stress): the load must be given
@@ -343,8 +215,7 @@ void check_solve(const pc::Case& input) {
                         "contact_radius, P_prime, pbar_prime, approach");
 }
 
-int run_solve(const Arguments& args, const Run& run) {
-  const pc::Case& input = run.input;
+int run_solve(const Arguments& args, const Run& run, const pc::Case& input) {
   const std::string& dir = run.dir;
   std::optional<pc::Solution> solution;
   try {
@@ -377,8 +248,7 @@ void check_compare(const pc::Case& input) {
   }
 }
 
-int run_compare(const Arguments& args, const Run& run) {
-  const pc::Case& input = run.input;
+int run_compare(const Arguments& args, const Run& run, const pc::Case& input) {
   const std::string& dir = run.dir;
   const pc::Comparison c =
       pc::compare(input.problem, input.load->spec, input.solver, progress_printer(args, "fft: "));
@@ -440,8 +310,7 @@ void check_sweep(const pc::Case& input) {
   }
 }
 
-int run_sweep(const Arguments& args, const Run& run) {
-  const pc::Case& input = run.input;
+int run_sweep(const Arguments& args, const Run& run, const pc::Case& input) {
   const std::string& dir = run.dir;
   const pc::SweepSpec& spec = *input.sweep;
   const pc::Sweep sweep = pc::sweep(input.problem, spec.quantity, spec.values, input.solver,
@@ -486,8 +355,7 @@ void check_stress(const pc::Case& input) {
   check_one_method_case(input, "stress", "a [load] table: the stresses are those under that load");
 }
 
-int run_stress(const Arguments& args, const Run& run) {
-  const pc::Case& input = run.input;
+int run_stress(const Arguments& args, const Run& run, const pc::Case& input) {
   const std::string& dir = run.dir;
   std::optional<pc::StressReport> report;
   try {
@@ -541,54 +409,56 @@ int run_stress(const Arguments& args, const Run& run) {
 /// in turn (a family of --set values into one sub-folder each, listed in DIR/runs.json). The
 /// exit code is the worst of the runs'.
 int run_all(const Arguments& args, void (*check)(const pc::Case&),
-            int (*command)(const Arguments&, const Run&)) {
+            int (*command)(const Arguments&, const Run&, const pc::Case&)) {
   if (!args.max_memory.empty()) pc::set_memory_limit(parse_size(args.max_memory));
-  std::vector<Run> runs = load_runs(args);
+  const std::string base_dir = pc::case_folder(args.case_file);
+  pc::CaseFamily family = pc::case_family(pc::read_case_tables(args.case_file), args.sets, base_dir,
+                                          args.case_file, check);
+  const fs::path folder = output_folder(args);
   // The output folder is checked (and its staging folder made) before anything is solved.
-  pc::OutputFolder out(output_folder(args), args.force);
-  for (Run& run : runs) run.out = &out;
-  for (const Run& run : runs) {
-    try {
-      check(run.input);
-    } catch (const pc::InputError& error) {
-      if (run.label.empty()) throw;
-      throw pc::InputError(error.key(), error.value(),
-                           error.allowed() + " (run " + run.label + ")");
-    }
+  pc::OutputFolder out(folder.string(), args.force);
+  std::vector<Run> runs;
+  for (pc::CaseRun& member : family.runs) {
+    const std::string dir = (member.folder.empty() ? folder : folder / member.folder).string();
+    runs.push_back(Run{std::move(member), dir, &out});
   }
-  if (runs.size() == 1) return command(args, runs.front());
+  if (runs.size() == 1) {
+    apply_rings(args, *family.single);
+    return command(args, runs.front(), *family.single);
+  }
   int worst = kExitOk;
   nlohmann::json index = {{"case", args.case_file}, {"runs", nlohmann::json::array()}};
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const Run& run = runs[k];
     if (!args.quiet)
       std::printf("%s== run %zu of %zu: %s -> %s\n", k > 0 ? "\n" : "", k + 1, runs.size(),
-                  run.label.c_str(), run.dir.c_str());
+                  run.label().c_str(), run.dir.c_str());
     std::fflush(stdout);
     // One run's failure is reported and recorded; the others go on.
     int code = kExitFailure;
     try {
-      code = command(args, run);
+      pc::Case input = pc::read_run(run.member, base_dir, args.case_file);
+      apply_rings(args, input);
+      code = command(args, run, input);
     } catch (const pc::InputError& library_error) {
-      std::fprintf(stderr, "pericontact: input error (run %s): %s\n", run.label.c_str(),
+      std::fprintf(stderr, "pericontact: input error (run %s): %s\n", run.label().c_str(),
                    pc::in_case_terms(library_error).what());
       code = kExitInput;
     } catch (const pc::ModelLimitError& error) {
-      std::fprintf(stderr, "pericontact: model limit (run %s): %s\n", run.label.c_str(),
+      std::fprintf(stderr, "pericontact: model limit (run %s): %s\n", run.label().c_str(),
                    error.what());
       code = kExitModelLimit;
     } catch (const std::exception& error) {
-      std::fprintf(stderr, "pericontact: error (run %s): %s\n", run.label.c_str(), error.what());
+      std::fprintf(stderr, "pericontact: error (run %s): %s\n", run.label().c_str(), error.what());
     }
     worst = std::max(worst, code);
-    index["runs"].push_back({{"folder", fs::relative(run.dir, output_folder(args)).string()},
-                             {"set", run.assignments},
-                             {"exit_code", code}});
+    index["runs"].push_back(
+        {{"folder", run.prefix()}, {"set", run.member.assignments}, {"exit_code", code}});
   }
   out.write("runs.json", index.dump(2) + "\n");
   out.commit();
   if (!args.quiet)
-    std::printf("\nwrote %s/runs.json: %zu runs\n", output_folder(args).c_str(), runs.size());
+    std::printf("\nwrote %s/runs.json: %zu runs\n", folder.string().c_str(), runs.size());
   return worst;
 }
 
