@@ -8,8 +8,8 @@ scripts/install-dependencies.sh
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
   -DPERICONTACT_BUILD_FUZZERS=ON -DPERICONTACT_BUILD_TESTS=OFF \
   -DPERICONTACT_BUILD_BENCHMARKS=OFF -DPERICONTACT_BUILD_PYTHON=OFF > /dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_case_reader fuzz_height_map \
-  fuzz_profile_table > /dev/null
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_case_reader fuzz_case_family \
+  fuzz_height_map fuzz_profile_table > /dev/null
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 export OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1
@@ -23,6 +23,7 @@ run() {
      -rss_limit_mb=2048 -print_final_stats=1 "$work/$target" 2>&1 | tail -12)
 }
 run fuzz_case_reader case
+run fuzz_case_family family
 run fuzz_height_map npy csv
 run fuzz_profile_table table
 echo "fuzz: no findings"

@@ -1,6 +1,7 @@
 /// Families of cases from `--set` settings (docs/input.md, "Changing keys on the command line").
 #include "pericontact/io/case_family.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <string_view>
@@ -31,6 +32,27 @@ std::string folder_name(const std::string& assignment) {
     out += plain ? c : '_';
   }
   return out;
+}
+
+/// Whether setting one key can change what setting the other does: the same key, a table and
+/// a key inside it, two quantities of [load] (one replaces the other), two names of one key.
+bool overlapping(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  const auto inside = [](const std::string& key, const std::string& table) {
+    return key.size() > table.size() && key.compare(0, table.size(), table) == 0 &&
+           (key[table.size()] == '.' || key[table.size()] == '[');
+  };
+  if (inside(a, b) || inside(b, a)) return true;
+  const auto load = [](const std::string& key) {
+    const std::vector<std::string>& names = load_quantity_names();
+    return key.rfind("load.", 0) == 0 &&
+           std::find(names.begin(), names.end(), key.substr(5)) != names.end();
+  };
+  if (load(a) && load(b)) return true;
+  const auto poisson = [](const std::string& key) {
+    return key == "material.halfspace_nu" || key == "material.halfspace_poisson";
+  };
+  return poisson(a) && poisson(b);
 }
 
 }  // namespace
@@ -91,18 +113,45 @@ CaseFamily case_family(const CaseTables& tables, const std::vector<std::string>&
   std::vector<CaseSetting> settings;
   for (const std::string& text : sets) {
     CaseSetting setting = parse_case_setting(text);
+    setting.key = canonical_case_key(setting.key);
+    if (setting.values.size() > 1)
+      for (std::size_t v = 0; v < setting.values.size(); ++v)
+        for (std::size_t w = 0; w < v; ++w)
+          if (parse_case_value(setting.values[v]) == parse_case_value(setting.values[w]))
+            throw InputError(setting.key,
+                             "\"" + setting.values[w] + "\" and \"" + setting.values[v] + "\"",
+                             "a value is listed twice: both runs would be the same case");
+    // A later setting that changes what a listed one sets would make the family's runs one
+    // case under several labels.
     for (const CaseSetting& earlier : settings)
-      if (earlier.key == setting.key && (earlier.values.size() > 1 || setting.values.size() > 1))
-        throw InputError(setting.key, "given twice",
-                         "a key with a list of values (one run each) may be set once");
+      if (overlapping(earlier.key, setting.key) &&
+          (earlier.values.size() > 1 || setting.values.size() > 1))
+        throw InputError(
+            setting.key, earlier.key == setting.key ? "given twice" : "given with " + earlier.key,
+            earlier.key == setting.key
+                ? "a key with a list of values (one run each) may be set once"
+                : "the two settings change the same value (" + earlier.key + " and " + setting.key +
+                      "), and one of them is a list: the later would undo the "
+                      "list's values; set the value once");
     settings.push_back(std::move(setting));
   }
-  // Every combination, the last setting varying fastest.
+  // Every key and the first of its values are checked before the runs are counted.
+  {
+    CaseTables first = tables;
+    for (const CaseSetting& s : settings)
+      set_case_key(first, s.key, parse_case_value(s.values.front()));
+    read_case(first, base_dir, source);
+  }
+  // Every combination, the last setting varying fastest; counted without overflow.
   std::size_t combinations = 1;
-  for (const CaseSetting& s : settings) combinations *= s.values.size();
-  if (combinations > kMaxFamilyRuns)
-    throw InputError("--set", std::to_string(combinations) + " combinations",
-                     "at most " + std::to_string(kMaxFamilyRuns) + " runs in one command");
+  double wanted = 1.0;
+  for (const CaseSetting& s : settings) wanted *= static_cast<double>(s.values.size());
+  for (const CaseSetting& s : settings) {
+    if (combinations > kMaxFamilyRuns / s.values.size())
+      throw InputError("--set", format_value(wanted, 15) + " combinations",
+                       "at most " + std::to_string(kMaxFamilyRuns) + " runs in one command");
+    combinations *= s.values.size();
+  }
   CaseFamily family;
   for (std::size_t c = 0; c < combinations; ++c) {
     CaseRun run{tables, "", {}, ""};

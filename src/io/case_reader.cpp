@@ -1506,6 +1506,16 @@ CaseTables parse_case_value(const std::string& text) {
   return text;
 }
 
+std::string canonical_case_key(const std::string& key) {
+  std::string out;
+  for (const KeyStep& step : key_steps(key)) {
+    if (!out.empty()) out.push_back('.');
+    out.append(step.name);
+    if (step.element > 0) out.append("[" + std::to_string(step.element) + "]");
+  }
+  return out;
+}
+
 void set_case_key(CaseTables& tables, const std::string& key, const CaseTables& value) {
   if (!tables.is_object()) tables = CaseTables::object();
   const std::vector<KeyStep> steps = key_steps(key);

@@ -92,6 +92,10 @@ CaseTables parse_case_value(const std::string& text);
 /// the one given; a null value removes the key. The key itself is checked when the case is read.
 /// Throws InputError for a key that cannot be a path (naming it).
 void set_case_key(CaseTables& tables, const std::string& key, const CaseTables& value);
+/// A dotted key in one spelling, as set_case_key reads it: elements without leading zeros
+/// ("level[02].height" -> "level[2].height"). Throws
+/// InputError for a key that cannot be a path.
+std::string canonical_case_key(const std::string& key);
 /// Reads and validates a case from its tables, exactly as from the file; relative paths are
 /// taken relative to `base_dir`, and `source` names the case in the output.
 Case read_case(const CaseTables& tables, const std::string& base_dir, const std::string& source);
