@@ -434,7 +434,7 @@ int run_all(const Arguments& args, void (*check)(const pc::Case&),
       std::printf("%s== run %zu of %zu: %s -> %s\n", k > 0 ? "\n" : "", k + 1, runs.size(),
                   run.label().c_str(), run.dir.c_str());
     std::fflush(stdout);
-    // One run's failure is reported and recorded; the others go on.
+    // One run's failure is reported and recorded, its files discarded; the others go on.
     int code = kExitFailure;
     try {
       pc::Case input = pc::read_run(run.member, base_dir, args.case_file);
@@ -451,6 +451,7 @@ int run_all(const Arguments& args, void (*check)(const pc::Case&),
     } catch (const std::exception& error) {
       std::fprintf(stderr, "pericontact: error (run %s): %s\n", run.label().c_str(), error.what());
     }
+    if (code == kExitInput || code == kExitFailure) out.discard(run.prefix());
     worst = std::max(worst, code);
     index["runs"].push_back(
         {{"folder", run.prefix()}, {"set", run.member.assignments}, {"exit_code", code}});
@@ -668,7 +669,12 @@ namespace {
 /// SIGINT, SIGTERM and SIGHUP go to one thread of their own (blocked everywhere else, before
 /// any other thread exists): it removes the output being staged, says so and ends the process
 /// with 128 + the signal (130 for Ctrl-C, 143 for SIGTERM). Nothing half-written is left.
+/// SIGPIPE (the console piped into a reader that stopped, `| head`) and SIGXFSZ (a file beyond
+/// `ulimit -f`) are ignored: the console output stops, a file too large fails its write (and
+/// its run) with the system's reason, and the output folder stays one unit either way.
 void handle_signals() {
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGINT);

@@ -89,7 +89,8 @@ std::vector<std::string> foreign_entries(const fs::path& dir) {
 class FileSink : public ByteSink {
  public:
   using ByteSink::write;
-  explicit FileSink(const fs::path& path) : path_(path) {
+  /// Writes `path`; errors name `shown` (the file's place in the finished folder).
+  FileSink(const fs::path& path, const fs::path& shown) : path_(shown) {
     fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd_ < 0) fail(errno);
     buffer_.reserve(kBuffer);
@@ -140,8 +141,8 @@ class FileSink : public ByteSink {
   std::vector<char> buffer_;
 };
 
-void write_file(const fs::path& path, const OutputFile& file) {
-  FileSink sink(path);
+void write_file(const fs::path& path, const OutputFile& file, const fs::path& shown) {
+  FileSink sink(path, shown);
   if (file.stream)
     file.stream(sink);
   else
@@ -149,28 +150,61 @@ void write_file(const fs::path& path, const OutputFile& file) {
   sink.close();
 }
 
-void write_file(const fs::path& path, const std::string& content) {
-  write_file(path, OutputFile{"", content});
+void write_file(const fs::path& path, const std::string& content, const fs::path& shown) {
+  write_file(path, OutputFile{"", content}, shown);
 }
 
 }  // namespace
 
-void OutputFolder::check(const std::string& dir, bool force) {
+std::string OutputFolder::resolve(const std::string& dir) {
   const std::string key = "output";
   if (dir.empty()) throw InputError(key, "\"\"", "a folder name");
-  const fs::path target(dir);
+  std::error_code error;
+  const fs::path absolute = fs::absolute(fs::path(dir), error);
+  // Symbolic links and ".." resolved through the file system as far as the path exists, the
+  // rest lexically: "missing/../x" is x, "link/../x" is x beside the link's target. The check
+  // and the commit both take this one path.
+  fs::path target = error ? fs::path() : fs::weakly_canonical(absolute, error);
+  if (error || target.empty())
+    throw InputError(key, dir,
+                     "cannot be resolved (" + error.message() +
+                         "): give a folder that can be "
+                         "created");
+  if (target.filename().empty()) target = target.parent_path();  // "dir/" names dir
+  // A link whose target does not exist is no folder to write into, nor one to replace.
+  if (fs::is_symlink(fs::symlink_status(target, error)) && !fs::exists(target, error))
+    throw InputError(key, dir,
+                     "is a symbolic link to " + fs::read_symlink(target, error).string() +
+                         ", which does not exist: create the folder it points to, or give "
+                         "another folder");
+  return target.string();
+}
+
+void OutputFolder::check(const std::string& dir, bool force) {
+  check_resolved(dir, resolve(dir), force, false);
+}
+
+void OutputFolder::check_resolved(const std::string& dir, const std::string& resolved, bool force,
+                                  bool at_commit) {
+  const std::string key = "output";
+  // The resolved folder is named where it is not the one the path reads as.
+  std::error_code ignored;
+  fs::path literal = fs::absolute(fs::path(dir), ignored).lexically_normal();
+  if (literal.filename().empty()) literal = literal.parent_path();
+  const bool plain = literal == fs::path(resolved);
+  const fs::path target(resolved);
   std::error_code error;
   if (!fs::exists(target, error)) return;
   if (!fs::is_directory(target, error))
     throw InputError(key, dir, "is a file, not a folder: give a folder for the results");
   // The current folder or one above it cannot be replaced.
   const fs::path here = fs::weakly_canonical(fs::current_path(error), error);
-  const fs::path there = fs::weakly_canonical(target, error);
-  const auto [end, rest] = std::mismatch(there.begin(), there.end(), here.begin(), here.end());
-  if (end == there.end())
+  const auto [end, rest] = std::mismatch(target.begin(), target.end(), here.begin(), here.end());
+  if (end == target.end())
     throw InputError(key, dir,
-                     "is the current folder or one above it: give a folder of the run's own "
-                     "(a run's folder is replaced whole)");
+                     (plain ? std::string("is") : "names " + resolved + ",") +
+                         " the current folder or one above it: give a folder of the run's own "
+                         "(a run's folder is replaced whole)");
   if (force) return;
   const std::vector<std::string> foreign = foreign_entries(target);
   if (foreign.empty()) return;
@@ -178,16 +212,23 @@ void OutputFolder::check(const std::string& dir, bool force) {
   for (std::size_t k = 0; k < std::min<std::size_t>(foreign.size(), 3); ++k)
     names += (k > 0 ? ", " : "") + foreign[k];
   if (foreign.size() > 3) names += " and " + std::to_string(foreign.size() - 3) + " more";
-  throw InputError(key, dir,
-                   "holds files pericontact did not write (" + names +
-                       "); a run replaces its folder whole: give another folder, move them "
-                       "away, or pass --force to replace the folder with them");
+  const std::string which = plain ? "" : "names " + resolved + ", which ";
+  throw InputError(
+      key, dir,
+      which + (at_commit
+                   ? "gained files pericontact did not write while the run computed (" + names +
+                         "); they are kept and the results were not written: move them "
+                         "away and run again, or give another folder"
+                   : "holds files pericontact did not write (" + names +
+                         "); a run replaces its folder whole: give another folder, move "
+                         "them away, or pass --force to replace the folder with them"));
 }
 
-OutputFolder::OutputFolder(std::string dir, bool force) : dir_(std::move(dir)) {
-  check(dir_, force);
-  const fs::path target = fs::absolute(fs::path(dir_)).lexically_normal();
-  fs::path parent = target.parent_path();
+OutputFolder::OutputFolder(std::string dir, bool force)
+    : dir_(std::move(dir)), target_(resolve(dir_)), force_(force) {
+  check_resolved(dir_, target_, force_, false);
+  const fs::path target(target_);
+  const fs::path parent = target.parent_path();
   std::error_code error;
   // The folders made for the staging folder go again if nothing is committed.
   for (fs::path p = parent; !p.empty() && !fs::exists(p, error); p = p.parent_path()) {
@@ -198,9 +239,7 @@ OutputFolder::OutputFolder(std::string dir, bool force) : dir_(std::move(dir)) {
   if (error)
     throw std::runtime_error("cannot create the output folder's parent " + parent.string() + ": " +
                              error.message());
-  const std::string name = target.filename().empty() ? target.parent_path().filename().string()
-                                                     : target.filename().string();
-  staging_ = (parent / ("." + name + ".tmp-" + unique_suffix())).string();
+  staging_ = (parent / ("." + target.filename().string() + ".tmp-" + unique_suffix())).string();
   const std::lock_guard<std::mutex> lock(registry_mutex());
   if (::mkdir(staging_.c_str(), 0755) != 0)
     throw std::runtime_error("cannot create " + staging_ + ": " + system_error(errno));
@@ -241,8 +280,26 @@ void OutputFolder::write(const std::string& name, const OutputFile& file) {
   if (error)
     throw std::runtime_error("cannot create " + path.parent_path().string() + ": " +
                              error.message());
-  write_file(path, file);
+  try {
+    write_file(path, file, fs::path(target_) / relative);
+  } catch (...) {
+    fs::remove(path, error);  // no half-written file stays, listed or not
+    throw;
+  }
   written_.push_back(relative.generic_string());
+}
+
+void OutputFolder::discard(const std::string& prefix) {
+  const fs::path relative = fs::path(prefix).lexically_normal();
+  if (relative.empty() || relative == "." || relative.is_absolute() || *relative.begin() == "..")
+    throw std::invalid_argument("OutputFolder::discard: not a sub-folder: " + prefix);
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  std::error_code error;
+  fs::remove_all(fs::path(staging_) / relative, error);
+  const std::string inside = relative.generic_string() + "/";
+  written_.erase(std::remove_if(written_.begin(), written_.end(),
+                                [&](const std::string& f) { return f.rfind(inside, 0) == 0; }),
+                 written_.end());
 }
 
 void OutputFolder::write(const std::vector<OutputFile>& files) {
@@ -256,8 +313,12 @@ void OutputFolder::commit() {
   const std::lock_guard<std::mutex> lock(registry_mutex());
   if (registry().count(staging_) == 0)
     throw std::runtime_error("the output was abandoned (the run is being stopped)");
-  write_file(fs::path(staging_) / kOutputManifest, manifest.dump(2) + "\n");
-  const fs::path target = fs::absolute(fs::path(dir_)).lexically_normal();
+  write_file(fs::path(staging_) / kOutputManifest, manifest.dump(2) + "\n",
+             fs::path(target_) / kOutputManifest);
+  // The folder is checked again under the same rule: files put there while the run computed
+  // are the user's.
+  check_resolved(dir_, target_, force_, true);
+  const fs::path target(target_);
   std::error_code error;
   if (fs::exists(target, error)) {
     // Atomic exchange where the file system has it; else two renames with a way back.

@@ -47,6 +47,12 @@ inline constexpr const char* kOutputManifest = ".pericontact";
 
 class OutputFolder {
  public:
+  /// The folder `dir` names, resolved once for the check and the commit: absolute, symbolic
+  /// links and ".." resolved through the file system where the path exists ("missing/../x" is
+  /// x, "link/../x" lies beside the link's target), the rest lexically. A link to a folder
+  /// names that folder (it is replaced, the link kept). Throws InputError (key "output") for a
+  /// link to nothing or a path that cannot be resolved.
+  static std::string resolve(const std::string& dir);
   /// Throws InputError (key "output") where `dir` cannot take a run's output: a file, the
   /// current folder or one above it, or (unless `force`) a folder that holds files pericontact
   /// did not write (naming a few of them). Nothing is changed.
@@ -61,19 +67,30 @@ class OutputFolder {
   OutputFolder& operator=(const OutputFolder&) = delete;
 
   /// Writes one file into the staging folder. Throws std::runtime_error naming the path and
-  /// the system's reason ("No space left on device").
+  /// the system's reason ("No space left on device"); the part written is removed.
   void write(const std::string& name, const std::string& content);
   /// Writes a file, streamed where it has a stream (through a buffer of 1 MiB).
   void write(const std::string& name, const OutputFile& file);
   void write(const std::vector<OutputFile>& files);
+  /// Removes the sub-folder `prefix` of the staging folder and what was written into it: a run
+  /// of a family that failed half-way leaves nothing behind.
+  void discard(const std::string& prefix);
   /// Swaps the staging folder in for the target, which then holds exactly what was written
-  /// (and the manifest). Throws std::runtime_error, leaving the previous folder as it was.
+  /// (and the manifest). The target is checked again first, as at the start: files put there
+  /// meanwhile throw InputError and are kept. Throws std::runtime_error where the swap fails,
+  /// leaving the previous folder as it was.
   void commit();
 
   const std::string& dir() const { return dir_; }
+  /// The folder written: dir() resolved (resolve()).
+  const std::string& target() const { return target_; }
 
  private:
+  static void check_resolved(const std::string& dir, const std::string& resolved, bool force,
+                             bool at_commit);
   std::string dir_;
+  std::string target_;
+  bool force_ = false;
   std::string staging_;
   std::vector<std::string> written_;
   std::vector<std::string> created_;  ///< parent folders made for the staging folder, deepest first
