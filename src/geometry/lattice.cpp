@@ -35,15 +35,24 @@ double wrap_angle(double angle) {
 Lattice::Lattice(Vec2 first, Vec2 second, std::string kind)
     : first_(first), second_(second), kind_(std::move(kind)) {}
 
-Lattice Lattice::hexagonal(double pitch) {
+/// Throws InputError naming lattice.pitch where it is not a length the arithmetic can carry.
+void check_pitch(double pitch) {
   if (!(pitch > 0.0) || std::isinf(pitch))
     throw InputError("lattice.pitch", format_value(pitch), "must be finite and > 0");
+  if (!(pitch >= kMinLength && pitch <= kMaxLength))
+    throw InputError("lattice.pitch", format_value(pitch),
+                     "must lie in [" + format_value(kMinLength) + ", " + format_value(kMaxLength) +
+                         "] (lengths beyond it make the cell's area and density under- or "
+                         "overflow; choose the length unit so that the pitch is of order one)");
+}
+
+Lattice Lattice::hexagonal(double pitch) {
+  check_pitch(pitch);
   return Lattice({pitch, 0.0}, {0.5 * pitch, 0.5 * std::sqrt(3.0) * pitch}, "hexagonal");
 }
 
 Lattice Lattice::square(double pitch) {
-  if (!(pitch > 0.0) || std::isinf(pitch))
-    throw InputError("lattice.pitch", format_value(pitch), "must be finite and > 0");
+  check_pitch(pitch);
   return Lattice({pitch, 0.0}, {0.0, pitch}, "square");
 }
 
@@ -59,10 +68,34 @@ Lattice Lattice::custom(Vec2 first, Vec2 second) {
   const double n2 = norm(second);
   if (!(n1 > 0.0) || !(n2 > 0.0))
     throw InputError("lattice.vectors", value, "vectors must be non-zero");
-  const double det = first[0] * second[1] - first[1] * second[0];
-  if (std::abs(det) < 1e-6 * n1 * n2)
-    throw InputError("lattice.vectors", value, "the two vectors must not be parallel");
-  return Lattice(first, second, "custom");
+  for (const double n : {n1, n2})
+    if (!(n >= kMinLength && n <= kMaxLength))
+      throw InputError("lattice.vectors", value,
+                       "each vector's length must lie in [" + format_value(kMinLength) + ", " +
+                           format_value(kMaxLength) +
+                           "] (beyond it the cell's area under- or overflows; choose the length "
+                           "unit so that the vectors are of order one)");
+  // The sine of the angle between them, from the unit vectors (no product of lengths): the
+  // cell's area carries a relative rounding error of about 1e-16 / sine. How elongated the
+  // lattice itself is, is the reduced basis's concern below ([1, 0] and [1e6, 1] span the
+  // square lattice).
+  const double sine = (first[0] / n1) * (second[1] / n2) - (first[1] / n1) * (second[0] / n2);
+  if (std::abs(sine) < 1e-12)
+    throw InputError("lattice.vectors", value,
+                     "the two vectors must not be parallel (nor so nearly that the cell's area "
+                     "is lost in rounding: the sine of their angle is " +
+                         format_value(std::abs(sine), 3) + ", at least 1e-12 is needed)");
+  const Lattice lattice(first, second, "custom");
+  // The lattice itself, whatever basis describes it: its shortest vector against the next.
+  const auto [u, v] = lattice.reduced_vectors();
+  const double aspect = norm(v) / norm(u);
+  if (!(aspect <= kMaxAspect))
+    throw InputError("lattice.vectors", value,
+                     "the lattice's cell is " + format_value(aspect, 3) +
+                         " times longer than wide (its shortest vector " + vec_string(u) +
+                         ", the next " + vec_string(v) + "); at most " + format_value(kMaxAspect) +
+                         ": a lattice so elongated is a row of indenters, not an array");
+  return lattice;
 }
 
 double Lattice::cell_area() const {
@@ -77,17 +110,21 @@ std::vector<Shell> Lattice::shells(int count) const {
   std::vector<Shell> result;
   if (count <= 0) return result;
   const double area = cell_area();
-  const double scale = std::min(norm(first_), norm(second_));
+  // In the reduced basis (|u| <= |v|, the angle between them within [60, 120] degrees) a disc
+  // of radius R holds at most about (2R/|u| + 1)(2R/|v| sin 60 + 1) points of the box searched:
+  // the work grows with the shells asked for, whatever basis the lattice was given in.
+  const auto [u, v] = reduced_vectors();
+  const double scale = norm(u);
   // Grow the search radius until it holds `count` complete shells. A point at distance <= R has
-  // |i| <= R |v2| / area and |j| <= R |v1| / area (Cramer's rule).
+  // |i| <= R |v| / area and |j| <= R |u| / area (Cramer's rule).
   for (double radius = 2.0 * scale * std::sqrt(count + 1.0);; radius *= 1.5) {
-    const int imax = static_cast<int>(std::ceil(radius * norm(second_) / area)) + 1;
-    const int jmax = static_cast<int>(std::ceil(radius * norm(first_) / area)) + 1;
+    const int imax = static_cast<int>(std::ceil(radius * norm(v) / area)) + 1;
+    const int jmax = static_cast<int>(std::ceil(radius * norm(u) / area)) + 1;
     std::vector<std::pair<double, Vec2>> points;
     for (int i = -imax; i <= imax; ++i) {
       for (int j = -jmax; j <= jmax; ++j) {
         if (i == 0 && j == 0) continue;
-        const Vec2 p{i * first_[0] + j * second_[0], i * first_[1] + j * second_[1]};
+        const Vec2 p{i * u[0] + j * v[0], i * u[1] + j * v[1]};
         const double d = norm(p);
         if (d <= radius) points.push_back({d, p});
       }

@@ -223,11 +223,17 @@ std::vector<double> multi_level_pressure_map(const Problem& problem,
 SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions options) {
   const double l = lattice.nearest_distance();
   if (options.near_radius <= 0.0) options.near_radius = 2.0 * l;
-  if (options.near_radius < 1.5 * l)
-    throw InputError(
-        "near_radius", format_value(options.near_radius),
-        "must be at least 1.5 times the nearest-neighbour distance, " + format_value(1.5 * l));
+  if (options.near_radius < 1.5 * l || options.near_radius > kMaxSpotReach * l)
+    throw InputError("near_radius", format_value(options.near_radius),
+                     "must be at least 1.5 times the nearest-neighbour distance and at most " +
+                         format_value(kMaxSpotReach) + " times it, [" + format_value(1.5 * l) +
+                         ", " + format_value(kMaxSpotReach * l) +
+                         "] (the stresses stop changing a few distances out)");
   if (options.blend_width < 0.0) options.blend_width = 2.0 * l;
+  if (options.blend_width > kMaxSpotReach * l)
+    throw InputError("blend_width", format_value(options.blend_width),
+                     "must lie in [0, " + format_value(kMaxSpotReach * l) + "], at most " +
+                         format_value(kMaxSpotReach) + " nearest-neighbour distances");
   return options;
 }
 
@@ -270,8 +276,9 @@ LocalizationStress::LocalizationStress(const Lattice& lattice, double contact_ra
   for (const RuleLevel& level : kRules)
     rules_.push_back(disc_rule<Rule>(level.radial, level.angular, a_, load_, pressure_));
 
-  // Every lattice point whose spot reaches within rho_1 + W of some point of the primitive cell.
-  const Vec2 u = lattice.first(), v = lattice.second();
+  // Every lattice point whose spot reaches within rho_1 + W of some point of the primitive cell
+  // (a cell of the reduced basis: the box searched holds about the points of the disc).
+  const auto [u, v] = lattice.reduced_vectors();
   const double reach = near_radius_ + blend_width_ + a_ +
                        std::max({std::hypot(u[0], u[1]), std::hypot(v[0], v[1]),
                                  std::hypot(u[0] + v[0], u[1] + v[1])});

@@ -267,7 +267,15 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
     const double planes = static_cast<double>(stress.planes.size()) +
                           (stress.volume ? static_cast<double>(stress.volume_depths) : 0.0);
     const bool fft = report.solution.method == Method::fft;
-    const double per_point = fft ? 0.0 : 7e4;
+    // The localization method's near region holds (rho_1 + W)^2 / (4 l)^2 times the default's
+    // spots.
+    double reach = 1.0;
+    if (!fft && problem.has_indenters()) {
+      const SpotStressOptions spot = resolve_spot_options(problem.lattice, stress.field.spot);
+      const double l = problem.lattice.nearest_distance();
+      reach = std::max(1.0, std::pow((spot.near_radius + spot.blend_width) / (4.0 * l), 2));
+    }
+    const double per_point = fft ? 0.0 : 7e4 * reach;
     const double plane_work =
         fft ? 12.0 * 5.0 * plane_points * std::log2(std::max(2.0, plane_points))
             : per_point * plane_points;

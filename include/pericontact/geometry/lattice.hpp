@@ -26,14 +26,26 @@ struct LatticeSymmetry {
 /// The image of the vector v under the point-group element g.
 Vec2 apply(const LatticeSymmetry& g, const Vec2& v);
 
+/// The lengths a lattice's pitch or vectors may have: beyond them the cell's area, its square
+/// and the density under- or overflow. (Lengths have no unit of their own: this is a bound on
+/// the numbers, not on the physics.)
+inline constexpr double kMinLength = 1e-50;
+inline constexpr double kMaxLength = 1e50;
+/// The most elongated cell accepted: the next shortest lattice vector at most this many times
+/// the shortest.
+inline constexpr double kMaxAspect = 1e3;
+
 /// A Bravais lattice spanned by two primitive vectors.
 class Lattice {
  public:
-  /// Hexagonal (triangular) lattice of pitch l: vectors (l, 0) and (l/2, l*sqrt(3)/2).
+  /// Hexagonal (triangular) lattice of pitch l: vectors (l, 0) and (l/2, l*sqrt(3)/2). Throws
+  /// InputError (key "lattice.pitch") outside [kMinLength, kMaxLength].
   static Lattice hexagonal(double pitch);
   /// Square lattice of pitch l.
   static Lattice square(double pitch);
-  /// Any lattice from two primitive vectors. Throws InputError if they are (nearly) parallel.
+  /// Any lattice from two primitive vectors. Throws InputError (key "lattice.vectors") where
+  /// they are (nearly) parallel, of a length outside [kMinLength, kMaxLength], or span a cell
+  /// more elongated than kMaxAspect.
   static Lattice custom(Vec2 first, Vec2 second);
 
   const Vec2& first() const { return first_; }

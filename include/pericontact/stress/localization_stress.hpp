@@ -51,9 +51,12 @@ struct SpotStressOptions {
   double blend_width = -1.0;
 };
 
+/// The most nearest-neighbour distances near_radius and blend_width may reach.
+inline constexpr double kMaxSpotReach = 50.0;
+
 /// The options with their defaults filled in for the lattice (near_radius > 0, blend_width >= 0).
-/// Throws InputError (key near_radius) for a near radius below 1.5 nearest-neighbour
-/// distances.
+/// Throws InputError (key near_radius, blend_width) for a near radius outside 1.5 ...
+/// kMaxSpotReach nearest-neighbour distances, a blend width beyond kMaxSpotReach of them.
 SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions options);
 
 /// Stresses from the localization solution (the seed's way): the Boussinesq solution integrated
