@@ -3,6 +3,11 @@
 
 namespace pericontact {
 
+/// The moduli accepted (in any unit of pressure): beyond them pressures, their squares in the
+/// stresses and the displacements they give under- or overflow.
+inline constexpr double kMinModulus = 1e-100;
+inline constexpr double kMaxModulus = 1e100;
+
 /// The two elastic bodies. Only the contact modulus E* enters the contact problem;
 /// the half-space's own Poisson ratio is kept for the subsurface stresses.
 struct Material {
@@ -11,10 +16,11 @@ struct Material {
 
   /// E* from the Young moduli and Poisson ratios of indenter (1) and half-space (2).
   /// A rigid indenter is indenter_E = infinity. Throws InputError for E <= 0 or nu outside (-1,
-  /// 0.5].
+  /// 0.5], and for moduli (and E*) outside [kMinModulus, kMaxModulus].
   static Material from_young(double indenter_E, double indenter_nu, double halfspace_E,
                              double halfspace_nu);
-  /// Material given directly by its contact modulus. Throws InputError for E* <= 0.
+  /// Material given directly by its contact modulus. Throws InputError for E* outside
+  /// [kMinModulus, kMaxModulus].
   static Material from_contact_modulus(double contact_modulus, double halfspace_nu = 0.3);
 };
 
