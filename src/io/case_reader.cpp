@@ -279,6 +279,17 @@ auto with_prefix(const std::string& table, Factory&& factory) {
   }
 }
 
+/// Runs a library check; an InputError it raises is given the case file's `key` and `text`
+/// (the value as written) and keeps what is allowed.
+template <class Check>
+auto keyed(const std::string& key, const std::string& text, Check&& check) {
+  try {
+    return check();
+  } catch (const InputError& error) {
+    throw InputError(key, text, error.allowed());
+  }
+}
+
 /// An integer of the file as an int, saturated (so that a range check still rejects it).
 int clamped(std::int64_t value) {
   return static_cast<int>(std::clamp<std::int64_t>(value, std::numeric_limits<int>::min(),
@@ -440,13 +451,7 @@ Lattice read_lattice(const Section& section, Json& resolved) {
     }
     const Vec2 a = read_vector(*vectors, 0);
     const Vec2 b = read_vector(*vectors, 1);
-    const double cross = a[0] * b[1] - a[1] * b[0];
-    const double scale = std::hypot(a[0], a[1]) * std::hypot(b[0], b[1]);
-    if (!(scale > 0.0) || std::abs(cross) <= 1e-9 * scale) {
-      throw InputError("lattice.vectors", node_text(*n),
-                       "the two vectors must be non-zero and not parallel");
-    }
-    lattice = with_prefix("lattice", [&] { return Lattice::custom(a, b); });
+    lattice = keyed("lattice.vectors", node_text(*n), [&] { return Lattice::custom(a, b); });
   } else {
     section.forbid({"vectors"}, "vectors are only for kind = \"custom\"; \"" + kind +
                                     "\" is given by lattice.pitch");
@@ -686,17 +691,6 @@ std::vector<Site> read_levels(const toml::node& node, const toml::table* indente
 // ---------------------------------------------------------------------------------------------
 // [load] and load quantities
 
-/// Runs a library check; an InputError it raises is given the case file's `key` and `text`
-/// (the value as written) and keeps what is allowed.
-template <class Check>
-auto keyed(const std::string& key, const std::string& text, Check&& check) {
-  try {
-    return check();
-  } catch (const InputError& error) {
-    throw InputError(key, text, error.allowed());
-  }
-}
-
 /// Checks that `quantity` names a load and suits the problem; errors carry `key` and `value`.
 void check_quantity(const Problem& problem, const std::string& quantity, const std::string& key,
                     const std::string& value) {
@@ -894,8 +888,16 @@ StressReportOptions read_stress(const Section& section, const Section& material_
                      "differs from the material's half-space Poisson ratio " +
                          format_value(material_nu) +
                          "; the stresses are the half-space's own: give it once");
-  if (section.has("max_depth"))
+  // Depths and points against the cell: beyond these bounds the stresses are those of the
+  // nominal pressure long before, and squares of the coordinates overflow.
+  const double l = problem.lattice.nearest_distance();
+  const double deepest = 1e4 * l, farthest = 1e6 * l;
+  const std::string depths = "at most 1e4 nearest-neighbour distances, " + format_value(deepest);
+  if (section.has("max_depth")) {
     out.max_depth = section.positive("max_depth", "the depth the profiles reach");
+    if (!(out.max_depth <= deepest))
+      throw InputError("stress.max_depth", section.text("max_depth"), "must be " + depths);
+  }
   if (const auto n = section.integer("points")) out.points = clamped(*n);
   const std::string criterion = section.choice("criterion", kCriteria, std::string("von_mises"));
   out.criterion = criterion == "tresca" ? YieldCriterion::tresca : YieldCriterion::von_mises;
@@ -914,6 +916,8 @@ StressReportOptions read_stress(const Section& section, const Section& material_
     for (const auto& element : *array) {
       const double z = array_number(element, "stress.planes", node_text(*n), allowed);
       if (z < 0.0) throw InputError("stress.planes", node_text(*n), allowed);
+      if (!(z <= deepest))
+        throw InputError("stress.planes", node_text(*n), "each depth must be " + depths);
       out.planes.push_back(z);
     }
   }
@@ -932,6 +936,12 @@ StressReportOptions read_stress(const Section& section, const Section& material_
       out.profile_points.push_back(
           {array_number(*pair->get(0), "stress.profile_points", node_text(*n), allowed),
            array_number(*pair->get(1), "stress.profile_points", node_text(*n), allowed)});
+      for (const double x : out.profile_points.back())
+        if (!(std::abs(x) <= farthest))
+          throw InputError("stress.profile_points", node_text(*n),
+                           "each coordinate must be at most 1e6 nearest-neighbour distances, " +
+                               format_value(farthest) +
+                               " (the stresses are periodic: give a point of the cell)");
     }
   }
   if (const auto v = section.boolean("volume")) out.volume = *v;
@@ -1089,6 +1099,18 @@ SurfaceInput read_surface(const Section& section, const std::string& base_dir, J
       !std::isfinite(surface.ly)) {
     throw InputError("surface.size", node_text(*n), allowed);
   }
+  // The cell is the map's lattice: its sides within the lattice's bounds of length and shape.
+  for (const double side : {surface.lx, surface.ly})
+    if (!(side >= kMinLength && side <= kMaxLength))
+      throw InputError("surface.size", node_text(*n),
+                       "each side must lie in [" + format_value(kMinLength) + ", " +
+                           format_value(kMaxLength) +
+                           "] (beyond it areas under- or overflow; choose the length unit so "
+                           "that the cell is of order one)");
+  if (!(std::max(surface.lx, surface.ly) <= kMaxAspect * std::min(surface.lx, surface.ly)))
+    throw InputError(
+        "surface.size", node_text(*n),
+        "the cell may be at most " + format_value(kMaxAspect) + " times longer than wide");
   if (!generated) {
     resolved = {{"file", *file}, {"path", surface.path}, {"size", {surface.lx, surface.ly}}};
     return surface;
@@ -1160,6 +1182,81 @@ void check_method_load(const std::string& method, const std::string& quantity,
   }
 }
 
+/// The lengths of an indenter array against its pitch l: numbers that no arithmetic in double
+/// precision could carry, refused naming the key (the loads have their own bounds, in E*).
+/// - each indenter's own length: a sphere's R, a flat punch's radius, a table's last radius
+///   within [kMinRelative, kMaxRelative] l; a cone's slope and a power law's C l^(k-1) (its rise
+///   over one pitch, over the pitch) within the same bounds; a flat punch below half the nearest
+///   indenter distance (the punches would overlap);
+/// - a level's depth below the highest, and its offset: at most kMaxRelative l.
+void check_scales(const Problem& problem, const toml::table& root) {
+  constexpr double kMinRelative = 1e-6, kMaxRelative = 1e6;
+  const double l = problem.lattice.nearest_distance();
+  const toml::array* levels = root.get("level") ? root.get("level")->as_array() : nullptr;
+  const double top = problem.basis[highest_site(problem)].height;
+  const std::string range = "[" + format_value(kMinRelative) + ", " + format_value(kMaxRelative) +
+                            "] times the nearest-neighbour distance l = " + format_value(l);
+  for (std::size_t m = 0; m < problem.basis.size(); ++m) {
+    const Site& site = problem.basis[m];
+    const std::string level = "level[" + std::to_string(m + 1) + "]";
+    const toml::table* own =
+        levels != nullptr && levels->get(m) != nullptr ? levels->get(m)->as_table() : nullptr;
+    const auto key = [&](const std::string& name) {
+      const bool own_key = own != nullptr && (own->contains(name) || own->contains("shape"));
+      return (own_key ? level : std::string("indenter")) + "." + name;
+    };
+    const Indenter& indenter = site.indenter;
+    const auto bounded = [&](const std::string& name, double value, double relative,
+                             const std::string& what) {
+      if (!(relative >= kMinRelative && relative <= kMaxRelative))
+        throw InputError(key(name), format_value(value),
+                         what + " must lie within " + range + " (it is " +
+                             format_value(relative, 3) +
+                             " l): so different a length makes the arithmetic meaningless");
+    };
+    switch (indenter.kind()) {
+      case ShapeKind::sphere:
+        bounded("radius", indenter.radius(), indenter.radius() / l, "the sphere's radius R");
+        break;
+      case ShapeKind::flat: {
+        bounded("radius", indenter.radius(), indenter.radius() / l, "the punch radius");
+        const double half = 0.5 * problem.nearest_indenter_distance();
+        if (!(indenter.radius() < half))
+          throw InputError(key("radius"), format_value(indenter.radius()),
+                           "the punch radius must stay below half the nearest indenter "
+                           "distance, " +
+                               format_value(half) + ": wider punches would overlap");
+        break;
+      }
+      case ShapeKind::cone:
+        bounded("slope", indenter.slope(), indenter.slope(), "the cone's slope tan(alpha)");
+        break;
+      case ShapeKind::power:
+        bounded("coefficient", indenter.coefficient(),
+                indenter.coefficient() * std::pow(l, indenter.exponent() - 1.0),
+                "C l^(k-1), the profile's rise over one pitch divided by the pitch,");
+        break;
+      case ShapeKind::table:
+        bounded("file", indenter.max_radius(), indenter.max_radius() / l,
+                "the table's last radius");
+        break;
+    }
+    const double depth = std::abs(top - site.height);
+    if (!(depth <= kMaxRelative * l))
+      throw InputError(level + ".height", format_value(site.height),
+                       "a level's depth below the highest level must be at most " +
+                           format_value(kMaxRelative) + " l = " + format_value(kMaxRelative * l) +
+                           " (it is " + format_value(depth, 3) +
+                           "); a level that deep can never touch");
+    for (const double x : site.position)
+      if (!(std::abs(x) <= kMaxRelative * l))
+        throw InputError(level + ".offset", format_value(x),
+                         "the offset's components must be at most " + format_value(kMaxRelative) +
+                             " l = " + format_value(kMaxRelative * l) +
+                             " (it is taken modulo the lattice: give it within the cell)");
+  }
+}
+
 Case read_case_table(const toml::table& root, const std::string& base_dir, std::string source) {
   check_top_level(root);
   Json resolved = Json::object();
@@ -1226,6 +1323,7 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
     indenter_json["description"] = built->indenter().describe();
   }
   Problem problem = *built;
+  if (problem.has_indenters()) check_scales(problem, root);
   const SolverOptions solver =
       read_solver(Section(sub_table(root, "solver"), "solver"), solver_json, surface.has_value());
   const std::string method = to_string(solver.method);

@@ -197,11 +197,22 @@ HeightMap read_height_map(const std::string& path, double lx, double ly, const s
   } else {
     read_csv(path, key, nx, ny, values);
   }
-  double top = -std::numeric_limits<double>::infinity();
+  double top = -std::numeric_limits<double>::infinity(), bottom = -top;
   for (const double v : values) {
     if (!std::isfinite(v)) bad_file(key, path, "holds a value that is not finite");
     top = std::max(top, v);
+    bottom = std::min(bottom, v);
   }
+  // Heights that span many cell sizes are slopes far outside half-space theory, and their
+  // rounding (1e-16 of the span) reaches the elastic displacements of the smallest loads.
+  const double cell = std::max(lx, ly);
+  if (!(top - bottom <= kMaxHeightSpan * cell))
+    bad_file(key, path,
+             "spans " + format_value(top - bottom, 3) + " in height, more than " +
+                 format_value(kMaxHeightSpan) + " times the cell's longer side " +
+                 format_value(cell) +
+                 ": the arithmetic cannot resolve the contact of so steep a surface (check the "
+                 "units of surface.size and of the heights)");
   map.grid = {lx, ly, nx, ny};
   map.height.resize(values.size());
   for (std::size_t k = 0; k < values.size(); ++k) map.height[k] = top - values[k];
