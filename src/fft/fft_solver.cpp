@@ -43,6 +43,12 @@ constexpr std::size_t kMeasuredPixels = std::size_t{1} << 18;
 /// grid with the influence column, a refresh costs a convolution (about ten passes) and a pass.
 /// (measured on the seed case at 1024 x 1764: 8 points per correction at most is the fastest)
 constexpr std::size_t kDirectPoints = 8;
+/// A solve stagnates when its best residual has not halved over the last kStagnationWindow
+/// iterations, or over the last half of all its iterations if that is more: rounding then
+/// decides (the seed case at 1024 x 1764 with tolerance 1e-12 levels at 1.5e-12 from iteration
+/// 20 on, and ran all 20000 iterations before). Healthy solves gain a factor of ten in 5 to 30
+/// iterations.
+constexpr int kStagnationWindow = 100;
 /// The conjugate directions restart when more than this fraction of the contact set joined in
 /// one step. (Restarting at every join, as Polonsky & Keer do, measured on a 1024 x 1024 rough
 /// surface at 10 % contact: 71 iterations; at 1 %: 35; never: 54. The seed case: 8, 9, 9.)
@@ -449,7 +455,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   double h_min = std::numeric_limits<double>::infinity(), h_max = -h_min;
   for (const double value : h) {
     h_min = std::min(h_min, value);
-    if (reachable_height(surface_->grid, value)) h_max = std::max(h_max, value);
+    if (surface_->reachable(value)) h_max = std::max(h_max, value);
   }
   // A surface with no height variation where it can touch (a flat punch) takes the elastic
   // displacement scale instead: p-bar L / E* (load control) or the approach (approach control).
@@ -538,6 +544,9 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   double residual = std::numeric_limits<double>::infinity();
   double vbar = load_controlled ? 0.0 : target;
   std::vector<std::pair<std::size_t, double>> changed_points;
+  // The best residual so far and the iteration that reached it (stagnation).
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_at;  ///< best residual after each iteration
 
   while (report.iterations < options_.max_iterations) {
     if (sums.count == 0.0) {
@@ -556,6 +565,14 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
         0.0, sums.v_shifted_sq - 2.0 * d * (sums.v_sum - sums.count * shift) + sums.count * d * d);
     residual = std::sqrt(g_norm / sums.count) / h_scale;
     if (monitor_) monitor_(report.iterations, residual);
+    best = std::min(best, residual);
+    best_at.push_back(best);
+    const int window = std::max(kStagnationWindow, report.iterations / 2);
+    if (report.iterations > window && residual >= options_.tolerance &&
+        !(best < 0.5 * best_at[static_cast<std::size_t>(report.iterations - window)])) {
+      report.stagnated = true;
+      break;
+    }
     if (residual < options_.tolerance && clean) {
       // Direct corrections leave the load slightly off: put it back and go on if that matters.
       if (load_controlled && std::abs(sums.p_sum - total_load) > 1e-13 * total_load) {
@@ -783,6 +800,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   out.pixel_area_fraction = sums.count / static_cast<double>(m.n);
   out.max_pressure = p_max;
   report.residual = residual;
+  report.best_residual = std::min(best, residual);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.setup_seconds = setup_seconds_;
   out.report = report;

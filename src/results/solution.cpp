@@ -76,6 +76,27 @@ void add_warnings(const Problem& problem, Solution& s) {
           ", a/l = 0.46 on one level): the spots are no longer circles; run `pericontact "
           "compare` or the FFT method (solver.method = \"fft\")");
   }
+  if (s.fft) {
+    // Spots the grid does not resolve (no pixel inside them): their area is their pixels'.
+    int unresolved = 0;
+    double area = 0.0, total = 0.0;
+    for (const Spot& spot : s.fft->spots) {
+      total += spot.area;
+      if (spot.resolved) continue;
+      ++unresolved;
+      area += spot.area;
+    }
+    if (unresolved > 0 && area > 0.01 * total)
+      s.warnings.push_back(
+          std::to_string(unresolved) + " of " + std::to_string(s.fft->spots.size()) + " spots (" +
+          percent(area / total) +
+          " of the contact area) are too small for the grid: none of their pixels has all four "
+          "neighbours in contact, so their area is their pixels' and their radius and peak are "
+          "those of the grid, not of the contact; refine the grid (" +
+          std::string(problem.has_indenters() ? "solver.grid or solver.points_per_radius"
+                                              : "a finer height map") +
+          ")");
+  }
   if (s.dimensionless.sphere && s.dimensionless.a_over_R > kSmallSlope)
     s.warnings.push_back("a/R = " + format_value(s.dimensionless.a_over_R, 3) +
                          " is beyond the small slopes of half-space theory (a/R up to " +
@@ -248,12 +269,19 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
   const FftReport& report = result.field.report;
   if (!report.converged) {
     s.status = SolveStatus::not_converged;
-    s.message = "the FFT solver stopped after " + std::to_string(report.iterations) +
-                " iterations with the residual " + format_value(report.residual) +
-                " above the tolerance " + format_value(report.tolerance) +
-                (report.iterations >= report.max_iterations
-                     ? " (the iteration limit)"
-                     : " (the iteration broke down; the results are not a solution)");
+    s.message = report.stagnated
+                    ? "the FFT solver's residual stopped falling at " +
+                          format_value(report.best_residual, 3) + " after " +
+                          std::to_string(report.iterations) + " iterations, above the tolerance " +
+                          format_value(report.tolerance) +
+                          ": rounding decides below it; solver.tolerance = " +
+                          format_value(2.0 * report.best_residual, 2) + " or above can be met"
+                    : "the FFT solver stopped after " + std::to_string(report.iterations) +
+                          " iterations with the residual " + format_value(report.residual) +
+                          " above the tolerance " + format_value(report.tolerance) +
+                          (report.iterations >= report.max_iterations
+                               ? " (the iteration limit)"
+                               : " (the iteration broke down; the results are not a solution)");
   }
   const PeriodicFigures& f = result.figures;
   const bool bounded = pressure_bounded(problem);

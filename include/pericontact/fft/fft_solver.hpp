@@ -49,6 +49,10 @@ struct FftReport {
   double iteration_seconds = 0.0;  ///< time in the iterations proper (one convolution each)
   double residual = 0.0;           ///< final relative residual
   bool converged = false;
+  /// The residual stopped falling above the tolerance (rounding decides there): the solve
+  /// stopped early, not converged; best_residual is the lowest it reached.
+  bool stagnated = false;
+  double best_residual = 0.0;
   double tolerance = 0.0;  ///< the tolerance and iteration limit it ran with
   int max_iterations = 0;
   double seconds = 0.0;  ///< solve time (plans and kernel excluded)
