@@ -38,6 +38,7 @@ PeriodicFigures figures_of(const FftSolution& field, const std::vector<Spot>& sp
 HeightMap coarsen(const HeightMap& map) {
   HeightMap out;
   out.grid = {map.grid.lx, map.grid.ly, map.grid.nx / 2, map.grid.ny / 2};
+  out.unreachable = map.unreachable;
   out.height.resize(out.grid.size());
   const int ny = map.grid.ny, cy = out.grid.ny;
   for (int i = 0; i < out.grid.nx; ++i) {

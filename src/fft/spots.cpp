@@ -35,7 +35,9 @@ double edge_offset(double p_inside, double gap_outside, double contact_modulus, 
   return 0.5 * (lo + hi);
 }
 
-std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus, bool subpixel) {
+std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus,
+                             bool subpixel_wanted) {
+  bool subpixel = subpixel_wanted;
   const PeriodicGrid& grid = solution.grid;
   const int nx = grid.nx, ny = grid.ny;
   const double dx = grid.dx(), dy = grid.dy();
@@ -180,6 +182,15 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
       const double cx = sx / spot.pixels, cy = sy / spot.pixels;
       spot.centroid = {periodic_coordinate(cx, grid.lx), periodic_coordinate(cy, grid.ly)};
       spot.subpixel_radius = kNaN;
+      // The edge law needs an edge between pixels inside and outside: a spot with no pixel
+      // whose four neighbours all touch (one pixel, a line of them) keeps its pixels' area.
+      spot.resolved = std::any_of(members.begin(), members.end(), [&](std::size_t k) {
+        const int i = static_cast<int>(k / ny), j = static_cast<int>(k % ny);
+        for (int d = 0; d < 4; ++d)
+          if (!(pressure(i + di[d], j + dj[d]) > 0.0)) return false;
+        return true;
+      });
+      subpixel = subpixel_wanted && spot.resolved;
       spot.subpixel_area = subpixel ? subpixel_area(members) : kNaN;
       const auto report_area = [&spot] {
         spot.area = std::isfinite(spot.subpixel_area) ? spot.subpixel_area : spot.pixel_area;

@@ -83,6 +83,7 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
   HeightMap map;
   map.grid = {cell.lx, cell.ly, nx, ny};
   const double cap = unreachable_height(map.grid);
+  map.unreachable = 0.5 * cap;
   const std::vector<Site>& basis = problem.basis;
   const std::size_t sites = basis.size();
   double top = -std::numeric_limits<double>::infinity();

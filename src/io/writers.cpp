@@ -232,15 +232,16 @@ std::vector<OutputFile> field_files(const PeriodicResult& result, const OutputOp
     if (name == "gap") fields.push_back({name, borrowed(f.gap)});
     if (name == "displacement") fields.push_back({name, borrowed(f.displacement)});
     if (name == "height") {
-      const std::vector<double>& h = result.surface->height;
-      const bool all_reachable = std::all_of(
-          h.begin(), h.end(), [&](double value) { return reachable_height(f.grid, value); });
+      const HeightMap& map = *result.surface;
+      const std::vector<double>& h = map.height;
+      const bool all_reachable =
+          std::all_of(h.begin(), h.end(), [&](double value) { return map.reachable(value); });
       if (all_reachable) {
         fields.push_back({name, borrowed(h)});
       } else {
         auto copy = std::make_shared<std::vector<double>>(h);
         for (double& value : *copy)
-          if (!reachable_height(f.grid, value)) value = kNaN;  // off a punch
+          if (!map.reachable(value)) value = kNaN;  // off a punch
         fields.push_back({name, copy});
       }
     }

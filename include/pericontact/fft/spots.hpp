@@ -38,6 +38,10 @@ struct Spot {
   /// or merged spots. 0 for a spot that wraps around the cell.
   double roundness = 0.0;
   bool wraps = false;  ///< the spot connects to its own periodic image (percolates)
+  /// Whether the grid resolves the spot: some pixel of it has its four neighbours in contact.
+  /// An unresolved spot (one pixel, a line of pixels) has no sub-pixel area: its area is its
+  /// pixels'.
+  bool resolved = false;
 };
 
 /// Distance s in (0, spacing) of a contact edge from the centre of the last pixel in contact,

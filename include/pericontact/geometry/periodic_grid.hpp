@@ -2,6 +2,7 @@
 /// The rectangular periodic cell and its pixel grid, height maps on it, and periodic coordinates.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace pericontact {
@@ -37,6 +38,11 @@ constexpr bool grid_shape_allowed(std::int64_t nx, std::int64_t ny, std::int64_t
 struct HeightMap {
   PeriodicGrid grid;
   std::vector<double> height;  ///< [length], grid.size() values
+  /// Heights at or above this are no surface at all but the filler put where no indenter
+  /// reaches (outside a flat punch); infinity for a measured or generated map  [length]
+  double unreachable = std::numeric_limits<double>::infinity();
+  /// Whether `value` belongs to the surface proper, not to the filler.
+  bool reachable(double value) const { return value < unreachable; }
 };
 
 /// x modulo the period, in [0, period).

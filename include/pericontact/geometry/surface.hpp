@@ -35,15 +35,13 @@ std::vector<CellIndenter> cell_indenters(const Problem& problem, const Rectangul
 /// f_s(r) + h_max - h_s, each site's profile taken about its nearest indenter (the upper envelope
 /// of the rigid bodies, seen from the half-space; zero at the highest apexes). `origin` shifts
 /// the array: the indenters stand at origin + cell_indenters(). Heights outside a flat punch's
-/// radius are set to a value the surface never reaches (10 cell diagonals). Throws InputError
+/// radius are set to a value the surface never reaches (10 cell diagonals), recorded in the
+/// map's `unreachable`. Throws InputError
 /// (key "indenter.file") where a profile table ends short of the points it must cover.
 HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin = {0.0, 0.0});
 
 /// The height given to points no indenter reaches (outside a flat punch): 10 cell diagonals.
+/// lattice_surface() marks it in HeightMap::unreachable (at half of it).
 double unreachable_height(const PeriodicGrid& grid);
-/// Whether a height belongs to the surface proper, not to the unreachable filler.
-inline bool reachable_height(const PeriodicGrid& grid, double height) {
-  return height < 0.5 * unreachable_height(grid);
-}
 
 }  // namespace pericontact
