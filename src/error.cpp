@@ -8,6 +8,25 @@
 
 namespace pericontact {
 
+std::string InputError::shortened(const std::string& text) {
+  const std::string cut = text.size() <= 80 ? text
+                                            : text.substr(0, 60) + "... (" +
+                                                  std::to_string(text.size()) + " characters)";
+  std::string out;
+  out.reserve(cut.size());
+  for (const char c : cut) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 std::string format_value(double value, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);

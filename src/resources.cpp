@@ -32,7 +32,8 @@ double memory_limit() {
 
 void set_memory_limit(double bytes) {
   if (!(bytes >= 0.0) || !std::isfinite(bytes))
-    throw InputError("max_memory", format_value(bytes), "a size in bytes, > 0");
+    throw InputError("max_memory", format_value(bytes),
+                     "a size in bytes, > 0 (or 0 for the default, half the machine's memory)");
   limit_setting().store(bytes);
 }
 

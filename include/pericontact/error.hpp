@@ -24,11 +24,9 @@ class InputError : public std::invalid_argument {
   /// What would have been accepted.
   const std::string& allowed() const { return allowed_; }
   /// `text` cut to its first 60 characters and its length where it is longer than 80 (a long
-  /// bad token is not echoed whole).
-  static std::string shortened(const std::string& text) {
-    if (text.size() <= 80) return text;
-    return text.substr(0, 60) + "... (" + std::to_string(text.size()) + " characters)";
-  }
+  /// bad token is not echoed whole), control characters written as \xNN (a NUL would end the
+  /// message where it is read as a C string, an escape sequence would reach the terminal).
+  static std::string shortened(const std::string& text);
 
  private:
   std::string key_;

@@ -542,7 +542,13 @@ def sweep(case, quantity=None, values=None, progress=None, **solver):
         quantity, values = case._handle.sweep_quantity, case._handle.sweep_values
     elif values is None:
         raise _input_error("values", "(missing)", "the values of %s to solve at" % quantity)
-    values = [float(v) for v in np.ravel(np.asarray(values, dtype=float))]
+    if isinstance(values, (str, bytes)):
+        raise _input_error("values", repr(values)[:60],
+                           "a sequence of numbers (a list, a tuple, a NumPy array), not text")
+    try:
+        values = [float(v) for v in np.ravel(np.asarray(values, dtype=float))]
+    except (TypeError, ValueError):
+        raise _input_error("values", repr(values)[:60], "a sequence of numbers") from None
     if not values:
         raise _input_error("values", "[]", "at least one value of %s" % quantity)
     return Sweep(case, _run(_core.sweep, progress, case._handle, quantity, values), quantity,

@@ -62,6 +62,20 @@ py::object to_python(const Json& j) {
   }
 }
 
+/// A Python string as UTF-8; one that has no UTF-8 form (a lone surrogate such as '\udcff',
+/// from bytes decoded with errors="surrogateescape") is an InputError naming `where`.
+std::string utf8(py::handle text, const std::string& where) {
+  Py_ssize_t size = 0;
+  const char* data = PyUnicode_AsUTF8AndSize(text.ptr(), &size);
+  if (data == nullptr) {
+    PyErr_Clear();
+    throw pc::InputError(where.empty() ? "case" : where, py::repr(text).cast<std::string>(),
+                         "must be text that UTF-8 can encode (it holds a lone surrogate, as "
+                         "bytes decoded with errors=\"surrogateescape\" do)");
+  }
+  return std::string(data, static_cast<std::size_t>(size));
+}
+
 /// A Python value as case tables; `where` names it in errors (InputError, so the key is named).
 pc::CaseTables to_tables(py::handle value, const std::string& where, int depth = 0) {
   constexpr int kMaxDepth = 32;  // a case is a few tables deep; more is a cycle or a mistake
@@ -80,11 +94,11 @@ pc::CaseTables to_tables(py::handle value, const std::string& where, int depth =
     }
   }
   if (py::isinstance<py::float_>(value)) return value.cast<double>();
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::str>(value)) return utf8(value, where);
   if (py::isinstance<py::dict>(value)) {
     pc::CaseTables out = pc::CaseTables::object();
     for (const auto& [key, element] : value.cast<py::dict>()) {
-      const std::string name = py::str(key).cast<std::string>();
+      const std::string name = utf8(py::str(key), where.empty() ? "case" : where);
       out[name] = to_tables(element, where.empty() ? name : where + "." + name, depth + 1);
     }
     return out;
@@ -302,7 +316,8 @@ PYBIND11_MODULE(_core, m) {
   m.def("memory_limit", &pc::memory_limit);
   m.def(
       "set_key",
-      [](const py::dict& tables, const std::string& key, const py::object& value) {
+      [](const py::dict& tables, const py::str& key_text, const py::object& value) {
+        const std::string key = utf8(key_text, "(the key)");
         pc::CaseTables t = to_tables(tables, "");
         pc::set_case_key(t, key, to_tables(value, key));
         return to_python(t);

@@ -69,7 +69,6 @@ const std::vector<std::string> kSolverKeys = {
     "preconditioner"};
 const std::vector<std::string> kSweepKeys = {"quantity", "from",    "to",
                                              "points",   "spacing", "values"};
-constexpr std::int64_t kMaxSweepPoints = 100000;
 const std::vector<std::string> kStressKeys = {
     "poisson_ratio", "max_depth",   "points",         "criterion", "yield_stress",
     "mean_stress",   "planes",      "profile_points", "volume",    "volume_depths",
@@ -1009,6 +1008,9 @@ std::optional<SweepSpec> read_sweep(const Section& section, const Problem& probl
       throw InputError("sweep.values", node_text(*n),
                        "must be a non-empty array of loads, e.g. [0.01, 0.02, 0.05]");
     }
+    if (array->size() > kMaxSweepPoints)
+      throw InputError("sweep.values", std::to_string(array->size()) + " values",
+                       "at most " + std::to_string(kMaxSweepPoints) + " points in one sweep");
     for (std::size_t i = 0; i < array->size(); ++i) {
       const toml::node& item = *array->get(i);
       const std::string allowed = "value " + std::to_string(i + 1) + " is " + node_text(item);
@@ -1031,7 +1033,7 @@ std::optional<SweepSpec> read_sweep(const Section& section, const Problem& probl
   if (!points) {
     throw InputError("sweep.points", "(missing)", "required with from and to: an integer >= 2");
   }
-  if (*points < 2 || *points > kMaxSweepPoints) {
+  if (*points < 2 || *points > static_cast<std::int64_t>(kMaxSweepPoints)) {
     throw InputError("sweep.points", section.text("points"),
                      "must be an integer in [2, " + std::to_string(kMaxSweepPoints) + "]");
   }

@@ -63,6 +63,9 @@ Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<dou
     return " (sweep point " + std::to_string(i + 1) + " of " + std::to_string(values.size()) +
            ", " + name + " = " + format_value(values[i]) + ")";
   };
+  if (values.empty() || values.size() > kMaxSweepPoints)
+    throw InputError("sweep.values", std::to_string(values.size()) + " values",
+                     "a sweep solves 1 ... " + std::to_string(kMaxSweepPoints) + " points");
   std::vector<LoadSpec> loads;  // converted (and checked) before anything is solved
   for (std::size_t i = 0; i < values.size(); ++i) {
     try {

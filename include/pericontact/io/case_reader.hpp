@@ -12,6 +12,7 @@
 #include "pericontact/geometry/rough_surface.hpp"
 #include "pericontact/study/solve.hpp"
 #include "pericontact/study/stress_report.hpp"
+#include "pericontact/study/sweep.hpp"
 
 namespace pericontact {
 

@@ -47,11 +47,15 @@ struct Sweep {
   int not_converged() const;
 };
 
+/// The most points one sweep solves.
+inline constexpr std::size_t kMaxSweepPoints = 100000;
+
 /// Solves `problem` at every value of `quantity` in order, each point of the localization
 /// method starting from the previous contact radius. Points beyond the localization model are
 /// kept as beyond_model (for a load above one found beyond it, without a solve); method both
 /// solves them by the FFT method still. Every value is checked before anything is solved
-/// (InputError naming the quantity and the point). `progress` is told of each point.
+/// (InputError naming the quantity and the point; key "sweep.values" for none or more than
+/// kMaxSweepPoints of them). `progress` is told of each point.
 Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<double>& values,
             const SolverOptions& options, const Progress& progress = {});
 
