@@ -25,6 +25,8 @@ set(PERICONTACT_TESTS
   test_multi_level_cli
   test_studies
   test_hardening_cli
+  test_hostile_input_cli
+  test_case_family
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)
@@ -43,6 +45,7 @@ add_dependencies(test_fft_cli pericontact)
 add_dependencies(test_stress_cli pericontact)
 add_dependencies(test_multi_level_cli pericontact)
 add_dependencies(test_hardening_cli pericontact)
+add_dependencies(test_hostile_input_cli pericontact)
 
 # The library example of the README runs and prints the seed's Fig. 4 value.
 add_test(NAME LibraryExample.SeedFig4 COMMAND pericontact_library_example)

@@ -42,11 +42,17 @@ class CliTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(folder_); }
 
   /// Runs `pericontact <arguments>` in the test folder; arguments are passed to the shell.
-  Outcome run(const std::string& arguments) const {
+  Outcome run(const std::string& arguments) const { return run_in(".", arguments); }
+
+  /// The same from the sub-folder `where` of the test folder, after the shell commands
+  /// `before` (e.g. "ulimit -f 100;").
+  Outcome run_in(const std::string& where, const std::string& arguments,
+                 const std::string& before = "") const {
     const fs::path out = folder_ / "stdout.txt";
     const fs::path err = folder_ / "stderr.txt";
-    const std::string command = "cd '" + folder_.string() + "' && '" + PERICONTACT_EXE + "' " +
-                                arguments + " > '" + out.string() + "' 2> '" + err.string() + "'";
+    const std::string command = "cd '" + (folder_ / where).string() + "' && " + before + " '" +
+                                PERICONTACT_EXE + "' " + arguments + " > '" + out.string() +
+                                "' 2> '" + err.string() + "'";
     const int status = std::system(command.c_str());
     Outcome result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

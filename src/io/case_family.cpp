@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <map>
 #include <string_view>
 #include <utility>
 
@@ -114,13 +115,21 @@ CaseFamily case_family(const CaseTables& tables, const std::vector<std::string>&
   for (const std::string& text : sets) {
     CaseSetting setting = parse_case_setting(text);
     setting.key = canonical_case_key(setting.key);
-    if (setting.values.size() > 1)
-      for (std::size_t v = 0; v < setting.values.size(); ++v)
-        for (std::size_t w = 0; w < v; ++w)
-          if (parse_case_value(setting.values[v]) == parse_case_value(setting.values[w]))
-            throw InputError(setting.key,
-                             "\"" + setting.values[w] + "\" and \"" + setting.values[v] + "\"",
-                             "a value is listed twice: both runs would be the same case");
+    if (setting.values.size() > 1) {
+      // Each value as the case reads it (1, 1.0 and 1e0 are one number).
+      std::map<std::string, std::size_t> seen;
+      for (std::size_t v = 0; v < setting.values.size(); ++v) {
+        const CaseTables value = parse_case_value(setting.values[v]);
+        const std::string read =
+            value.is_number() ? format_value(value.get<double>(), 17) : value.dump();
+        const auto [at, fresh] = seen.emplace(read, v);
+        if (!fresh)
+          throw InputError(
+              setting.key,
+              "\"" + setting.values[at->second] + "\" and \"" + setting.values[v] + "\"",
+              "a value is listed twice: both runs would be the same case");
+      }
+    }
     // A later setting that changes what a listed one sets would make the family's runs one
     // case under several labels.
     for (const CaseSetting& earlier : settings)

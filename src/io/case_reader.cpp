@@ -1190,12 +1190,11 @@ void check_method_load(const std::string& method, const std::string& quantity,
 ///   within [kMinRelative, kMaxRelative] l; a cone's slope and a power law's C l^(k-1) (its rise
 ///   over one pitch, over the pitch) within the same bounds; a flat punch below half the nearest
 ///   indenter distance (the punches would overlap);
-/// - a level's depth below the highest, and its offset: at most kMaxRelative l.
+/// - a level's height and offset: at most kMaxRelative l.
 void check_scales(const Problem& problem, const toml::table& root) {
   constexpr double kMinRelative = 1e-6, kMaxRelative = 1e6;
   const double l = problem.lattice.nearest_distance();
   const toml::array* levels = root.get("level") ? root.get("level")->as_array() : nullptr;
-  const double top = problem.basis[highest_site(problem)].height;
   const std::string range = "[" + format_value(kMinRelative) + ", " + format_value(kMaxRelative) +
                             "] times the nearest-neighbour distance l = " + format_value(l);
   for (std::size_t m = 0; m < problem.basis.size(); ++m) {
@@ -1243,13 +1242,12 @@ void check_scales(const Problem& problem, const toml::table& root) {
                 "the table's last radius");
         break;
     }
-    const double depth = std::abs(top - site.height);
-    if (!(depth <= kMaxRelative * l))
+    if (!(std::abs(site.height) <= kMaxRelative * l))
       throw InputError(level + ".height", format_value(site.height),
-                       "a level's depth below the highest level must be at most " +
-                           format_value(kMaxRelative) + " l = " + format_value(kMaxRelative * l) +
-                           " (it is " + format_value(depth, 3) +
-                           "); a level that deep can never touch");
+                       "a level's height must lie within +-" + format_value(kMaxRelative) +
+                           " l = " + format_value(kMaxRelative * l) +
+                           " (the differences between levels are what counts; a level that far "
+                           "below the others can never touch)");
     for (const double x : site.position)
       if (!(std::abs(x) <= kMaxRelative * l))
         throw InputError(level + ".offset", format_value(x),

@@ -309,6 +309,52 @@ def test_write_replaces_the_folder_whole_and_refuses_foreign_files(tmp_path):
     assert sorted(os.listdir(tmp_path / "mine")) == sorted(list(r.files()) + [".pericontact"])
 
 
+def test_write_through_a_missing_folder_or_a_link_is_checked_where_it_lands(tmp_path):
+    # "nothere/../victim" is victim: the check and the write take the same folder, so the
+    # user's files there are not replaced without force.
+    r = pc.solve(pc.Case(FIG4_TABLES))
+    (tmp_path / "victim").mkdir()
+    (tmp_path / "victim" / "notes.txt").write_text("mine")
+    os.makedirs(tmp_path / "a" / "b")
+    os.symlink(tmp_path / "a" / "b", tmp_path / "link")
+    (tmp_path / "a" / "victim").mkdir()
+    (tmp_path / "a" / "victim" / "notes.txt").write_text("mine")
+    for folder in (tmp_path / "nothere" / ".." / "victim", tmp_path / "link" / ".." / "victim"):
+        with pytest.raises(pc.InputError) as error:
+            r.write(folder)
+        assert error.value.key == "output" and "notes.txt" in str(error.value)
+    assert (tmp_path / "victim" / "notes.txt").read_text() == "mine"
+    assert (tmp_path / "a" / "victim" / "notes.txt").read_text() == "mine"
+    assert not (tmp_path / "nothere").exists()
+
+
+def test_bad_text_and_bad_values_raise_input_errors_naming_them():
+    case = pc.Case(FIG4_TABLES)
+    # a lone surrogate (bytes decoded with surrogateescape) has no UTF-8 form
+    with pytest.raises(pc.InputError) as error:
+        case.with_({"title": "run \udcff"})
+    assert error.value.key == "title"
+    with pytest.raises(pc.InputError):
+        case.with_({"ti\udcfftle": "x"})
+    # a NUL inside a key no longer cuts the message short
+    with pytest.raises(pc.InputError) as error:
+        case.with_({"lattice.pi\x00tch": 0.3})
+    assert error.value.key == "lattice.pi\x00tch"
+    assert "unknown key in [lattice]" in str(error.value) and "\\x00" in str(error.value)
+    # sweep values: text is no list of loads, and a sweep has at most 100000 points
+    with pytest.raises(pc.InputError) as error:
+        pc.sweep(case, "P_prime", "0.001")
+    assert error.value.key == "values"
+    with pytest.raises(pc.InputError) as error:
+        pc.sweep(case, "P_prime", np.full(100001, 0.001))
+    assert error.value.key == "sweep.values" and "100000" in str(error.value)
+    # 0 restores the default memory limit, as the message says; a negative size is refused
+    pc.set_memory_limit(0)
+    with pytest.raises(pc.InputError) as error:
+        pc.set_memory_limit(-1)
+    assert "0 for the default" in str(error.value)
+
+
 def test_help_teaches():
     for f in (pc.solve, pc.sweep, pc.compare, pc.stress, pc.Case, pc.Case.set, pc.Result):
         assert f.__doc__ and len(f.__doc__) > 100, f

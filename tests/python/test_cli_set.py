@@ -104,3 +104,30 @@ def test_help_teaches_set():
     code, out, _ = run_cli("solve", "--help")
     assert code == 0
     assert "--set KEY=VALUE" in out and "lattice.pitch=0.2" in out
+
+
+def test_a_later_setting_that_would_undo_a_list_is_refused(tmp_path):
+    # Each of these computed one case under several labels: the later setting replaced the
+    # listed values in every run.
+    fig6 = os.path.join(EXAMPLES, "seed_fig6.toml")
+    for case, sets in ((FIG4, ["load.P_prime=0.01,0.02", "load.pbar_prime=0.05"]),
+                       (fig6, ["level[2].height=-0.01,-0.02", "level[02].height=-0.03"]),
+                       (FIG4, ["lattice.pitch=0.25,2.5e-1"])):
+        args = [a for s in sets for a in ("--set", s)]
+        code, _, err = run_cli("solve", case, "-q", "-o", tmp_path / "out", *args)
+        assert code == 2, err
+        assert sets[-1].split("=")[0] in err or "level[2].height" in err, err
+        assert not (tmp_path / "out").exists()
+
+
+def test_unknown_keys_are_named_and_the_previous_folder_is_kept(tmp_path):
+    # 64 lists of two values overflowed the count of runs to 0: nothing was read or checked,
+    # and the previous folder was replaced by an empty runs.json.
+    out = tmp_path / "out"
+    code, _, err = run_cli("solve", FIG4, "-q", "-o", out)
+    assert code == 0, err
+    before = sorted(os.listdir(out))
+    args = [a for k in range(1, 65) for a in ("--set", "no.such_key%d=1,2" % k)]
+    code, _, err = run_cli("solve", FIG4, "-q", "-o", out, *args)
+    assert code == 2 and "no = " in err and "unknown table" in err, err
+    assert sorted(os.listdir(out)) == before
