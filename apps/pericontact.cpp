@@ -456,7 +456,7 @@ int run_all(const Arguments& args, void (*check)(const pc::Case&),
     index["runs"].push_back(
         {{"folder", run.prefix()}, {"set", run.member.assignments}, {"exit_code", code}});
   }
-  out.write("runs.json", index.dump(2) + "\n");
+  out.write("runs.json", pc::json_text(index));
   out.commit();
   if (!args.quiet)
     std::printf("\nwrote %s/runs.json: %zu runs\n", folder.string().c_str(), runs.size());

@@ -8,20 +8,60 @@
 
 namespace pericontact {
 
+std::size_t utf8_sequence(const std::string& text, std::size_t at) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(at);
+  if (lead < 0x80) return 1;
+  // the sequence's length and the range of its second byte (no overlong forms, no surrogates,
+  // nothing above U+10FFFF)
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xbf;
+  if (lead >= 0xc2 && lead <= 0xdf) {
+    length = 2;
+  } else if (lead >= 0xe0 && lead <= 0xef) {
+    length = 3;
+    if (lead == 0xe0) low = 0xa0;
+    if (lead == 0xed) high = 0x9f;
+  } else if (lead >= 0xf0 && lead <= 0xf4) {
+    length = 4;
+    if (lead == 0xf0) low = 0x90;
+    if (lead == 0xf4) high = 0x8f;
+  } else {
+    return 0;
+  }
+  if (at + length > text.size()) return 0;
+  if (byte(at + 1) < low || byte(at + 1) > high) return 0;
+  for (std::size_t k = 2; k < length; ++k)
+    if (byte(at + k) < 0x80 || byte(at + k) > 0xbf) return 0;
+  return length;
+}
+
+bool valid_utf8(const std::string& text) {
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t length = utf8_sequence(text, at);
+    if (length == 0) return false;
+    at += length;
+  }
+  return true;
+}
+
 std::string InputError::shortened(const std::string& text) {
   const std::string cut = text.size() <= 80 ? text
                                             : text.substr(0, 60) + "... (" +
                                                   std::to_string(text.size()) + " characters)";
   std::string out;
   out.reserve(cut.size());
-  for (const char c : cut) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte == 0x7f) {
+  for (std::size_t at = 0; at < cut.size();) {
+    const auto byte = static_cast<unsigned char>(cut[at]);
+    const std::size_t length = utf8_sequence(cut, at);
+    if (length == 0 || byte < 0x20 || byte == 0x7f) {
       char escaped[8];
       std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
       out += escaped;
+      ++at;
     } else {
-      out += c;
+      out.append(cut, at, length);
+      at += length;
     }
   }
   return out;

@@ -250,6 +250,22 @@ TEST_F(CliTest, AOnePixelContactHasItsPixelsAreaAndAWarning) {
   EXPECT_NEAR(s["contact_radius"].get<double>(), std::sqrt(pixel / M_PI), 1e-12);
 }
 
+TEST_F(CliTest, BytesThatAreNotUtf8AreRefusedOrWrittenAsText) {
+  // A --set value of another encoding is refused (it would reach summary.json, whose writing
+  // failed after the solve); a case file whose name is not UTF-8 is solved, and the JSON says
+  // its name with U+FFFD.
+  const Outcome value =
+      run("solve '" + example("seed_fig4.toml") + "' -o out -q --set \"$(printf 'title=\\377')\"");
+  EXPECT_EQ(value.exit_code, 2) << value.err;
+  EXPECT_TRUE(has(value.err, "UTF-8")) << value.err;
+  EXPECT_TRUE(has(value.err, "\\xff")) << value.err;
+  write("\xff.toml", kSphere);
+  const Outcome name = run("solve \"$(printf '\\377.toml')\" -o out -q");
+  EXPECT_EQ(name.exit_code, 0) << name.err;
+  const nlohmann::json summary = read_json(folder() / "out" / "summary.json");
+  EXPECT_EQ(summary["input"]["source"].get<std::string>(), "\xef\xbf\xbd.toml");
+}
+
 TEST_F(CliTest, AFlatPunchWiderThanHalfThePitchIsRefusedByBothMethods) {
   for (const char* method : {"localization", "fft"}) {
     write("punch.toml",

@@ -1,5 +1,6 @@
 #pragma once
 /// Errors raised by pericontact for invalid input.
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -24,8 +25,9 @@ class InputError : public std::invalid_argument {
   /// What would have been accepted.
   const std::string& allowed() const { return allowed_; }
   /// `text` cut to its first 60 characters and its length where it is longer than 80 (a long
-  /// bad token is not echoed whole), control characters written as \xNN (a NUL would end the
-  /// message where it is read as a C string, an escape sequence would reach the terminal).
+  /// bad token is not echoed whole), control characters and bytes that are not UTF-8 written as
+  /// \xNN (a NUL would end the message where it is read as a C string, an escape sequence would
+  /// reach the terminal, a stray byte would make the message no text).
   static std::string shortened(const std::string& text);
 
  private:
@@ -60,6 +62,12 @@ class NotAContactError : public ModelLimitError {
  public:
   using ModelLimitError::ModelLimitError;
 };
+
+/// The length of the UTF-8 sequence that starts at text[at], 0 where none does (a stray byte,
+/// an overlong form, a surrogate, a sequence cut short).
+std::size_t utf8_sequence(const std::string& text, std::size_t at);
+/// Whether `text` is UTF-8 throughout (JSON and TOML text must be).
+bool valid_utf8(const std::string& text);
 
 /// Formats a double for messages: `digits` significant digits (%g), 10 by default, enough to be
 /// recognisable in an error message.

@@ -95,6 +95,10 @@ CaseSetting parse_case_setting(const std::string& text) {
                      "KEY=VALUE with a dotted key of the case file, e.g. --set lattice.pitch=0.2 "
                      "or --set lattice.pitch=0.25,0.5,1 (one run per value)");
   CaseSetting setting{trimmed(text.substr(0, eq)), split_case_values(text.substr(eq + 1))};
+  // Case files are UTF-8 (TOML), and so are the JSON files a run writes its input into.
+  if (!valid_utf8(text))
+    throw InputError(valid_utf8(setting.key) ? setting.key : "--set", "\"" + text + "\"",
+                     "must be UTF-8 text (it holds bytes of another encoding)");
   for (const std::string& v : setting.values)
     if (v.empty())
       throw InputError(setting.key, "\"" + text.substr(eq + 1) + "\"",
@@ -121,7 +125,8 @@ CaseFamily case_family(const CaseTables& tables, const std::vector<std::string>&
       for (std::size_t v = 0; v < setting.values.size(); ++v) {
         const CaseTables value = parse_case_value(setting.values[v]);
         const std::string read =
-            value.is_number() ? format_value(value.get<double>(), 17) : value.dump();
+            value.is_number() ? format_value(value.get<double>(), 17)
+                              : value.dump(-1, ' ', false, CaseTables::error_handler_t::replace);
         const auto [at, fresh] = seen.emplace(read, v);
         if (!fresh)
           throw InputError(

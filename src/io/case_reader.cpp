@@ -1625,20 +1625,21 @@ void set_case_key(CaseTables& tables, const std::string& key, const CaseTables& 
     if (!walked.empty()) walked.push_back('.');
     walked.append(step.name);
     if (!at->is_object())
-      throw InputError(key, value.dump(), "'" + walked + "' is inside a value that is not a table");
+      throw InputError(key, value.dump(-1, ' ', false, CaseTables::error_handler_t::replace),
+                       "'" + walked + "' is inside a value that is not a table");
     CaseTables& slot = (*at)[step.name];
     if (step.element > 0) {
       if (slot.is_null()) slot = CaseTables::array();
       if (!slot.is_array())
-        throw InputError(key, value.dump(),
+        throw InputError(key, value.dump(-1, ' ', false, CaseTables::error_handler_t::replace),
                          "'" + step.name + "' is not an array of tables ([[" + step.name + "]])");
       if (step.element > slot.size() + 1)
-        throw InputError(key, value.dump(),
+        throw InputError(key, value.dump(-1, ' ', false, CaseTables::error_handler_t::replace),
                          "the case has " + std::to_string(slot.size()) + " [[" + step.name +
                              "]] tables: elements 1 ... " + std::to_string(slot.size() + 1) +
                              " (the next one adds a table)");
       if (last && !value.is_object())
-        throw InputError(key, value.dump(),
+        throw InputError(key, value.dump(-1, ' ', false, CaseTables::error_handler_t::replace),
                          "an element of [[" + step.name +
                              "]] is a table: set its keys one by "
                              "one (" +
@@ -1672,7 +1673,8 @@ void set_case_key(CaseTables& tables, const std::string& key, const CaseTables& 
 
 Case read_case(const CaseTables& tables, const std::string& base_dir, const std::string& source) {
   if (!tables.is_object())
-    throw InputError(source, tables.dump(), "a case is a table of tables ([material], ...)");
+    throw InputError(source, tables.dump(-1, ' ', false, CaseTables::error_handler_t::replace),
+                     "a case is a table of tables ([material], ...)");
   const std::unique_ptr<toml::node> root = to_toml(tables, "");
   return read_case_table(*root->as_table(), base_dir, source);
 }

@@ -313,7 +313,8 @@ void OutputFolder::commit() {
   const std::lock_guard<std::mutex> lock(registry_mutex());
   if (registry().count(staging_) == 0)
     throw std::runtime_error("the output was abandoned (the run is being stopped)");
-  write_file(fs::path(staging_) / kOutputManifest, manifest.dump(2) + "\n",
+  write_file(fs::path(staging_) / kOutputManifest,
+             manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n",
              fs::path(target_) / kOutputManifest);
   // The folder is checked again under the same rule: files put there while the run computed
   // are the user's.

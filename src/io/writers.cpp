@@ -272,6 +272,10 @@ std::vector<OutputFile> field_files(const PeriodicResult& result, const OutputOp
 
 Json json_number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
 
+std::string json_text(const Json& value) {
+  return value.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
 Json summary_json(const Case& input, const Solution& solution) {
   const Problem& problem = input.problem;
   const DimensionlessGroups& g = solution.dimensionless;
@@ -349,7 +353,7 @@ Json summary_json(const Case& input, const Solution& solution) {
 }
 
 std::vector<OutputFile> solution_files(const Case& input, const Solution& solution) {
-  std::vector<OutputFile> files = {{"summary.json", summary_json(input, solution).dump(2) + "\n"}};
+  std::vector<OutputFile> files = {{"summary.json", json_text(summary_json(input, solution))}};
   if (solution.localization) {
     files.push_back({"pressure.csv", pressure_grid_csv(*solution.localization)});
     files.push_back(
@@ -418,7 +422,7 @@ std::vector<OutputFile> sweep_files(const Case& input, const Sweep& sweep) {
                           {"method", to_string((*s)->method)},
                           {"warnings", (*s)->warnings}});
   summary["warnings"] = warned;
-  return {{"curve.csv", curve_csv(table)}, {"sweep.json", summary.dump(2) + "\n"}};
+  return {{"curve.csv", curve_csv(table)}, {"sweep.json", json_text(summary)}};
 }
 
 Json comparison_json(const Case& input, const Comparison& c) {
@@ -472,13 +476,12 @@ std::vector<OutputFile> comparison_files(const Case& input, const Comparison& c)
   for (const PressureLinePoint& p : c.pressure_lines)
     rows.push_back({p.r, p.theta, p.localization, p.fft});
   std::vector<OutputFile> files = {
-      {"comparison.json", comparison_json(input, c).dump(2) + "\n"},
-      {"summary_fft.json", summary_json(input, c.fft).dump(2) + "\n"},
+      {"comparison.json", json_text(comparison_json(input, c))},
+      {"summary_fft.json", json_text(summary_json(input, c.fft))},
       {"profile_comparison.csv",
        table_csv(rows, {"r", "theta", "pressure_localization", "pressure_fft"})}};
   if (c.localization) {
-    files.push_back(
-        {"summary_localization.json", summary_json(input, *c.localization).dump(2) + "\n"});
+    files.push_back({"summary_localization.json", json_text(summary_json(input, *c.localization))});
   }
   return files;
 }
@@ -582,7 +585,7 @@ Json stress_json(const Case& input, const StressReport& report) {
 std::vector<OutputFile> stress_files(const Case& input, const StressReport& report) {
   Json summary = summary_json(input, report.solution);
   summary["stress"] = stress_json(input, report);
-  std::vector<OutputFile> files = {{"summary.json", summary.dump(2) + "\n"}};
+  std::vector<OutputFile> files = {{"summary.json", json_text(summary)}};
   for (const StressProfile& p : report.profiles)
     files.push_back({"profile_" + p.name + ".csv", profile_csv(p)});
   const PeriodicGrid& grid = report.map_grid;

@@ -17,6 +17,9 @@ namespace pericontact {
 
 /// A JSON number, or null where the value is not finite (NaN, infinity).
 nlohmann::json json_number(double value);
+/// A JSON file's text: indented by two, a newline at the end; bytes of a string that are not
+/// UTF-8 (a file name of other bytes) written as U+FFFD rather than failing the file.
+std::string json_text(const nlohmann::json& value);
 
 /// summary.json of a solution, either method: the keys of the output contract (contact_radius,
 /// load_per_indenter, nominal_pressure, max_pressure, contact_area_fraction, isolated (and its
