@@ -16,7 +16,12 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-PeriodicFigures figures_of(const FftSolution& field, const std::vector<Spot>& spots) {
+/// The figures of one grid solution. With `indenters` (a lattice: cell_indenters(), whose
+/// indices the spots' shares carry) every indenter's area, load and peak are those of its own
+/// surface, summed over the spots it touches in, and each site's are its indenters'.
+PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
+                           const std::vector<Spot>& spots,
+                           const std::vector<CellIndenter>& indenters) {
   PeriodicFigures f;
   const double cell = field.grid.lx * field.grid.ly;
   double radius_sum = 0.0, area = 0.0;
@@ -31,6 +36,58 @@ PeriodicFigures figures_of(const FftSolution& field, const std::vector<Spot>& sp
   f.max_pressure = field.max_pressure;
   f.nominal_pressure = field.nominal_pressure;
   f.approach = field.approach;
+  if (indenters.empty()) return f;
+
+  const std::size_t n = indenters.size();
+  std::vector<double> own_area(n, 0.0), load(n, 0.0), peak(n, 0.0);
+  std::vector<Vec2> peak_at(n, Vec2{0.0, 0.0});
+  std::vector<int> pixels(n, 0);
+  for (const Spot& spot : spots) {
+    std::vector<int> held;
+    for (const SpotShare& share : spot.shares) {
+      if (share.indenter < 0) continue;  // filler (off a punch): never in contact
+      const auto k = static_cast<std::size_t>(share.indenter);
+      own_area[k] += share.area;
+      load[k] += share.load;
+      pixels[k] += share.pixels;
+      if (share.max_pressure > peak[k])
+        peak[k] = share.max_pressure, peak_at[k] = share.max_pressure_at;
+      held.push_back(share.indenter);
+    }
+    f.topology.spots.push_back(std::move(held));
+  }
+  std::sort(f.topology.spots.begin(), f.topology.spots.end());
+
+  // Each indenter's radius is that of the circle of its own area.
+  f.sites.resize(problem.basis.size());
+  radius_sum = 0.0;
+  int touching = 0;
+  std::vector<double> site_load(problem.basis.size(), 0.0), site_radius(f.sites.size(), 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    SiteFigures& site = f.sites[static_cast<std::size_t>(indenters[k].site)];
+    ++site.indenters;
+    site_load[static_cast<std::size_t>(indenters[k].site)] += load[k];
+    if (pixels[k] == 0) continue;
+    const double radius = std::sqrt(own_area[k] / std::numbers::pi);
+    ++site.touching;
+    site_radius[static_cast<std::size_t>(indenters[k].site)] += radius;
+    radius_sum += radius;
+    ++touching;
+    if (peak[k] > site.max_pressure) site.max_pressure = peak[k], site.max_pressure_at = peak_at[k];
+  }
+  for (std::size_t s = 0; s < f.sites.size(); ++s) {
+    SiteFigures& site = f.sites[s];
+    site.load_per_indenter = site.indenters > 0 ? site_load[s] / site.indenters : 0.0;
+    site.contact_radius = site.touching > 0 ? site_radius[s] / site.touching : 0.0;
+  }
+  for (const std::vector<int>& held : f.topology.spots) {
+    std::vector<bool> counted(f.sites.size(), false);
+    for (const int k : held) {
+      const auto s = static_cast<std::size_t>(indenters[static_cast<std::size_t>(k)].site);
+      if (!counted[s]) ++f.sites[s].spots, counted[s] = true;
+    }
+  }
+  f.contact_radius = touching > 0 ? radius_sum / touching : 0.0;
   return f;
 }
 
@@ -203,6 +260,11 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                                                 [](const Site& s) { return s.indenter.smooth(); });
 
   double nominal = kNaN;
+  // The cell's indenters, whose indices the lattice surface's owners carry.
+  const std::vector<CellIndenter> indenters =
+      lattice ? cell_indenters(problem, rectangular_cell(problem.lattice))
+              : std::vector<CellIndenter>{};
+  const auto owners = [](const HeightMap& map) { return map.owner.empty() ? nullptr : &map.owner; };
   if (lattice) {
     const RectangularCell cell = rectangular_cell(problem.lattice);
     result.indenters_per_cell = static_cast<int>(cell.centres.size() * problem.basis.size());
@@ -292,8 +354,10 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                  std::to_string(coarse.grid.ny) + " (error estimate)");
       }
       const PeriodicGrid coarse_grid = coarse.grid;
-      const FftSolution field = run(std::make_shared<const HeightMap>(std::move(coarse)), {});
-      result.coarse = figures_of(field, find_spots(field, modulus, subpixel));
+      const auto coarse_surface = std::make_shared<const HeightMap>(std::move(coarse));
+      const FftSolution field = run(coarse_surface, {});
+      result.coarse = figures_of(
+          problem, field, find_spots(field, modulus, subpixel, owners(*coarse_surface)), indenters);
       result.coarse_grid = coarse_grid;
       result.grids.push_back(coarse_grid);
       first = resample(field, fine);  // the coarse contact set starts the fine solve
@@ -304,8 +368,8 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   }
   result.field = run(result.surface, std::move(first));
   first = {};
-  result.spots = find_spots(result.field, modulus, subpixel);
-  result.figures = figures_of(result.field, result.spots);
+  result.spots = find_spots(result.field, modulus, subpixel, owners(*result.surface));
+  result.figures = figures_of(problem, result.field, result.spots, indenters);
   result.grids.push_back(fine);
 
   // Toward the target: double the grid while an estimate is above it, the last fine grid now
@@ -319,16 +383,24 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
     const DiscretisationError e = discretisation_error(problem, result);
     double worst = 0.0;
     int estimates = 0;
+    const auto judge = [&](double value) {
+      if (!std::isfinite(value)) return;
+      worst = std::max(worst, value);
+      ++estimates;
+    };
     for (const double value : {e.contact_radius, e.contact_area_fraction, e.max_pressure})
-      if (std::isfinite(value)) {
-        worst = std::max(worst, value);
-        ++estimates;
-      }
-    if (estimates == 0) {  // nothing to judge the grid by (no contact, say)
+      judge(value);
+    // Several sites: each level's radius, load and peak too.
+    if (problem.basis.size() > 1)
+      for (const SiteDiscretisationError& site : e.sites)
+        for (const double value : {site.contact_radius, site.load_per_indenter, site.max_pressure})
+          judge(value);
+    if (e.same_topology && estimates == 0) {  // nothing to judge the grid by (no contact, say)
       result.refinement_note = "no estimate of the radius, area or peak pressure to refine by";
       break;
     }
-    result.target_met = worst <= options.target_error;
+    // Two grids of different contact topology say nothing of either: refine on.
+    result.target_met = e.same_topology && worst <= options.target_error;
     if (*result.target_met) break;
     const PeriodicGrid now = result.field.grid;
     const PeriodicGrid next{now.lx, now.ly, 2 * now.nx, 2 * now.ny};
@@ -336,7 +408,9 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
     if (static_cast<std::int64_t>(next.nx) * next.ny > kMaxRefinedPixels ||
         next.nx > kMaxGridSide || next.ny > kMaxGridSide) {
       result.refinement_note =
-          "the next grid, " + size + ", is beyond the refinement's cap of " + "2^22 pixels";
+          "the next grid, " + size + ", is beyond the refinement's cap of " + "2^22 pixels" +
+          (e.same_topology ? std::string()
+                           : "; the last two grids still differ in topology: " + e.topology_note);
       break;
     }
     try {
@@ -344,7 +418,11 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                       kFftBytesPerPixel * static_cast<double>(next.size()), 0.0,
                       "the FFT solve on " + size + " pixels");
     } catch (const InputError& error) {
-      result.refinement_note = "the next grid, " + size + ", would not fit: " + error.allowed();
+      result.refinement_note = "the next grid, " + size + ", would not fit: " + error.allowed() +
+                               (e.same_topology ? std::string()
+                                                : "; the last two grids still differ in "
+                                                  "topology: " +
+                                                      e.topology_note);
       break;
     }
     first = resample(result.field, next);
@@ -355,8 +433,8 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
     if (progress) progress("grid " + size + " (refined toward target_error)");
     result.field = run(result.surface, std::move(first));
     first = {};
-    result.spots = find_spots(result.field, modulus, subpixel);
-    result.figures = figures_of(result.field, result.spots);
+    result.spots = find_spots(result.field, modulus, subpixel, owners(*result.surface));
+    result.figures = figures_of(problem, result.field, result.spots, indenters);
     result.grids.push_back(next);
   }
   if (lattice)
@@ -376,10 +454,66 @@ DiscretisationError discretisation_error(const Problem& problem, const PeriodicR
                ? std::abs(coarse - fine) / std::abs(fine)
                : kNaN;
   };
-  e.contact_radius = relative(f.contact_radius, c.contact_radius);
+  e.same_topology = c.topology == f.topology;
+  const std::string coarse_grid =
+      std::to_string(result.coarse_grid.nx) + " x " + std::to_string(result.coarse_grid.ny);
+  if (!e.same_topology) {
+    const auto joined = [](const ContactTopology& t) {
+      int count = 0;
+      for (const auto& spot : t.spots) count += spot.size() > 1 ? 1 : 0;
+      return count;
+    };
+    e.topology_note = "the grid of half the resolution (" + coarse_grid + ") has " +
+                      std::to_string(c.topology.spots.size()) + " spots (" +
+                      std::to_string(joined(c.topology)) + " of them joined across indenters), " +
+                      "this grid " + std::to_string(f.topology.spots.size()) + " (" +
+                      std::to_string(joined(f.topology)) +
+                      " joined): the two solve different contacts, and their difference is "
+                      "no estimate of this grid's error";
+  }
+  // The mean radius compares the same spots only where the topology is the same; the area,
+  // the peak and the load are defined alike on both grids.
+  if (e.same_topology) e.contact_radius = relative(f.contact_radius, c.contact_radius);
   e.contact_area_fraction = relative(f.contact_area_fraction, c.contact_area_fraction);
   if (pressure_bounded(problem)) e.max_pressure = relative(f.max_pressure, c.max_pressure);
   e.nominal_pressure = relative(f.nominal_pressure, c.nominal_pressure);
+  if (f.sites.size() != c.sites.size()) return e;
+  // A site compares where both grids hold its indenters in the same spots.
+  const std::vector<CellIndenter> indenters =
+      cell_indenters(problem, rectangular_cell(problem.lattice));
+  const auto spots_of = [&](const ContactTopology& t, std::size_t site) {
+    std::vector<std::vector<int>> out;
+    for (const auto& spot : t.spots)
+      if (std::any_of(spot.begin(), spot.end(), [&](int k) {
+            return indenters[static_cast<std::size_t>(k)].site == static_cast<int>(site);
+          }))
+        out.push_back(spot);
+    return out;
+  };
+  for (std::size_t m = 0; m < f.sites.size(); ++m) {
+    SiteDiscretisationError site;
+    const SiteFigures& fine_site = f.sites[m];
+    const SiteFigures& coarse_site = c.sites[m];
+    if (fine_site.in_contact() != coarse_site.in_contact()) {
+      site.note = std::string("in contact on ") +
+                  (fine_site.in_contact() ? "this grid" : coarse_grid) +
+                  " only: the level is about to enter contact, refine the grid or read the "
+                  "entry load";
+    } else if (!fine_site.in_contact()) {
+      site.note = "out of contact on both grids";
+    } else if (spots_of(c.topology, m) != spots_of(f.topology, m)) {
+      site.note = "the grid of half the resolution (" + coarse_grid +
+                  ") joins this level's spots otherwise than this grid: its radius there is "
+                  "that of another contact, no estimate";
+      site.load_per_indenter = relative(fine_site.load_per_indenter, coarse_site.load_per_indenter);
+    } else {
+      site.contact_radius = relative(fine_site.contact_radius, coarse_site.contact_radius);
+      site.load_per_indenter = relative(fine_site.load_per_indenter, coarse_site.load_per_indenter);
+      if (problem.basis[m].indenter.bounded_pressure())
+        site.max_pressure = relative(fine_site.max_pressure, coarse_site.max_pressure);
+    }
+    e.sites.push_back(site);
+  }
   return e;
 }
 

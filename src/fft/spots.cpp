@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace pericontact {
 namespace {
@@ -36,7 +37,9 @@ double edge_offset(double p_inside, double gap_outside, double contact_modulus, 
 }
 
 std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus,
-                             bool subpixel_wanted) {
+                             bool subpixel_wanted, const std::vector<std::int32_t>* owner) {
+  if (owner != nullptr && owner->size() != solution.pressure.size())
+    throw std::invalid_argument("find_spots: the owners do not match the grid");
   bool subpixel = subpixel_wanted;
   const PeriodicGrid& grid = solution.grid;
   const int nx = grid.nx, ny = grid.ny;
@@ -74,20 +77,66 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
   // where the edge crosses them steeply: each face's correction is weighted by the square of
   // the normal's component along its line (a straight edge then gets the exact area from
   // both together, a strip along y from its rows alone).
-  const auto subpixel_area = [&](const std::vector<std::size_t>& pixels) {
+  // Pixel k's part of that area: the pixel with its open faces moved.
+  const auto pixel_area = [&](std::size_t k) {
     double along_x = 0.0, along_y = 0.0;
+    const int i = static_cast<int>(k / ny), j = static_cast<int>(k % ny);
+    for_each_open_face(i, j, [&](int d, std::size_t q, double cosine, bool oriented) {
+      const double spacing = di[d] != 0 ? dx : dy;
+      // a grid line nearly along the edge says little about it: the edge stays midway
+      const double s =
+          cosine < 0.3 ? 0.5 * spacing : edge_offset(p[k] * cosine, g[q], contact_modulus, spacing);
+      const double weight = oriented ? cosine * cosine : 0.5;
+      (di[d] != 0 ? along_x : along_y) += weight * (s - 0.5 * spacing);
+    });
+    return dx * dy + along_x * dy + along_y * dx;
+  };
+  const auto subpixel_area = [&](const std::vector<std::size_t>& pixels) {
+    double area = 0.0;
+    for (const std::size_t k : pixels) area += pixel_area(k);
+    return area;
+  };
+  // The spot's parts on each indenter's surface (owner[k] of every pixel), the spot's area
+  // apportioned by the pixels' own areas (sub-pixel where the spot is).
+  const auto shares_of = [&](Spot& spot, const std::vector<std::size_t>& pixels, bool edges) {
+    std::vector<SpotShare> shares;
+    const auto share_of = [&](std::size_t k) {
+      const int who = (*owner)[k];
+      return static_cast<std::size_t>(
+          std::find_if(shares.begin(), shares.end(),
+                       [who](const SpotShare& share) { return share.indenter == who; }) -
+          shares.begin());
+    };
     for (const std::size_t k : pixels) {
-      const int i = static_cast<int>(k / ny), j = static_cast<int>(k % ny);
-      for_each_open_face(i, j, [&](int d, std::size_t q, double cosine, bool oriented) {
-        const double spacing = di[d] != 0 ? dx : dy;
-        // a grid line nearly along the edge says little about it: the edge stays midway
-        const double s = cosine < 0.3 ? 0.5 * spacing
-                                      : edge_offset(p[k] * cosine, g[q], contact_modulus, spacing);
-        const double weight = oriented ? cosine * cosine : 0.5;
-        (di[d] != 0 ? along_x : along_y) += weight * (s - 0.5 * spacing);
-      });
+      const std::size_t m = share_of(k);
+      if (m == shares.size())
+        shares.push_back(SpotShare{(*owner)[k], 0, 0.0, 0.0, 0.0, {0.0, 0.0}});
+      SpotShare& share = shares[m];
+      ++share.pixels;
+      share.load += p[k] * dx * dy;
+      if (p[k] > share.max_pressure) {
+        share.max_pressure = p[k];
+        share.max_pressure_at = {grid.x(static_cast<int>(k / ny)),
+                                 grid.y(static_cast<int>(k % ny))};
+      }
     }
-    return static_cast<double>(pixels.size()) * dx * dy + along_x * dy + along_y * dx;
+    if (shares.size() == 1) {
+      shares.front().area = spot.area;
+    } else {
+      std::vector<double> raw(shares.size(), 0.0);
+      double total = 0.0;
+      for (const std::size_t k : pixels) {
+        const double part = edges ? std::max(0.0, pixel_area(k)) : dx * dy;
+        raw[share_of(k)] += part;
+        total += part;
+      }
+      for (std::size_t m = 0; m < shares.size(); ++m)
+        shares[m].area =
+            total > 0.0 ? spot.area * raw[m] / total : spot.area * shares[m].pixels / spot.pixels;
+    }
+    std::sort(shares.begin(), shares.end(),
+              [](const SpotShare& a, const SpotShare& b) { return a.indenter < b.indenter; });
+    spot.shares = std::move(shares);
   };
 
   // The area of a spot that is star-shaped about its centroid (cx, cy), (1/2) the integral of
@@ -199,6 +248,7 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
       if (spot.wraps) {
         spot.roundness = 0.0;
         report_area();
+        if (owner != nullptr) shares_of(spot, members, subpixel);
         spots.push_back(spot);
         continue;
       }
@@ -235,6 +285,7 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
         spot.subpixel_radius = edge_sum / edge_count;
       }
       report_area();
+      if (owner != nullptr) shares_of(spot, members, subpixel);
       spots.push_back(spot);
     }
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -88,17 +89,24 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
   const std::size_t sites = basis.size();
   double top = -std::numeric_limits<double>::infinity();
   for (const Site& site : basis) top = std::max(top, site.height);
-  // Each site's shifted centres in the cell and their images in the eight cells around it.
+  // Each site's shifted centres in the cell and their images in the eight cells around it,
+  // with the index of the cell's indenter each stands for.
   std::vector<std::vector<Vec2>> centres(sites);
-  for (const CellIndenter& indenter : cell_indenters(problem, cell)) {
+  std::vector<std::vector<std::int32_t>> centre_of(sites);
+  const std::vector<CellIndenter> indenters = cell_indenters(problem, cell);
+  for (std::size_t k = 0; k < indenters.size(); ++k) {
+    const CellIndenter& indenter = indenters[k];
     const double x = periodic_coordinate(indenter.position[0] + origin[0], cell.lx);
     const double y = periodic_coordinate(indenter.position[1] + origin[1], cell.ly);
     for (int sx = -1; sx <= 1; ++sx) {
-      for (int sy = -1; sy <= 1; ++sy)
+      for (int sy = -1; sy <= 1; ++sy) {
         centres[indenter.site].push_back({x + sx * cell.lx, y + sy * cell.ly});
+        centre_of[indenter.site].push_back(static_cast<std::int32_t>(k));
+      }
     }
   }
   map.height.resize(map.grid.size());
+  map.owner.resize(map.grid.size());
   // A table must reach from a pixel to its nearest indenter wherever no other site covers the
   // pixel: the farthest such distance, per site (0 where none is missing).
   std::vector<double> missing(sites, 0.0);
@@ -112,11 +120,14 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
       for (int j = 0; j < ny; ++j) {
         const double y = map.grid.y(j);
         double h = cap;
+        std::int32_t owner = -1;
         for (std::size_t s = 0; s < sites; ++s) {
           double d2 = std::numeric_limits<double>::infinity();
-          for (const Vec2& c : centres[s]) {
-            const double ex = x - c[0], ey = y - c[1];
-            d2 = std::min(d2, ex * ex + ey * ey);
+          std::int32_t which = -1;
+          for (std::size_t c = 0; c < centres[s].size(); ++c) {
+            const double ex = x - centres[s][c][0], ey = y - centres[s][c][1];
+            const double e2 = ex * ex + ey * ey;
+            if (e2 < d2) d2 = e2, which = centre_of[s][c];
           }
           const double d = std::sqrt(d2);
           nearest[s] = d;
@@ -124,7 +135,8 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
           double hs =
               d <= indenter.max_radius() ? indenter.height(d) + (top - basis[s].height) : cap;
           if (!std::isfinite(hs) || hs > cap) hs = cap;
-          h = std::min(h, hs);
+          // the envelope: the lowest surface is the one that touches here
+          if (hs < h) h = hs, owner = which;
         }
         if (h == cap) {
           for (std::size_t s = 0; s < sites; ++s)
@@ -133,6 +145,7 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
               missed[s] = std::max(missed[s], nearest[s]);
         }
         map.height[static_cast<std::size_t>(i) * ny + j] = h;
+        map.owner[static_cast<std::size_t>(i) * ny + j] = owner;
       }
     }
 #pragma omp critical

@@ -224,10 +224,11 @@ Solution localization_solution(const Problem& problem, MultiLevelSolution soluti
     SiteSolution& site = s.sites[m];
     site.site = static_cast<int>(m);
     site.in_contact = level.in_contact;
-    site.contact_radius = level.contact_radius;
-    site.load_per_indenter = level.load_per_indenter;
-    site.max_pressure = level.max_pressure;
-    site.centre_pressure = level.centre_pressure;
+    // Out of contact a level carries nothing: load, peak and radius 0 (as the FFT method).
+    site.contact_radius = level.in_contact ? level.contact_radius : 0.0;
+    site.load_per_indenter = level.in_contact ? level.load_per_indenter : 0.0;
+    site.max_pressure = level.in_contact ? level.max_pressure : 0.0;
+    site.centre_pressure = level.in_contact ? level.centre_pressure : 0.0;
     site.spots = level.in_contact ? 1 : 0;
     site.indenters = 1;
     if (!level.in_contact) site.gap = level.gap;
@@ -312,23 +313,17 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
         centre[c.site] =
             interpolate_periodic(g, result.field.pressure, c.position[0], c.position[1]);
     if (bounded) s.centre_pressure = centre[highest_site(problem)];
-    // The nearest indenter of the cell to a point, and the offset from it.
-    const auto nearest = [&](Vec2 at, double& dx, double& dy) {
-      double best = std::numeric_limits<double>::infinity();
-      std::size_t which = 0;
-      for (std::size_t k = 0; k < indenters.size(); ++k) {
-        const Vec2& c = indenters[k].position;
-        const double ox = periodic_offset(at[0] - c[0], g.lx);
-        const double oy = periodic_offset(at[1] - c[1], g.ly);
-        const double r = std::hypot(ox, oy);
-        if (r < best) best = r, which = k, dx = ox, dy = oy;
-      }
-      return which;
-    };
-    // Where the pressure is largest, relative to the nearest indenter centre.
-    if (!result.spots.empty()) {
-      double dx = 0.0, dy = 0.0;
-      nearest(result.spots.front().max_pressure_at, dx, dy);
+    // Where the pressure is largest, relative to the centre of the indenter whose surface it
+    // is on (the envelope's owner there).
+    const SpotShare* top = nullptr;
+    for (const Spot& spot : result.spots)
+      for (const SpotShare& share : spot.shares)
+        if (share.indenter >= 0 && (top == nullptr || share.max_pressure > top->max_pressure))
+          top = &share;
+    if (top != nullptr) {
+      const Vec2& c = indenters[static_cast<std::size_t>(top->indenter)].position;
+      const double dx = periodic_offset(top->max_pressure_at[0] - c[0], g.lx);
+      const double dy = periodic_offset(top->max_pressure_at[1] - c[1], g.ly);
       const double theta = std::atan2(dy, dx);
       s.max_pressure_radius = std::hypot(dx, dy);
       s.max_pressure_angle = theta < 0.0 ? theta + 2.0 * kPi : theta;
@@ -336,48 +331,38 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
     if (problem.uniform_indenters())
       s.isolated = isolated_reference(problem.indenter(), problem.material.contact_modulus,
                                       s.load_per_indenter);
-    // A spot counts for the site of the indenter nearest its centroid (a spot that wraps around
-    // the cell: nearest its peak); the load and the peak pressure are the pixels', each pixel
-    // for the site of its nearest indenter, so that joined spots share them.
+    // Each site carries the pressure on its own indenters' surfaces (the method's figures);
+    // out of contact its load and peak are 0 and its gap the gap at its apex.
     const std::size_t nsites = problem.basis.size();
     s.sites.resize(nsites);
-    std::vector<double> radius_sum(nsites, 0.0), load(nsites, 0.0), peak(nsites, 0.0);
-    for (std::size_t k = 0; k < nsites; ++k) s.sites[k].site = static_cast<int>(k);
-    for (const CellIndenter& c : indenters) ++s.sites[c.site].indenters;
-    for (const Spot& spot : result.spots) {
-      double dx = 0.0, dy = 0.0;
-      const int site =
-          indenters[nearest(spot.wraps ? spot.max_pressure_at : spot.centroid, dx, dy)].site;
-      ++s.sites[site].spots;
-      radius_sum[site] += spot.equivalent_radius;
-      if (nsites == 1) {
-        load[0] += spot.load;
-        peak[0] = std::max(peak[0], spot.max_pressure);
-      }
-    }
-    if (nsites > 1) {
-      const std::vector<double>& p = result.field.pressure;
-      for (int i = 0; i < g.nx; ++i)
-        for (int j = 0; j < g.ny; ++j) {
-          const double value = p[static_cast<std::size_t>(i) * g.ny + j];
-          if (value <= 0.0) continue;
-          double dx = 0.0, dy = 0.0;
-          const int site = indenters[nearest({g.x(i), g.y(j)}, dx, dy)].site;
-          load[site] += value * g.dx() * g.dy();
-          peak[site] = std::max(peak[site], value);
-        }
-    }
     for (std::size_t k = 0; k < nsites; ++k) {
+      const SiteFigures& figures = f.sites[k];
       SiteSolution& site = s.sites[k];
-      site.contact_radius = site.spots > 0 ? radius_sum[k] / site.spots : 0.0;
-      site.load_per_indenter = load[k] / site.indenters;
-      site.max_pressure = problem.basis[k].indenter.bounded_pressure() ? peak[k] : kNaN;
-      site.centre_pressure = centre[k];
-      site.in_contact = site.spots > 0;
-      site.isolated = isolated_reference(problem.basis[k].indenter,
-                                         problem.material.contact_modulus, site.load_per_indenter);
+      site.site = static_cast<int>(k);
+      site.indenters = figures.indenters;
+      site.spots = figures.spots;
+      site.in_contact = figures.in_contact();
+      site.contact_radius = figures.contact_radius;
+      site.load_per_indenter = figures.load_per_indenter;
+      site.max_pressure = problem.basis[k].indenter.bounded_pressure() || !site.in_contact
+                              ? figures.max_pressure
+                              : kNaN;
+      site.centre_pressure = site.in_contact ? centre[k] : 0.0;
+      if (!site.in_contact) {
+        for (const CellIndenter& c : indenters)
+          if (c.site == static_cast<int>(k)) {
+            site.gap = interpolate_periodic(g, result.field.gap, c.position[0], c.position[1]);
+            break;
+          }
+      }
+      if (site.in_contact)
+        site.isolated = isolated_reference(
+            problem.basis[k].indenter, problem.material.contact_modulus, site.load_per_indenter);
     }
-    s.spots_joined = spots_joined(static_cast<int>(result.spots.size()), result.indenters_per_cell);
+    // Joined: some spot holds the surfaces of more than one indenter (a level out of contact
+    // joins nothing).
+    s.spots_joined = std::any_of(f.topology.spots.begin(), f.topology.spots.end(),
+                                 [](const std::vector<int>& spot) { return spot.size() > 1; });
   }
   s.fft = std::make_shared<const PeriodicResult>(std::move(result));
   derive(problem, s);

@@ -34,15 +34,42 @@ struct FftMethodOptions {
   void validate() const;
 };
 
+/// One site's part of a grid solution: its indenters' own surfaces (HeightMap::owner), so that
+/// where spots join, each site carries the pressure on its own surface.
+struct SiteFigures {
+  int indenters = 0;               ///< the site's indenters in the rectangular cell
+  int touching = 0;                ///< of which touch (some pixel of their surface in contact)
+  int spots = 0;                   ///< spots that hold some of the site's contact
+  double contact_radius = 0.0;     ///< mean of sqrt(area / pi) over the touching indenters; 0
+                                   ///< out of contact  [length]
+  double load_per_indenter = 0.0;  ///< the site's load over its indenters  [force]
+  double max_pressure = 0.0;       ///< on the site's surfaces; 0 out of contact  [pressure]
+  Vec2 max_pressure_at{0.0, 0.0};  ///< pixel centre of that maximum  [length]
+  bool in_contact() const { return touching > 0; }
+};
+
+/// Which indenters touch, and which of them touch within one spot: for every spot the sorted
+/// indices (cell_indenters()) of the indenters whose surfaces it holds, the spots sorted. Two
+/// grids compare only where their topologies are equal.
+struct ContactTopology {
+  std::vector<std::vector<int>> spots;
+  bool operator==(const ContactTopology&) const = default;
+};
+
 /// Quantities of one grid solution that the summary reports and the error estimate compares.
 struct PeriodicFigures {
-  double contact_radius = 0.0;         ///< mean equivalent radius of the spots  [length]
+  /// The mean radius sqrt(area / pi) of the indenters in contact (a lattice: each indenter's
+  /// area its own, however its spots have joined), the mean equivalent radius of the spots for
+  /// a height map  [length]
+  double contact_radius = 0.0;
   double contact_area_fraction = 0.0;  ///< sum of spot areas / cell area  [-]
   double pixel_area_fraction = 0.0;    ///< contact pixels / all pixels  [-]
   double max_pressure = 0.0;           ///< [pressure]
   double nominal_pressure = 0.0;       ///< [pressure]
   double approach = 0.0;               ///< [length]
   int spots = 0;
+  std::vector<SiteFigures> sites;  ///< one per site of the basis; empty for a height map
+  ContactTopology topology;        ///< a lattice's; empty for a height map
 };
 
 /// The FFT solution of a case.
@@ -113,13 +140,29 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                               const std::function<void(const std::string&)>& progress = {},
                               double radius_hint = 0.0);
 
+/// One site's estimate: relative differences of its figures; NaN with `note` saying why where
+/// they mean nothing (the two grids join the site's spots differently, the site touches on one
+/// grid only, an unbounded peak).
+struct SiteDiscretisationError {
+  double contact_radius = std::numeric_limits<double>::quiet_NaN();
+  double load_per_indenter = std::numeric_limits<double>::quiet_NaN();
+  double max_pressure = std::numeric_limits<double>::quiet_NaN();
+  std::string note;
+};
+
 /// Relative differences |coarse - fine| / |fine| of the half-resolution solve; NaN where there
-/// is none (no coarse grid, an unbounded peak pressure).
+/// is none (no coarse grid, an unbounded peak pressure, grids of different contact topology).
 struct DiscretisationError {
   double contact_radius = std::numeric_limits<double>::quiet_NaN();
   double contact_area_fraction = std::numeric_limits<double>::quiet_NaN();
   double max_pressure = std::numeric_limits<double>::quiet_NaN();
   double nominal_pressure = std::numeric_limits<double>::quiet_NaN();
+  /// Whether the two grids have the same contact topology (spots, which indenters touch, which
+  /// are joined); where not, the radius and area estimates compare different contacts and are
+  /// NaN, and `topology_note` says how they differ.
+  bool same_topology = true;
+  std::string topology_note;
+  std::vector<SiteDiscretisationError> sites;  ///< one per site of a lattice
 };
 DiscretisationError discretisation_error(const Problem& problem, const PeriodicResult& result);
 

@@ -1,6 +1,7 @@
 #pragma once
 /// Contact spots of a solution on a periodic grid: connected regions of the contact set with
 /// wrap-around at the cell's edges.
+#include <cstdint>
 #include <vector>
 
 #include "pericontact/fft/fft_solver.hpp"
@@ -9,6 +10,19 @@
 namespace pericontact {
 
 /// One connected contact region (4-connected pixels with p > 0, periodic).
+/// The part of a spot on one indenter's surface (HeightMap::owner): where spots of several
+/// indenters have joined, each indenter's load, peak and area are those of its own surface.
+struct SpotShare {
+  int indenter = -1;  ///< the indenter (index into cell_indenters())
+  int pixels = 0;
+  /// The spot's area apportioned to the indenter: its pixels with their boundary faces moved to
+  /// the sub-pixel edge, scaled so that the shares sum to the spot's area  [length^2]
+  double area = 0.0;
+  double load = 0.0;               ///< integral of p over the indenter's pixels  [force]
+  double max_pressure = 0.0;       ///< [pressure]
+  Vec2 max_pressure_at{0.0, 0.0};  ///< pixel centre of the maximum  [length]
+};
+
 struct Spot {
   int pixels = 0;
   double pixel_area = 0.0;    ///< pixels x pixel area  [length^2]
@@ -42,6 +56,9 @@ struct Spot {
   /// An unresolved spot (one pixel, a line of pixels) has no sub-pixel area: its area is its
   /// pixels'.
   bool resolved = false;
+  /// With the surface's owners given to find_spots: the spot's part on each indenter whose
+  /// surface touches in it, by increasing indenter index (one share for a spot of its own).
+  std::vector<SpotShare> shares;
 };
 
 /// Distance s in (0, spacing) of a contact edge from the centre of the last pixel in contact,
@@ -55,7 +72,9 @@ constexpr bool spots_joined(int spots, int indenters) { return spots > 0 && spot
 
 /// All spots of a grid solution, largest first. `contact_modulus` enters the sub-pixel edge law;
 /// `subpixel = false` skips it (for edges that are not smooth, such as a flat punch's).
+/// `owner` (HeightMap::owner of the surface solved, or null) splits each spot into its shares.
 std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus,
-                             bool subpixel = true);
+                             bool subpixel = true,
+                             const std::vector<std::int32_t>* owner = nullptr);
 
 }  // namespace pericontact

@@ -41,6 +41,13 @@ struct HeightMap {
   /// Heights at or above this are no surface at all but the filler put where no indenter
   /// reaches (outside a flat punch); infinity for a measured or generated map  [length]
   double unreachable = std::numeric_limits<double>::infinity();
+  /// The surface of an indenter array: per pixel, which indenter's surface it is — the index
+  /// (into cell_indenters()) of the indenter whose profile is the lowest there, the envelope
+  /// argmin over indenters i of d_i + f_i(|x - x_i|); -1 where none reaches (filler). Empty for
+  /// a measured or generated map. The force on an indenter is the pressure where its own
+  /// surface touches: its creases are not the bisectors between centres where heights or
+  /// shapes differ.
+  std::vector<std::int32_t> owner;
   /// Whether `value` belongs to the surface proper, not to the filler.
   bool reachable(double value) const { return value < unreachable; }
 };
