@@ -19,9 +19,45 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// The figures of one grid solution. With `indenters` (a lattice: cell_indenters(), whose
 /// indices the spots' shares carry) every indenter's area, load and peak are those of its own
 /// surface, summed over the spots it touches in, and each site's are its indenters'.
+/// Faces between two pixels in contact on the surfaces of different indenters (two indenters
+/// of the cell, or an indenter and its own periodic image): where a grid joins two indenters'
+/// spots across the crease of the envelope, which stays open at any finite load.
+std::size_t crease_faces(const FftSolution& field, const HeightMap& surface,
+                         const std::vector<CellIndenter>& indenters) {
+  const PeriodicGrid& g = field.grid;
+  const std::vector<double>& p = field.pressure;
+  const std::vector<std::int32_t>& owner = surface.owner;
+  if (owner.size() != p.size()) return 0;
+  std::size_t faces = 0;
+  for (int i = 0; i < g.nx; ++i)
+    for (int j = 0; j < g.ny; ++j) {
+      const std::size_t k = static_cast<std::size_t>(i) * g.ny + j;
+      if (!(p[k] > 0.0) || owner[k] < 0) continue;
+      // the faces toward +x and +y (each face once), across the cell's edge too
+      for (int d = 0; d < 2; ++d) {
+        const int ni = d == 0 ? (i + 1) % g.nx : i, nj = d == 1 ? (j + 1) % g.ny : j;
+        const std::size_t q = static_cast<std::size_t>(ni) * g.ny + nj;
+        if (!(p[q] > 0.0) || owner[q] < 0) continue;
+        if (owner[q] != owner[k]) {
+          ++faces;
+          continue;
+        }
+        // one indenter: the same image unless the offset to its nearest image jumps by a period
+        const Vec2& c = indenters[static_cast<std::size_t>(owner[k])].position;
+        const double a =
+            periodic_offset(d == 0 ? g.x(i) - c[0] : g.y(j) - c[1], d == 0 ? g.lx : g.ly);
+        const double b =
+            periodic_offset(d == 0 ? g.x(ni) - c[0] : g.y(nj) - c[1], d == 0 ? g.lx : g.ly);
+        if (b < a) ++faces;  // the step went past the half period: the next image's surface
+      }
+    }
+  return faces;
+}
+
 PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
                            const std::vector<Spot>& spots,
-                           const std::vector<CellIndenter>& indenters) {
+                           const std::vector<CellIndenter>& indenters,
+                           const HeightMap* surface = nullptr) {
   PeriodicFigures f;
   const double cell = field.grid.lx * field.grid.ly;
   double radius_sum = 0.0, area = 0.0;
@@ -43,7 +79,7 @@ PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
   std::vector<Vec2> peak_at(n, Vec2{0.0, 0.0});
   std::vector<int> pixels(n, 0);
   for (const Spot& spot : spots) {
-    std::vector<int> held;
+    SpotTopology held{{}, spot.wraps};
     for (const SpotShare& share : spot.shares) {
       if (share.indenter < 0) continue;  // filler (off a punch): never in contact
       const auto k = static_cast<std::size_t>(share.indenter);
@@ -52,7 +88,7 @@ PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
       pixels[k] += share.pixels;
       if (share.max_pressure > peak[k])
         peak[k] = share.max_pressure, peak_at[k] = share.max_pressure_at;
-      held.push_back(share.indenter);
+      held.indenters.push_back(share.indenter);
     }
     f.topology.spots.push_back(std::move(held));
   }
@@ -80,14 +116,17 @@ PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
     site.load_per_indenter = site.indenters > 0 ? site_load[s] / site.indenters : 0.0;
     site.contact_radius = site.touching > 0 ? site_radius[s] / site.touching : 0.0;
   }
-  for (const std::vector<int>& held : f.topology.spots) {
+  for (const SpotTopology& held : f.topology.spots) {
     std::vector<bool> counted(f.sites.size(), false);
-    for (const int k : held) {
+    for (const int k : held.indenters) {
       const auto s = static_cast<std::size_t>(indenters[static_cast<std::size_t>(k)].site);
       if (!counted[s]) ++f.sites[s].spots, counted[s] = true;
     }
   }
   f.contact_radius = touching > 0 ? radius_sum / touching : 0.0;
+  if (surface != nullptr)
+    f.crease_area_fraction = 2.0 * static_cast<double>(crease_faces(field, *surface, indenters)) *
+                             field.grid.dx() * field.grid.dy() / cell;
   return f;
 }
 
@@ -369,7 +408,7 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   result.field = run(result.surface, std::move(first));
   first = {};
   result.spots = find_spots(result.field, modulus, subpixel, owners(*result.surface));
-  result.figures = figures_of(problem, result.field, result.spots, indenters);
+  result.figures = figures_of(problem, result.field, result.spots, indenters, result.surface.get());
   result.grids.push_back(fine);
 
   // Toward the target: double the grid while an estimate is above it, the last fine grid now
@@ -399,18 +438,29 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
       result.refinement_note = "no estimate of the radius, area or peak pressure to refine by";
       break;
     }
-    // Two grids of different contact topology say nothing of either: refine on.
-    result.target_met = e.same_topology && worst <= options.target_error;
+    // Two grids of different contact topology say nothing of either: refine on. Nor does a
+    // grid that joins spots across a crease that may hold more contact than the target allows
+    // (a finer grid opens it: the seed's Fig. 6 heights at l = 0.5 and pbar = 0.21 E* join at
+    // 224 x 384 and 448 x 768 and part at 896 x 1536, their area 0.14 % lower).
+    const bool creases_resolved = result.figures.crease_area_fraction <=
+                                  options.target_error * result.figures.contact_area_fraction;
+    result.target_met = e.same_topology && creases_resolved && worst <= options.target_error;
     if (*result.target_met) break;
+    const std::string why =
+        !e.same_topology
+            ? "; the last two grids differ in topology: " + e.topology_note
+            : (!creases_resolved
+                   ? "; the spots join across creases narrower than a pixel, which may hold " +
+                         format_value(100.0 * result.figures.crease_area_fraction, 2) +
+                         " % of the cell's area in contact that a finer grid would open"
+                   : std::string());
     const PeriodicGrid now = result.field.grid;
     const PeriodicGrid next{now.lx, now.ly, 2 * now.nx, 2 * now.ny};
     const std::string size = std::to_string(next.nx) + " x " + std::to_string(next.ny);
     if (static_cast<std::int64_t>(next.nx) * next.ny > kMaxRefinedPixels ||
         next.nx > kMaxGridSide || next.ny > kMaxGridSide) {
       result.refinement_note =
-          "the next grid, " + size + ", is beyond the refinement's cap of " + "2^22 pixels" +
-          (e.same_topology ? std::string()
-                           : "; the last two grids still differ in topology: " + e.topology_note);
+          "the next grid, " + size + ", is beyond the refinement's cap of 2^22 pixels" + why;
       break;
     }
     try {
@@ -418,11 +468,8 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                       kFftBytesPerPixel * static_cast<double>(next.size()), 0.0,
                       "the FFT solve on " + size + " pixels");
     } catch (const InputError& error) {
-      result.refinement_note = "the next grid, " + size + ", would not fit: " + error.allowed() +
-                               (e.same_topology ? std::string()
-                                                : "; the last two grids still differ in "
-                                                  "topology: " +
-                                                      e.topology_note);
+      result.refinement_note =
+          "the next grid, " + size + ", would not fit: " + error.allowed() + why;
       break;
     }
     first = resample(result.field, next);
@@ -434,7 +481,8 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
     result.field = run(result.surface, std::move(first));
     first = {};
     result.spots = find_spots(result.field, modulus, subpixel, owners(*result.surface));
-    result.figures = figures_of(problem, result.field, result.spots, indenters);
+    result.figures =
+        figures_of(problem, result.field, result.spots, indenters, result.surface.get());
     result.grids.push_back(next);
   }
   if (lattice)
@@ -442,6 +490,12 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   result.total_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+int ContactTopology::joined() const {
+  return static_cast<int>(std::count_if(spots.begin(), spots.end(), [](const SpotTopology& spot) {
+    return spot.indenters.size() > 1;
+  }));
 }
 
 DiscretisationError discretisation_error(const Problem& problem, const PeriodicResult& result) {
@@ -458,18 +512,16 @@ DiscretisationError discretisation_error(const Problem& problem, const PeriodicR
   const std::string coarse_grid =
       std::to_string(result.coarse_grid.nx) + " x " + std::to_string(result.coarse_grid.ny);
   if (!e.same_topology) {
-    const auto joined = [](const ContactTopology& t) {
-      int count = 0;
-      for (const auto& spot : t.spots) count += spot.size() > 1 ? 1 : 0;
-      return count;
+    const auto describe = [](const ContactTopology& t) {
+      int wrapping = 0;
+      for (const SpotTopology& spot : t.spots) wrapping += spot.wraps ? 1 : 0;
+      return std::to_string(t.spots.size()) + " spots (" + std::to_string(t.joined()) +
+             " joined across indenters, " + std::to_string(wrapping) + " wrapping round the cell)";
     };
     e.topology_note = "the grid of half the resolution (" + coarse_grid + ") has " +
-                      std::to_string(c.topology.spots.size()) + " spots (" +
-                      std::to_string(joined(c.topology)) + " of them joined across indenters), " +
-                      "this grid " + std::to_string(f.topology.spots.size()) + " (" +
-                      std::to_string(joined(f.topology)) +
-                      " joined): the two solve different contacts, and their difference is "
-                      "no estimate of this grid's error";
+                      describe(c.topology) + ", this grid " + describe(f.topology) +
+                      ": the two solve different contacts, and their difference is no estimate "
+                      "of this grid's error";
   }
   // The mean radius compares the same spots only where the topology is the same; the area,
   // the peak and the load are defined alike on both grids.
@@ -482,9 +534,9 @@ DiscretisationError discretisation_error(const Problem& problem, const PeriodicR
   const std::vector<CellIndenter> indenters =
       cell_indenters(problem, rectangular_cell(problem.lattice));
   const auto spots_of = [&](const ContactTopology& t, std::size_t site) {
-    std::vector<std::vector<int>> out;
-    for (const auto& spot : t.spots)
-      if (std::any_of(spot.begin(), spot.end(), [&](int k) {
+    std::vector<SpotTopology> out;
+    for (const SpotTopology& spot : t.spots)
+      if (std::any_of(spot.indenters.begin(), spot.indenters.end(), [&](int k) {
             return indenters[static_cast<std::size_t>(k)].site == static_cast<int>(site);
           }))
         out.push_back(spot);

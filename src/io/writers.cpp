@@ -115,6 +115,16 @@ Json levels_json(const Problem& problem, const Solution& solution) {
     level["entry_load_per_cell"] = json_number(entry * cell);
     level["isolated"] = isolated_json(site.isolated);
     level["relative_difference"] = differences_json(site.relative_difference);
+    // The FFT method: the level's own discretisation error, or why there is none.
+    if (solution.discretisation_error &&
+        static_cast<std::size_t>(site.site) < solution.discretisation_error->sites.size()) {
+      const SiteDiscretisationError& e =
+          solution.discretisation_error->sites[static_cast<std::size_t>(site.site)];
+      level["discretisation_error"] = {{"contact_radius", json_number(e.contact_radius)},
+                                       {"load_per_indenter", json_number(e.load_per_indenter)},
+                                       {"max_pressure", json_number(e.max_pressure)}};
+      if (!e.note.empty()) level["discretisation_error"]["note"] = e.note;
+    }
     if (site.independent) {
       const IndependentLevel& m = *site.independent;
       level["independent"] = {
@@ -163,6 +173,9 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
   for (const PeriodicGrid& grid : result.grids) grids.push_back({grid.nx, grid.ny});
   j["solver"]["grids"] = grids;
   Json spots = Json::array();
+  const std::vector<CellIndenter> indenters =
+      lattice ? cell_indenters(input.problem, rectangular_cell(input.problem.lattice))
+              : std::vector<CellIndenter>{};
   for (const Spot& spot : result.spots) {
     spots.push_back(
         {{"area", spot.area},
@@ -177,10 +190,27 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
          {"max_pressure_at", {spot.max_pressure_at[0], spot.max_pressure_at[1]}},
          {"centroid", spot.wraps ? Json(nullptr) : Json({spot.centroid[0], spot.centroid[1]})},
          {"roundness", spot.roundness},
-         {"wraps", spot.wraps}});
+         {"wraps", spot.wraps},
+         {"resolved", spot.resolved}});
+    if (lattice) {
+      // Each indenter's part of the spot: the pressure on its own surface.
+      Json shares = Json::array();
+      for (const SpotShare& share : spot.shares) {
+        if (share.indenter < 0) continue;
+        const CellIndenter& indenter = indenters[static_cast<std::size_t>(share.indenter)];
+        shares.push_back({{"level", indenter.site + 1},
+                          {"indenter", {indenter.position[0], indenter.position[1]}},
+                          {"pixels", share.pixels},
+                          {"area", share.area},
+                          {"load", share.load},
+                          {"max_pressure", share.max_pressure}});
+      }
+      spots.back()["shares"] = shares;
+    }
   }
   j["spots"] = spots;
   j["spots_per_cell"] = result.spots.size();
+  if (lattice) j["crease_area_fraction"] = result.figures.crease_area_fraction;
   if (solution.spots_joined) j["spots_joined"] = *solution.spots_joined;
   Json error = {{"method",
                  "relative difference from the same solve on a grid of half the resolution "
@@ -197,14 +227,20 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
     error["max_pressure"] = json_number(e.max_pressure);
     error["nominal_pressure"] = json_number(e.nominal_pressure);
     error["coarse_spots_per_cell"] = result.coarse->spots;
-    if (lattice)
-      error["coarse_spots_joined"] = spots_joined(result.coarse->spots, result.indenters_per_cell);
+    if (lattice) {
+      error["coarse_spots_joined"] = result.coarse->topology.joined() > 0;
+      error["same_topology"] = e.same_topology;
+      if (!e.same_topology) error["topology_note"] = e.topology_note;
+    }
   } else {
     for (const char* key : {"coarse_grid", "contact_radius", "contact_area_fraction",
                             "max_pressure", "nominal_pressure", "coarse_spots_per_cell"}) {
       error[key] = nullptr;
     }
-    if (lattice) error["coarse_spots_joined"] = nullptr;
+    if (lattice) {
+      error["coarse_spots_joined"] = nullptr;
+      error["same_topology"] = nullptr;
+    }
     error["note"] = !input.solver.fft.error_estimate
                         ? "solver.error_estimate = false"
                         : (!lattice ? "a height map needs even nx, ny >= 8 for the coarse grid"

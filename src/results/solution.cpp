@@ -361,8 +361,7 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
     }
     // Joined: some spot holds the surfaces of more than one indenter (a level out of contact
     // joins nothing).
-    s.spots_joined = std::any_of(f.topology.spots.begin(), f.topology.spots.end(),
-                                 [](const std::vector<int>& spot) { return spot.size() > 1; });
+    s.spots_joined = f.topology.joined() > 0;
   }
   s.fft = std::make_shared<const PeriodicResult>(std::move(result));
   derive(problem, s);

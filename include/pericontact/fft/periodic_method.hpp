@@ -1,6 +1,7 @@
 #pragma once
 /// The FFT method applied to a case: grid choice, the solve (with a coarser grid for the error
 /// estimate), spots, and the same summary as the localization method.
+#include <compare>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -48,12 +49,21 @@ struct SiteFigures {
   bool in_contact() const { return touching > 0; }
 };
 
-/// Which indenters touch, and which of them touch within one spot: for every spot the sorted
-/// indices (cell_indenters()) of the indenters whose surfaces it holds, the spots sorted. Two
-/// grids compare only where their topologies are equal.
+/// One spot of a contact topology: the sorted indices (cell_indenters()) of the indenters whose
+/// surfaces it holds, and whether it reaches its own periodic image.
+struct SpotTopology {
+  std::vector<int> indenters;
+  bool wraps = false;
+  auto operator<=>(const SpotTopology&) const = default;
+};
+
+/// Which indenters touch, which of them touch within one spot, which spots percolate: the
+/// spots sorted. Two grids compare only where their topologies are equal.
 struct ContactTopology {
-  std::vector<std::vector<int>> spots;
+  std::vector<SpotTopology> spots;
   bool operator==(const ContactTopology&) const = default;
+  /// Spots that hold more than one indenter's surface.
+  int joined() const;
 };
 
 /// Quantities of one grid solution that the summary reports and the error estimate compares.
@@ -70,6 +80,11 @@ struct PeriodicFigures {
   int spots = 0;
   std::vector<SiteFigures> sites;  ///< one per site of the basis; empty for a height map
   ContactTopology topology;        ///< a lattice's; empty for a height map
+  /// A lattice whose spots join across the crease between two indenters' surfaces (the
+  /// envelope's, open at any finite load): twice the pixel area per face in contact across it,
+  /// over the cell's area, a bound on the contact the grid may count there that a finer grid
+  /// opens. 0 where no spots join  [-]
+  double crease_area_fraction = 0.0;
 };
 
 /// The FFT solution of a case.

@@ -66,10 +66,6 @@ struct Spot {
 /// outside: (spacing - s)^(3/2) / s^(1/2) = 3 E* g / (4 p).
 double edge_offset(double p_inside, double gap_outside, double contact_modulus, double spacing);
 
-/// Whether neighbouring spots have joined on the grid: some contact, and fewer spots than
-/// indenters.
-constexpr bool spots_joined(int spots, int indenters) { return spots > 0 && spots < indenters; }
-
 /// All spots of a grid solution, largest first. `contact_modulus` enters the sub-pixel edge law;
 /// `subpixel = false` skips it (for edges that are not smooth, such as a flat punch's).
 /// `owner` (HeightMap::owner of the surface solved, or null) splits each spot into its shares.

@@ -67,20 +67,22 @@ struct SiteSolution {
   int site = 0;                     ///< index into Problem::basis
   double height = 0.0;              ///< the site's apex height h  [length]
   bool in_contact = false;          ///< whether the site's indenters touch
-  double contact_radius = kNaN;     ///< mean radius of the site's spots (0 out of contact) [length]
-  double load_per_indenter = kNaN;  ///< P of each of the site's indenters  [force]
-  double max_pressure = kNaN;       ///< [pressure]; NaN where unbounded
+  /// The radius of the site's spot; the FFT method: the mean over its indenters in contact of
+  /// sqrt(area / pi), each indenter's area that of its own surface. 0 out of contact  [length]
+  double contact_radius = kNaN;
+  double load_per_indenter = kNaN;  ///< P of each of the site's indenters; 0 out of contact
+  double max_pressure = kNaN;       ///< [pressure]; NaN where unbounded, 0 out of contact
   double centre_pressure = kNaN;    ///< p at the indenter's centre; NaN where unbounded
-  /// The localization method out of contact: the distance from the apex to the deformed
-  /// surface  [length].
+  /// Out of contact: the distance from the apex to the deformed surface (the FFT method: the
+  /// gap field at the apex)  [length].
   std::optional<double> gap;
   /// The nominal pressure at which the site first touches (0 for the highest sites), where an
   /// entry-load study has computed it  [pressure].
   std::optional<double> entry_nominal_pressure;
-  int spots = 0;      ///< the site's contact spots in the rectangular cell (the FFT method; a
-                      ///< spot joined across sites counts for the site nearest its centroid,
-                      ///< its load and peak are shared pixel by pixel); the localization
-                      ///< method: 1
+  int spots = 0;      ///< the site's contact spots in the rectangular cell (the FFT method:
+                      ///< the spots holding some of its surfaces; a spot joined across sites
+                      ///< counts for each, and each carries the pressure on its own surface);
+                      ///< the localization method: 1 in contact
   int indenters = 0;  ///< the site's indenters in that cell (the localization method: 1)
   std::optional<IsolatedReference> isolated;  ///< the site's indenter under its own P
   RelativeDifferences relative_difference;
@@ -96,7 +98,7 @@ struct Solution {
   SolveStatus status = SolveStatus::converged;
   std::string message;  ///< why the solve did not converge (empty where it did)
 
-  double contact_radius = kNaN;     ///< a; the FFT method: the spots' mean equivalent radius
+  double contact_radius = kNaN;  ///< a; the FFT method: the indenters' mean radius (see sites)
   double load_per_indenter = kNaN;  ///< P (the mean over the basis); NaN for a height map
   double load_per_cell = kNaN;      ///< one indenter of every site; NaN for a height map
   double nominal_pressure = kNaN;   ///< pbar = N P  [pressure]
@@ -113,8 +115,8 @@ struct Solution {
   std::optional<double> pixel_area_fraction;  ///< the FFT method: contact pixels / all pixels
   std::optional<double> approach;             ///< the FFT method: the rigid approach  [length]
   std::optional<int> spots_per_cell;  ///< the FFT method: contact spots in the rectangular cell
-  /// The FFT method on a lattice: fewer spots than indenters in the cell (some contact):
-  /// neighbouring spots have joined on this grid.
+  /// The FFT method on a lattice: some spot holds the surfaces of more than one indenter (the
+  /// grid does not resolve the crease between them).
   std::optional<bool> spots_joined;
   double touching_radius = kNaN;  ///< half the nearest indenter distance; NaN for a map
   /// The isolated indenter under the same P; none for a height map or a basis whose sites
