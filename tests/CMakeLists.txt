@@ -27,6 +27,7 @@ set(PERICONTACT_TESTS
   test_hardening_cli
   test_hostile_input_cli
   test_case_family
+  test_level_attribution
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)
