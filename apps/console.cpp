@@ -10,21 +10,50 @@
 
 namespace console {
 namespace {
-/// The levels of a multi-level array: each level's contact, its entry load, the isolated
-/// indenter at its own load and the independent-asperity model at the same nominal pressure.
-void print_levels(const pc::Solution& s) {
+/// The levels of a multi-level array: each level's contact (the FFT method: with its own
+/// discretisation error, and the apex gap of a level out of contact), its entry load in p-bar,
+/// p-bar' and the seed's P' per cell, the isolated indenter at its own load and the
+/// independent-asperity model at the same nominal pressure.
+void print_levels(const pc::Problem& problem, const pc::Solution& s) {
   std::printf("  load per cell            P_cell = %s  (one indenter of every level)\n",
               show(s.load_per_cell).c_str());
-  std::printf("\n  %-5s %-10s %-8s %-11s %-11s %-11s %-11s %s\n", "level", "height", "contact", "a",
-              "P", "p_max", "p(0)", "enters at pbar");
-  for (const pc::SiteSolution& site : s.sites)
-    std::printf("  %-5d %-10s %-8s %-11s %-11s %-11s %-11s %s\n", site.site + 1,
-                show(site.height, "n/a", 5).c_str(), site.in_contact ? "yes" : "no",
-                show(site.contact_radius, "n/a", 5).c_str(),
+  const std::vector<pc::SiteDiscretisationError> errors =
+      s.discretisation_error ? s.discretisation_error->sites
+                             : std::vector<pc::SiteDiscretisationError>{};
+  std::printf("\n  %-5s %-10s %-8s %-20s %-11s %-11s %-11s %s\n", "level", "height", "contact",
+              "a", "P", "p_max", "p(0)", "apex gap");
+  for (const pc::SiteSolution& site : s.sites) {
+    std::string a = show(site.contact_radius, "n/a", 5);
+    const auto m = static_cast<std::size_t>(site.site);
+    if (m < errors.size() && std::isfinite(errors[m].contact_radius))
+      a += " (+-" + show(100.0 * errors[m].contact_radius, "n/a", 2) + "%)";
+    else if (m < errors.size() && site.in_contact)
+      a += " (+- n/a)";
+    std::printf("  %-5d %-10s %-8s %-20s %-11s %-11s %-11s %s\n", site.site + 1,
+                show(site.height, "n/a", 5).c_str(), site.in_contact ? "yes" : "no", a.c_str(),
                 show(site.load_per_indenter, "n/a", 5).c_str(),
                 show(site.max_pressure, site.in_contact ? "unbounded" : "n/a", 5).c_str(),
                 show(site.centre_pressure, site.in_contact ? "unbounded" : "n/a", 5).c_str(),
-                show(site.entry_nominal_pressure.value_or(NAN), "n/a", 6).c_str());
+                site.gap ? show(*site.gap, "n/a", 4).c_str() : "-");
+  }
+  for (std::size_t m = 0; m < errors.size() && m < s.sites.size(); ++m)
+    if (!errors[m].note.empty() && s.sites[m].in_contact)
+      std::printf("  (level %zu: no estimate of its radius: %s)\n", m + 1, errors[m].note.c_str());
+  // Entry loads in the seed's groups too, where they apply (spheres of one radius).
+  const bool groups = s.dimensionless.sphere;
+  const double modulus = problem.material.contact_modulus;
+  const double radius = groups ? problem.indenter().radius() : NAN;
+  std::printf("\n  %-5s %-14s %-14s %s\n", "level", "enters at pbar", "pbar'",
+              groups ? "P' per cell" : "P_cell");
+  for (const pc::SiteSolution& site : s.sites) {
+    const double pbar = site.entry_nominal_pressure.value_or(NAN);
+    const double cell = pbar * problem.lattice.cell_area();
+    std::printf("  %-5d %-14s %-14s %s\n", site.site + 1, show(pbar, "n/a", 6).c_str(),
+                show(std::numbers::pi * pbar / (2.0 * modulus), "n/a", 6).c_str(),
+                show(groups ? std::numbers::pi * cell / (2.0 * modulus * radius * radius) : cell,
+                     "n/a", 6)
+                    .c_str());
+  }
   std::printf(
       "\n  references: the isolated indenter at the level's own load (%% from the periodic), "
       "and\n  the independent asperities: isolated indenters under one rigid approach, the same "
@@ -38,7 +67,7 @@ void print_levels(const pc::Solution& s) {
     std::printf("  %-5d %-11s %-10s %-11s %-10s | %-11s %-11s %s\n", site.site + 1,
                 show(iso.contact_radius, "n/a", 5).c_str(),
                 percent(site.relative_difference.contact_radius).c_str(),
-                show(iso.max_pressure, "unbounded", 5).c_str(),
+                show(iso.max_pressure, site.isolated ? "unbounded" : "n/a", 5).c_str(),
                 percent(site.relative_difference.max_pressure).c_str(),
                 show(ind.contact_radius, "n/a", 5).c_str(),
                 show(ind.load_per_indenter, "n/a", 5).c_str(),
@@ -79,10 +108,20 @@ void print_problem(const pc::Case& input) {
     return;
   }
   std::printf("  indenter  %s\n", problem.indenter().describe().c_str());
-  std::printf("  lattice   %s, nearest-neighbour distance l = %s, %s indenters per unit area\n",
-              problem.lattice.kind().c_str(), show(problem.lattice.nearest_distance()).c_str(),
-              show(problem.indenter_density(), "n/a", 4).c_str());
-  if (problem.basis.size() > 1) {
+  if (problem.basis.size() == 1) {
+    std::printf("  lattice   %s, nearest-neighbour distance l = %s, %s indenters per unit area\n",
+                problem.lattice.kind().c_str(), show(problem.lattice.nearest_distance()).c_str(),
+                show(problem.indenter_density(), "n/a", 4).c_str());
+  } else {
+    // Each level is a sublattice of pitch l; together the nearest indenters stand closer.
+    std::printf(
+        "  lattice   %s, each level's sublattice pitch l = %s (%s indenters per unit area each);\n"
+        "            the nearest indenters of any levels %s apart, %s indenters per unit area in "
+        "all\n",
+        problem.lattice.kind().c_str(), show(problem.lattice.nearest_distance()).c_str(),
+        show(problem.lattice.density(), "n/a", 4).c_str(),
+        show(problem.nearest_indenter_distance(), "n/a", 4).c_str(),
+        show(problem.indenter_density(), "n/a", 4).c_str());
     for (std::size_t k = 0; k < problem.basis.size(); ++k) {
       const pc::Site& site = problem.basis[k];
       std::printf("  site %-4zu %s at (%s, %s), height %s\n", k + 1,
@@ -161,7 +200,7 @@ void print_multi_level(const pc::Case& input, const pc::Solution& s) {
                 s.sites.size(), report.rings);
   std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
   std::printf("  contact area fraction          = %s\n", show(s.contact_area_fraction).c_str());
-  print_levels(s);
+  print_levels(input.problem, s);
   print_groups(s.dimensionless);
   print_solver(report, "around the highest level inside A", "linear solves");
 }
@@ -184,9 +223,14 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
   std::printf("\nperiodic contact (FFT method, %s kernel, grid %d x %d)\n",
               pc::to_string(input.solver.fft.solver.kernel).c_str(), g.nx, g.ny);
   std::printf("  contact spots per cell          %zu%s\n", result.spots.size(),
-              joined ? "  (neighbouring spots have joined on this grid)" : "");
-  std::printf("  contact radius (mean)    a     = %-12s %s\n", show(s.contact_radius).c_str(),
-              err(error.contact_radius).c_str());
+              joined ? "  (some hold the surfaces of several indenters: joined on this grid)"
+                     : "");
+  if (lattice && input.problem.basis.size() > 1)
+    std::printf("  contact radius, mean over the indenters in contact = %-12s %s\n",
+                show(s.contact_radius).c_str(), err(error.contact_radius).c_str());
+  else
+    std::printf("  contact radius%s  a     = %-12s %s\n", lattice ? "          " : " (mean)   ",
+                show(s.contact_radius).c_str(), err(error.contact_radius).c_str());
   if (lattice)
     std::printf("  load per indenter        P     = %s\n", show(s.load_per_indenter).c_str());
   std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
@@ -195,13 +239,13 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
               show(s.max_pressure, "unbounded").c_str(), err(error.max_pressure).c_str());
   std::printf("  real contact area fraction     = %-12s %s\n",
               show(s.contact_area_fraction).c_str(), err(error.contact_area_fraction).c_str());
-  if (lattice) {
+  if (lattice && s.isolated) {
     std::printf("  isolated (%s) radius at the same P = %s  (%s)\n",
                 s.isolated ? s.isolated->name.c_str() : "none",
                 show(s.isolated ? s.isolated->contact_radius : NAN).c_str(),
                 percent(s.relative_difference.contact_radius).c_str());
   }
-  if (input.problem.basis.size() > 1) print_levels(s);
+  if (input.problem.basis.size() > 1) print_levels(input.problem, s);
   if (s.discretisation_error) {
     std::printf(
         "  (+-: difference from a grid of half the resolution, the discretisation error "
@@ -253,7 +297,7 @@ void print_sweep(const pc::Case& input, const pc::Sweep& sweep, const std::strin
       if (p.localization && p.localization->isolated) isolated = p.localization->isolated->name;
   print_problem(input);
   std::printf("\n%14s %12s %8s %12s %10s %12s %12s\n", pc::to_string(sweep.quantity).c_str(), "a",
-              "a/l", "p_max", "N pi a^2", ("a_" + isolated).c_str(), "d_area");
+              "a/l", "p_max", "area frac", ("a_" + isolated).c_str(), "d_area");
   for (const std::size_t i : sample_rows(sweep.points.size(), 12)) {
     const pc::PointStatus status = sweep.points[i].status;
     const bool beyond = status == pc::PointStatus::beyond_model;

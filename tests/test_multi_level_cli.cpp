@@ -57,8 +57,28 @@ TEST_F(LevelsCli, SolveTheSeedsFigure6) {
   for (int m = 1; m <= 3; ++m) {
     const std::string profile =
         read_text(folder() / ("out/pressure_profile_" + std::to_string(m) + ".csv"));
-    EXPECT_EQ(csv_header(profile), (std::vector<std::string>{"r", "r_over_a", "pressure_neighbour",
-                                                             "pressure_gap", "pressure_isolated"}));
+    EXPECT_EQ(csv_header(profile),
+              (std::vector<std::string>{"r", "r_over_a", "pressure_neighbour", "pressure_gap",
+                                        "pressure_peak", "pressure_isolated"}));
+    // The profile through the level's peak reaches the level's max_pressure (a profile toward
+    // its neighbour need not: fig6.png drew level 2 below its reported peak), and the summary
+    // says which directions the columns run along.
+    double highest = 0.0;
+    std::istringstream rows(profile);
+    std::string line;
+    std::getline(rows, line);
+    while (std::getline(rows, line)) {
+      std::istringstream cells(line);
+      std::string cell;
+      for (int c = 0; c < 5 && std::getline(cells, cell, ','); ++c)
+        if (c == 4) highest = std::max(highest, std::stod(cell));
+    }
+    const Json& level = j["levels"][static_cast<std::size_t>(m - 1)];
+    // the peak lies off the sampled radii by at most a step of 1 % of the radius
+    EXPECT_NEAR(highest, level["max_pressure"].get<double>(),
+                2e-3 * level["max_pressure"].get<double>());
+    ASSERT_TRUE(level.contains("profile_directions"));
+    EXPECT_NE(level["profile_directions"]["neighbour_level"].get<int>(), m);
   }
 }
 

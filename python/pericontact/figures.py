@@ -199,9 +199,10 @@ def fig6(out, plt, source_dir):
         color = colors[(m - 1) % 3]
         k = math.pi / 2.0
         data["rho_%d" % m] = p["r"]
-        data["p_%d" % m] = k * p["pressure_neighbour"]
+        # through the level's own peak, so that the curve reaches the peak the summary reports
+        data["p_%d" % m] = k * p["pressure_peak"]
         data["p_hertz_%d" % m] = k * p["pressure_isolated"]
-        ax.plot(p["r"], k * p["pressure_neighbour"], "-", color=color,
+        ax.plot(p["r"], k * p["pressure_peak"], "-", color=color,
                 label="%d: h%d" % (m, m))
         ax.plot(p["r"], k * p["pressure_isolated"], "--", color=color, lw=0.9)
         f = fft_levels[m - 1]
@@ -212,7 +213,8 @@ def fig6(out, plt, source_dir):
     ax.set_xlabel(r"$\rho = r/R$")
     ax.set_ylabel(r"$p' = \pi p / (2E^*)$")
     ax.set_title("Fig. 6: three levels, (h1-h2)/R = 0.014, (h1-h3)/R = 0.037, P' = 0.059,"
-                 " l' = 1\ndashed Hertz at each level's load; o | exact peak and radius",
+                 " l' = 1\nthrough each level's peak; dashed Hertz at the level's load;"
+                 " o | exact peak and radius",
                  fontsize=8)
     ax.legend(fontsize=8)
     return fig, data

@@ -523,11 +523,12 @@ DiscretisationError discretisation_error(const Problem& problem, const PeriodicR
                       ": the two solve different contacts, and their difference is no estimate "
                       "of this grid's error";
   }
-  // The mean radius compares the same spots only where the topology is the same; the area,
-  // the peak and the load are defined alike on both grids.
-  if (e.same_topology) e.contact_radius = relative(f.contact_radius, c.contact_radius);
-  e.contact_area_fraction = relative(f.contact_area_fraction, c.contact_area_fraction);
-  if (pressure_bounded(problem)) e.max_pressure = relative(f.max_pressure, c.max_pressure);
+  // Only two grids of the same topology compare: their difference estimates the error.
+  if (e.same_topology) {
+    e.contact_radius = relative(f.contact_radius, c.contact_radius);
+    e.contact_area_fraction = relative(f.contact_area_fraction, c.contact_area_fraction);
+    if (pressure_bounded(problem)) e.max_pressure = relative(f.max_pressure, c.max_pressure);
+  }
   e.nominal_pressure = relative(f.nominal_pressure, c.nominal_pressure);
   if (f.sites.size() != c.sites.size()) return e;
   // A site compares where both grids hold its indenters in the same spots.

@@ -102,30 +102,51 @@ std::size_t highest_site(const Problem& problem) {
   return best;
 }
 
-std::array<double, 2> site_directions(const Problem& problem, std::size_t m) {
-  if (problem.basis.size() == 1) return problem.lattice.neighbour_and_gap_angles();
-  std::vector<std::pair<double, double>> near;  // (distance, angle)
+SiteDirections site_directions(const Problem& problem, std::size_t m) {
+  if (problem.basis.size() == 1) {
+    const auto [neighbour, gap] = problem.lattice.neighbour_and_gap_angles();
+    return {neighbour, 0, gap};
+  }
+  struct Near {
+    double distance, angle;
+    int site;
+  };
+  std::vector<Near> near;
   const Vec2 a = problem.lattice.first(), b = problem.lattice.second();
-  for (const Site& site : problem.basis)
+  for (std::size_t s = 0; s < problem.basis.size(); ++s)
     for (int i = -3; i <= 3; ++i)
       for (int j = -3; j <= 3; ++j) {
+        const Site& site = problem.basis[s];
         const double dx = site.position[0] - problem.basis[m].position[0] + i * a[0] + j * b[0];
         const double dy = site.position[1] - problem.basis[m].position[1] + i * a[1] + j * b[1];
         const double d = std::hypot(dx, dy);
         if (d > 1e-9 * problem.lattice.nearest_distance()) {
           double angle = std::atan2(dy, dx);
           if (angle < 0.0) angle += 2.0 * std::numbers::pi;
-          near.emplace_back(d, angle);
+          near.push_back({d, angle, static_cast<int>(s)});
         }
       }
-  std::sort(near.begin(), near.end());
-  const double d0 = near.front().first;
-  std::vector<double> shell;
-  for (const auto& [d, angle] : near)
-    if (d < d0 * (1.0 + 1e-9)) shell.push_back(angle);
-  std::sort(shell.begin(), shell.end());
-  const double next = shell.size() > 1 ? shell[1] : shell[0] + 2.0 * std::numbers::pi;
-  return {shell[0], 0.5 * (shell[0] + next)};
+  double d0 = near.front().distance;
+  for (const Near& n : near) d0 = std::min(d0, n.distance);
+  std::vector<Near> shell;
+  for (const Near& n : near)
+    if (n.distance < d0 * (1.0 + 1e-9)) shell.push_back(n);
+  std::sort(shell.begin(), shell.end(), [](const Near& x, const Near& y) { return x.angle < y.angle; });
+  // Toward the nearest spot of the highest site among them (the largest neighbour spot), the
+  // first in angle of those.
+  std::size_t pick = 0;
+  for (std::size_t k = 1; k < shell.size(); ++k) {
+    const double h = problem.basis[static_cast<std::size_t>(shell[k].site)].height;
+    const double best = problem.basis[static_cast<std::size_t>(shell[pick].site)].height;
+    if (h > best) pick = k;
+  }
+  const double theta = shell[pick].angle;
+  const double next = shell.size() > 1 ? shell[(pick + 1) % shell.size()].angle : theta;
+  const double step = shell.size() > 1 ? std::fmod(next - theta + 2.0 * std::numbers::pi,
+                                                   2.0 * std::numbers::pi)
+                                       : 2.0 * std::numbers::pi;
+  return {theta, shell[pick].site,
+          std::fmod(theta + 0.5 * step, 2.0 * std::numbers::pi)};
 }
 
 bool pressure_bounded(const Problem& problem) {

@@ -110,6 +110,16 @@ Json levels_json(const Problem& problem, const Solution& solution) {
                   {"centre_pressure", json_number(site.centre_pressure)},
                   {"gap", site.gap ? json_number(*site.gap) : Json(nullptr)},
                   {"spots", site.spots}};
+    if (solution.multi_level && site.in_contact) {
+      // pressure_profile_<m>.csv: which directions its columns run along
+      const SiteDirections d = site_directions(problem, static_cast<std::size_t>(site.site));
+      const double peak =
+          solution.multi_level->levels[static_cast<std::size_t>(site.site)].max_pressure_angle;
+      level["profile_directions"] = {{"neighbour", d.neighbour},
+                                     {"neighbour_level", d.toward_site + 1},
+                                     {"gap", d.gap},
+                                     {"peak", std::isfinite(peak) ? peak : d.neighbour}};
+    }
     const double entry = site.entry_nominal_pressure.value_or(kNaN);
     level["entry_nominal_pressure"] = json_number(entry);
     level["entry_load_per_cell"] = json_number(entry * cell);
@@ -699,17 +709,21 @@ std::string level_profile_csv(const Problem& problem, const MultiLevelSolution& 
   points = std::max(points, 2);
   const LevelSolution& s = solution.levels.at(level);
   const Indenter& indenter = problem.basis[level].indenter;
-  const auto [neighbour, gap] = site_directions(problem, level);
+  const SiteDirections directions = site_directions(problem, level);
+  // through the level's own peak where it lies off the axis, else along the neighbour
+  const double peak =
+      std::isfinite(s.max_pressure_angle) ? s.max_pressure_angle : directions.neighbour;
   const IsolatedReference iso =
       isolated_reference(indenter, problem.material.contact_modulus, s.load_per_indenter);
   const double a = s.contact_radius;
   const double extent = std::isfinite(iso.contact_radius) ? std::max(a, iso.contact_radius) : a;
-  std::string out = "r,r_over_a,pressure_neighbour,pressure_gap,pressure_isolated\n";
+  std::string out = "r,r_over_a,pressure_neighbour,pressure_gap,pressure_peak,pressure_isolated\n";
   for (int k = 0; k < points; ++k) {
     const double r = extent * static_cast<double>(k) / static_cast<double>(points - 1);
     const double isolated =
         problem.material.contact_modulus * indenter.isolated_pressure(r, iso.contact_radius);
-    out += csv_line({r, r / a, s.pressure(r, neighbour), s.pressure(r, gap), isolated});
+    out += csv_line({r, r / a, s.pressure(r, directions.neighbour), s.pressure(r, directions.gap),
+                     s.pressure(r, peak), isolated});
   }
   return out;
 }

@@ -54,27 +54,53 @@ DimensionlessGroups groups(const Problem& problem, const Solution& s) {
 void add_warnings(const Problem& problem, Solution& s) {
   const auto percent = [](double x) { return format_value(100.0 * x, 3) + " %"; };
   if (s.method == Method::localization) {
-    if (s.centre_pressure_spread && *s.centre_pressure_spread > kValidatedCentreSpread)
-      s.warnings.push_back(
-          "the localization method's pressure at the spot centre differs by " +
-          percent(*s.centre_pressure_spread) + " between directions (validated up to " +
-          percent(kValidatedCentreSpread) +
-          "): max_pressure is the largest of them, too high by about half the spread against the "
-          "exact solution; read "
-          "centre_pressure (the mean over the directions), or run `pericontact compare` or the "
-          "FFT method (solver.method = \"fft\")");
-    double closest = 0.0;  // the largest spot radius over the touching radius
+    // Every level its own warnings, named where there are several.
+    const bool several = s.sites.size() > 1;
+    const auto level = [&](int m) {
+      return several ? "level " + std::to_string(m + 1) + ": " : std::string();
+    };
     for (const SiteSolution& site : s.sites)
-      if (site.contact_radius > 0.0) closest = std::max(closest, site.contact_radius);
-    if (problem.has_indenters() && std::isfinite(s.touching_radius) && s.touching_radius > 0.0 &&
-        closest > kValidatedTouching * s.touching_radius)
-      s.warnings.push_back(
-          "the spots nearly touch (a = " + percent(closest / s.touching_radius) +
-          " of the touching radius; the localization method was validated against the exact "
-          "solution up to " +
-          percent(kValidatedTouching) +
-          ", a/l = 0.46 on one level): the spots are no longer circles; run `pericontact "
-          "compare` or the FFT method (solver.method = \"fft\")");
+      if (site.in_contact && site.centre_pressure_spread &&
+          *site.centre_pressure_spread > kValidatedCentreSpread)
+        s.warnings.push_back(
+            level(site.site) + "the localization method's pressure at the spot centre differs by " +
+            percent(*site.centre_pressure_spread) + " between directions (validated up to " +
+            percent(kValidatedCentreSpread) +
+            "): " + (several ? "its" : "") +
+            " max_pressure is the largest of them, too high by about half the spread against "
+            "the exact solution; read " +
+            (several ? "its" : "") +
+            " centre_pressure (the mean over the directions), or run `pericontact compare` or "
+            "the FFT method (solver.method = \"fft\")");
+    // Two spots nearly touch where their radii sum to most of their centres' distance (one
+    // level: 2a of the pitch l, a/l = 0.46 at the validated 92 %).
+    if (problem.has_indenters()) {
+      for (std::size_t m = 0; m < s.sites.size(); ++m)
+        for (std::size_t j = m; j < s.sites.size(); ++j) {
+          const SiteSolution& a = s.sites[m];
+          const SiteSolution& b = s.sites[j];
+          if (!a.in_contact || !b.in_contact) continue;
+          const Vec2 d = problem.lattice.nearest_image(
+              {problem.basis[j].position[0] - problem.basis[m].position[0],
+               problem.basis[j].position[1] - problem.basis[m].position[1]});
+          const double distance =
+              j == m ? problem.lattice.nearest_distance() : std::hypot(d[0], d[1]);
+          const double ratio = (a.contact_radius + b.contact_radius) / distance;
+          if (!(ratio > kValidatedTouching)) continue;
+          const std::string who =
+              !several ? std::string()
+              : j == m ? "level " + std::to_string(m + 1) + ": "
+                       : "levels " + std::to_string(m + 1) + " and " + std::to_string(j + 1) + ": ";
+          s.warnings.push_back(
+              who + "the spots nearly touch (" +
+              (several ? "their radii sum to " + percent(ratio) + " of their distance"
+                       : "a = " + percent(ratio) + " of the touching radius") +
+              "; the localization method was validated against the exact solution up to " +
+              percent(kValidatedTouching) +
+              ", a/l = 0.46 on one level): the spots are no longer circles; run `pericontact "
+              "compare` or the FFT method (solver.method = \"fft\")");
+        }
+    }
   }
   if (s.fft) {
     // Spots the grid does not resolve (no pixel inside them): their area is their pixels'.
@@ -191,6 +217,7 @@ Solution localization_solution(const Problem& problem, SingleLevelSolution solut
   site.load_per_indenter = solution.load_per_indenter;
   site.max_pressure = solution.max_pressure;
   site.centre_pressure = solution.centre_pressure;
+  site.centre_pressure_spread = solution.centre_pressure_spread;
   site.in_contact = true;
   site.spots = 1;
   site.indenters = 1;
@@ -229,6 +256,7 @@ Solution localization_solution(const Problem& problem, MultiLevelSolution soluti
     site.load_per_indenter = level.in_contact ? level.load_per_indenter : 0.0;
     site.max_pressure = level.in_contact ? level.max_pressure : 0.0;
     site.centre_pressure = level.in_contact ? level.centre_pressure : 0.0;
+    if (level.in_contact) site.centre_pressure_spread = level.centre_pressure_spread;
     site.spots = level.in_contact ? 1 : 0;
     site.indenters = 1;
     if (!level.in_contact) site.gap = level.gap;

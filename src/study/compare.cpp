@@ -108,7 +108,8 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
       }
     }
     // Two radial lines: toward the nearest neighbour and toward the gap between neighbours.
-    for (const double th : site_directions(problem, top)) {
+    const SiteDirections directions = site_directions(problem, top);
+    for (const double th : {directions.neighbour, directions.gap}) {
       for (int k = 0; k <= 100; ++k) {
         const double r = 1.1 * reach * k / 100.0;
         const double pf = interpolate_periodic(g, field.pressure, centre[0] + r * std::cos(th),

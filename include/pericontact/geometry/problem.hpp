@@ -64,10 +64,14 @@ struct Problem {
 /// hexagonal levels, the six elements of C3v.
 std::vector<LatticeSymmetry> site_symmetry(const Problem& problem, std::size_t site);
 
-/// The polar angles in [0, 2 pi), about site `site`, of its nearest spot (of any site) and of
-/// the direction halfway to the next spot at that distance (toward the gap): for one site the
-/// lattice's neighbour_and_gap_angles().
-std::array<double, 2> site_directions(const Problem& problem, std::size_t site);
+/// The directions of a site's profiles, polar angles in [0, 2 pi) about it.
+struct SiteDirections {
+  double neighbour = 0.0;  ///< toward its nearest spot (of the highest site among equally near)
+  int toward_site = 0;     ///< the site of that spot
+  double gap = 0.0;        ///< halfway to the next spot at that distance: toward the gap
+};
+/// The directions of site `site`: for one site the lattice's neighbour_and_gap_angles().
+SiteDirections site_directions(const Problem& problem, std::size_t site);
 
 /// The index of the highest site (the first of equal ones): the reference level, which touches
 /// first.

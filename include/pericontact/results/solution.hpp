@@ -73,6 +73,9 @@ struct SiteSolution {
   double load_per_indenter = kNaN;  ///< P of each of the site's indenters; 0 out of contact
   double max_pressure = kNaN;       ///< [pressure]; NaN where unbounded, 0 out of contact
   double centre_pressure = kNaN;    ///< p at the indenter's centre; NaN where unbounded
+  /// The localization method: the spread of the level's centre pressure over the direction,
+  /// (max - min) / mean, a measure of the model's own error there (docs/theory.md).
+  std::optional<double> centre_pressure_spread;
   /// Out of contact: the distance from the apex to the deformed surface (the FFT method: the
   /// gap field at the apex)  [length].
   std::optional<double> gap;
