@@ -20,8 +20,8 @@ void print_levels(const pc::Problem& problem, const pc::Solution& s) {
   const std::vector<pc::SiteDiscretisationError> errors =
       s.discretisation_error ? s.discretisation_error->sites
                              : std::vector<pc::SiteDiscretisationError>{};
-  std::printf("\n  %-5s %-10s %-8s %-20s %-11s %-11s %-11s %s\n", "level", "height", "contact",
-              "a", "P", "p_max", "p(0)", "apex gap");
+  std::printf("\n  %-5s %-10s %-8s %-20s %-11s %-11s %-11s %s\n", "level", "height", "contact", "a",
+              "P", "p_max", "p(0)", "apex gap");
   for (const pc::SiteSolution& site : s.sites) {
     std::string a = show(site.contact_radius, "n/a", 5);
     const auto m = static_cast<std::size_t>(site.site);
@@ -48,11 +48,11 @@ void print_levels(const pc::Problem& problem, const pc::Solution& s) {
   for (const pc::SiteSolution& site : s.sites) {
     const double pbar = site.entry_nominal_pressure.value_or(NAN);
     const double cell = pbar * problem.lattice.cell_area();
-    std::printf("  %-5d %-14s %-14s %s\n", site.site + 1, show(pbar, "n/a", 6).c_str(),
-                show(std::numbers::pi * pbar / (2.0 * modulus), "n/a", 6).c_str(),
-                show(groups ? std::numbers::pi * cell / (2.0 * modulus * radius * radius) : cell,
-                     "n/a", 6)
-                    .c_str());
+    std::printf(
+        "  %-5d %-14s %-14s %s\n", site.site + 1, show(pbar, "n/a", 6).c_str(),
+        show(std::numbers::pi * pbar / (2.0 * modulus), "n/a", 6).c_str(),
+        show(groups ? std::numbers::pi * cell / (2.0 * modulus * radius * radius) : cell, "n/a", 6)
+            .c_str());
   }
   std::printf(
       "\n  references: the isolated indenter at the level's own load (%% from the periodic), "
@@ -132,16 +132,20 @@ void print_problem(const pc::Case& input) {
   std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
 }
 
-/// The dimensionless groups line (the sphere-only groups where they are defined).
-void print_groups(const pc::DimensionlessGroups& g) {
+/// The dimensionless groups line (the sphere-only groups where they are defined). With several
+/// levels the radii are the levels' own (the table above): a/R and a/l of their mean are left
+/// out, P' is per cell.
+void print_groups(const pc::DimensionlessGroups& g, bool levels) {
   const auto group = [](double value) { return show(value, "unbounded", 4); };
   std::printf("\ndimensionless groups (seed, section 4)\n  ");
   if (g.sphere) {
-    std::printf("a/R = %s, l/R = %s, P' = %s, ", group(g.a_over_R).c_str(),
-                group(g.l_over_R).c_str(), group(g.P_prime).c_str());
+    if (!levels) std::printf("a/R = %s, ", group(g.a_over_R).c_str());
+    std::printf("l/R = %s, P'%s = %s, ", group(g.l_over_R).c_str(), levels ? " per cell" : "",
+                group(g.P_prime).c_str());
   }
-  std::printf("a/l = %s, pbar' = %s, p'_max = %s\n", group(g.a_over_l).c_str(),
-              group(g.pbar_prime).c_str(), group(g.p_max_prime).c_str());
+  if (!levels) std::printf("a/l = %s, ", group(g.a_over_l).c_str());
+  std::printf("pbar' = %s, p'_max = %s\n", group(g.pbar_prime).c_str(),
+              group(g.p_max_prime).c_str());
 }
 
 /// The localization solver's report line: nodes, unknowns, the exact neighbours (`where` they
@@ -185,7 +189,7 @@ void print_localization(const pc::Case& input, const pc::Solution& s) {
   std::printf("  max pressure             p_iso = %-12s %s\n", unbounded(iso.max_pressure).c_str(),
               percent(s.relative_difference.max_pressure).c_str());
   std::printf("  (percentages: (isolated - periodic) / periodic)\n");
-  print_groups(s.dimensionless);
+  print_groups(s.dimensionless, false);
   print_solver(report, "inside A_n", "iterations");
 }
 
@@ -201,7 +205,7 @@ void print_multi_level(const pc::Case& input, const pc::Solution& s) {
   std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
   std::printf("  contact area fraction          = %s\n", show(s.contact_area_fraction).c_str());
   print_levels(input.problem, s);
-  print_groups(s.dimensionless);
+  print_groups(s.dimensionless, s.sites.size() > 1);
   print_solver(report, "around the highest level inside A", "linear solves");
 }
 
@@ -223,8 +227,7 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
   std::printf("\nperiodic contact (FFT method, %s kernel, grid %d x %d)\n",
               pc::to_string(input.solver.fft.solver.kernel).c_str(), g.nx, g.ny);
   std::printf("  contact spots per cell          %zu%s\n", result.spots.size(),
-              joined ? "  (some hold the surfaces of several indenters: joined on this grid)"
-                     : "");
+              joined ? "  (some hold the surfaces of several indenters: joined on this grid)" : "");
   if (lattice && input.problem.basis.size() > 1)
     std::printf("  contact radius, mean over the indenters in contact = %-12s %s\n",
                 show(s.contact_radius).c_str(), err(error.contact_radius).c_str());
@@ -296,36 +299,61 @@ void print_sweep(const pc::Case& input, const pc::Sweep& sweep, const std::strin
     for (const pc::SweepPoint& p : sweep.points)
       if (p.localization && p.localization->isolated) isolated = p.localization->isolated->name;
   print_problem(input);
-  std::printf("\n%14s %12s %8s %12s %10s %12s %12s\n", pc::to_string(sweep.quantity).c_str(), "a",
-              "a/l", "p_max", "area frac", ("a_" + isolated).c_str(), "d_area");
-  for (const std::size_t i : sample_rows(sweep.points.size(), 12)) {
+  const std::string name = pc::to_string(sweep.quantity);
+  const auto status_of = [&](std::size_t i) {
     const pc::PointStatus status = sweep.points[i].status;
-    const bool beyond = status == pc::PointStatus::beyond_model;
-    std::printf("%14s %12s %8s %12s %10s %12s %12s%s\n", show(sweep.points[i].value).c_str(),
-                show(column(i, "contact_radius")).c_str(),
-                show(column(i, "a_over_l"), "n/a", 4).c_str(),
-                show(column(i, "max_pressure"), beyond ? "n/a" : "unbounded").c_str(),
-                show(column(i, "contact_area_fraction"), "n/a", 4).c_str(),
-                show(column(i, "isolated_contact_radius")).c_str(),
-                percent(column(i, "relative_difference_contact_area")).c_str(),
-                status == pc::PointStatus::ok ? "" : ("  " + pc::to_string(status)).c_str());
+    return status == pc::PointStatus::ok ? std::string() : "  " + pc::to_string(status);
+  };
+  if (sweep.map) {
+    // What rough-contact users read: the area, the spots, the approach and the separation.
+    std::printf("\n%14s %10s %8s %12s %12s %12s\n", name.c_str(), "area frac", "spots", "approach",
+                "mean gap", "p_max");
+    for (const std::size_t i : sample_rows(sweep.points.size(), 12))
+      std::printf("%14s %10s %8s %12s %12s %12s%s\n", show(sweep.points[i].value).c_str(),
+                  show(column(i, "contact_area_fraction"), "n/a", 4).c_str(),
+                  show(column(i, "spots_per_cell"), "n/a", 6).c_str(),
+                  show(column(i, "approach")).c_str(), show(column(i, "mean_gap")).c_str(),
+                  show(column(i, "max_pressure")).c_str(), status_of(i).c_str());
+    std::printf("(%zu points, %s s)\n", sweep.points.size(), show(sweep.seconds, "n/a", 3).c_str());
+  } else if (sweep.levels > 1) {
+    std::printf("\n%14s %12s %10s %12s\n", name.c_str(), "p_max", "area frac", "P_cell");
+    for (const std::size_t i : sample_rows(sweep.points.size(), 12))
+      std::printf("%14s %12s %10s %12s%s\n", show(sweep.points[i].value).c_str(),
+                  show(column(i, "max_pressure"), "n/a").c_str(),
+                  show(column(i, "contact_area_fraction"), "n/a", 4).c_str(),
+                  show(column(i, "load_per_cell")).c_str(), status_of(i).c_str());
+    std::printf("(%zu points, %s s)\n", sweep.points.size(), show(sweep.seconds, "n/a", 3).c_str());
+  } else {
+    std::printf("\n%14s %12s %8s %12s %10s %12s %12s\n", name.c_str(), "a", "a/l", "p_max",
+                "area frac", ("a_" + isolated).c_str(), "d_area");
+    for (const std::size_t i : sample_rows(sweep.points.size(), 12)) {
+      const bool beyond = sweep.points[i].status == pc::PointStatus::beyond_model;
+      std::printf(
+          "%14s %12s %8s %12s %10s %12s %12s%s\n", show(sweep.points[i].value).c_str(),
+          show(column(i, "contact_radius")).c_str(), show(column(i, "a_over_l"), "n/a", 4).c_str(),
+          show(column(i, "max_pressure"), beyond ? "n/a" : "unbounded").c_str(),
+          show(column(i, "contact_area_fraction"), "n/a", 4).c_str(),
+          show(column(i, "isolated_contact_radius")).c_str(),
+          percent(column(i, "relative_difference_contact_area")).c_str(), status_of(i).c_str());
+    }
+    std::printf("(d_area = (isolated - periodic) / periodic contact area; %zu points, %s s)\n",
+                sweep.points.size(), show(sweep.seconds, "n/a", 3).c_str());
   }
-  std::printf("(d_area = (isolated - periodic) / periodic contact area; %zu points, %s s)\n",
-              sweep.points.size(), show(sweep.seconds, "n/a", 3).c_str());
   if (sweep.levels > 1) {
-    // The levels' radii on the same rows, and where each level enters contact.
-    std::printf("\n%14s", pc::to_string(sweep.quantity).c_str());
+    // The levels' radii and loads on the same rows, and where each level enters contact.
+    std::printf("\n%14s", name.c_str());
     for (int m = 1; m <= sweep.levels; ++m)
-      std::printf(" %11s", ("a_" + std::to_string(m)).c_str());
+      std::printf(" %11s %11s", ("a_" + std::to_string(m)).c_str(),
+                  ("P_" + std::to_string(m)).c_str());
     std::printf("\n");
     for (const std::size_t i : sample_rows(sweep.points.size(), 12)) {
       std::printf("%14s", show(sweep.points[i].value).c_str());
       for (int m = 1; m <= sweep.levels; ++m)
-        std::printf(" %11s",
-                    show(column(i, "contact_radius_" + std::to_string(m)), "n/a", 5).c_str());
+        std::printf(" %11s %11s",
+                    show(column(i, "contact_radius_" + std::to_string(m)), "n/a", 5).c_str(),
+                    show(column(i, "load_per_indenter_" + std::to_string(m)), "n/a", 5).c_str());
       std::printf("\n");
     }
-    const std::string name = pc::to_string(sweep.quantity);
     for (std::size_t m = 0; m < sweep.entry_nominal_pressure.size(); ++m) {
       const double pbar = sweep.entry_nominal_pressure[m];
       if (pbar == 0.0) continue;

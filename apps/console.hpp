@@ -19,8 +19,8 @@ std::string show(double value, const char* missing = "n/a", int digits = 6);
 std::string percent(double relative);
 /// The case: source, indenter, lattice, the levels' sites, material.
 void print_problem(const pc::Case& input);
-/// The seed's dimensionless groups.
-void print_groups(const pc::DimensionlessGroups& g);
+/// The seed's dimensionless groups (`levels`: of several levels, without the mean radius's).
+void print_groups(const pc::DimensionlessGroups& g, bool levels);
 /// `solve` by the localization method: one level, several levels.
 void print_localization(const pc::Case& input, const pc::Solution& s);
 void print_multi_level(const pc::Case& input, const pc::Solution& s);

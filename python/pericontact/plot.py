@@ -9,7 +9,8 @@ Draws whatever OUTDIR holds:
 - profile_comparison.csv (compare): localization against the exact FFT pressure
   -> plot_comparison.png
 - curve.csv (sweep): the contact radius, the peak pressure and the area fraction against the
-  swept quantity, with the isolated indenter dashed  -> plot_curve.png
+  swept quantity, with the isolated indenter dashed; of several levels every level's radius,
+  load and peak, each level's isolated indenter and its entry load  -> plot_curve.png
 - runs.json (a family of --set runs): every run's curve on one plot  -> plot_family.png
 - profile_*.csv (stress): tau_max and von Mises against depth  -> plot_stress_profiles.png
 - plane_K.npy (stress maps): tau_max and von Mises over a few periods  -> plot_plane_K.png
@@ -96,8 +97,10 @@ def _quantity(folder):
 
 
 def _curve_axes(ax, curve, quantity, label="", color=None):
-    x = curve[quantity] if quantity in curve else np.arange(len(curve["contact_radius"]))
-    panels = (("contact_radius", "isolated_contact_radius"), ("max_pressure", "isolated_max_pressure"),
+    radius = next((n for n in ("contact_radius", "mean_spot_radius", "mean_contact_radius")
+                   if n in curve), "contact_radius")
+    x = curve[quantity] if quantity in curve else np.arange(len(curve[radius]))
+    panels = ((radius, "isolated_contact_radius"), ("max_pressure", "isolated_max_pressure"),
               ("contact_area_fraction", None))
     for a, (name, iso) in zip(ax, panels):
         if name not in curve:
@@ -113,15 +116,71 @@ def _curve_axes(ax, curve, quantity, label="", color=None):
         a.set_ylabel(name.replace("_", " "))
 
 
+def _levels(curve):
+    """The levels m of a curve with per-level columns (contact_radius_m), in order."""
+    levels = []
+    while "contact_radius_%d" % (len(levels) + 1) in curve:
+        levels.append(len(levels) + 1)
+    return levels
+
+
+def _sweep_json(folder):
+    try:
+        with open(os.path.join(folder, "sweep.json")) as f:
+            return json.load(f)
+    except OSError:
+        return {}
+
+
+def _level_curves(plt, folder, curve, written):
+    """Several levels: every level's radius, load and peak against the load, each with its
+    isolated indenter at its own load (dashed) and the load at which it enters (dotted)."""
+    quantity = _quantity(folder)
+    x = curve[quantity] if quantity in curve else np.arange(len(curve["contact_radius_1"]))
+    entries = {e["level"]: e.get("entry_" + (quantity or ""))
+               for e in _sweep_json(folder).get("entry_loads", [])}
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    for m in _levels(curve):
+        color = "C%d" % (m - 1)
+        ax[0].plot(x, curve["contact_radius_%d" % m], "-", color=color, label="level %d" % m)
+        if "isolated_contact_radius_%d" % m in curve:
+            ax[0].plot(x, curve["isolated_contact_radius_%d" % m], "--", color=color, lw=0.9,
+                       label="level %d, isolated at its load" % m)
+        if "fft_contact_radius_%d" % m in curve:
+            ax[0].plot(x, curve["fft_contact_radius_%d" % m], "o", ms=3, mfc="none", color=color,
+                       label="level %d, exact (FFT)" % m)
+        ax[1].plot(x, curve["load_per_indenter_%d" % m], "-", color=color, label="level %d" % m)
+        ax[2].plot(x, curve["max_pressure_%d" % m], "-", color=color, label="level %d" % m)
+        if "isolated_max_pressure_%d" % m in curve:
+            ax[2].plot(x, curve["isolated_max_pressure_%d" % m], "--", color=color, lw=0.9)
+        entry = entries.get(m)
+        if entry is not None and entry > 0:
+            for a in ax:
+                a.axvline(entry, color=color, ls=":", lw=0.9)
+    for a, name in zip(ax, ("contact radius of the level", "load per indenter of the level",
+                            "peak pressure of the level")):
+        a.set_xlabel(quantity or "point")
+        a.set_ylabel(name)
+    ax[0].legend(fontsize=7)
+    fig.suptitle("Sweep of several levels (dashed: each level's isolated indenter at its own "
+                 "load; dotted: where the level enters contact)", fontsize=10)
+    _save(plt, fig, folder, "plot_curve.png", written)
+
+
 def _curve(plt, folder, written):
     path = os.path.join(folder, "curve.csv")
     if not os.path.isfile(path):
         return
     curve = _read_csv(path)
+    if _levels(curve):
+        _level_curves(plt, folder, curve, written)
+        return
     fig, ax = plt.subplots(1, 3, figsize=(13, 4))
     _curve_axes(ax, curve, _quantity(folder))
     ax[0].legend(fontsize=7)
-    fig.suptitle("Sweep (dashed: the isolated indenter under the same load)", fontsize=10)
+    dashed = "isolated_contact_radius" in curve
+    fig.suptitle("Sweep" + (" (dashed: the isolated indenter under the same load)" if dashed
+                            else ""), fontsize=10)
     _save(plt, fig, folder, "plot_curve.png", written)
 
 

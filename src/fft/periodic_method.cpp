@@ -72,6 +72,9 @@ PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
   f.max_pressure = field.max_pressure;
   f.nominal_pressure = field.nominal_pressure;
   f.approach = field.approach;
+  double gap_sum = 0.0;
+  for (const double g : field.gap) gap_sum += g;
+  f.mean_gap = field.gap.empty() ? 0.0 : gap_sum / static_cast<double>(field.gap.size());
   if (indenters.empty()) return f;
 
   const std::size_t n = indenters.size();

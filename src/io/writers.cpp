@@ -110,6 +110,8 @@ Json levels_json(const Problem& problem, const Solution& solution) {
                   {"centre_pressure", json_number(site.centre_pressure)},
                   {"gap", site.gap ? json_number(*site.gap) : Json(nullptr)},
                   {"spots", site.spots}};
+    if (site.centre_pressure_spread)
+      level["centre_pressure_spread"] = json_number(*site.centre_pressure_spread);
     if (solution.multi_level && site.in_contact) {
       // pressure_profile_<m>.csv: which directions its columns run along
       const SiteDirections d = site_directions(problem, static_cast<std::size_t>(site.site));
@@ -161,6 +163,7 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
   const PeriodicGrid& g = field.grid;
   const bool lattice = input.problem.has_indenters();
   j["approach"] = json_number(field.approach);
+  j["mean_gap"] = json_number(result.figures.mean_gap);
   j["pixel_area_fraction"] = json_number(result.figures.pixel_area_fraction);
   j["cell"] = {{"lx", g.lx}, {"ly", g.ly}, {"indenters", result.indenters_per_cell}};
   j["solver"] = {

@@ -323,6 +323,7 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
   s.contact_area_fraction = f.contact_area_fraction;
   s.pixel_area_fraction = f.pixel_area_fraction;
   s.approach = f.approach;
+  s.mean_gap = f.mean_gap;
   s.spots_per_cell = static_cast<int>(result.spots.size());
   s.iterations = report.iterations;
   s.seconds = report.seconds;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <type_traits>
 
 #include "pericontact/error.hpp"
 #include "pericontact/study/entry_loads.hpp"
@@ -124,6 +125,7 @@ Sweep sweep(const Problem& problem, LoadQuantity quantity, const std::vector<dou
   if (out.beyond_model() > 0)
     out.largest_value = largest_load(problem, options.localization, quantity);
   out.levels = problem.has_indenters() ? static_cast<int>(problem.basis.size()) : 1;
+  out.map = !problem.has_indenters();
   if (out.levels > 1 && options.entry_loads) {
     SolverOptions entry = options;
     entry.method = local ? Method::localization : Method::fft;
@@ -207,9 +209,9 @@ std::vector<std::string> curve_level_columns(int levels, bool both) {
   if (levels <= 1) return names;
   for (int m = 1; m <= levels; ++m) {
     const std::string n = std::string("_").append(std::to_string(m));
-    for (const char* base :
-         {"in_contact", "contact_radius", "load_per_indenter", "max_pressure",
-          "isolated_contact_radius", "independent_contact_radius", "independent_load_per_indenter"})
+    for (const char* base : {"in_contact", "contact_radius", "load_per_indenter", "max_pressure",
+                             "centre_pressure", "isolated_contact_radius", "isolated_max_pressure",
+                             "independent_contact_radius", "independent_load_per_indenter"})
       names.push_back(std::string(base) + n);
     if (both)
       for (const char* base : {"fft_contact_radius", "fft_load_per_indenter", "fft_max_pressure"})
@@ -232,7 +234,9 @@ std::vector<double> level_values(const Sweep& sweep, const Solution* first, cons
     out.push_back(site ? site->contact_radius : kNaN);
     out.push_back(site ? site->load_per_indenter : kNaN);
     out.push_back(site ? site->max_pressure : kNaN);
+    out.push_back(site ? site->centre_pressure : kNaN);
     out.push_back(site && site->isolated ? site->isolated->contact_radius : kNaN);
+    out.push_back(site && site->isolated ? site->isolated->max_pressure : kNaN);
     out.push_back(site && site->independent ? site->independent->contact_radius : kNaN);
     out.push_back(site && site->independent ? site->independent->load_per_indenter : kNaN);
     if (both) {
@@ -275,6 +279,9 @@ CurveTable curve_table(const Sweep& sweep) {
       table.columns.begin());
   for (const char* alias : {"hertz_contact_radius", "hertz_max_pressure", "hertz_mean_pressure"})
     table.columns.push_back(alias);
+  // a height map's approach: a column of its own unless it is the swept quantity
+  const bool approach_column = sweep.map && std::find(table.columns.begin(), table.columns.end(),
+                                                      "approach") == table.columns.end();
   for (const SweepPoint& p : sweep.points) {
     const Solution* first = sweep.method == Method::fft
                                 ? (p.fft ? &*p.fft : nullptr)
@@ -305,10 +312,79 @@ CurveTable curve_table(const Sweep& sweep) {
     if (!std::isfinite(row[own_index]) || p.status == PointStatus::beyond_model)
       row[own_index] = p.value;
     for (std::size_t k = 0; k < 3; ++k) row.push_back(row[isolated_index + k]);
+    // A height map: what rough-contact users read, the spots and the separation.
+    if (sweep.map) {
+      const Solution* f = p.fft ? &*p.fft : nullptr;
+      if (approach_column) row.push_back(f ? f->approach.value_or(kNaN) : kNaN);
+      row.push_back(f ? f->mean_gap.value_or(kNaN) : kNaN);
+      row.push_back(f && f->spots_per_cell ? static_cast<double>(*f->spots_per_cell) : kNaN);
+    }
     table.rows.push_back(std::move(row));
     table.status.push_back(to_string(p.status));
     if (both) table.fft_status.push_back(to_string(p.fft_status));
   }
+  if (sweep.map) {
+    if (approach_column) table.columns.push_back("approach");
+    table.columns.push_back("mean_gap");
+    table.columns.push_back("spots_per_cell");
+  }
+  // Columns that mean nothing for the kind of surface go, and a mean is named as one: several
+  // levels have the levels' own radii (the mean of them saws when a level enters), a height
+  // map has no indenters (no load per indenter, no isolated indenter, no a/l).
+  std::vector<std::string> dropped;
+  std::vector<std::pair<std::string, std::string>> renamed;
+  if (sweep.levels > 1) {
+    dropped = {"centre_pressure",
+               "mean_pressure",
+               "isolated_contact_radius",
+               "isolated_max_pressure",
+               "isolated_mean_pressure",
+               "relative_difference_contact_radius",
+               "relative_difference_contact_area",
+               "relative_difference_max_pressure",
+               "a_over_l",
+               "a_over_R",
+               "hertz_a_over_R",
+               "hertz_contact_radius",
+               "hertz_max_pressure",
+               "hertz_mean_pressure"};
+    renamed = {{"contact_radius", "mean_contact_radius"}};
+  } else if (sweep.map) {
+    dropped = {"load_per_indenter",
+               "centre_pressure",
+               "mean_pressure",
+               "isolated_contact_radius",
+               "isolated_max_pressure",
+               "isolated_mean_pressure",
+               "relative_difference_contact_radius",
+               "relative_difference_contact_area",
+               "relative_difference_max_pressure",
+               "a_over_l",
+               "a_over_R",
+               "P_prime",
+               "hertz_a_over_R",
+               "hertz_contact_radius",
+               "hertz_max_pressure",
+               "hertz_mean_pressure"};
+    renamed = {{"contact_radius", "mean_spot_radius"}};
+  }
+  if (!dropped.empty()) {
+    std::vector<bool> keep(table.columns.size(), true);
+    for (std::size_t c = 0; c < table.columns.size(); ++c)
+      keep[c] = std::find(dropped.begin(), dropped.end(), table.columns[c]) == dropped.end() ||
+                table.columns[c] == name;  // the swept quantity stays
+    const auto filtered = [&](const auto& values) {
+      std::remove_cvref_t<decltype(values)> out;
+      for (std::size_t c = 0; c < values.size(); ++c)
+        if (keep[c]) out.push_back(values[c]);
+      return out;
+    };
+    table.columns = filtered(table.columns);
+    for (std::vector<double>& row : table.rows) row = filtered(row);
+  }
+  for (const auto& [from, to] : renamed)
+    for (std::string& column : table.columns)
+      if (column == from) column = to;
   return table;
 }
 

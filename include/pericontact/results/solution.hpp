@@ -117,6 +117,7 @@ struct Solution {
   double contact_area_fraction = kNaN;        ///< real contact area / nominal area  [-]
   std::optional<double> pixel_area_fraction;  ///< the FFT method: contact pixels / all pixels
   std::optional<double> approach;             ///< the FFT method: the rigid approach  [length]
+  std::optional<double> mean_gap;  ///< the FFT method: the gap's mean over the cell  [length]
   std::optional<int> spots_per_cell;  ///< the FFT method: contact spots in the rectangular cell
   /// The FFT method on a lattice: some spot holds the surfaces of more than one indenter (the
   /// grid does not resolve the crease between them).

@@ -38,6 +38,7 @@ struct Sweep {
   /// The problem's levels (sites of the basis): curve.csv has per-level columns for more than
   /// one.
   int levels = 1;
+  bool map = false;  ///< a height map (no indenters)
   /// Several levels: the nominal pressure at which each enters contact (entry_loads, by the
   /// localization method, or the FFT method for method fft); empty for one level.
   std::vector<double> entry_nominal_pressure;
@@ -84,11 +85,16 @@ const std::vector<std::string>& curve_fft_columns();
 std::vector<double> curve_row(const Solution* solution);
 /// The per-level columns of a curve of `levels` levels (none for one level): for each level m
 /// (1-based) in_contact_m, contact_radius_m, load_per_indenter_m, max_pressure_m,
-/// isolated_contact_radius_m, independent_contact_radius_m, independent_load_per_indenter_m,
-/// and with method both fft_contact_radius_m, fft_load_per_indenter_m, fft_max_pressure_m;
-/// then load_per_cell.
+/// centre_pressure_m, isolated_contact_radius_m, isolated_max_pressure_m,
+/// independent_contact_radius_m, independent_load_per_indenter_m, and with method both
+/// fft_contact_radius_m, fft_load_per_indenter_m, fft_max_pressure_m; then load_per_cell.
 std::vector<std::string> curve_level_columns(int levels, bool both);
 /// The whole table. Rows beyond the model hold NaN but for the swept quantity's own column.
+/// Several levels: the columns of one level that mean nothing there go (the isolated indenter,
+/// the relative differences, a/l, the centre and mean pressure: each level has its own), and
+/// contact_radius is named mean_contact_radius (the mean over the indenters in contact). A
+/// height map: the indenters' columns go, contact_radius is mean_spot_radius, and approach,
+/// mean_gap and spots_per_cell are added.
 CurveTable curve_table(const Sweep& sweep);
 
 }  // namespace pericontact
