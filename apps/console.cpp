@@ -1,8 +1,10 @@
 // The console summaries of the command line (apps/console.hpp).
 #include "console.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numbers>
 
 #include "pericontact/error.hpp"
@@ -232,12 +234,38 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
     std::printf("  contact radius, mean over the indenters in contact = %-12s %s\n",
                 show(s.contact_radius).c_str(), err(error.contact_radius).c_str());
   else
-    std::printf("  contact radius%s  a     = %-12s %s\n", lattice ? "          " : " (mean)   ",
+    std::printf("  %s = %-12s %s\n",
+                lattice ? "contact radius           a    " : "mean spot radius               ",
                 show(s.contact_radius).c_str(), err(error.contact_radius).c_str());
   if (lattice)
     std::printf("  load per indenter        P     = %s\n", show(s.load_per_indenter).c_str());
   std::printf("  nominal pressure         pbar  = %s\n", show(s.nominal_pressure).c_str());
   std::printf("  rigid approach           delta = %s\n", show(s.approach.value_or(NAN)).c_str());
+  if (!lattice) {
+    std::printf("  mean gap (separation)          = %s\n", show(s.mean_gap.value_or(NAN)).c_str());
+    // The spot sizes: a rough surface's contact is many spots of many sizes.
+    std::vector<double> radii, areas;
+    for (const pc::Spot& spot : result.spots) {
+      radii.push_back(spot.equivalent_radius);
+      areas.push_back(spot.area);
+    }
+    if (!radii.empty()) {
+      std::sort(radii.begin(), radii.end());
+      std::sort(areas.begin(), areas.end(), std::greater<>());
+      double total = 0.0, half = 0.0;
+      for (const double a : areas) total += a;
+      std::size_t holding = 0;
+      while (holding < areas.size() && half < 0.5 * total) half += areas[holding++];
+      const auto quantile = [&](double q) {
+        return radii[static_cast<std::size_t>(q * static_cast<double>(radii.size() - 1) + 0.5)];
+      };
+      std::printf(
+          "  spot radii (sqrt(area/pi))     median %s, 90 %% below %s, largest %s; the %zu "
+          "largest spots hold half the area (spots.csv)\n",
+          show(quantile(0.5), "n/a", 4).c_str(), show(quantile(0.9), "n/a", 4).c_str(),
+          show(radii.back(), "n/a", 4).c_str(), holding);
+    }
+  }
   std::printf("  max pressure             p_max = %-12s %s\n",
               show(s.max_pressure, "unbounded").c_str(), err(error.max_pressure).c_str());
   std::printf("  real contact area fraction     = %-12s %s\n",

@@ -180,7 +180,7 @@ struct SolutionHandle {
     out["pressure"] = grid_array(f.pressure, g.nx, g.ny);
     out["gap"] = grid_array(f.gap, g.nx, g.ny);
     out["displacement"] = grid_array(f.displacement, g.nx, g.ny);
-    out["height"] = grid_array(solution.fft->surface->height, g.nx, g.ny);
+    out["height"] = grid_array(pc::topography(*solution.fft->surface), g.nx, g.ny);
     py::array_t<double> x(g.nx), y(g.ny);
     for (int i = 0; i < g.nx; ++i) x.mutable_at(i) = g.x(i);
     for (int j = 0; j < g.ny; ++j) y.mutable_at(j) = g.y(j);

@@ -488,6 +488,7 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
         figures_of(problem, result.field, result.spots, indenters, result.surface.get());
     result.grids.push_back(next);
   }
+  result.target_error = options.target_error;
   if (lattice)
     result.load_per_indenter = result.field.nominal_pressure / problem.indenter_density();
   result.total_seconds =

@@ -2,8 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pericontact {
+
+std::vector<double> topography(const HeightMap& map) {
+  std::vector<double> out(map.height.size());
+  for (std::size_t k = 0; k < map.height.size(); ++k)
+    out[k] = map.reachable(map.height[k]) ? -map.height[k]
+                                          : std::numeric_limits<double>::quiet_NaN();
+  return out;
+}
 
 double periodic_coordinate(double x, double period) {
   const double r = std::fmod(x, period);

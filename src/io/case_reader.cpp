@@ -962,7 +962,7 @@ StressReportOptions read_stress(const Section& section, const Section& material_
   validated(section, [&] { out.validate(); });
   SpotStressOptions spot;
   validated(section, [&] { spot = resolve_spot_options(problem.lattice, out.field.spot); });
-  resolved = {{"max_depth", report_max_depth(problem, out)},
+  resolved = {{"max_depth", out.max_depth > 0.0 ? Json(out.max_depth) : Json("from the spots")},
               {"points", out.points},
               {"criterion", criterion},
               {"mean_stress", mean},

@@ -280,20 +280,9 @@ std::vector<OutputFile> field_files(const PeriodicResult& result, const OutputOp
     if (name == "pressure") fields.push_back({name, borrowed(f.pressure)});
     if (name == "gap") fields.push_back({name, borrowed(f.gap)});
     if (name == "displacement") fields.push_back({name, borrowed(f.displacement)});
-    if (name == "height") {
-      const HeightMap& map = *result.surface;
-      const std::vector<double>& h = map.height;
-      const bool all_reachable =
-          std::all_of(h.begin(), h.end(), [&](double value) { return map.reachable(value); });
-      if (all_reachable) {
-        fields.push_back({name, borrowed(h)});
-      } else {
-        auto copy = std::make_shared<std::vector<double>>(h);
-        for (double& value : *copy)
-          if (!map.reachable(value)) value = kNaN;  // off a punch
-        fields.push_back({name, copy});
-      }
-    }
+    if (name == "height")  // the topography, as [surface].file reads it
+      fields.push_back(
+          {name, std::make_shared<const std::vector<double>>(topography(*result.surface))});
   }
   std::vector<OutputFile> files;
   const PeriodicGrid grid = f.grid;
@@ -415,9 +404,49 @@ std::vector<OutputFile> solution_files(const Case& input, const Solution& soluti
                          level_profile_csv(input.problem, *solution.multi_level, m)});
   }
   if (solution.fft) {
+    files.push_back({"spots.csv", spots_csv(input.problem, *solution.fft)});
     for (auto& file : field_files(*solution.fft, input.output)) files.push_back(std::move(file));
   }
   return files;
+}
+
+std::string spots_csv(const Problem& problem, const PeriodicResult& result) {
+  const bool lattice = problem.has_indenters();
+  const std::vector<CellIndenter> indenters =
+      lattice ? cell_indenters(problem, rectangular_cell(problem.lattice))
+              : std::vector<CellIndenter>{};
+  std::vector<std::string> columns = {"spot",  "pixels",       "area",       "equivalent_radius",
+                                      "load",  "max_pressure", "centroid_x", "centroid_y",
+                                      "wraps", "resolved"};
+  if (lattice) columns.insert(columns.end(), {"level", "indenters"});
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k < result.spots.size(); ++k) {
+    const Spot& spot = result.spots[k];
+    std::vector<double> row = {static_cast<double>(k + 1),
+                               static_cast<double>(spot.pixels),
+                               spot.area,
+                               spot.equivalent_radius,
+                               spot.load,
+                               spot.max_pressure,
+                               spot.wraps ? kNaN : spot.centroid[0],
+                               spot.wraps ? kNaN : spot.centroid[1],
+                               spot.wraps ? 1.0 : 0.0,
+                               spot.resolved ? 1.0 : 0.0};
+    if (lattice) {
+      // the level that carries most of the spot's load, and how many indenters' surfaces it holds
+      const SpotShare* most = nullptr;
+      int held = 0;
+      for (const SpotShare& share : spot.shares) {
+        if (share.indenter < 0) continue;
+        ++held;
+        if (most == nullptr || share.load > most->load) most = &share;
+      }
+      row.push_back(most ? indenters[static_cast<std::size_t>(most->indenter)].site + 1.0 : kNaN);
+      row.push_back(static_cast<double>(held));
+    }
+    rows.push_back(std::move(row));
+  }
+  return table_csv(rows, columns);
 }
 
 std::string table_csv(const std::vector<std::vector<double>>& rows,
@@ -576,7 +605,12 @@ Json stress_json(const Case& input, const StressReport& report) {
   const StressReportOptions& settings = input.stress;
   Json profiles = Json::array();
   for (const StressProfile& p : report.profiles)
-    profiles.push_back({{"file", "profile_" + p.name + ".csv"}, {"x", p.at[0]}, {"y", p.at[1]}});
+    profiles.push_back(
+        {{"file", "profile_" + p.name + ".csv"},
+         {"x", p.at[0]},
+         {"y", p.at[1]},
+         {"tau_max", {{"max", p.tau_max_peak.value}, {"z", p.tau_max_peak.z}}},
+         {"von_mises", {{"max", p.von_mises_peak.value}, {"z", p.von_mises_peak.z}}}});
   Json planes = Json::array();
   for (std::size_t k = 0; k < report.planes.size(); ++k) {
     const std::string stem = "plane_" + std::to_string(k + 1);

@@ -158,9 +158,35 @@ void derive(const Problem& problem, Solution& s) {
   if (s.fft && !s.fft->grid_note.empty()) s.warnings.push_back(s.fft->grid_note);
   if (s.fft && !s.fft->grid_size_note.empty()) s.warnings.push_back(s.fft->grid_size_note);
   if (s.fft && s.fft->target_met && !*s.fft->target_met)
-    s.warnings.push_back("the discretisation error estimate is above solver.target_error: " +
+    s.warnings.push_back("the discretisation error estimate could not be brought below "
+                         "solver.target_error: " +
                          s.fft->refinement_note +
                          "; give solver.grid = [nx, ny] for a finer grid, or accept the estimate");
+  // A grid given as it is (solver.grid, a height map) is not refined: where its estimate is
+  // above the target, say so and what it means.
+  if (s.fft && !s.fft->target_met && s.discretisation_error && s.fft->target_error > 0.0) {
+    const DiscretisationError& e = *s.discretisation_error;
+    std::string above;
+    for (const auto& [name, value] :
+         {std::pair<const char*, double>{"contact area fraction", e.contact_area_fraction},
+          {"contact radius", e.contact_radius},
+          {"peak pressure", e.max_pressure}})
+      if (std::isfinite(value) && value > s.fft->target_error)
+        above += (above.empty() ? "" : ", ") + std::string(name) + " " +
+                 format_value(100.0 * value, 3) + " %";
+    if (!e.same_topology) above += (above.empty() ? "" : "; ") + e.topology_note;
+    if (!above.empty())
+      s.warnings.push_back(
+          "the discretisation error estimate is above solver.target_error = " +
+          format_value(s.fft->target_error) + " (" + above + "): " +
+          (problem.has_indenters()
+               ? "the grid given (solver.grid) is solved as it is; leave solver.grid out to "
+                 "have it refined toward the target, or give a finer one"
+               : "the estimate compares the map with its 2 x 2 block means, a smoother "
+                 "surface: the map's finest features decide the contact, and the area and spot "
+                 "sizes depend on its resolution; a map sampled finer (or the same surface "
+                 "generated on a finer grid) tells how much"));
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 
 #include "pericontact/error.hpp"
@@ -40,9 +41,63 @@ void StressReportOptions::validate() const {
   field.validate();
 }
 
-double report_max_depth(const Problem& problem, const StressReportOptions& options) {
-  return options.max_depth > 0.0 ? options.max_depth : 1.5 * problem.lattice.nearest_distance();
+double report_max_depth(const Problem& problem, const StressReportOptions& options,
+                        const Solution& solution) {
+  if (options.max_depth > 0.0) return options.max_depth;
+  double largest = 0.0;  // the largest spot's radius
+  if (solution.fft) {
+    for (const Spot& spot : solution.fft->spots)
+      largest = std::max(largest, spot.equivalent_radius);
+  } else {
+    for (const SiteSolution& site : solution.sites)
+      if (site.in_contact && std::isfinite(site.contact_radius))
+        largest = std::max(largest, site.contact_radius);
+  }
+  if (!problem.has_indenters()) {
+    const PeriodicGrid& g = problem.height_map->grid;
+    return std::min(std::min(g.lx, g.ly), std::max(5.0 * largest, 20.0 * std::max(g.dx(), g.dy())));
+  }
+  const double l = problem.lattice.nearest_distance();
+  return std::min(1.5 * l, std::max(5.0 * largest, 0.25 * l));
 }
+
+namespace {
+
+/// The largest value of `measure` along the profile, refined between the samples next to the
+/// largest sample by golden section (the profile is smooth there).
+StressPoint profile_peak(const StressField& field, const StressProfile& profile,
+                         const std::function<double(const StressTensor&)>& measure) {
+  const std::vector<double>& z = profile.depths;
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < z.size(); ++k)
+    if (measure(profile.stress[k]) > measure(profile.stress[best])) best = k;
+  StressPoint out{measure(profile.stress[best]), profile.at[0], profile.at[1], z[best]};
+  const auto value = [&](double depth) {
+    return measure(field.at(profile.at[0], profile.at[1], depth));
+  };
+  double lo = z[best > 0 ? best - 1 : 0], hi = z[std::min(best + 1, z.size() - 1)];
+  if (!(hi > lo)) return out;
+  constexpr double kGolden = 0.6180339887498949;
+  double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
+  double fa = value(a), fb = value(b);
+  for (int k = 0; k < 40 && hi - lo > 1e-9 * (z.back() - z.front()); ++k) {
+    if (fa > fb) {
+      hi = b, b = a, fb = fa;
+      a = hi - kGolden * (hi - lo);
+      fa = value(a);
+    } else {
+      lo = a, a = b, fa = fb;
+      b = lo + kGolden * (hi - lo);
+      fb = value(b);
+    }
+  }
+  const double zm = fa > fb ? a : b;
+  const double fm = std::max(fa, fb);
+  if (std::isfinite(fm) && fm > out.value) out = {fm, profile.at[0], profile.at[1], zm};
+  return out;
+}
+
+}  // namespace
 
 void check_yield_onset(const Problem& problem, const StressReportOptions& options) {
   if (!options.yield_stress)
@@ -58,21 +113,23 @@ void check_yield_onset(const Problem& problem, const StressReportOptions& option
 YieldOnset yield_onset(const Problem& problem, const LoadSpec& load, const SolverOptions& options,
                        const StressReportOptions& stress, const Progress& progress) {
   check_yield_onset(problem, stress);
-  const StressField field(problem, solve(problem, load, options), stress.field);
-  return yield_onset(problem, options, stress, field,
-                     stress_maxima(field, report_max_depth(problem, stress)), progress);
+  const Solution solution = solve(problem, load, options);
+  const StressField at_load(problem, solution, stress.field);
+  const double max_depth = report_max_depth(problem, stress, solution);
+  return yield_onset(problem, options, stress, at_load, stress_maxima(at_load, max_depth),
+                     max_depth, progress);
 }
 
 YieldOnset yield_onset(const Problem& problem, const SolverOptions& options,
                        const StressReportOptions& s, const StressField& at_case_load,
-                       const StressMaxima& maxima_at_case_load, const Progress& progress) {
+                       const StressMaxima& maxima_at_case_load, double max_depth,
+                       const Progress& progress) {
   check_yield_onset(problem, s);
   const double Y = *s.yield_stress;
   const bool fft = options.method == Method::fft;
   SolverOptions quick = options;
   quick.fft.error_estimate = false;  // the iterations need the field, not its error estimate
   const double density = problem.indenter_density();
-  const double max_depth = report_max_depth(problem, s);
 
   YieldOnset out;
   out.solves = 1;  // the case's own load
@@ -241,7 +298,7 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
   report.nominal_pressure = field.nominal_pressure();
   report.mean_in_plane_stress =
       mean_in_plane_stress(report.mean_stress, report.nominal_pressure, report.halfspace_nu);
-  report.max_depth = report_max_depth(problem, stress);
+  report.max_depth = report_max_depth(problem, stress, report.solution);
   report.map_grid = field.map_grid();
   const PeriodicGrid& grid = report.map_grid;
   const auto nx = static_cast<std::size_t>(grid.nx), ny = static_cast<std::size_t>(grid.ny);
@@ -300,10 +357,21 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
   std::vector<double> depths(stress.points);
   for (int k = 0; k < stress.points; ++k) depths[k] = report.max_depth * k / (stress.points - 1);
   const auto add_profile = [&](const std::string& name, Vec2 point) {
-    report.profiles.push_back({name, point, depths, field.profile(point[0], point[1], depths)});
+    StressProfile profile{name, point, depths, field.profile(point[0], point[1], depths), {}, {}};
+    profile.tau_max_peak =
+        profile_peak(field, profile, [](const StressTensor& t) { return measures(t).tau_max; });
+    profile.von_mises_peak =
+        profile_peak(field, profile, [](const StressTensor& t) { return measures(t).von_mises; });
+    report.profiles.push_back(std::move(profile));
   };
-  add_profile("spot_centre", field.spot_centre());
-  add_profile("gap_centre", field.gap_centre());
+  if (problem.has_indenters()) {
+    add_profile("spot_centre", field.spot_centre());
+    add_profile("gap_centre", field.gap_centre());
+  } else {
+    // A height map has no spot centre: through its largest pressure, and (after the search for
+    // the maxima below) through its largest tau_max.
+    add_profile("peak_pressure", field.spot_centre());
+  }
   // Several levels: through each level's spot centre too.
   if (problem.has_indenters() && problem.basis.size() > 1)
     for (std::size_t m = 0; m < problem.basis.size(); ++m)
@@ -333,9 +401,12 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
   }
   if (progress) progress("searching the cell for the maxima");
   report.maxima = stress_maxima(field, report.max_depth);
+  if (!problem.has_indenters())
+    add_profile("tau_max_peak", {report.maxima.tau_max.x, report.maxima.tau_max.y});
   report.maxima_bounded = pressure_bounded(problem);
   if (stress.yield_stress)
-    report.yield_onset = yield_onset(problem, options, stress, field, report.maxima, progress);
+    report.yield_onset =
+        yield_onset(problem, options, stress, field, report.maxima, report.max_depth, progress);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

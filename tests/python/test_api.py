@@ -328,6 +328,34 @@ def test_write_through_a_missing_folder_or_a_link_is_checked_where_it_lands(tmp_
     assert not (tmp_path / "nothere").exists()
 
 
+def test_a_written_height_map_read_back_is_the_same_surface(tmp_path):
+    # height.npy is the topography that [surface].file reads: a run's own map fed back solves
+    # the same surface (it once solved the mirrored one: area 0.1058 against 0.0985).
+    case = _generated(0.8, seed=7)
+    first = pc.solve(case)
+    first.write(tmp_path / "first")
+    again = pc.Case({"material": {"contact_modulus": 1.0},
+                     "surface": {"size": [1.0, 1.0], "file": str(tmp_path / "first" / "height.npy")},
+                     "load": {"nominal_pressure": 0.004},
+                     "solver": {"method": "fft", "error_estimate": False}})
+    second = pc.solve(again)
+    assert np.array_equal(first.fields["height"], second.fields["height"])
+    assert np.array_equal(first.fields["pressure"], second.fields["pressure"])
+    assert second.contact_area_fraction == first.contact_area_fraction
+    # and the lattice's own surface read back as a map gives its pressure too
+    lattice = pc.Case(FIG4_TABLES).with_({"solver.method": "fft", "solver.grid": [64, 112],
+                                          "solver.error_estimate": False})
+    r = pc.solve(lattice)
+    r.write(tmp_path / "lattice")
+    as_map = pc.Case({"material": {"contact_modulus": 1.0},
+                      "surface": {"size": [r.summary()["cell"]["lx"], r.summary()["cell"]["ly"]],
+                                  "file": str(tmp_path / "lattice" / "height.npy")},
+                      "load": {"nominal_pressure": r.nominal_pressure},
+                      "solver": {"method": "fft", "error_estimate": False}})
+    m = pc.solve(as_map)
+    assert np.max(np.abs(m.fields["pressure"] - r.fields["pressure"])) < 1e-9 * r.max_pressure
+
+
 def test_bad_text_and_bad_values_raise_input_errors_naming_them():
     case = pc.Case(FIG4_TABLES)
     # a lone surrogate (bytes decoded with surrogateescape) has no UTF-8 form
@@ -375,10 +403,10 @@ def test_generated_surface_has_its_spectrum_slope_and_seed():
     # falls as q^-2(1+H) over the band, and a seed gives one surface.
     for hurst in (0.4, 0.8):
         r = pc.solve(_generated(hurst, seed=3))
-        h = r.fields["height"]
+        h = r.fields["height"]  # the topography, peaks high, its highest point at 0
         n = h.shape[0]
-        assert h.min() == 0.0
-        z = -(h - h.mean())  # the topography, peaks high
+        assert h.max() == 0.0
+        z = h - h.mean()
         spectrum = np.fft.fft2(z) / z.size
         q = 2 * np.pi * np.fft.fftfreq(n, 1.0 / n)
         qx, qy = np.meshgrid(q, q, indexing="ij")

@@ -114,6 +114,7 @@ struct PeriodicResult {
   std::optional<bool> target_met;
   /// Why the refinement stopped short of the target (the cap, memory), or empty.
   std::string refinement_note;
+  double target_error = 0.0;  ///< FftMethodOptions::target_error of the solve
 };
 
 /// The most pixels a grid chosen from points_per_radius may have (2^20, 1024 x 1024); finer grids

@@ -52,6 +52,11 @@ struct HeightMap {
   bool reachable(double value) const { return value < unreachable; }
 };
 
+/// The topography of a map as a height map's file gives it (peaks high, [surface].file): -height,
+/// its highest point at 0, NaN where no indenter reaches (off a flat punch). Read back as a
+/// [surface], it is the same surface.
+std::vector<double> topography(const HeightMap& map);
+
 /// x modulo the period, in [0, period).
 double periodic_coordinate(double x, double period);
 /// The offset d brought to its nearest periodic image, in [-period/2, period/2].

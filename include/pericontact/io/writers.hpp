@@ -31,6 +31,12 @@ nlohmann::json summary_json(const Case& input, const Solution& solution);
 /// files or the FFT method's grid fields (.npy and fields.vti).
 std::vector<OutputFile> solution_files(const Case& input, const Solution& solution);
 
+/// spots.csv of an FFT solution: one row per contact spot of the cell, largest first (spot,
+/// pixels, area, equivalent_radius, load, max_pressure, centroid_x, centroid_y (nan where it
+/// wraps), wraps, resolved; a lattice adds level, the level carrying most of its load, and
+/// indenters, how many indenters' surfaces it holds): the spot-size distribution.
+std::string spots_csv(const Problem& problem, const PeriodicResult& result);
+
 /// Numbers as CSV text: a header of `columns`, then one line per row (%.10g; NaN written "nan").
 std::string table_csv(const std::vector<std::vector<double>>& rows,
                       const std::vector<std::string>& columns);

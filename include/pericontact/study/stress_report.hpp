@@ -13,8 +13,8 @@ namespace pericontact {
 
 /// What the report computes (the [stress] table of a case file).
 struct StressReportOptions {
-  /// Profiles, the volume and the maxima cover 0 <= z <= max_depth; 0 = 1.5 nearest-neighbour
-  /// distances (a height map: the shorter cell side)  [length]
+  /// Profiles, the volume and the maxima cover 0 <= z <= max_depth; 0 = from the solution
+  /// (report_max_depth): the depth scales with the largest spot  [length]
   double max_depth = 0.0;
   int points = 201;  ///< depths per profile, 2 ... 100000
   YieldCriterion criterion = YieldCriterion::von_mises;
@@ -28,8 +28,12 @@ struct StressReportOptions {
   void validate() const;
 };
 
-/// max_depth with its default filled in for the problem.
-double report_max_depth(const Problem& problem, const StressReportOptions& options);
+/// max_depth, or its default for the solution: five radii of the largest spot (where the
+/// stresses of a spot have fallen to those of the nominal pressure), at least a quarter of the
+/// nearest-neighbour distance and at most 1.5 of it (a height map: 20 pixels, the shorter cell
+/// side). A tenth of the pitch for a 2 um spot in a 40 um array, not 60 um.
+double report_max_depth(const Problem& problem, const StressReportOptions& options,
+                        const Solution& solution);
 
 /// The first yield under increasing load.
 struct YieldOnset {
@@ -47,22 +51,32 @@ void check_yield_onset(const Problem& problem, const StressReportOptions& option
 
 /// Solves at increasing nominal pressure (options.method) until the criterion's maximum equals
 /// yield_stress, to a relative 1e-6, starting from the field already solved at `load` and its
-/// maxima; `progress` is told of each solve. The FFT method solves every load on the grid of
-/// `at_load`. Where the yield stress is not reached (the localization model's limit first, a
-/// maximum that stops growing, a failed solve) the result says why in `note`.
+/// maxima (searched for down to `max_depth`); `progress` is told of each solve. The FFT method
+/// solves every load on the grid of `at_load`. Where the yield stress is not reached (the
+/// localization model's limit first, a maximum that stops growing, a failed solve) the result
+/// says why in `note`.
 YieldOnset yield_onset(const Problem& problem, const SolverOptions& options,
                        const StressReportOptions& stress, const StressField& at_load,
-                       const StressMaxima& maxima_at_load, const Progress& progress = {});
+                       const StressMaxima& maxima_at_load, double max_depth,
+                       const Progress& progress = {});
 /// The same, solving `load` first.
 YieldOnset yield_onset(const Problem& problem, const LoadSpec& load, const SolverOptions& options,
                        const StressReportOptions& stress, const Progress& progress = {});
 
 /// A depth profile: the stress at (x, y) and the depths.
 struct StressProfile {
-  std::string name;  ///< "spot_centre" (Oz), "gap_centre" (O'z), "point_K" (profile_points)
+  /// "spot_centre" (Oz), "gap_centre" (O'z), "spot_centre_<m>" (several levels), "point_K"
+  /// (profile_points); a height map: "peak_pressure" and "tau_max_peak" (through the points of
+  /// the largest pressure and of the largest tau_max)
+  std::string name;
   Vec2 at{0.0, 0.0};
   std::vector<double> depths;
   std::vector<StressTensor> stress;
+  /// The largest tau_max and von Mises stress along the profile and their depths (x, y = at):
+  /// refined between the samples around the largest one (golden section), so that a maximum
+  /// between two samples is found.
+  StressPoint tau_max_peak;
+  StressPoint von_mises_peak;
 };
 
 /// The twelve fields of stress_field_names() on the map grid's points: fields[f][i * ny + j].
