@@ -235,11 +235,17 @@ YieldOnset yield_onset(const Problem& problem, const SolverOptions& options,
     } else if (!(next < upper)) {
       next = std::isfinite(upper) ? 0.5 * (p + upper) : next;
     }
-    if (std::isfinite(limit) && !std::isfinite(hi) && limit / std::max(lo, 1e-300) < 1.0 + 1e-6) {
+    // Below the model's limit the measure cannot reach Y where even growing as the cube of
+    // the load (steeper than any contact gives; the secant's slope is at most 2) it stays below
+    // it at the limit: the search need not pin the limit down (each solve there is the
+    // slowest, the spots nearly touching).
+    if (std::isfinite(limit) && !std::isfinite(hi) && lo > 0.0 &&
+        (limit / lo < 1.0 + 1e-6 || at_lo.value * std::pow(limit / lo, 3.0) < Y)) {
       out.note =
           "the yield stress is not reached below the localization model's limit (the "
-          "spots touch at about pbar = " +
-          format_value(limit) + ", where the maximum is " + format_value(at_lo.value) +
+          "spots touch between pbar = " +
+          format_value(lo, 6) + " and " + format_value(limit, 6) + ", where the maximum is " +
+          format_value(at_lo.value, 6) + " against Y = " + format_value(Y, 6) +
           "); use solver.method = \"fft\"";
       break;
     }
