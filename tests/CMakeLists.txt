@@ -28,6 +28,7 @@ set(PERICONTACT_TESTS
   test_hostile_input_cli
   test_case_family
   test_level_attribution
+  test_map_reports_cli
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)
@@ -47,6 +48,7 @@ add_dependencies(test_stress_cli pericontact)
 add_dependencies(test_multi_level_cli pericontact)
 add_dependencies(test_hardening_cli pericontact)
 add_dependencies(test_hostile_input_cli pericontact)
+add_dependencies(test_map_reports_cli pericontact)
 
 # The library example of the README runs and prints the seed's Fig. 4 value.
 add_test(NAME LibraryExample.SeedFig4 COMMAND pericontact_library_example)

@@ -116,3 +116,81 @@ TEST_F(LevelsCli, CompareAndStressOnLevels) {
         "profile_spot_centre_2.csv", "profile_spot_centre_3.csv"})
     EXPECT_TRUE(std::filesystem::exists(folder() / "st" / file)) << file;
 }
+
+TEST_F(LevelsCli, EveryLevelHasItsOwnWarnings) {
+  // examples/seed_fig6.toml: level 2's centre pressure spreads by 8.25 % between directions
+  // (level 1's by 5.04 %), beyond the 5 % validated: the warnings name the level; the highest
+  // level alone was checked before.
+  const Outcome r = run("solve " + example("seed_fig6.toml") + " --output out -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = Json::parse(read_text(folder() / "out/summary.json"));
+  bool level2 = false;
+  for (const Json& w : j["warnings"])
+    if (w.get<std::string>().rfind("level 2: ", 0) == 0 &&
+        w.get<std::string>().find("centre differs by 8.25 %") != std::string::npos)
+      level2 = true;
+  EXPECT_TRUE(level2) << j["warnings"].dump(1);
+  // each level's spread is in its entry, and every warned spread is above 5 %
+  for (const Json& level : j["levels"]) {
+    ASSERT_TRUE(level.contains("centre_pressure_spread"));
+    const double spread = level["centre_pressure_spread"].get<double>();
+    const std::string tag = "level " + std::to_string(level["level"].get<int>()) + ": ";
+    bool warned = false;
+    for (const Json& w : j["warnings"])
+      if (w.get<std::string>().rfind(tag, 0) == 0 &&
+          w.get<std::string>().find("centre differs") != std::string::npos)
+        warned = true;
+    EXPECT_EQ(warned, spread > 0.05) << tag << spread;
+  }
+}
+
+TEST_F(LevelsCli, ASweepOfLevelsReportsEachLevelNotTheirMean) {
+  // The mean radius over the levels in contact saws down where a level enters (0.187 to 0.149
+  // when level 3 enters): it is named as a mean, the one-level columns that mean nothing with
+  // several levels are gone, and each level has its isolated reference.
+  write("fig6.toml", read_text(example("seed_fig6.toml")) +
+                         "\n[sweep]\nquantity = \"pbar_prime\"\nfrom = 0.002\nto = 0.06\n"
+                         "points = 30\n");
+  const Outcome r = run("sweep fig6.toml --output out -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> header = csv_header(read_text(folder() / "out/curve.csv"));
+  const auto has = [&](const std::string& c) {
+    return std::find(header.begin(), header.end(), c) != header.end();
+  };
+  EXPECT_TRUE(has("mean_contact_radius"));
+  EXPECT_FALSE(has("contact_radius"));
+  for (const char* gone : {"isolated_contact_radius", "relative_difference_contact_area",
+                           "a_over_l", "hertz_contact_radius"})
+    EXPECT_FALSE(has(gone)) << gone;
+  for (int m = 1; m <= 3; ++m)
+    for (const char* base : {"contact_radius_", "load_per_indenter_", "isolated_contact_radius_",
+                             "isolated_max_pressure_", "centre_pressure_"})
+      EXPECT_TRUE(has(base + std::to_string(m))) << base << m;
+}
+
+TEST_F(LevelsCli, TheFftMethodGivesALevelOutOfContactItsApexGap) {
+  // examples/seed_fig6.toml at P' = 0.02 (pbar = 0.0147, below level 3's entry at 0.0236):
+  // level 3 does not touch. It carries nothing, and the gap between its apex and the deformed
+  // surface is below its depth of 0.037; the two methods compute that gap independently (the
+  // FFT method from its gap field at the apex).
+  for (const char* method : {"fft", "localization"}) {
+    const Outcome r = run("solve " + example("seed_fig6.toml") + " --output out_" + method +
+                          " -q --set solver.method=" + method + " --set load.P_prime=0.02");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const Json fft = Json::parse(read_text(folder() / "out_fft/summary.json"));
+  const Json local = Json::parse(read_text(folder() / "out_localization/summary.json"));
+  const Json& a = fft["levels"][2];
+  const Json& b = local["levels"][2];
+  ASSERT_FALSE(a["in_contact"].get<bool>());
+  ASSERT_FALSE(b["in_contact"].get<bool>());
+  EXPECT_EQ(a["load_per_indenter"].get<double>(), 0.0);
+  EXPECT_EQ(b["load_per_indenter"].get<double>(), 0.0);
+  EXPECT_EQ(a["max_pressure"].get<double>(), 0.0);
+  EXPECT_EQ(b["max_pressure"].get<double>(), 0.0);
+  const double gap = a["gap"].get<double>();
+  EXPECT_GT(gap, 0.0);
+  EXPECT_LT(gap, 0.037);  // below the level's depth: the surface has come toward it
+  // measured: 0.007696 and 0.007690; the methods agree to about 1 % on the radii
+  EXPECT_NEAR(gap, b["gap"].get<double>(), 0.01 * gap);
+}
