@@ -331,42 +331,29 @@ CurveTable curve_table(const Sweep& sweep) {
   // Columns that mean nothing for the kind of surface go, and a mean is named as one: several
   // levels have the levels' own radii (the mean of them saws when a level enters), a height
   // map has no indenters (no load per indenter, no isolated indenter, no a/l).
-  std::vector<std::string> dropped;
+  // (the columns of one spot's own figures and of its isolated indenter)
+  std::vector<std::string> dropped = {"centre_pressure",
+                                      "mean_pressure",
+                                      "isolated_contact_radius",
+                                      "isolated_max_pressure",
+                                      "isolated_mean_pressure",
+                                      "relative_difference_contact_radius",
+                                      "relative_difference_contact_area",
+                                      "relative_difference_max_pressure",
+                                      "a_over_l",
+                                      "a_over_R",
+                                      "hertz_a_over_R",
+                                      "hertz_contact_radius",
+                                      "hertz_max_pressure",
+                                      "hertz_mean_pressure"};
   std::vector<std::pair<std::string, std::string>> renamed;
   if (sweep.levels > 1) {
-    dropped = {"centre_pressure",
-               "mean_pressure",
-               "isolated_contact_radius",
-               "isolated_max_pressure",
-               "isolated_mean_pressure",
-               "relative_difference_contact_radius",
-               "relative_difference_contact_area",
-               "relative_difference_max_pressure",
-               "a_over_l",
-               "a_over_R",
-               "hertz_a_over_R",
-               "hertz_contact_radius",
-               "hertz_max_pressure",
-               "hertz_mean_pressure"};
     renamed = {{"contact_radius", "mean_contact_radius"}};
   } else if (sweep.map) {
-    dropped = {"load_per_indenter",
-               "centre_pressure",
-               "mean_pressure",
-               "isolated_contact_radius",
-               "isolated_max_pressure",
-               "isolated_mean_pressure",
-               "relative_difference_contact_radius",
-               "relative_difference_contact_area",
-               "relative_difference_max_pressure",
-               "a_over_l",
-               "a_over_R",
-               "P_prime",
-               "hertz_a_over_R",
-               "hertz_contact_radius",
-               "hertz_max_pressure",
-               "hertz_mean_pressure"};
+    dropped.insert(dropped.end(), {"load_per_indenter", "P_prime"});
     renamed = {{"contact_radius", "mean_spot_radius"}};
+  } else {
+    dropped.clear();
   }
   if (!dropped.empty()) {
     std::vector<bool> keep(table.columns.size(), true);
