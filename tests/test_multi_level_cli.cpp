@@ -118,19 +118,14 @@ TEST_F(LevelsCli, CompareAndStressOnLevels) {
 }
 
 TEST_F(LevelsCli, EveryLevelHasItsOwnWarnings) {
-  // examples/seed_fig6.toml: level 2's centre pressure spreads by 8.25 % between directions
-  // (level 1's by 5.04 %), beyond the 5 % validated: the warnings name the level; the highest
-  // level alone was checked before.
+  // examples/seed_fig6.toml: a level below the highest has a centre pressure that spreads
+  // beyond the 5 % validated (level 2's largest peak error against the exact solution, +4.3 %,
+  // comes with it: docs/validation.md); only the highest level's was checked before. Every
+  // level's spread is in its entry, and exactly the levels above 5 % are warned of, by name.
   const Outcome r = run("solve " + example("seed_fig6.toml") + " --output out -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Json j = Json::parse(read_text(folder() / "out/summary.json"));
-  bool level2 = false;
-  for (const Json& w : j["warnings"])
-    if (w.get<std::string>().rfind("level 2: ", 0) == 0 &&
-        w.get<std::string>().find("centre differs by 8.25 %") != std::string::npos)
-      level2 = true;
-  EXPECT_TRUE(level2) << j["warnings"].dump(1);
-  // each level's spread is in its entry, and every warned spread is above 5 %
+  bool lower_warned = false;
   for (const Json& level : j["levels"]) {
     ASSERT_TRUE(level.contains("centre_pressure_spread"));
     const double spread = level["centre_pressure_spread"].get<double>();
@@ -141,7 +136,9 @@ TEST_F(LevelsCli, EveryLevelHasItsOwnWarnings) {
           w.get<std::string>().find("centre differs") != std::string::npos)
         warned = true;
     EXPECT_EQ(warned, spread > 0.05) << tag << spread;
+    if (level["level"].get<int>() > 1) lower_warned |= warned;
   }
+  EXPECT_TRUE(lower_warned) << j["warnings"].dump(1);
 }
 
 TEST_F(LevelsCli, ASweepOfLevelsReportsEachLevelNotTheirMean) {

@@ -566,7 +566,8 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     residual = std::sqrt(g_norm / sums.count) / h_scale;
     if (monitor_) monitor_(report.iterations, residual);
     best = std::min(best, residual);
-    best_at.push_back(best);
+    best_at.resize(static_cast<std::size_t>(report.iterations) + 1, best);  // one per iteration
+    best_at.back() = best;
     const int window = std::max(kStagnationWindow, report.iterations / 2);
     if (report.iterations > window && residual >= options_.tolerance &&
         !(best < 0.5 * best_at[static_cast<std::size_t>(report.iterations - window)])) {

@@ -298,8 +298,10 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   const double modulus = problem.material.contact_modulus;
   const bool lattice = problem.has_indenters();
   // The sub-pixel edge law (p ~ s^1/2) holds for smooth surfaces, not at a flat punch's edge.
-  const bool subpixel = !lattice || std::all_of(problem.basis.begin(), problem.basis.end(),
-                                                [](const Site& s) { return s.indenter.smooth(); });
+  // (a map with pixels of no surface has cliffs there, a punch's edge: no sub-pixel edges)
+  const bool subpixel = lattice ? std::all_of(problem.basis.begin(), problem.basis.end(),
+                                              [](const Site& s) { return s.indenter.smooth(); })
+                                : std::isinf(problem.height_map->unreachable);
 
   double nominal = kNaN;
   // The cell's indenters, whose indices the lattice surface's owners carry.
@@ -420,6 +422,7 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   while (refine) {
     if (!result.field.report.converged) {  // its estimate says nothing: no finer grid
       result.refinement_note = "the solve did not converge";
+      result.target_met = false;
       break;
     }
     const DiscretisationError e = discretisation_error(problem, result);

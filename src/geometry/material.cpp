@@ -35,8 +35,13 @@ Material Material::from_young(double indenter_E, double indenter_nu, double half
   const double compliance =
       (std::isinf(indenter_E) ? 0.0 : (1.0 - indenter_nu * indenter_nu) / indenter_E) +
       (1.0 - halfspace_nu * halfspace_nu) / halfspace_E;
-  check_modulus("material.halfspace_E", 1.0 / compliance);  // E*, near the bounds of both
-  return Material{1.0 / compliance, halfspace_nu};
+  const double contact_modulus = 1.0 / compliance;
+  if (!(contact_modulus >= kMinModulus && contact_modulus <= kMaxModulus))
+    throw InputError("material.halfspace_E", format_value(halfspace_E),
+                     "the contact modulus E* it gives with the other moduli and Poisson ratios, " +
+                         format_value(contact_modulus) + ", must lie in [" +
+                         format_value(kMinModulus) + ", " + format_value(kMaxModulus) + "]");
+  return Material{contact_modulus, halfspace_nu};
 }
 
 Material Material::from_contact_modulus(double contact_modulus, double halfspace_nu) {

@@ -9,8 +9,8 @@ namespace pericontact {
 std::vector<double> topography(const HeightMap& map) {
   std::vector<double> out(map.height.size());
   for (std::size_t k = 0; k < map.height.size(); ++k)
-    out[k] = map.reachable(map.height[k]) ? -map.height[k]
-                                          : std::numeric_limits<double>::quiet_NaN();
+    out[k] =
+        map.reachable(map.height[k]) ? -map.height[k] : std::numeric_limits<double>::quiet_NaN();
   return out;
 }
 

@@ -112,13 +112,18 @@ SiteDirections site_directions(const Problem& problem, std::size_t m) {
     int site;
   };
   std::vector<Near> near;
-  const Vec2 a = problem.lattice.first(), b = problem.lattice.second();
+  // Each site's nearest image first, then its neighbours in the reduced basis: the same
+  // directions whatever basis the lattice is given in and wherever the offsets are written.
+  const auto [a, b] = problem.lattice.reduced_vectors();
   for (std::size_t s = 0; s < problem.basis.size(); ++s)
     for (int i = -3; i <= 3; ++i)
       for (int j = -3; j <= 3; ++j) {
         const Site& site = problem.basis[s];
-        const double dx = site.position[0] - problem.basis[m].position[0] + i * a[0] + j * b[0];
-        const double dy = site.position[1] - problem.basis[m].position[1] + i * a[1] + j * b[1];
+        const Vec2 base =
+            problem.lattice.nearest_image({site.position[0] - problem.basis[m].position[0],
+                                           site.position[1] - problem.basis[m].position[1]});
+        const double dx = base[0] + i * a[0] + j * b[0];
+        const double dy = base[1] + i * a[1] + j * b[1];
         const double d = std::hypot(dx, dy);
         if (d > 1e-9 * problem.lattice.nearest_distance()) {
           double angle = std::atan2(dy, dx);
@@ -131,7 +136,8 @@ SiteDirections site_directions(const Problem& problem, std::size_t m) {
   std::vector<Near> shell;
   for (const Near& n : near)
     if (n.distance < d0 * (1.0 + 1e-9)) shell.push_back(n);
-  std::sort(shell.begin(), shell.end(), [](const Near& x, const Near& y) { return x.angle < y.angle; });
+  std::sort(shell.begin(), shell.end(),
+            [](const Near& x, const Near& y) { return x.angle < y.angle; });
   // Toward the nearest spot of the highest site among them (the largest neighbour spot), the
   // first in angle of those.
   std::size_t pick = 0;
@@ -142,11 +148,10 @@ SiteDirections site_directions(const Problem& problem, std::size_t m) {
   }
   const double theta = shell[pick].angle;
   const double next = shell.size() > 1 ? shell[(pick + 1) % shell.size()].angle : theta;
-  const double step = shell.size() > 1 ? std::fmod(next - theta + 2.0 * std::numbers::pi,
-                                                   2.0 * std::numbers::pi)
-                                       : 2.0 * std::numbers::pi;
-  return {theta, shell[pick].site,
-          std::fmod(theta + 0.5 * step, 2.0 * std::numbers::pi)};
+  const double step = shell.size() > 1
+                          ? std::fmod(next - theta + 2.0 * std::numbers::pi, 2.0 * std::numbers::pi)
+                          : 2.0 * std::numbers::pi;
+  return {theta, shell[pick].site, std::fmod(theta + 0.5 * step, 2.0 * std::numbers::pi)};
 }
 
 bool pressure_bounded(const Problem& problem) {

@@ -12,9 +12,7 @@ namespace pericontact {
 namespace {
 /// The shortest lattice vector i a + j b along the axis (0 = x, 1 = y), or 0 if none with
 /// |i|, |j| <= reach.
-double axis_period(const Lattice& lattice, int axis, int reach) {
-  const Vec2& a = lattice.first();
-  const Vec2& b = lattice.second();
+double axis_period(const Vec2& a, const Vec2& b, int axis, int reach) {
   const double scale = std::max(std::hypot(a[0], a[1]), std::hypot(b[0], b[1]));
   double best = 0.0;
   for (int i = -reach; i <= reach; ++i) {
@@ -35,11 +33,16 @@ double unreachable_height(const PeriodicGrid& grid) { return 10.0 * std::hypot(g
 
 RectangularCell rectangular_cell(const Lattice& lattice) {
   constexpr int kReach = 24;
-  const double lx = axis_period(lattice, 0, kReach);
-  const double ly = axis_period(lattice, 1, kReach);
+  // The basis as given, else its reduced form (whatever basis describes the lattice, its short
+  // vectors are found in a few steps of the reduced one).
+  Vec2 a = lattice.first(), b = lattice.second();
+  double lx = axis_period(a, b, 0, kReach), ly = axis_period(a, b, 1, kReach);
   if (lx == 0.0 || ly == 0.0) {
-    const Vec2& a = lattice.first();
-    const Vec2& b = lattice.second();
+    const auto [u, v] = lattice.reduced_vectors();
+    const double rx = axis_period(u, v, 0, kReach), ry = axis_period(u, v, 1, kReach);
+    if (rx > 0.0 && ry > 0.0) a = u, b = v, lx = rx, ly = ry;
+  }
+  if (lx == 0.0 || ly == 0.0) {
     throw InputError(
         "lattice.vectors",
         "[[" + format_value(a[0]) + ", " + format_value(a[1]) + "], [" + format_value(b[0]) + ", " +
@@ -51,8 +54,6 @@ RectangularCell rectangular_cell(const Lattice& lattice) {
             "or use solver.method = \"localization\"");
   }
   RectangularCell cell{lx, ly, {}};
-  const Vec2& a = lattice.first();
-  const Vec2& b = lattice.second();
   const double eps = 1e-9 * std::max(lx, ly);
   const int reach = 2 * kReach + 2;
   for (int i = -reach; i <= reach; ++i) {

@@ -205,9 +205,10 @@ CaseFamily case_family(const CaseTables& tables, const std::vector<std::string>&
         throw InputError(
             "--set", "\"" + run.label + "\"",
             "two runs would share the folder " + run.folder + ": give each value once");
-    if (fs::path(run.folder).filename().string().size() > 200)
-      throw InputError("--set", "\"" + run.label.substr(0, 60) + "...\"",
-                       "the run's folder name would be longer than 200 characters");
+    for (const fs::path& part : fs::path(run.folder))
+      if (part.string().size() > 200)
+        throw InputError("--set", "\"" + part.string().substr(0, 60) + "...\"",
+                         "a run's folder name would be longer than 200 characters");
   }
   return family;
 }

@@ -197,12 +197,20 @@ HeightMap read_height_map(const std::string& path, double lx, double ly, const s
   } else {
     read_csv(path, key, nx, ny, values);
   }
+  // NaN marks no surface at all (outside a flat punch, as pericontact writes height.npy):
+  // such pixels are filled far above the rest, where the surface never reaches.
   double top = -std::numeric_limits<double>::infinity(), bottom = -top;
+  std::size_t missing = 0;
   for (const double v : values) {
-    if (!std::isfinite(v)) bad_file(key, path, "holds a value that is not finite");
+    if (std::isnan(v)) {
+      ++missing;
+      continue;
+    }
+    if (!std::isfinite(v)) bad_file(key, path, "holds a value that is infinite");
     top = std::max(top, v);
     bottom = std::min(bottom, v);
   }
+  if (missing == values.size()) bad_file(key, path, "holds no height at all (every value is nan)");
   // Heights that span many cell sizes are slopes far outside half-space theory, and their
   // rounding (1e-16 of the span) reaches the elastic displacements of the smallest loads.
   const double cell = std::max(lx, ly);
@@ -215,7 +223,10 @@ HeightMap read_height_map(const std::string& path, double lx, double ly, const s
                  "units of surface.size and of the heights)");
   map.grid = {lx, ly, nx, ny};
   map.height.resize(values.size());
-  for (std::size_t k = 0; k < values.size(); ++k) map.height[k] = top - values[k];
+  const double filler = 2.0 * (top - bottom) + 10.0 * std::hypot(lx, ly);
+  if (missing > 0) map.unreachable = 0.5 * filler + 0.5 * (top - bottom);
+  for (std::size_t k = 0; k < values.size(); ++k)
+    map.height[k] = std::isnan(values[k]) ? filler : top - values[k];
   return map;
 }
 

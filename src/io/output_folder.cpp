@@ -84,6 +84,15 @@ std::vector<std::string> foreign_entries(const fs::path& dir) {
   return foreign;
 }
 
+/// A few of `names` for a message: the first three and how many more.
+std::string listed(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t k = 0; k < std::min<std::size_t>(names.size(), 3); ++k)
+    out += (k > 0 ? ", " : "") + names[k];
+  if (names.size() > 3) out += " and " + std::to_string(names.size() - 3) + " more";
+  return out;
+}
+
 /// Writes `content` to `path` with the system's own error on failure (a full disk says so).
 /// Buffered writes to a file descriptor; errors throw naming the path and the system's reason.
 class FileSink : public ByteSink {
@@ -164,6 +173,18 @@ std::string OutputFolder::resolve(const std::string& dir) {
   // Symbolic links and ".." resolved through the file system as far as the path exists, the
   // rest lexically: "missing/../x" is x, "link/../x" is x beside the link's target. The check
   // and the commit both take this one path.
+  // A link to nothing on the way is no folder to create (nor, at the end, one to replace).
+  fs::path walked;
+  for (const fs::path& part : absolute) {
+    walked /= part;
+    std::error_code ignored;
+    if (fs::is_symlink(fs::symlink_status(walked, ignored)) && !fs::exists(walked, ignored))
+      throw InputError(key, dir,
+                       walked.string() + " is a symbolic link to " +
+                           fs::read_symlink(walked, ignored).string() +
+                           ", which does not exist: create the folder it points to, or give "
+                           "another folder");
+  }
   fs::path target = error ? fs::path() : fs::weakly_canonical(absolute, error);
   if (error || target.empty())
     throw InputError(key, dir,
@@ -171,12 +192,6 @@ std::string OutputFolder::resolve(const std::string& dir) {
                          "): give a folder that can be "
                          "created");
   if (target.filename().empty()) target = target.parent_path();  // "dir/" names dir
-  // A link whose target does not exist is no folder to write into, nor one to replace.
-  if (fs::is_symlink(fs::symlink_status(target, error)) && !fs::exists(target, error))
-    throw InputError(key, dir,
-                     "is a symbolic link to " + fs::read_symlink(target, error).string() +
-                         ", which does not exist: create the folder it points to, or give "
-                         "another folder");
   return target.string();
 }
 
@@ -208,10 +223,7 @@ void OutputFolder::check_resolved(const std::string& dir, const std::string& res
   if (force) return;
   const std::vector<std::string> foreign = foreign_entries(target);
   if (foreign.empty()) return;
-  std::string names;
-  for (std::size_t k = 0; k < std::min<std::size_t>(foreign.size(), 3); ++k)
-    names += (k > 0 ? ", " : "") + foreign[k];
-  if (foreign.size() > 3) names += " and " + std::to_string(foreign.size() - 3) + " more";
+  const std::string names = listed(foreign);
   const std::string which = plain ? "" : "names " + resolved + ", which ";
   throw InputError(
       key, dir,
@@ -296,6 +308,9 @@ void OutputFolder::discard(const std::string& prefix) {
   const std::lock_guard<std::mutex> lock(registry_mutex());
   std::error_code error;
   fs::remove_all(fs::path(staging_) / relative, error);
+  // the folders above it that held nothing else (a family of several listed keys nests them)
+  for (fs::path up = relative.parent_path(); !up.empty(); up = up.parent_path())
+    if (!fs::remove(fs::path(staging_) / up, error)) break;  // not empty (or gone): stop
   const std::string inside = relative.generic_string() + "/";
   written_.erase(std::remove_if(written_.begin(), written_.end(),
                                 [&](const std::string& f) { return f.rfind(inside, 0) == 0; }),
@@ -322,11 +337,29 @@ void OutputFolder::commit() {
   const fs::path target(target_);
   std::error_code error;
   if (fs::exists(target, error)) {
+    // What was swapped out is checked once more: a file put there between the check above and
+    // the swap is the user's, and the old folder goes back.
+    const auto put_back_if_foreign = [&](const fs::path& swapped_out, const auto& undo) {
+      if (force_) return;
+      const std::vector<std::string> foreign = foreign_entries(swapped_out);
+      if (foreign.empty()) return;
+      undo();
+      throw InputError("output", dir_,
+                       "gained files pericontact did not write while the run was being written (" +
+                           listed(foreign) +
+                           "); they are kept and the results were not written: move them away "
+                           "and run again, or give another folder");
+    };
     // Atomic exchange where the file system has it; else two renames with a way back.
-    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+      put_back_if_foreign(fs::path(staging_), [&] {
+        ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE);
+      });
+    } else {
       const std::string old = staging_ + ".old";
       if (::rename(target.c_str(), old.c_str()) != 0)
         throw std::runtime_error("cannot replace " + target.string() + ": " + system_error(errno));
+      put_back_if_foreign(fs::path(old), [&] { ::rename(old.c_str(), target.c_str()); });
       if (::rename(staging_.c_str(), target.c_str()) != 0) {
         const int code = errno;
         ::rename(old.c_str(), target.c_str());

@@ -68,14 +68,22 @@ namespace {
 StressPoint profile_peak(const StressField& field, const StressProfile& profile,
                          const std::function<double(const StressTensor&)>& measure) {
   const std::vector<double>& z = profile.depths;
-  std::size_t best = 0;
-  for (std::size_t k = 1; k < z.size(); ++k)
-    if (measure(profile.stress[k]) > measure(profile.stress[best])) best = k;
+  // the largest finite sample (an unbounded pressure leaves the surface's stresses infinite)
+  std::size_t best = z.size();
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    const double v = measure(profile.stress[k]);
+    if (std::isfinite(v) && (best == z.size() || v > measure(profile.stress[best]))) best = k;
+  }
+  if (best == z.size())
+    return {std::numeric_limits<double>::quiet_NaN(), profile.at[0], profile.at[1], 0.0};
   StressPoint out{measure(profile.stress[best]), profile.at[0], profile.at[1], z[best]};
   const auto value = [&](double depth) {
     return measure(field.at(profile.at[0], profile.at[1], depth));
   };
   double lo = z[best > 0 ? best - 1 : 0], hi = z[std::min(best + 1, z.size() - 1)];
+  // only between finite neighbours
+  if (best > 0 && !std::isfinite(measure(profile.stress[best - 1]))) lo = z[best];
+  if (best + 1 < z.size() && !std::isfinite(measure(profile.stress[best + 1]))) hi = z[best];
   if (!(hi > lo)) return out;
   constexpr double kGolden = 0.6180339887498949;
   double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
@@ -241,6 +249,16 @@ YieldOnset yield_onset(const Problem& problem, const SolverOptions& options,
     // slowest, the spots nearly touching).
     if (std::isfinite(limit) && !std::isfinite(hi) && lo > 0.0 &&
         (limit / lo < 1.0 + 1e-6 || at_lo.value * std::pow(limit / lo, 3.0) < Y)) {
+      if (warm) {
+        // the maximum at lo from a full search first: a larger one elsewhere goes on
+        warm = false;
+        double check = 0.0;
+        const StressPoint full = evaluate({LoadKind::nominal_pressure, lo}, check);
+        if (full.value > at_lo.value * (1.0 + 1e-9)) {
+          p = lo, at = full, at_lo = full, prev_p = 0.0;
+          continue;
+        }
+      }
       out.note =
           "the yield stress is not reached below the localization model's limit (the "
           "spots touch between pbar = " +

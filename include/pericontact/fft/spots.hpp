@@ -9,7 +9,6 @@
 
 namespace pericontact {
 
-/// One connected contact region (4-connected pixels with p > 0, periodic).
 /// The part of a spot on one indenter's surface (HeightMap::owner): where spots of several
 /// indenters have joined, each indenter's load, peak and area are those of its own surface.
 struct SpotShare {
@@ -23,6 +22,7 @@ struct SpotShare {
   Vec2 max_pressure_at{0.0, 0.0};  ///< pixel centre of the maximum  [length]
 };
 
+/// One connected contact region (4-connected pixels with p > 0, periodic).
 struct Spot {
   int pixels = 0;
   double pixel_area = 0.0;    ///< pixels x pixel area  [length^2]

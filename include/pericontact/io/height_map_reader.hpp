@@ -14,7 +14,9 @@ inline constexpr double kMaxHeightSpan = 1e3;
 /// order) or a CSV file (one row per x index, values separated by commas, semicolons or whitespace;
 /// lines starting with # skipped). Shape (nx, ny): the first index runs along x. The values are
 /// topography as a profilometer gives it (peaks high, pointing at the half-space); the stored
-/// height is max - value, the gap at first touch.
+/// height is max - value, the gap at first touch. NaN marks no surface (as outside a flat
+/// punch, in the height.npy pericontact writes): filled far above the rest, never touching
+/// (HeightMap::unreachable).
 /// Throws InputError naming `key` for unreadable or malformed files, and for heights that span
 /// more than kMaxHeightSpan times the cell's longer side.
 HeightMap read_height_map(const std::string& path, double lx, double ly,
