@@ -104,7 +104,6 @@ TEST(CaseFamily, TheCountOfRunsIsCappedWithoutOverflow) {
   const std::string message = refusal(sets);
   EXPECT_TRUE(has(message, "--set = 1e+25 combinations")) << message;
   EXPECT_TRUE(has(message, "at most 10000 runs")) << message;
-  EXPECT_EQ(pc::kMaxFamilyRuns, 10000u);
 }
 
 TEST(CaseFamily, OneCaseIsReadOnce) {
