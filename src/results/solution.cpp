@@ -65,8 +65,7 @@ void add_warnings(const Problem& problem, Solution& s) {
         s.warnings.push_back(
             level(site.site) + "the localization method's pressure at the spot centre differs by " +
             percent(*site.centre_pressure_spread) + " between directions (validated up to " +
-            percent(kValidatedCentreSpread) +
-            "): " + (several ? "its" : "") +
+            percent(kValidatedCentreSpread) + "): " + (several ? "its" : "") +
             " max_pressure is the largest of them, too high by about half the spread against "
             "the exact solution; read " +
             (several ? "its" : "") +
@@ -158,10 +157,11 @@ void derive(const Problem& problem, Solution& s) {
   if (s.fft && !s.fft->grid_note.empty()) s.warnings.push_back(s.fft->grid_note);
   if (s.fft && !s.fft->grid_size_note.empty()) s.warnings.push_back(s.fft->grid_size_note);
   if (s.fft && s.fft->target_met && !*s.fft->target_met)
-    s.warnings.push_back("the discretisation error estimate could not be brought below "
-                         "solver.target_error: " +
-                         s.fft->refinement_note +
-                         "; give solver.grid = [nx, ny] for a finer grid, or accept the estimate");
+    s.warnings.push_back(
+        "the discretisation error estimate could not be brought below "
+        "solver.target_error: " +
+        s.fft->refinement_note +
+        "; give solver.grid = [nx, ny] for a finer grid, or accept the estimate");
   // A grid given as it is (solver.grid, a height map) is not refined: where its estimate is
   // above the target, say so and what it means.
   if (s.fft && !s.fft->target_met && s.discretisation_error && s.fft->target_error > 0.0) {

@@ -77,7 +77,7 @@ struct PeriodicFigures {
   double max_pressure = 0.0;           ///< [pressure]
   double nominal_pressure = 0.0;       ///< [pressure]
   double approach = 0.0;               ///< [length]
-  double mean_gap = 0.0;               ///< the gap's mean over the cell: the mean separation [length]
+  double mean_gap = 0.0;  ///< the gap's mean over the cell: the mean separation [length]
   int spots = 0;
   std::vector<SiteFigures> sites;  ///< one per site of the basis; empty for a height map
   ContactTopology topology;        ///< a lattice's; empty for a height map

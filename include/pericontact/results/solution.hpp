@@ -64,9 +64,9 @@ struct RelativeDifferences {
 /// The contact of one site of the basis (one level of a multi-level array).
 struct SiteSolution {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  int site = 0;                     ///< index into Problem::basis
-  double height = 0.0;              ///< the site's apex height h  [length]
-  bool in_contact = false;          ///< whether the site's indenters touch
+  int site = 0;             ///< index into Problem::basis
+  double height = 0.0;      ///< the site's apex height h  [length]
+  bool in_contact = false;  ///< whether the site's indenters touch
   /// The radius of the site's spot; the FFT method: the mean over its indenters in contact of
   /// sqrt(area / pi), each indenter's area that of its own surface. 0 out of contact  [length]
   double contact_radius = kNaN;
@@ -101,7 +101,7 @@ struct Solution {
   SolveStatus status = SolveStatus::converged;
   std::string message;  ///< why the solve did not converge (empty where it did)
 
-  double contact_radius = kNaN;  ///< a; the FFT method: the indenters' mean radius (see sites)
+  double contact_radius = kNaN;     ///< a; the FFT method: the indenters' mean radius (see sites)
   double load_per_indenter = kNaN;  ///< P (the mean over the basis); NaN for a height map
   double load_per_cell = kNaN;      ///< one indenter of every site; NaN for a height map
   double nominal_pressure = kNaN;   ///< pbar = N P  [pressure]
@@ -117,7 +117,7 @@ struct Solution {
   double contact_area_fraction = kNaN;        ///< real contact area / nominal area  [-]
   std::optional<double> pixel_area_fraction;  ///< the FFT method: contact pixels / all pixels
   std::optional<double> approach;             ///< the FFT method: the rigid approach  [length]
-  std::optional<double> mean_gap;  ///< the FFT method: the gap's mean over the cell  [length]
+  std::optional<double> mean_gap;     ///< the FFT method: the gap's mean over the cell  [length]
   std::optional<int> spots_per_cell;  ///< the FFT method: contact spots in the rectangular cell
   /// The FFT method on a lattice: some spot holds the surfaces of more than one indenter (the
   /// grid does not resolve the crease between them).
