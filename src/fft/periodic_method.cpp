@@ -16,9 +16,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// The figures of one grid solution. With `indenters` (a lattice: cell_indenters(), whose
-/// indices the spots' shares carry) every indenter's area, load and peak are those of its own
-/// surface, summed over the spots it touches in, and each site's are its indenters'.
 /// Faces between two pixels in contact on the surfaces of different indenters (two indenters
 /// of the cell, or an indenter and its own periodic image): where a grid joins two indenters'
 /// spots across the crease of the envelope, which stays open at any finite load.
@@ -54,10 +51,12 @@ std::size_t crease_faces(const FftSolution& field, const HeightMap& surface,
   return faces;
 }
 
-PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
-                           const std::vector<Spot>& spots,
-                           const std::vector<CellIndenter>& indenters,
-                           const HeightMap* surface = nullptr) {
+/// The figures of one grid solution of `surface`. With `indenters` (a lattice: cell_indenters(),
+/// whose indices the spots' shares carry) every indenter's area, load and peak are those of its
+/// own surface, summed over the spots it touches in, and each site's are its indenters'.
+PeriodicFigures figures_of(const Problem& problem, const HeightMap& surface,
+                           const FftSolution& field, const std::vector<Spot>& spots,
+                           const std::vector<CellIndenter>& indenters) {
   PeriodicFigures f;
   const double cell = field.grid.lx * field.grid.ly;
   double radius_sum = 0.0, area = 0.0;
@@ -79,7 +78,6 @@ PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
 
   const std::size_t n = indenters.size();
   std::vector<double> own_area(n, 0.0), load(n, 0.0), peak(n, 0.0);
-  std::vector<Vec2> peak_at(n, Vec2{0.0, 0.0});
   std::vector<int> pixels(n, 0);
   for (const Spot& spot : spots) {
     SpotTopology held{{}, spot.wraps};
@@ -89,8 +87,7 @@ PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
       own_area[k] += share.area;
       load[k] += share.load;
       pixels[k] += share.pixels;
-      if (share.max_pressure > peak[k])
-        peak[k] = share.max_pressure, peak_at[k] = share.max_pressure_at;
+      peak[k] = std::max(peak[k], share.max_pressure);
       held.indenters.push_back(share.indenter);
     }
     f.topology.spots.push_back(std::move(held));
@@ -112,7 +109,7 @@ PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
     site_radius[static_cast<std::size_t>(indenters[k].site)] += radius;
     radius_sum += radius;
     ++touching;
-    if (peak[k] > site.max_pressure) site.max_pressure = peak[k], site.max_pressure_at = peak_at[k];
+    site.max_pressure = std::max(site.max_pressure, peak[k]);
   }
   for (std::size_t s = 0; s < f.sites.size(); ++s) {
     SiteFigures& site = f.sites[s];
@@ -127,9 +124,8 @@ PeriodicFigures figures_of(const Problem& problem, const FftSolution& field,
     }
   }
   f.contact_radius = touching > 0 ? radius_sum / touching : 0.0;
-  if (surface != nullptr)
-    f.crease_area_fraction = 2.0 * static_cast<double>(crease_faces(field, *surface, indenters)) *
-                             field.grid.dx() * field.grid.dy() / cell;
+  f.crease_area_fraction = 2.0 * static_cast<double>(crease_faces(field, surface, indenters)) *
+                           field.grid.dx() * field.grid.dy() / cell;
   return f;
 }
 
@@ -304,14 +300,12 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                                 : std::isinf(problem.height_map->unreachable);
 
   double nominal = kNaN;
-  // The cell's indenters, whose indices the lattice surface's owners carry.
-  const std::vector<CellIndenter> indenters =
-      lattice ? cell_indenters(problem, rectangular_cell(problem.lattice))
-              : std::vector<CellIndenter>{};
   const auto owners = [](const HeightMap& map) { return map.owner.empty() ? nullptr : &map.owner; };
   if (lattice) {
     const RectangularCell cell = rectangular_cell(problem.lattice);
-    result.indenters_per_cell = static_cast<int>(cell.centres.size() * problem.basis.size());
+    // the cell's indenters, whose indices the lattice surface's owners carry
+    result.indenters = cell_indenters(problem, cell);
+    result.indenters_per_cell = static_cast<int>(result.indenters.size());
     // (a grid given in the options, or a caller's radius, needs no estimate: near touching that
     // saves a localization solve of up to seconds)
     const double radius = options.nx > 0      ? 0.0
@@ -400,8 +394,9 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
       const PeriodicGrid coarse_grid = coarse.grid;
       const auto coarse_surface = std::make_shared<const HeightMap>(std::move(coarse));
       const FftSolution field = run(coarse_surface, {});
-      result.coarse = figures_of(
-          problem, field, find_spots(field, modulus, subpixel, owners(*coarse_surface)), indenters);
+      result.coarse = figures_of(problem, *coarse_surface, field,
+                                 find_spots(field, modulus, subpixel, owners(*coarse_surface)),
+                                 result.indenters);
       result.coarse_grid = coarse_grid;
       result.grids.push_back(coarse_grid);
       first = resample(field, fine);  // the coarse contact set starts the fine solve
@@ -413,7 +408,8 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   result.field = run(result.surface, std::move(first));
   first = {};
   result.spots = find_spots(result.field, modulus, subpixel, owners(*result.surface));
-  result.figures = figures_of(problem, result.field, result.spots, indenters, result.surface.get());
+  result.figures =
+      figures_of(problem, *result.surface, result.field, result.spots, result.indenters);
   result.grids.push_back(fine);
 
   // Toward the target: double the grid while an estimate is above it, the last fine grid now
@@ -488,7 +484,7 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
     first = {};
     result.spots = find_spots(result.field, modulus, subpixel, owners(*result.surface));
     result.figures =
-        figures_of(problem, result.field, result.spots, indenters, result.surface.get());
+        figures_of(problem, *result.surface, result.field, result.spots, result.indenters);
     result.grids.push_back(next);
   }
   result.target_error = options.target_error;
@@ -539,8 +535,7 @@ DiscretisationError discretisation_error(const Problem& problem, const PeriodicR
   e.nominal_pressure = relative(f.nominal_pressure, c.nominal_pressure);
   if (f.sites.size() != c.sites.size()) return e;
   // A site compares where both grids hold its indenters in the same spots.
-  const std::vector<CellIndenter> indenters =
-      cell_indenters(problem, rectangular_cell(problem.lattice));
+  const std::vector<CellIndenter>& indenters = result.indenters;
   const auto spots_of = [&](const ContactTopology& t, std::size_t site) {
     std::vector<SpotTopology> out;
     for (const SpotTopology& spot : t.spots)

@@ -173,24 +173,23 @@ std::string OutputFolder::resolve(const std::string& dir) {
   // Symbolic links and ".." resolved through the file system as far as the path exists, the
   // rest lexically: "missing/../x" is x, "link/../x" is x beside the link's target. The check
   // and the commit both take this one path.
-  // A link to nothing on the way is no folder to create (nor, at the end, one to replace).
+  fs::path target = error ? fs::path() : fs::weakly_canonical(absolute, error);
+  if (error || target.empty())
+    throw InputError(
+        key, dir,
+        "cannot be resolved (" + error.message() + "): give a folder that can be created");
+  // A link to nothing on the way (where the resolution stopped) is no folder to create, nor at
+  // the end one to replace.
   fs::path walked;
-  for (const fs::path& part : absolute) {
+  for (const fs::path& part : target) {
     walked /= part;
-    std::error_code ignored;
-    if (fs::is_symlink(fs::symlink_status(walked, ignored)) && !fs::exists(walked, ignored))
+    if (fs::is_symlink(fs::symlink_status(walked, error)) && !fs::exists(walked, error))
       throw InputError(key, dir,
                        walked.string() + " is a symbolic link to " +
-                           fs::read_symlink(walked, ignored).string() +
+                           fs::read_symlink(walked, error).string() +
                            ", which does not exist: create the folder it points to, or give "
                            "another folder");
   }
-  fs::path target = error ? fs::path() : fs::weakly_canonical(absolute, error);
-  if (error || target.empty())
-    throw InputError(key, dir,
-                     "cannot be resolved (" + error.message() +
-                         "): give a folder that can be "
-                         "created");
   if (target.filename().empty()) target = target.parent_path();  // "dir/" names dir
   return target.string();
 }

@@ -186,9 +186,7 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
   for (const PeriodicGrid& grid : result.grids) grids.push_back({grid.nx, grid.ny});
   j["solver"]["grids"] = grids;
   Json spots = Json::array();
-  const std::vector<CellIndenter> indenters =
-      lattice ? cell_indenters(input.problem, rectangular_cell(input.problem.lattice))
-              : std::vector<CellIndenter>{};
+  const std::vector<CellIndenter>& indenters = result.indenters;
   for (const Spot& spot : result.spots) {
     spots.push_back(
         {{"area", spot.area},
@@ -412,9 +410,7 @@ std::vector<OutputFile> solution_files(const Case& input, const Solution& soluti
 
 std::string spots_csv(const Problem& problem, const PeriodicResult& result) {
   const bool lattice = problem.has_indenters();
-  const std::vector<CellIndenter> indenters =
-      lattice ? cell_indenters(problem, rectangular_cell(problem.lattice))
-              : std::vector<CellIndenter>{};
+  const std::vector<CellIndenter>& indenters = result.indenters;
   std::vector<std::string> columns = {"spot",  "pixels",       "area",       "equivalent_radius",
                                       "load",  "max_pressure", "centroid_x", "centroid_y",
                                       "wraps", "resolved"};

@@ -65,11 +65,11 @@ void add_warnings(const Problem& problem, Solution& s) {
         s.warnings.push_back(
             level(site.site) + "the localization method's pressure at the spot centre differs by " +
             percent(*site.centre_pressure_spread) + " between directions (validated up to " +
-            percent(kValidatedCentreSpread) + "): " + (several ? "its" : "") +
-            " max_pressure is the largest of them, too high by about half the spread against "
+            percent(kValidatedCentreSpread) + "): " + (several ? "its " : "") +
+            "max_pressure is the largest of them, too high by about half the spread against "
             "the exact solution; read " +
-            (several ? "its" : "") +
-            " centre_pressure (the mean over the directions), or run `pericontact compare` or "
+            (several ? "its " : "") +
+            "centre_pressure (the mean over the directions), or run `pericontact compare` or "
             "the FFT method (solver.method = \"fft\")");
     // Two spots nearly touch where their radii sum to most of their centres' distance (one
     // level: 2a of the pitch l, a/l = 0.46 at the validated 92 %).
@@ -356,8 +356,7 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
   if (result.coarse) s.discretisation_error = discretisation_error(problem, result);
   if (problem.has_indenters()) {
     const PeriodicGrid& g = result.field.grid;
-    const RectangularCell cell = rectangular_cell(problem.lattice);
-    const std::vector<CellIndenter> indenters = cell_indenters(problem, cell);
+    const std::vector<CellIndenter>& indenters = result.indenters;
     s.touching_radius = 0.5 * problem.nearest_indenter_distance();
     s.mean_pressure = s.load_per_indenter / (kPi * s.contact_radius * s.contact_radius);
     // The centre pressure of each site at its first indenter of the cell; the solution's at

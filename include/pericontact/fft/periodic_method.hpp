@@ -14,6 +14,7 @@
 #include "pericontact/fft/spots.hpp"
 #include "pericontact/geometry/load.hpp"
 #include "pericontact/geometry/problem.hpp"
+#include "pericontact/geometry/surface.hpp"
 #include "pericontact/localization/localization_solver.hpp"
 
 namespace pericontact {
@@ -45,7 +46,6 @@ struct SiteFigures {
                                    ///< out of contact  [length]
   double load_per_indenter = 0.0;  ///< the site's load over its indenters  [force]
   double max_pressure = 0.0;       ///< on the site's surfaces; 0 out of contact  [pressure]
-  Vec2 max_pressure_at{0.0, 0.0};  ///< pixel centre of that maximum  [length]
   bool in_contact() const { return touching > 0; }
 };
 
@@ -96,6 +96,9 @@ struct PeriodicResult {
   std::vector<Spot> spots;
   PeriodicFigures figures;
   int indenters_per_cell = 0;  ///< 0 for a height map
+  /// The rectangular cell's indenters (cell_indenters()), whose indices the surface's owners
+  /// and the spots' shares carry; empty for a height map.
+  std::vector<CellIndenter> indenters;
   double load_per_indenter = std::numeric_limits<double>::quiet_NaN();
   /// The same figures on a grid of half the resolution (solver.error_estimate), if solved.
   std::optional<PeriodicFigures> coarse;
