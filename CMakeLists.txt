@@ -77,6 +77,7 @@ add_library(pericontact_lib
   src/study/stress_report.cpp
   src/io/case_reader.cpp
   src/io/case_family.cpp
+  src/io/family_table.cpp
   src/io/writers.cpp
   src/io/output_folder.cpp
   src/io/field_io.cpp

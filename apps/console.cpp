@@ -405,4 +405,61 @@ void print_sweep(const pc::Case& input, const pc::Sweep& sweep, const std::strin
   std::printf("wrote %s: curve.csv, sweep.json\n", dir.c_str());
 }
 
+void print_family(const pc::FamilyTable& table, const std::string& dir) {
+  // The results a reader looks at first, in this order; the rest are in family.csv.
+  static const char* const preferred[] = {"contact_radius",
+                                          "mean_contact_radius",
+                                          "mean_spot_radius",
+                                          "contact_radius_fft",
+                                          "contact_radius_difference",
+                                          "contact_area_fraction",
+                                          "max_pressure",
+                                          "max_pressure_difference",
+                                          "load_per_indenter",
+                                          "nominal_pressure",
+                                          "tau_max",
+                                          "von_mises",
+                                          "yield_nominal_pressure",
+                                          "points",
+                                          "beyond_model",
+                                          "not_converged"};
+  constexpr std::size_t kShown = 6;
+  const std::vector<std::string> all = table.result_columns();
+  std::vector<std::string> shown;
+  for (const char* name : preferred)
+    if (shown.size() < kShown && std::find(all.begin(), all.end(), name) != all.end())
+      shown.emplace_back(name);
+  for (const std::string& name : all)
+    if (shown.size() < kShown && std::find(shown.begin(), shown.end(), name) == shown.end())
+      shown.push_back(name);
+  std::vector<std::string> header = table.keys();
+  header.emplace_back("status");
+  header.insert(header.end(), shown.begin(), shown.end());
+  std::vector<std::vector<std::string>> cells;
+  for (const pc::FamilyTable::Row& row : table.rows()) {
+    std::vector<std::string> line = row.values;
+    line.push_back(row.status);
+    for (const std::string& name : shown)
+      line.push_back(show(pc::FamilyTable::value(row, name), "-", 5));
+    cells.push_back(std::move(line));
+  }
+  std::vector<std::size_t> width(header.size());
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    width[c] = header[c].size();
+    for (const auto& line : cells) width[c] = std::max(width[c], line[c].size());
+  }
+  const auto print_line = [&](const std::vector<std::string>& line) {
+    for (std::size_t c = 0; c < line.size(); ++c)
+      std::printf("%s%*s", c > 0 ? "  " : "", static_cast<int>(width[c]), line[c].c_str());
+    std::printf("\n");
+  };
+  std::printf("\n");
+  print_line(header);
+  for (const auto& line : cells) print_line(line);
+  std::printf(
+      "\nwrote %s: family.csv (%zu runs, %zu result columns), runs.json, one folder per "
+      "run\n",
+      dir.c_str(), table.rows().size(), all.size());
+}
+
 }  // namespace console

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "pericontact/io/case_reader.hpp"
+#include "pericontact/io/family_table.hpp"
 #include "pericontact/results/solution.hpp"
 #include "pericontact/study/sweep.hpp"
 
@@ -30,5 +31,8 @@ void print_fft(const pc::Case& input, const pc::Solution& s);
 std::vector<std::size_t> sample_rows(std::size_t size, std::size_t count);
 /// A sample of a sweep's rows (the numbers of curve.csv), the levels' radii and entry loads.
 void print_sweep(const pc::Case& input, const pc::Sweep& sweep, const std::string& dir);
+/// A family's table (the varied keys, each run's status and its main results; every column is
+/// in DIR/family.csv).
+void print_family(const pc::FamilyTable& table, const std::string& dir);
 
 }  // namespace console

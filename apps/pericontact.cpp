@@ -30,6 +30,7 @@
 #include "pericontact/error.hpp"
 #include "pericontact/io/case_family.hpp"
 #include "pericontact/io/case_reader.hpp"
+#include "pericontact/io/family_table.hpp"
 #include "pericontact/io/output_folder.hpp"
 #include "pericontact/io/writers.hpp"
 #include "pericontact/resources.hpp"
@@ -65,11 +66,13 @@ const char* const kExitCodes =
     "The case file format, every key and the output columns: docs/input.md";
 
 struct Arguments {
+  std::string command;  ///< solve, sweep, compare or stress
   std::string case_file;
   std::string output;
   std::optional<int> rings;
   std::vector<std::string> sets;  ///< --set KEY=VALUE[,VALUE...], in order
   bool quiet = false;
+  bool brief = false;      ///< a run of a family: no report of its own (the family's table instead)
   bool force = false;      ///< replace an output folder that holds files pericontact did not write
   std::string max_memory;  ///< --max-memory SIZE ("8G", "500M", bytes); empty = the default
 };
@@ -103,6 +106,8 @@ struct Run {
   pc::CaseRun member;
   std::string dir;
   pc::OutputFolder* out = nullptr;  ///< where its files go (set by run_all)
+  /// The command's headline results, for the family's table (set by the command).
+  mutable std::vector<pc::Headline> results;
   const std::string& label() const { return member.label; }
   const std::string& prefix() const { return member.folder; }
 };
@@ -115,9 +120,19 @@ void emit(const Run& run, const std::vector<pc::OutputFile>& files) {
   if (run.prefix().empty()) run.out->commit();
 }
 
+/// The run whose messages are being printed, named in its warnings (empty: a single case).
+std::string current_run;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+
+/// "pericontact: warning" (or another kind), with the run of a family it comes from.
+std::string tag(const std::string& kind) {
+  return "pericontact: " + kind + (current_run.empty() ? "" : " (run " + current_run + ")");
+}
+
+/// --output, or out/<case file name>/<command>: each command of a case has a folder of its own,
+/// so solve, compare, stress and sweep of one case keep each other's files.
 std::string output_folder(const Arguments& args) {
   if (!args.output.empty()) return args.output;
-  return (fs::path("out") / fs::path(args.case_file).stem()).string();
+  return (fs::path("out") / fs::path(args.case_file).stem() / args.command).string();
 }
 
 /// --rings on the command line, over solver.rings.
@@ -145,25 +160,9 @@ void check_one_method_case(const pc::Case& input, const std::string& command,
 /// A load beyond the localization model: the library's message, the largest value of the load
 /// key the model carries, and that nothing was written. Returns exit code 3.
 int report_model_limit(const pc::Case& input, const pc::ModelLimitError& error) {
-  // The user's own key first; the library's converted load keeps its name without "load.",
-  // which is not a key the case gave.
-  const pc::LoadQuantity quantity = input.load->quantity;
-  std::string message = error.what();
-  for (const std::string& name : pc::load_quantity_names()) {
-    if (name == pc::to_string(quantity)) continue;
-    for (auto at = message.find("load." + name); at != std::string::npos;
-         at = message.find("load." + name, at))
-      message.erase(at, 5);
-  }
-  std::fprintf(stderr, "pericontact: model limit: load.%s = %s: %s\n",
-               pc::to_string(quantity).c_str(), pc::format_value(input.load->value).c_str(),
-               message.c_str());
-  const double largest = error.largest(pc::to_string(quantity));
-  if (std::isfinite(largest)) {
-    std::fprintf(stderr, "  the largest load.%s the model carries is about %s.\n",
-                 pc::to_string(quantity).c_str(), show(largest, "n/a", 3).c_str());
-  }
-  std::fprintf(stderr, "  nothing was written.\n");
+  const pc::ModelLimitError framed = pc::in_case_terms(error, input);
+  std::fprintf(stderr, "%s: %s\n  nothing was written%s.\n", tag("model limit").c_str(),
+               framed.what(), current_run.empty() ? "" : " for this run");
   return kExitModelLimit;
 }
 
@@ -171,7 +170,7 @@ int report_model_limit(const pc::Case& input, const pc::ModelLimitError& error) 
 /// stopped it), and exit code 4 for the command.
 int converged_or_warn(const pc::Solution& solution) {
   for (const std::string& warning : solution.warnings)
-    std::fprintf(stderr, "pericontact: warning (%s method): %s\n",
+    std::fprintf(stderr, "%s (%s method): %s\n", tag("warning").c_str(),
                  pc::to_string(solution.method).c_str(), warning.c_str());
   if (solution.converged()) return kExitOk;
   std::string hint = "; raise solver.max_iterations";
@@ -179,8 +178,8 @@ int converged_or_warn(const pc::Solution& solution) {
     const pc::FftReport& report = solution.fft->field.report;
     hint = report.iterations >= report.max_iterations ? "; raise solver.fft_max_iterations" : "";
   }
-  std::fprintf(stderr, "pericontact: warning: not converged: %s%s\n", solution.message.c_str(),
-               hint.c_str());
+  std::fprintf(stderr, "%s: not converged: %s%s\n", tag("warning").c_str(),
+               solution.message.c_str(), hint.c_str());
   return kExitNotConverged;
 }
 
@@ -227,8 +226,9 @@ int run_solve(const Arguments& args, const Run& run, const pc::Case& input) {
   clear_progress(args);
   const std::vector<pc::OutputFile> files = pc::solution_files(input, *solution);
   emit(run, files);
+  run.results = pc::headline(*solution);
   const int code = converged_or_warn(*solution);
-  if (!args.quiet) {
+  if (!args.quiet && !args.brief) {
     if (solution->localization) print_localization(input, *solution);
     if (solution->multi_level) print_multi_level(input, *solution);
     if (solution->fft) print_fft(input, *solution);
@@ -254,9 +254,10 @@ int run_compare(const Arguments& args, const Run& run, const pc::Case& input) {
       pc::compare(input.problem, input.load->spec, input.solver, progress_printer(args, "fft: "));
   clear_progress(args);
   emit(run, pc::comparison_files(input, c));
+  run.results = pc::headline(c);
   int code = converged_or_warn(c.fft);
   if (c.localization && converged_or_warn(*c.localization) != kExitOk) code = kExitNotConverged;
-  if (args.quiet) return code;
+  if (args.quiet || args.brief) return code;
   print_problem(input);
   std::printf("\n%-24s %14s %14s %12s %12s\n", "", "localization", "fft (exact)", "difference",
               "fft error");
@@ -317,14 +318,16 @@ int run_sweep(const Arguments& args, const Run& run, const pc::Case& input) {
                                     progress_printer(args, "sweep "));
   clear_progress(args);
   emit(run, pc::sweep_files(input, sweep));
+  run.results = pc::headline(sweep);
   const std::string name = pc::to_string(spec.quantity);
   if (const int beyond = sweep.beyond_model(); beyond > 0) {
     const double largest = sweep.largest_value;
     std::fprintf(stderr,
-                 "pericontact: warning: %d of %zu points are beyond the localization model (the "
+                 "%s: %d of %zu points are beyond the localization model (the "
                  "spots would touch; the largest %s it carries is about %s): status "
                  "beyond_model, nan in curve.csv\n",
-                 beyond, sweep.points.size(), name.c_str(), show(largest, "n/a", 3).c_str());
+                 tag("warning").c_str(), beyond, sweep.points.size(), name.c_str(),
+                 show(largest, "n/a", 3).c_str());
   }
   std::size_t warned = 0;
   const std::string* first = nullptr;
@@ -336,18 +339,18 @@ int run_sweep(const Arguments& args, const Run& run, const pc::Case& input) {
       }
   if (warned > 0)
     std::fprintf(stderr,
-                 "pericontact: warning: %zu solutions of the sweep lie outside their method's "
+                 "%s: %zu solutions of the sweep lie outside their method's "
                  "validated range (listed in sweep.json's \"warnings\"); the first: %s\n",
-                 warned, first->c_str());
+                 tag("warning").c_str(), warned, first->c_str());
   int code = kExitOk;
   if (const int failed = sweep.not_converged(); failed > 0) {
     std::fprintf(stderr,
-                 "pericontact: warning: %d solves did not converge (status not_converged in "
+                 "%s: %d solves did not converge (status not_converged in "
                  "curve.csv); raise solver.max_iterations or solver.fft_max_iterations\n",
-                 failed);
+                 tag("warning").c_str(), failed);
     code = kExitNotConverged;
   }
-  if (!args.quiet) print_sweep(input, sweep, dir);
+  if (!args.quiet && !args.brief) print_sweep(input, sweep, dir);
   return code;
 }
 
@@ -368,8 +371,9 @@ int run_stress(const Arguments& args, const Run& run, const pc::Case& input) {
   clear_progress(args);
   const std::vector<pc::OutputFile> files = pc::stress_files(input, *report);
   emit(run, files);
+  run.results = pc::headline(*report);
   const int code = converged_or_warn(report->solution);
-  if (args.quiet) return code;
+  if (args.quiet || args.brief) return code;
   print_problem(input);
   const double pbar = report->nominal_pressure;
   std::printf("  stresses  %s method, nu = %s, mean in-plane stress \"%s\", depth 0 .. %s\n",
@@ -405,6 +409,22 @@ int run_stress(const Arguments& args, const Run& run, const pc::Case& input) {
   return code;
 }
 
+/// A run's status in the family's table, from its exit code.
+std::string run_status(int code) {
+  switch (code) {
+    case kExitOk:
+      return "ok";
+    case kExitInput:
+      return "input_error";
+    case kExitModelLimit:
+      return "beyond_model";
+    case kExitNotConverged:
+      return "not_converged";
+    default:
+      return "failed";
+  }
+}
+
 /// Runs a command on every case of the command line: all are read and checked first, then run
 /// in turn (a family of --set values into one sub-folder each, listed in DIR/runs.json). The
 /// exit code is the worst of the runs'.
@@ -420,7 +440,7 @@ int run_all(const Arguments& args, void (*check)(const pc::Case&),
   std::vector<Run> runs;
   for (pc::CaseRun& member : family.runs) {
     const std::string dir = (member.folder.empty() ? folder : folder / member.folder).string();
-    runs.push_back(Run{std::move(member), dir, &out});
+    runs.push_back(Run{std::move(member), dir, &out, {}});
   }
   if (runs.size() == 1) {
     apply_rings(args, *family.single);
@@ -428,48 +448,63 @@ int run_all(const Arguments& args, void (*check)(const pc::Case&),
   }
   int worst = kExitOk;
   nlohmann::json index = {{"case", args.case_file}, {"runs", nlohmann::json::array()}};
+  pc::FamilyTable table;
+  Arguments brief = args;
+  brief.brief = true;  // each run's report is its files; the family prints one table
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const Run& run = runs[k];
-    if (!args.quiet)
-      std::printf("%s== run %zu of %zu: %s -> %s\n", k > 0 ? "\n" : "", k + 1, runs.size(),
-                  run.label().c_str(), run.dir.c_str());
-    std::fflush(stdout);
+    current_run = run.label();
+    if (!args.quiet) {
+      std::printf("run %zu of %zu: %s", k + 1, runs.size(), run.label().c_str());
+      std::fflush(stdout);
+    }
     // One run's failure is reported and recorded, its files discarded; the others go on.
     int code = kExitFailure;
     try {
       pc::Case input = pc::read_run(run.member, base_dir, args.case_file);
       apply_rings(args, input);
-      code = command(args, run, input);
+      code = command(brief, run, input);
     } catch (const pc::InputError& library_error) {
-      std::fprintf(stderr, "pericontact: input error (run %s): %s\n", run.label().c_str(),
+      std::fprintf(stderr, "%s: %s\n", tag("input error").c_str(),
                    pc::in_case_terms(library_error).what());
       code = kExitInput;
     } catch (const pc::ModelLimitError& error) {
-      std::fprintf(stderr, "pericontact: model limit (run %s): %s\n", run.label().c_str(),
-                   error.what());
+      std::fprintf(stderr, "%s: %s\n", tag("model limit").c_str(), error.what());
       code = kExitModelLimit;
     } catch (const std::exception& error) {
-      std::fprintf(stderr, "pericontact: error (run %s): %s\n", run.label().c_str(), error.what());
+      std::fprintf(stderr, "%s: %s\n", tag("error").c_str(), error.what());
     }
-    if (code == kExitInput || code == kExitFailure) out.discard(run.prefix());
+    current_run.clear();
+    if (code == kExitInput || code == kExitFailure) {
+      out.discard(run.prefix());
+      run.results.clear();
+    }
+    const std::string status = run_status(code);
+    if (!args.quiet) std::printf(": %s\n", status.c_str());
     worst = std::max(worst, code);
-    index["runs"].push_back(
-        {{"folder", run.prefix()}, {"set", run.member.assignments}, {"exit_code", code}});
+    table.add(run.member, status, code, run.results);
+    index["runs"].push_back({{"folder", run.prefix()},
+                             {"set", run.member.assignments},
+                             {"exit_code", code},
+                             {"status", status}});
   }
+  index["table"] = "family.csv";
+  out.write("family.csv", table.csv());
   out.write("runs.json", pc::json_text(index));
   out.commit();
-  if (!args.quiet)
-    std::printf("\nwrote %s/runs.json: %zu runs\n", folder.string().c_str(), runs.size());
+  if (!args.quiet) print_family(table, folder.string());
   return worst;
 }
 
 void add_common_options(CLI::App& command, Arguments& args) {
+  args.command = command.get_name();
   command.add_option("case", args.case_file, "The case file (TOML), see docs/input.md")
       ->required()
       ->type_name("CASE.toml");
   command
       .add_option("-o,--output", args.output,
-                  "Folder for the results (created if needed); default out/<case file name>")
+                  "Folder for the results (created if needed; replaced whole by the run);\n"
+                  "default out/<case file name>/<command>")
       ->type_name("DIR");
   command
       .add_option("--rings", args.rings,
@@ -524,7 +559,7 @@ int run_cli(int argc, char** argv) {
           "array, and compares them with the isolated indenter under the same P (Hertz\n"
           "for spheres, Sneddon for cones, Boussinesq for flat punches). Prints a summary.\n"
           "\n"
-          "Files written in DIR (default out/<case file name>):\n"
+          "Files written in DIR (default out/<case file name>/solve):\n"
           "  summary.json          results, isolated reference (key \"isolated\"), relative\n"
           "                        differences, dimensionless groups, solver report and\n"
           "                        the resolved input\n"
@@ -557,7 +592,7 @@ int run_cli(int argc, char** argv) {
           "against pbar_prime compared with Hertz. Progress goes to stderr when it is a\n"
           "terminal.\n"
           "\n"
-          "Files written in DIR (default out/<case file name>):\n"
+          "Files written in DIR (default out/<case file name>/sweep):\n"
           "  curve.csv   one row per sweep value: contact_radius, load_per_indenter,\n"
           "              nominal_pressure, max_pressure, ..., isolated_contact_radius, ...\n"
           "              (every column is listed in docs/input.md)\n"
@@ -585,7 +620,7 @@ int run_cli(int argc, char** argv) {
           "this case. The FFT settings come from [solver] (grid or points_per_radius, kernel,\n"
           "tolerance); solver.method is ignored.\n"
           "\n"
-          "Files written in DIR (default out/<case file name>):\n"
+          "Files written in DIR (default out/<case file name>/compare):\n"
           "  comparison.json            for contact_radius, contact_area_fraction, max_pressure,\n"
           "                             load_per_indenter: localization, fft,\n"
           "                             relative_difference; pressure_profile; recommendation\n"
@@ -613,7 +648,7 @@ int run_cli(int argc, char** argv) {
           "yield_stress and criterion (\"von_mises\" or \"tresca\"), the nominal pressure at\n"
           "which yield starts (found by solving at increasing load).\n"
           "\n"
-          "Files written in DIR (default out/<case file name>):\n"
+          "Files written in DIR (default out/<case file name>/stress):\n"
           "  summary.json             the solution (keys of `solve`) and \"stress\": tau_max and\n"
           "                           von_mises {max, x, y, z}, yield_onset, files, settings\n"
           "  profile_spot_centre.csv  z,sxx,syy,szz,sxy,sxz,syz,s1,s2,s3,tau_max,von_mises on\n"

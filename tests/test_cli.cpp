@@ -135,13 +135,13 @@ TEST_F(CliTest, SolveWritesWhatTheLibraryComputes) {
   EXPECT_NEAR(summary["hertz"]["contact_radius"].get<double>(), s.isolated.contact_radius, 1e-15);
 }
 
-TEST_F(CliTest, SolveDefaultsToOutSlashStemAndQuietPrintsNothing) {
+TEST_F(CliTest, SolveDefaultsToOutSlashStemSlashCommandAndQuietPrintsNothing) {
   const Outcome r = run("solve '" + example("hertz_isolated.toml") + "' --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
-  EXPECT_TRUE(fs::exists(folder() / "out/hertz_isolated/summary.json"));
-  EXPECT_TRUE(fs::exists(folder() / "out/hertz_isolated/pressure.csv"));
-  EXPECT_TRUE(fs::exists(folder() / "out/hertz_isolated/pressure_profile.csv"));
+  EXPECT_TRUE(fs::exists(folder() / "out/hertz_isolated/solve/summary.json"));
+  EXPECT_TRUE(fs::exists(folder() / "out/hertz_isolated/solve/pressure.csv"));
+  EXPECT_TRUE(fs::exists(folder() / "out/hertz_isolated/solve/pressure_profile.csv"));
 }
 
 TEST_F(CliTest, UnboundedPressureIsNullInJson) {
@@ -160,7 +160,7 @@ TEST_F(CliTest, SweepWritesOneRowPerValue) {
                           "points = 7\n");
   const Outcome r = run("sweep sweep.toml");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string curve = read_text(folder() / "out/sweep/curve.csv");
+  const std::string curve = read_text(folder() / "out/sweep/sweep/curve.csv");
   std::istringstream lines(curve);
   std::string header;
   std::getline(lines, header);

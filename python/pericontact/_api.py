@@ -1,6 +1,7 @@
 """The classes and studies of the package (imported into ``pericontact``)."""
 
 import copy
+import errno
 import io
 import os
 import re
@@ -79,6 +80,10 @@ class Case:
     def from_file(cls, path):
         """The case of a TOML case file; relative paths inside are taken from its folder."""
         path = os.fspath(path)
+        if not os.path.exists(path):
+            raise FileNotFoundError(errno.ENOENT, "no case file here", path)
+        if os.path.isdir(path):
+            raise IsADirectoryError(errno.EISDIR, "a folder, not a case file", path)
         return cls(_core.read_tables(path), _core.case_folder(path), path)
 
     @classmethod

@@ -400,7 +400,11 @@ PYBIND11_MODULE(_core, m) {
                                "runs both");
         pc::Progress report = make_progress(progress);
         py::gil_scoped_release release;
-        return SolutionHandle{c.input, pc::solve(input.problem, load, input.solver, report)};
+        try {
+          return SolutionHandle{c.input, pc::solve(input.problem, load, input.solver, report)};
+        } catch (const pc::ModelLimitError& e) {
+          throw pc::in_case_terms(e, input);
+        }
       },
       py::arg("case"), py::arg("progress"));
   m.def(
@@ -408,7 +412,7 @@ PYBIND11_MODULE(_core, m) {
       [](const CaseHandle& c, const std::string& quantity, const std::vector<double>& values,
          const py::object& progress) {
         const pc::Case& input = *c.input;
-        const pc::LoadQuantity q = pc::load_quantity(quantity, "quantity");
+        const pc::LoadQuantity q = pc::load_quantity(quantity, "sweep.quantity");
         pc::Progress report = make_progress(progress);
         py::gil_scoped_release release;
         return SweepHandle{c.input, pc::sweep(input.problem, q, values, input.solver, report)};
@@ -434,8 +438,12 @@ PYBIND11_MODULE(_core, m) {
                                "stress runs one method: \"localization\" or \"fft\"");
         pc::Progress report = make_progress(progress);
         py::gil_scoped_release release;
-        return StressHandle{
-            c.input, pc::stress_report(input.problem, load, input.solver, input.stress, report)};
+        try {
+          return StressHandle{
+              c.input, pc::stress_report(input.problem, load, input.solver, input.stress, report)};
+        } catch (const pc::ModelLimitError& e) {
+          throw pc::in_case_terms(e, input);
+        }
       },
       py::arg("case"), py::arg("progress"));
   m.def(

@@ -181,6 +181,7 @@ CaseFamily case_family(const CaseTables& tables, const std::vector<std::string>&
       if (s.values.size() > 1) {
         run.label += (run.label.empty() ? "" : " ") + assignment;
         folder /= folder_name(assignment);
+        run.varied.emplace_back(s.key, value);
       }
     }
     run.folder = folder.generic_string();

@@ -1574,6 +1574,20 @@ InputError in_case_terms(const InputError& error) {
   return error;
 }
 
+ModelLimitError in_case_terms(const ModelLimitError& error, const Case& input) {
+  std::vector<std::pair<std::string, double>> largest;
+  for (const std::string& name : load_quantity_names())
+    if (std::isfinite(error.largest(name))) largest.emplace_back(name, error.largest(name));
+  if (!input.load) return ModelLimitError(error.what(), std::move(largest));
+  const std::string name = to_string(input.load->quantity);
+  std::string message =
+      "load." + name + " = " + format_value(input.load->value) + ": " + error.what();
+  if (const double most = error.largest(name); std::isfinite(most))
+    message +=
+        "; the largest load." + name + " the model carries is about " + format_value(most, 3);
+  return ModelLimitError(message, std::move(largest));
+}
+
 CaseTables parse_case_tables(const std::string& text, const std::string& source) {
   return to_json(parse_toml(text, source));
 }
@@ -1581,7 +1595,9 @@ CaseTables parse_case_tables(const std::string& text, const std::string& source)
 CaseTables read_case_tables(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || fs::is_directory(path)) {
-    throw InputError(path, "(cannot read)", "the case file must exist and be a readable file");
+    throw InputError("case file", "\"" + path + "\"",
+                     std::string(fs::is_directory(path) ? "is a folder" : "cannot be read") +
+                         ": give the path of a readable case file (TOML)");
   }
   std::ostringstream text;
   text << in.rdbuf();

@@ -318,7 +318,7 @@ std::shared_ptr<SpotPressure::State> find_radius(const SpotSystem& system, doubl
   const Problem& problem = system.problem();
   const Indenter& indenter = problem.indenter();
   const double tolerance = system.options().load_tolerance;
-  const std::string key = "load." + to_string(load.kind);
+  const std::string key = to_string(load.kind);  // the load as the solver was given it
   auto residual = [&](double a, std::shared_ptr<SpotPressure::State>& s) {
     s = system.solve(a, 0.0);
     ++iterations;
@@ -364,13 +364,13 @@ std::shared_ptr<SpotPressure::State> find_radius(const SpotSystem& system, doubl
         const double h_limit = std::log(s_limit->load / target);
         if (h_limit < 0.0) {
           if (a_limit < a_touch * (1.0 - minimum_gap))
-            throw ModelLimitError("the load " + key + " = " + format_value(load.value) +
-                                  " needs a contact radius beyond the tabulated profile's last "
+            throw ModelLimitError("this load (" + key + " = " + format_value(load.value) +
+                                  ") needs a contact radius beyond the tabulated profile's last "
                                   "radius, " +
                                   format_value(indenter.max_radius()));
           throw ModelLimitError(
-              "the load " + key + " = " + format_value(load.value) +
-              " is too high for the localization method: the contact spots would touch (a "
+              "this load (" + key + " = " + format_value(load.value) +
+              ") is too high for the localization method: the contact spots would touch (a "
               "reaching half the nearest-neighbour distance, " +
               format_value(a_touch) +
               "), where the circular-spot model does not hold. The largest load it carries is "
@@ -435,8 +435,9 @@ SingleLevelSolution LocalizationSolver::solve(const LoadSpec& load, double radiu
   } else if (load.kind == LoadKind::contact_radius) {
     const double a = load.value;
     if (a > a_touch * (1.0 - minimum_gap))
-      throw ModelLimitError(key + " = " + format_value(a) +
-                            " is too large for the localization "
+      throw ModelLimitError("this contact radius (" + to_string(load.kind) + " = " +
+                            format_value(a) +
+                            ") is too large for the localization "
                             "method: it allows at most " +
                             format_value(a_touch * (1.0 - minimum_gap)) +
                             ", just under half the nearest-neighbour distance; larger spots would "

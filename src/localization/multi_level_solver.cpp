@@ -601,8 +601,8 @@ MultiLevelSolution MultiLevelSolver::solve_pbar(double target, const MultiLevelS
               if (a[m] + a[nb.level] > 0.99 * (1.0 - minimum_gap) * nb.distance && pair.empty())
                 pair = "levels " + std::to_string(m + 1) + " and " + std::to_string(nb.level + 1);
           throw ModelLimitError(
-              "the load nominal_pressure = " + format_value(target) +
-              " is too high for the localization method: the contact spots of " +
+              "this load (nominal_pressure = " + format_value(target) +
+              ") is too high for the localization method: the contact spots of " +
               (pair.empty() ? std::string("two levels") : pair) +
               " would touch, where the circular-spot model does not hold; the FFT method "
               "(solver.method = \"fft\") solves it");

@@ -142,8 +142,11 @@ def test_errors_name_the_key():
     with pytest.raises(pc.InputError) as error:
         pc.Case(FIG4_TABLES).set("lattice..pitch", 1)
     assert error.value.key == "lattice..pitch"
-    with pytest.raises(pc.InputError):
+    with pytest.raises(FileNotFoundError) as missing:
         pc.Case.from_file(os.path.join(EXAMPLES, "no_such_case.toml"))
+    assert missing.value.filename.endswith("no_such_case.toml")
+    with pytest.raises(IsADirectoryError):
+        pc.Case.from_file(EXAMPLES)
     with pytest.raises(pc.InputError) as error:
         pc.Case.from_toml("[lattice\nkind = 1")
     assert "line 1" in str(error.value)
@@ -183,7 +186,7 @@ def test_sweep_columns_are_the_curve_csv_columns(tmp_path):
     assert s.status == ["ok"] * 6
     with pytest.raises(pc.InputError) as error:
         pc.sweep(pc.Case(FIG4_TABLES), "pressure", values)
-    assert error.value.key == "quantity"
+    assert error.value.key == "sweep.quantity"
     with pytest.raises(pc.InputError) as error:
         pc.sweep(pc.Case(FIG4_TABLES), "pbar_prime", [])
     assert error.value.key == "values"

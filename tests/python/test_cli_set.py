@@ -49,7 +49,8 @@ def test_a_list_runs_one_case_per_value_into_sub_folders(tmp_path):
         runs = json.load(f)["runs"]
     assert [r["folder"] for r in runs] == ["lattice.pitch=1", "lattice.pitch=0.5",
                                            "lattice.pitch=0.2"]
-    assert out.count("== run") == 3
+    assert [line.split(": ")[-1] for line in out.splitlines() if line.startswith("run ")] == \
+        ["ok"] * 3
     curves = {}
     for r in runs:
         assert r["exit_code"] == 0

@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pericontact/io/case_reader.hpp"
@@ -34,6 +35,8 @@ struct CaseRun {
   std::string label;                     ///< "lattice.pitch=0.5" (empty for a single case)
   std::vector<std::string> assignments;  ///< every KEY=VALUE applied, in order
   std::string folder;  ///< its sub-folder of the output folder, '/'-separated (empty: the folder)
+  /// The keys listed with several values and this run's value of each (as written), in order.
+  std::vector<std::pair<std::string, std::string>> varied = {};
 };
 
 /// The most runs one family may have.

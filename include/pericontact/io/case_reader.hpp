@@ -74,6 +74,11 @@ LoadSpec load_from_key(const Problem& problem, const std::string& key, double va
 /// "points_per_radius", "volume_depths", ...) becomes its key ("solver.rings", ...); keys that
 /// are already dotted ("lattice.vectors", "load.contact_radius") stay as they are.
 InputError in_case_terms(const InputError& error);
+/// A load beyond the localization model in the case's terms: the message starts with the
+/// case's own load key and value ("load.P_prime = 0.0044: this load (load_per_indenter = ...)
+/// is too high ...") and ends with the largest value of that key the model carries, where known.
+/// The largest values are kept.
+ModelLimitError in_case_terms(const ModelLimitError& error, const Case& input);
 
 /// A case's tables as data, in the order written: TOML tables as JSON objects, [[level]] as an
 /// array of objects, integers and floating-point numbers kept apart. Front ends that build or
