@@ -123,9 +123,12 @@ void emit(const Run& run, const std::vector<pc::OutputFile>& files) {
 /// The run whose messages are being printed, named in its warnings (empty: a single case).
 std::string current_run;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
 
-/// "pericontact: warning" (or another kind), with the run of a family it comes from.
-std::string tag(const std::string& kind) {
-  return "pericontact: " + kind + (current_run.empty() ? "" : " (run " + current_run + ")");
+/// "pericontact: warning" (or another kind), with the run of a family it comes from and what
+/// else `detail` says: "pericontact: warning (run lattice.pitch=0.2, localization method)".
+std::string tag(const std::string& kind, const std::string& detail = "") {
+  std::string within = current_run.empty() ? "" : "run " + current_run;
+  if (!detail.empty()) within += (within.empty() ? "" : ", ") + detail;
+  return "pericontact: " + kind + (within.empty() ? "" : " (" + within + ")");
 }
 
 /// --output, or out/<case file name>/<command>: each command of a case has a folder of its own,
@@ -170,8 +173,9 @@ int report_model_limit(const pc::Case& input, const pc::ModelLimitError& error) 
 /// stopped it), and exit code 4 for the command.
 int converged_or_warn(const pc::Solution& solution) {
   for (const std::string& warning : solution.warnings)
-    std::fprintf(stderr, "%s (%s method): %s\n", tag("warning").c_str(),
-                 pc::to_string(solution.method).c_str(), warning.c_str());
+    std::fprintf(stderr, "%s: %s\n",
+                 tag("warning", pc::to_string(solution.method) + " method").c_str(),
+                 warning.c_str());
   if (solution.converged()) return kExitOk;
   std::string hint = "; raise solver.max_iterations";
   if (solution.fft) {

@@ -269,36 +269,48 @@ def _tiled_plane(st, pitch):
     return xs[keep_x], ys[keep_y], tiles[np.ix_(keep_x, keep_y)]
 
 
+def _long_form(x, y, field):
+    """A map as three columns of equal length: x, y and the value at every point."""
+    X, Y = np.meshgrid(x, y, indexing="ij")
+    return X.ravel(), Y.ravel(), field.ravel()
+
+
 def fig8(out, plt):
     """Isolines of tau_max / pbar at z/R = 0.08 for a' = 0.2, l' = 1 (a) and l' = 0.4 (b)."""
     data = {}
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+    fig, axes = plt.subplots(1, 2, figsize=(11.5, 4.8))
     # l' = 0.4 with a' = 0.2 is a/l = 0.5, the model's limit: a' = 0.199 just inside it.
     for ax, (label, pitch, a) in zip(axes, (("a", 1.0, 0.2), ("b", 0.4, 0.199))):
         st = pc.stress(_sphere_case(pitch, "contact_radius", a), planes=[0.08], max_depth=0.3,
                        points=31, map_grid=[60, 104])
         x, y, tau = _tiled_plane(st, pitch)
-        levels = np.linspace(tau.min(), tau.max(), 12)
-        cs = ax.contour(x, y, tau.T, levels=levels, cmap="viridis")
-        ax.clabel(cs, fontsize=6, fmt="%.2f")
-        # The exact solution at the same load per indenter, dashed on the same levels.
+        # The exact solution at the same load per indenter, on the same levels.
         exact = pc.stress(_sphere_case(pitch, "load_per_indenter", st.solution.load_per_indenter,
                                        points_per_radius=16, target_error=0),
                           method="fft", planes=[0.08], max_depth=0.3, points=31)
         xe, ye, tau_e = _tiled_plane(exact, pitch)
-        ax.contour(xe, ye, tau_e.T, levels=levels, cmap="viridis", linestyles="dashed",
-                   linewidths=0.7)
-        data["tau_max_over_pbar_max_fft_%s" % label] = [float(tau_e.max())]
-        data["tau_max_over_pbar_min_fft_%s" % label] = [float(tau_e.min())]
+        levels = np.linspace(min(tau.min(), tau_e.min()), max(tau.max(), tau_e.max()), 11)
+        filled = ax.contourf(x, y, tau.T, levels=levels, cmap="viridis")
+        ax.contour(x, y, tau.T, levels=levels, colors="k", linewidths=0.4)
+        lines = ax.contour(xe, ye, tau_e.T, levels=levels[1::2], colors="w",
+                           linestyles="dashed", linewidths=0.9)
+        ax.clabel(lines, fontsize=7, fmt="%.2f", inline_spacing=2)
+        fig.colorbar(filled, ax=ax, shrink=0.85,
+                     label=r"$\tau_{max} / \bar p$ (localization; dashed white: exact)")
         ax.set_aspect("equal")
         ax.set_xlabel("x/R")
         ax.set_ylabel("y/R")
-        ax.set_title("Fig. 8%s: z/R = 0.08, a' = %g, l' = %g\nsolid localization, dashed exact"
-                     % (label, a, pitch), fontsize=9)
-        data["x_%s" % label] = x
-        data["y_%s" % label] = y
+        ax.set_title("Fig. 8%s: principal shear stress $\\tau_{max}/\\bar p$ at z/R = 0.08\n"
+                     "a' = %g, l' = %g (a/l = %.3g)" % (label, a, pitch, a / pitch), fontsize=9)
+        for name, (xs, ys, field) in (("localization", (x, y, tau)), ("fft", (xe, ye, tau_e))):
+            X, Y, F = _long_form(xs, ys, field)
+            data["x_%s_%s" % (name, label)] = X
+            data["y_%s_%s" % (name, label)] = Y
+            data["tau_max_over_pbar_%s_%s" % (name, label)] = F
         data["tau_max_over_pbar_max_%s" % label] = [float(tau.max())]
         data["tau_max_over_pbar_min_%s" % label] = [float(tau.min())]
+        data["tau_max_over_pbar_max_fft_%s" % label] = [float(tau_e.max())]
+        data["tau_max_over_pbar_min_fft_%s" % label] = [float(tau_e.min())]
     return fig, data
 
 

@@ -91,3 +91,14 @@ def test_fig8_maps_of_both_methods_agree(made):
     for label in ("a", "b"):
         assert fig8["tau_max_over_pbar_max_%s" % label][0] == pytest.approx(
             fig8["tau_max_over_pbar_max_fft_%s" % label][0], rel=0.01)
+        # The maps themselves are in the table: every point of both, with its coordinates; for
+        # the sparse array (a) the two methods' means over the window within 2 % (at the
+        # touching limit, b, the model's spots are no longer circles: measured 8 % there).
+        for method in ("localization", "fft"):
+            tau = np.asarray(fig8["tau_max_over_pbar_%s_%s" % (method, label)], dtype=float)
+            tau = tau[np.isfinite(tau)]
+            assert len(tau) > 1000
+            assert len(fig8["x_%s_%s" % (method, label)]) >= len(tau)
+    loc = np.mean(fig8["tau_max_over_pbar_localization_a"])
+    fft = np.mean(fig8["tau_max_over_pbar_fft_a"])
+    assert loc == pytest.approx(fft, rel=0.02)
