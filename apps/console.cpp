@@ -296,10 +296,10 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
   }
   std::printf(
       "\nsolver: %d iterations, %d convolutions, residual %s%s, %s s (setup %s s), %d "
-      "threads\n",
+      "thread%s\n",
       report.iterations, report.convolutions, show(report.residual, "n/a", 2).c_str(),
       report.converged ? "" : " (NOT CONVERGED)", show(report.seconds, "n/a", 3).c_str(),
-      show(report.setup_seconds, "n/a", 3).c_str(), report.threads);
+      show(report.setup_seconds, "n/a", 3).c_str(), report.threads, report.threads == 1 ? "" : "s");
 }
 
 /// Up to `count` row indices spread evenly over `size` rows, first and last included.

@@ -1,10 +1,17 @@
 #include "pericontact/resources.hpp"
 
+#include <omp.h>
+#include <sched.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "pericontact/error.hpp"
 
@@ -59,6 +66,59 @@ void check_resources(const std::string& key, const std::string& value, double by
                      what + " would take about " + format_value(work, 2) +
                          " operations (minutes or more; at most " + format_value(kMaxWork, 2) +
                          " are taken); lower it");
+}
+
+namespace {
+
+/// The CPU quota of the process's cgroup in cores (quota / period), or 0 where there is none:
+/// cgroup v2's cpu.max ("max 100000" is none) or v1's cpu.cfs_quota_us (-1 is none).
+double cgroup_cpu_quota() {
+  // The process's own cgroup (v2: the line "0::/path"); the root's files where it has none.
+  std::string path = "/";
+  std::ifstream self("/proc/self/cgroup");
+  for (std::string line; std::getline(self, line);)
+    if (line.rfind("0::", 0) == 0) path = line.substr(3);
+  for (const std::string& dir :
+       {std::string("/sys/fs/cgroup") + path, std::string("/sys/fs/cgroup")}) {
+    std::ifstream v2(dir + "/cpu.max");
+    std::string quota;
+    double period = 0.0;
+    if (v2 >> quota >> period) {
+      if (quota == "max" || !(period > 0.0)) return 0.0;
+      const double q = std::strtod(quota.c_str(), nullptr);
+      return q > 0.0 ? q / period : 0.0;
+    }
+  }
+  std::ifstream quota_v1("/sys/fs/cgroup/cpu/cpu.cfs_quota_us");
+  std::ifstream period_v1("/sys/fs/cgroup/cpu/cpu.cfs_period_us");
+  double quota = 0.0, period = 0.0;
+  if ((quota_v1 >> quota) && (period_v1 >> period) && quota > 0.0 && period > 0.0)
+    return quota / period;
+  return 0.0;
+}
+
+int count_available_cores() {
+  int cores = 0;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) cores = CPU_COUNT(&set);
+  if (cores <= 0) cores = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
+  if (const double quota = cgroup_cpu_quota(); quota > 0.0)
+    cores = std::min(cores, static_cast<int>(std::ceil(quota - 1e-9)));
+  return std::max(cores, 1);
+}
+
+}  // namespace
+
+int available_cores() {
+  static const int cores = count_available_cores();
+  return cores;
+}
+
+int default_threads() {
+  const char* given = std::getenv("OMP_NUM_THREADS");
+  if (given != nullptr && *given != '\0') return std::max(1, omp_get_max_threads());
+  return available_cores();
 }
 
 }  // namespace pericontact

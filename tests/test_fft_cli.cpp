@@ -4,6 +4,7 @@
 /// sweeps with method = "both" add the exact columns; height maps in CSV form; bad input stops
 /// with exit code 2 and writes nothing.
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <cmath>
 #include <cstdio>
@@ -540,3 +541,24 @@ TEST_F(CliTest, EveryExampleRuns) {
 }
 
 }  // namespace
+
+TEST_F(CliTest, DefaultThreadsFollowTheCpuAffinity) {
+  // A grid large enough for threads (512 x 512): on every CPU the process may use, and on one
+  // under `taskset -c 0` (a machine of one core: one thread either way).
+  write("big.toml",
+        "[material]\ncontact_modulus = 1.0\n[lattice]\nkind = \"square\"\npitch = 1.0\n"
+        "[indenter]\nshape = \"sphere\"\nradius = 4.0\n[load]\nnominal_pressure = 0.001\n"
+        "[solver]\nmethod = \"fft\"\ngrid = [512, 512]\n[output]\nfields = []\n");
+  const Outcome one = run_in(".", "solve big.toml -q -o one", "taskset -c 0");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const nlohmann::json pinned = nlohmann::json::parse(read_text(folder() / "one/summary.json"));
+  EXPECT_EQ(pinned["solver"]["threads"].get<int>(), 1);
+  const Outcome all = run("solve big.toml -q -o all");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const nlohmann::json free = nlohmann::json::parse(read_text(folder() / "all/summary.json"));
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  ASSERT_EQ(sched_getaffinity(0, sizeof set, &set), 0);
+  EXPECT_LE(free["solver"]["threads"].get<int>(), CPU_COUNT(&set));
+  EXPECT_GE(free["solver"]["threads"].get<int>(), 1);
+}

@@ -16,6 +16,14 @@ void set_memory_limit(double bytes);
 /// core of this class of machine.
 inline constexpr double kMaxWork = 1e11;
 
+/// The cores this process may run on: the CPUs of its affinity mask (taskset, a scheduler's
+/// cpuset), fewer where a cgroup CPU quota (cpu.max, or cpu.cfs_quota_us) allows less (its
+/// quota over its period, rounded up); at least 1. Read once.
+int available_cores();
+/// The threads a parallel part of pericontact runs by default: OMP_NUM_THREADS where it is
+/// set (OpenMP's own reading of it), else available_cores().
+int default_threads();
+
 /// "1.5 GB", "380 MB", "12 kB": a size for messages.
 std::string format_bytes(double bytes);
 

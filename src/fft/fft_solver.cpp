@@ -32,6 +32,7 @@
 
 #include "fftw_planner.hpp"
 #include "pericontact/error.hpp"
+#include "pericontact/resources.hpp"
 
 namespace pericontact {
 namespace {
@@ -289,11 +290,8 @@ PeriodicContactSolver::PeriodicContactSolver(std::shared_ptr<const HeightMap> su
   impl_ = std::make_unique<Impl>(g.nx, g.ny);
   Impl& m = *impl_;
   // Threads pay off from about 256 x 256 pixels; below, one thread is faster.
-  m.threads = options_.threads > 0
-                  ? options_.threads
-                  : (g.size() < kThreadedPixels
-                         ? 1
-                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  m.threads = options_.threads > 0 ? options_.threads
+                                   : (g.size() < kThreadedPixels ? 1 : default_threads());
   {
     std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     prepare_fftw_planner();

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "pericontact/error.hpp"
+#include "pericontact/resources.hpp"
 
 namespace pericontact {
 namespace {
@@ -112,7 +113,7 @@ HeightMap lattice_surface(const Problem& problem, int nx, int ny, Vec2 origin) {
   // pixel: the farthest such distance, per site (0 where none is missing).
   std::vector<double> missing(sites, 0.0);
   const bool threaded = map.grid.size() >= (std::size_t{1} << 16);
-#pragma omp parallel if (threaded)
+#pragma omp parallel num_threads(default_threads()) if (threaded)
   {
     std::vector<double> nearest(sites), missed(sites, 0.0);
 #pragma omp for schedule(static)

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "pericontact/geometry/indenter.hpp"
+#include "pericontact/resources.hpp"
 #include "spot_pressure_state.hpp"
 
 namespace pericontact {
@@ -41,7 +42,7 @@ SpotPressureTable::SpotPressureTable(const SpotPressure& pressure) : state_(pres
   if (s.neighbour_count > 0) {
     const int k = std::max(1, s.rotation_order);
     const int sector = nt_ / k;
-#pragma omp parallel for schedule(dynamic)
+#pragma omp parallel for schedule(dynamic) num_threads(default_threads())
     for (int i = 0; i <= nr_ + 2; ++i) {
       double* row = &h_[static_cast<std::size_t>(i) * nt_];
       for (int j = 0; j < sector; ++j)

@@ -34,6 +34,7 @@
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/surface.hpp"
 #include "pericontact/localization/quadrature.hpp"
+#include "pericontact/resources.hpp"
 #include "pericontact/stress/periodic_stress.hpp"
 
 namespace pericontact {
@@ -168,7 +169,7 @@ std::vector<double> pressure_map(const std::vector<MapSpot>& spots, const Period
                                  int subsamples) {
   const int n = std::max(1, subsamples);
   std::vector<double> p(grid.size(), 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(default_threads())
   for (int i = 0; i < grid.nx; ++i)
     for (int j = 0; j < grid.ny; ++j) {
       double sum = 0.0;
@@ -508,7 +509,7 @@ std::vector<StressTensor> LocalizationStress::profile(double x, double y,
   for (double z : depths)
     if (!(z >= 0.0)) throw InputError("z", format_value(z), "depths must be >= 0");
   const long n = static_cast<long>(depths.size());
-#pragma omp parallel for schedule(dynamic)
+#pragma omp parallel for schedule(dynamic) num_threads(default_threads())
   for (long k = 0; k < n; ++k) out[k] = at(x, y, depths[k]);
   return out;
 }

@@ -10,6 +10,7 @@
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/surface.hpp"
+#include "pericontact/resources.hpp"
 
 namespace pericontact {
 namespace {
@@ -172,7 +173,7 @@ std::vector<StressTensor> StressField::plane(double z) const {
     return out;
   }
   const long n = static_cast<long>(out.size());
-#pragma omp parallel for schedule(dynamic, 16)
+#pragma omp parallel for schedule(dynamic, 16) num_threads(default_threads())
   for (long k = 0; k < n; ++k) {
     const int i = static_cast<int>(k / grid_.ny), j = static_cast<int>(k % grid_.ny);
     out[k] = localization_->at(grid_.x(i) - origin_[0], grid_.y(j) - origin_[1], z);
@@ -252,7 +253,7 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
         points.push_back({a * u[0] + b * v[0], a * u[1] + b * v[1]});
       }
     std::vector<std::vector<StressTensor>> columns(points.size());
-#pragma omp parallel for schedule(dynamic)
+#pragma omp parallel for schedule(dynamic) num_threads(default_threads())
     for (int c = 0; c < n * n; ++c) columns[c] = field.profile(points[c][0], points[c][1], depths);
     for (std::size_t c = 0; c < points.size(); ++c)
       for (std::size_t k = 0; k < depths.size(); ++k) {
