@@ -376,10 +376,26 @@ class Result(_Files):
 
     def __repr__(self):
         s = self.summary()
-        return "Result(%s, a = %.6g, P = %.6g, pbar = %.6g, %s)" % (
-            self.method, s.get("contact_radius") or float("nan"),
-            s.get("load_per_indenter") or float("nan"), s.get("nominal_pressure") or float("nan"),
-            "converged" if self.converged else "NOT converged")
+        number = lambda key: _short(s.get(key))
+        levels = self.case.levels
+        radius = "a" if levels <= 1 else "mean a"
+        if self.case.get("surface") is not None:
+            radius = "mean spot radius"
+        text = "%s = %s, area fraction %s, p_max = %s, P = %s, pbar = %s" % (
+            radius, number("contact_radius"), number("contact_area_fraction"),
+            number("max_pressure"), number("load_per_indenter"), number("nominal_pressure"))
+        if levels > 1:
+            touching = sum(1 for level in s.get("levels", []) if level.get("in_contact"))
+            text += ", %d of %d levels in contact" % (touching, levels)
+        return "Result(%s: %s; %s)" % (self.method, text,
+                                       "converged" if self.converged else "NOT converged")
+
+
+def _short(value):
+    """A number for a one-line summary (4 significant digits), "n/a" for None or NaN."""
+    if value is None or (isinstance(value, float) and value != value):
+        return "n/a"
+    return "%.4g" % value
 
 
 class Sweep(_Files):
@@ -424,8 +440,14 @@ class Sweep(_Files):
         return json.loads(self.files()["sweep.json"])
 
     def __repr__(self):
-        return "Sweep(%s, %d points, columns %s)" % (self.quantity, len(self.values),
-                                                     ", ".join(self.columns))
+        counts = {}
+        for status in self.status:
+            counts[status] = counts.get(status, 0) + 1
+        spread = ("%s ... %s" % (_short(self.values[0]), _short(self.values[-1]))
+                  if len(self.values) else "no values")
+        return "Sweep(%s = %s, %d points: %s; %d columns in .columns)" % (
+            self.quantity, spread, len(self.values),
+            ", ".join("%d %s" % (n, k) for k, n in counts.items()), len(self.columns))
 
 
 class Comparison(dict, _Files):
@@ -440,6 +462,17 @@ class Comparison(dict, _Files):
         self.fft = Result(case, handle.fft())
         local = handle.localization()
         self.localization = None if local is None else Result(case, local)
+
+    def __repr__(self):
+        parts = []
+        for key, name in (("contact_radius", "a"), ("max_pressure", "p_max")):
+            q = self.get(key) or {}
+            difference = q.get("relative_difference")
+            parts.append("%s: localization %s, fft %s (%s)" % (
+                name, _short(q.get("localization")), _short(q.get("fft")),
+                "n/a" if difference is None else "%+.2f %%" % (100 * difference)))
+        trust = (self.get("recommendation") or {}).get("method")
+        return "Comparison(%s; trust %s)" % ("; ".join(parts), trust or "neither")
 
 
 class Stress(_Files):
@@ -467,6 +500,18 @@ class Stress(_Files):
                          if name.startswith("profile_") and name.endswith(".csv")}
         self.maxima = {k: self.stress[k] for k in ("tau_max", "von_mises") if k in self.stress}
         self.yield_onset = self.stress.get("yield_onset")
+
+    def __repr__(self):
+        parts = []
+        for key, name in (("tau_max", "tau_max"), ("von_mises", "von Mises")):
+            m = self.maxima.get(key) or {}
+            parts.append("%s %s at z = %s" % (name, _short(m.get("max")), _short(m.get("z"))))
+        onset = self.yield_onset
+        if onset is not None:
+            parts.append("first yield at pbar = %s" % _short(onset.get("nominal_pressure")))
+        return "Stress(%s, pbar = %s: %s)" % (self.solution.method,
+                                              _short(self.stress.get("nominal_pressure")),
+                                              ", ".join(parts))
 
     def summary(self):
         """summary.json of the stress run (the solution's keys and "stress"), as a dict."""

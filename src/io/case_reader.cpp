@@ -96,7 +96,12 @@ std::string lower(std::string_view text) {
 std::string node_text(const toml::node& node) {
   if (const auto* s = node.as_string()) return in_quotes(s->get());
   if (const auto* i = node.as_integer()) return std::to_string(i->get());
-  if (const auto* f = node.as_floating_point()) return format_value(f->get());
+  if (const auto* f = node.as_floating_point()) {
+    // A floating-point number reads as one ("2.0", not "2": an integer key says why it is not)
+    std::string text = format_value(f->get());
+    if (std::isfinite(f->get()) && text.find_first_of(".e") == std::string::npos) text += ".0";
+    return text;
+  }
   if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
   if (const auto* array = node.as_array()) {
     std::string out = "[";

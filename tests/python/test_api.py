@@ -442,3 +442,29 @@ def test_generated_surface_errors_name_the_key():
     with pytest.raises(pc.InputError) as error:
         pc.solve(_generated(0.8, seed=1, k_high=500))
     assert error.value.key == "surface.generate.k_high"
+
+
+def test_every_result_has_a_one_line_summary(example):
+    case = pc.Case.from_file(example("seed_fig4.toml"))
+    r = pc.solve(case)
+    text = repr(r)
+    assert text.startswith("Result(localization: a = ") and "\n" not in text
+    assert ("%.4g" % r.contact_radius) in text and "converged" in text
+    s = pc.sweep(case, "pbar_prime", [0.01, 0.05, 0.3])  # the last beyond the model
+    assert repr(s).startswith("Sweep(pbar_prime = 0.01 ... 0.3, 3 points: 2 ok, 1 beyond_model")
+    c = pc.compare(pc.Case.from_file(example("compare_hexagonal.toml")))
+    assert repr(c).startswith("Comparison(a: localization ") and "trust " in repr(c)
+    st = pc.stress(pc.Case.from_file(example("stress_fig7.toml")))
+    assert repr(st).startswith("Stress(localization, pbar = ") and "first yield" in repr(st)
+
+
+def test_a_load_beyond_the_model_is_named_by_the_cases_own_key(example):
+    case = pc.Case.from_file(example("seed_fig4.toml")).with_({"load.P_prime": 0.05})
+    with pytest.raises(pc.ModelLimitError) as error:
+        pc.solve(case)
+    message = str(error.value)
+    assert message.startswith("load.P_prime = 0.05: ")
+    assert "load.load_per_indenter" not in message and "the load load" not in message
+    # the largest P' it carries, in the message as in .largest
+    assert "the largest load.P_prime the model carries is about %.3g" % \
+        error.value.largest["P_prime"] in message
