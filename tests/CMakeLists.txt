@@ -65,6 +65,11 @@ if(PERICONTACT_BUILD_PYTHON)
     set_tests_properties(python.${suite} PROPERTIES TIMEOUT 900 ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PERICONTACT_EXE=$<TARGET_FILE:pericontact>;OMP_WAIT_POLICY=PASSIVE;MPLBACKEND=Agg")
   endforeach()
+  # Every command the README and docs show runs as written (tests/docs_commands.py).
+  add_test(NAME docs.commands
+           COMMAND ${PERICONTACT_PYTHON} ${PROJECT_SOURCE_DIR}/tests/docs_commands.py
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(docs.commands PROPERTIES TIMEOUT 900)
   # The notebook-style example runs and finds the seed's Fig. 5 behaviour.
   add_test(NAME python.example_fig5_family
            COMMAND ${PERICONTACT_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/fig5_family.py)
