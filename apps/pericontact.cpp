@@ -508,7 +508,8 @@ void add_common_options(CLI::App& command, Arguments& args) {
   command
       .add_option("-o,--output", args.output,
                   "Folder for the results (created if needed; replaced whole by the run);\n"
-                  "default out/<case file name>/<command>")
+                  "default out/<case file name>/" +
+                      args.command)
       ->type_name("DIR");
   command
       .add_option("--rings", args.rings,
@@ -525,7 +526,8 @@ void add_common_options(CLI::App& command, Arguments& args) {
                   "Change a key of the case file, validated like the file's own (repeatable):\n"
                   "--set lattice.pitch=0.2 --set level[2].height=-0.01; values in TOML syntax\n"
                   "(bare words are strings). Comma-separated values run one case per value\n"
-                  "(every combination for several such keys), each into DIR/KEY=VALUE/")
+                  "(every combination for several such keys), each into DIR/KEY=VALUE/, and\n"
+                  "print and write one table of them, DIR/family.csv")
       ->type_name("KEY=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -533,7 +535,8 @@ void add_common_options(CLI::App& command, Arguments& args) {
                    "Replace the output folder even where it holds files pericontact did not\n"
                    "write (a run always replaces its folder whole)");
   command.add_flag("-q,--quiet", args.quiet,
-                   "Print nothing on success and no progress (errors still go to stderr)");
+                   "No report and no progress; warnings and errors still go to stderr\n"
+                   "(a successful run without warnings prints nothing)");
 }
 
 /// Parses the command line and runs the subcommand; returns the exit code.
