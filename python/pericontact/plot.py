@@ -296,7 +296,7 @@ def _level_curves(plt, folder, curve, written):
                 a.axvline(entry, color=color, ls=":", lw=0.9)
     for a, name in zip(ax, ("contact_radius", "load_per_indenter", "max_pressure")):
         a.set_xlabel(label(quantity) if quantity else "point")
-        a.set_ylabel(label(name) + " of each level")
+        a.set_ylabel(label(name).replace(" $", " of each level $", 1))
     ax[0].legend(fontsize=7)
     fig.suptitle("Sweep of several levels (dashed: each level's isolated indenter at its own "
                  "load; dotted: where the level enters contact)", fontsize=10)
@@ -565,8 +565,8 @@ def _fields(plt, folder, written, periods):
     a.set_aspect("equal")
     a.set_xlabel(label("x"))
     a.set_ylabel(label("y"))
-    a.set_title("The largest contact spot (equivalent radius %.3g; cyan: its edge)" % radius,
-                fontsize=9)
+    a.set_title("The largest contact spot: equivalent radius %.3g [case units]\n"
+                "(cyan: the edges of the contact; the cell wraps round)" % radius, fontsize=9)
     _save(plt, fig, folder, "plot_largest_spot.png", written)
 
 
