@@ -3,11 +3,16 @@
 /// the size of the family are checked.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "pericontact/error.hpp"
 #include "pericontact/io/case_family.hpp"
+#include "pericontact/io/family_table.hpp"
+#include "pericontact/study/solve.hpp"
 
 namespace {
 
@@ -116,3 +121,93 @@ TEST(CaseFamily, OneCaseIsReadOnce) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The cells of one CSV line (RFC 4180 quotes).
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const char c = line[k];
+    if (quoted && c == '"' && k + 1 < line.size() && line[k + 1] == '"') {
+      cells.back() += '"';
+      ++k;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  return cells;
+}
+
+}  // namespace
+
+TEST(FamilyTable, EachRowIsItsRunsSolutionAndTheVariedKeysAreColumns) {
+  // Two keys varied: the table names both, and each row's results are the run's own
+  // solution, with the per-level columns of three levels, whose loads make the cell's load.
+  const pc::CaseFamily f = family({"lattice.pitch=1,0.8", "solver.rings=1,2"});
+  pc::FamilyTable table;
+  for (const pc::CaseRun& run : f.runs) {
+    const pc::Case input = pc::read_run(run, ".", "<test>");
+    const pc::Solution s = pc::solve(input.problem, input.load->spec, input.solver);
+    table.add(run, "ok", 0, pc::headline(s));
+  }
+  ASSERT_EQ(table.keys(), (std::vector<std::string>{"lattice.pitch", "solver.rings"}));
+  std::istringstream lines(table.csv());
+  std::string line;
+  std::getline(lines, line);
+  const std::vector<std::string> header = csv_cells(line);
+  const auto column = [&](const std::string& name) {
+    for (std::size_t c = 0; c < header.size(); ++c)
+      if (header[c] == name) return c;
+    ADD_FAILURE() << name << " not in " << line;
+    return std::size_t{0};
+  };
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    const std::vector<std::string> cells = csv_cells(line);
+    ASSERT_EQ(cells.size(), header.size()) << line;
+    const double pitch = std::stod(cells[column("lattice.pitch")]);
+    EXPECT_EQ(cells[column("status")], "ok");
+    // Each level's radius and load: the load per cell is the three levels' loads.
+    double cell_load = 0.0;
+    for (int m = 1; m <= 3; ++m)
+      cell_load += std::stod(cells[column("load_per_indenter_" + std::to_string(m))]);
+    // P' = pi P_cell / (2 E* R^2) = 0.059 (E* = R = 1)
+    EXPECT_NEAR(std::numbers::pi * cell_load / 2.0, 0.059, 1e-9) << line;
+    // The nominal pressure: the cell's load over the cell's area (the levels are sites of
+    // the basis of one cell of the hexagonal lattice of pitch l, area sqrt(3)/2 l^2).
+    const double cell_area = std::sqrt(3.0) / 2.0 * pitch * pitch;
+    EXPECT_NEAR(std::stod(cells[column("nominal_pressure")]), cell_load / cell_area,
+                1e-9 * cell_load / cell_area)
+        << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+}
+
+TEST(FamilyTable, AFailedRunKeepsItsRowWithNoResultsAndTextIsQuoted) {
+  pc::CaseRun run{{}, "", {}, "a"};
+  run.varied = {{"title", "\"x, y\""}, {"lattice.pitch", "0.5"}};
+  pc::FamilyTable table;
+  table.add(run, "ok", 0, {{"contact_radius", 0.25}, {"max_pressure", 1.5}});
+  run.varied[1].second = "0.1";
+  table.add(run, "beyond_model", 3, {});
+  pc::CaseRun other{{}, "", {}, "b"};
+  other.varied = {{"lattice.pitch", "1"}};
+  EXPECT_THROW(table.add(other, "ok", 0, {}), std::invalid_argument);  // another family's
+  std::istringstream lines(table.csv());
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "title,lattice.pitch,status,exit_code,folder,contact_radius,max_pressure");
+  std::getline(lines, line);
+  EXPECT_EQ(line.substr(0, 7), "\"x, y\",");  // the TOML quotes gone, the CSV's around it
+  EXPECT_EQ(csv_cells(line)[0], "x, y");
+  EXPECT_EQ(csv_cells(line)[5], "0.25");
+  std::getline(lines, line);
+  EXPECT_EQ(line.substr(line.find("beyond_model")), "beyond_model,3,a,nan,nan");
+}
