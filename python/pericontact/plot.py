@@ -177,7 +177,8 @@ def _save(plt, fig, folder, name, written):
     """Saves the figure whole or not at all (written beside, then renamed into place)."""
     path = os.path.join(folder, name)
     temporary = os.path.join(folder, ".%s.tmp-%d.png" % (name, os.getpid()))
-    fig.tight_layout()
+    titled = getattr(fig, "_suptitle", None) is not None  # room above the panels for it
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.12 / fig.get_figheight()) if titled else None)
     try:
         fig.savefig(temporary, dpi=120)
         os.replace(temporary, path)
@@ -366,7 +367,16 @@ def _family_table(plt, folder, written):
             constant.append("%s = %.4g" % (c, values[0]))
         else:
             shown.append(c)
-    shown = shown[:9]
+    # with levels: each level's radius, then peak, then load, after the cell's results (the
+    # mean load over the basis says little there)
+    per_level = lambda c: re.fullmatch(r"(contact_radius|max_pressure|load_per_indenter)_(\d+)",
+                                       c)
+    if any(per_level(c) for c in shown):
+        order = {"contact_radius": 0, "max_pressure": 1, "load_per_indenter": 2}
+        levels = sorted((c for c in shown if per_level(c)),
+                        key=lambda c: (order[per_level(c).group(1)], int(per_level(c).group(2))))
+        shown = [c for c in shown if not per_level(c) and c != "load_per_indenter"] + levels
+    shown = shown[:12]
     if not shown:
         return
     cols = min(3, len(shown))
