@@ -56,12 +56,12 @@ add_library(pericontact_lib
   src/geometry/periodic_grid.cpp
   src/geometry/surface.cpp
   src/geometry/rough_surface.cpp
-  src/localization/quadrature.cpp
+  src/numerics/quadrature.cpp
   src/localization/spot_pressure.cpp
   src/localization/spot_discretisation.cpp
   src/localization/localization_solver.cpp
   src/localization/multi_level_solver.cpp
-  src/fft/fftw_planner.cpp
+  src/numerics/fftw_planner.cpp
   src/fft/fft_solver.cpp
   src/fft/spots.cpp
   src/fft/periodic_method.cpp

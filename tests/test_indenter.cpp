@@ -7,7 +7,7 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/indenter.hpp"
-#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/numerics/quadrature.hpp"
 
 using namespace pericontact;
 

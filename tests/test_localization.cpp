@@ -6,7 +6,7 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/localization/localization_solver.hpp"
-#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/numerics/quadrature.hpp"
 
 using namespace pericontact;
 

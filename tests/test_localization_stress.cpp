@@ -12,7 +12,7 @@
 
 #include "pericontact/fft/periodic_method.hpp"
 #include "pericontact/io/case_reader.hpp"
-#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/numerics/quadrature.hpp"
 #include "pericontact/stress/localization_stress.hpp"
 #include "pericontact/stress/periodic_stress.hpp"
 #include "pericontact/stress/stress_field.hpp"

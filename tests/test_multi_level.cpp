@@ -12,7 +12,7 @@
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/independent_asperities.hpp"
 #include "pericontact/io/case_reader.hpp"
-#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/numerics/quadrature.hpp"
 #include "pericontact/study/compare.hpp"
 #include "pericontact/study/entry_loads.hpp"
 #include "pericontact/study/solve.hpp"

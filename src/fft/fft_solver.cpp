@@ -30,7 +30,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "fftw_planner.hpp"
+#include "../numerics/fftw_planner.hpp"
 #include "pericontact/error.hpp"
 #include "pericontact/resources.hpp"
 

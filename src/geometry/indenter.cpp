@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "pericontact/error.hpp"
-#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/numerics/quadrature.hpp"
 
 namespace pericontact {
 

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "../fft/fftw_planner.hpp"
+#include "../numerics/fftw_planner.hpp"
 #include "pericontact/error.hpp"
 
 namespace pericontact {

@@ -23,7 +23,7 @@
 #include <numbers>
 
 #include "pericontact/error.hpp"
-#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/numerics/quadrature.hpp"
 #include "pericontact/resources.hpp"
 #include "spot_discretisation.hpp"
 #include "spot_pressure_state.hpp"

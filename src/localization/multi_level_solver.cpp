@@ -29,7 +29,7 @@
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/independent_asperities.hpp"
 #include "pericontact/localization/log_root.hpp"
-#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/numerics/quadrature.hpp"
 #include "spot_discretisation.hpp"
 #include "spot_pressure_state.hpp"
 

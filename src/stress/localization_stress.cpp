@@ -33,7 +33,7 @@
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/surface.hpp"
-#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/numerics/quadrature.hpp"
 #include "pericontact/resources.hpp"
 #include "pericontact/stress/periodic_stress.hpp"
 

@@ -21,7 +21,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "../fft/fftw_planner.hpp"
+#include "../numerics/fftw_planner.hpp"
 #include "pericontact/error.hpp"
 #include "pericontact/stress/localization_stress.hpp"
 

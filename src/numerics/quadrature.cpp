@@ -1,4 +1,4 @@
-#include "pericontact/localization/quadrature.hpp"
+#include "pericontact/numerics/quadrature.hpp"
 
 #include <cmath>
 #include <numbers>
