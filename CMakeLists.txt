@@ -57,6 +57,7 @@ add_library(pericontact_lib
   src/geometry/surface.cpp
   src/geometry/rough_surface.cpp
   src/numerics/quadrature.cpp
+  src/numerics/roots.cpp
   src/localization/spot_pressure.cpp
   src/localization/spot_discretisation.cpp
   src/localization/localization_solver.cpp
@@ -72,12 +73,14 @@ add_library(pericontact_lib
   src/results/solution.cpp
   src/study/solve.cpp
   src/study/compare.cpp
+  src/study/design.cpp
   src/study/entry_loads.cpp
   src/study/sweep.cpp
   src/study/stress_report.cpp
   src/io/case_reader.cpp
   src/io/case_family.cpp
   src/io/family_table.cpp
+  src/io/case_design.cpp
   src/io/writers.cpp
   src/io/output_folder.cpp
   src/io/field_io.cpp

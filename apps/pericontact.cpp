@@ -28,6 +28,7 @@
 
 #include "console.hpp"
 #include "pericontact/error.hpp"
+#include "pericontact/io/case_design.hpp"
 #include "pericontact/io/case_family.hpp"
 #include "pericontact/io/case_reader.hpp"
 #include "pericontact/io/family_table.hpp"
@@ -51,6 +52,7 @@ constexpr int kExitFailure = 1;
 constexpr int kExitInput = 2;
 constexpr int kExitModelLimit = 3;
 constexpr int kExitNotConverged = 4;
+constexpr int kExitTargetNotMet = 5;
 
 const char* const kExitCodes =
     "Exit codes:\n"
@@ -62,6 +64,8 @@ const char* const kExitCodes =
     "     localization method does not apply; nothing is written\n"
     "  4  not converged: a solver stopped at its iteration limit; the outputs are\n"
     "     written and marked \"converged\": false\n"
+    "  5  design: the targets are not met anywhere in the range (design.json gives\n"
+    "     the closest point and how far it is off)\n"
     "\n"
     "The case file format, every key and the output columns: docs/input.md";
 
@@ -500,8 +504,179 @@ int run_all(const Arguments& args, void (*check)(const pc::Case&),
   return worst;
 }
 
+/// The arguments of `design` and `design map`.
+struct DesignArguments {
+  Arguments common;
+  std::vector<std::string> vary;     ///< design: one KEY; design map: two KEY=FROM:TO:N
+  std::string within;                ///< design: FROM,TO
+  std::vector<std::string> targets;  ///< RESULT<=VALUE, ...
+  int samples = 33;
+};
+
+/// The case's tables with the --set settings applied (single values only: a design varies its
+/// own key).
+pc::CaseTables design_tables(const Arguments& args, const std::string& base_dir) {
+  const pc::CaseFamily family =
+      pc::case_family(pc::read_case_tables(args.case_file), args.sets, base_dir, args.case_file);
+  if (family.runs.size() != 1)
+    throw pc::InputError("--set", "\"" + family.runs.front().label + " ...\"",
+                         "a design varies its own key (--vary): give --set single values");
+  return family.runs.front().tables;
+}
+
+std::vector<pc::DesignTarget> design_targets(const DesignArguments& d) {
+  std::vector<pc::DesignTarget> targets;
+  for (const std::string& t : d.targets) targets.push_back(pc::parse_design_target(t));
+  return targets;
+}
+
+/// A value of the varied key and each target's result there, for the console.
+std::string design_values(const pc::DesignPoint& p, const std::vector<pc::DesignTarget>& targets) {
+  std::string out;
+  for (std::size_t k = 0; k < targets.size(); ++k)
+    out += (k > 0 ? ", " : "") + targets[k].result + " = " +
+           (k < p.values.size() ? show(p.values[k], "n/a", 5) : std::string("n/a"));
+  return out;
+}
+
+int run_design(const DesignArguments& d) {
+  const Arguments& args = d.common;
+  if (!args.max_memory.empty()) pc::set_memory_limit(parse_size(args.max_memory));
+  if (d.vary.size() != 1)
+    throw pc::InputError("--vary", std::to_string(d.vary.size()) + " keys",
+                         "one key for `design` (two KEY=FROM:TO:N for `design map`)");
+  const std::vector<std::string> ends = pc::split_case_values(d.within);
+  double from = 0.0, to = 0.0;
+  try {
+    if (ends.size() != 2) throw std::invalid_argument("two values");
+    std::size_t a = 0, b = 0;
+    from = std::stod(ends[0], &a);
+    to = std::stod(ends[1], &b);
+    if (a != ends[0].size() || b != ends[1].size()) throw std::invalid_argument("numbers");
+  } catch (const std::exception&) {
+    throw pc::InputError("--in", "\"" + d.within.substr(0, 60) + "\"",
+                         "FROM,TO: two numbers, e.g. --in 5,40");
+  }
+  const std::vector<pc::DesignTarget> targets = design_targets(d);
+  if (targets.empty())
+    throw pc::InputError("--target", "(none)",
+                         "at least one target, e.g. --target max_pressure<=1.2e3");
+  const std::string base_dir = pc::case_folder(args.case_file);
+  const pc::CaseTables tables = design_tables(args, base_dir);
+  pc::OutputFolder out(output_folder(args), args.force);
+  pc::DesignOptions options;
+  options.samples = d.samples;
+  const pc::CaseDesign design =
+      pc::design_case(tables, base_dir, args.case_file, d.vary.front(), from, to, targets, options,
+                      progress_printer(args, ""));
+  clear_progress(args);
+  out.write(pc::design_files(design));
+  out.commit();
+  const pc::DesignResult& r = design.result;
+  const std::string& key = design.key;
+  if (!args.quiet) {
+    std::printf("design: %s in [%s, %s]; targets:", key.c_str(), show(r.from).c_str(),
+                show(r.to).c_str());
+    for (std::size_t k = 0; k < targets.size(); ++k)
+      std::printf("%s %s", k > 0 ? "," : "", targets[k].text().c_str());
+    std::printf("\n  searched by the %s method: %d solves in %s s",
+                pc::to_string(design.methods.fast).c_str(), r.evaluations,
+                show(r.fast_seconds, "n/a", 3).c_str());
+    if (design.methods.check)
+      std::printf("; %zu answer%s checked by the %s method in %s s", r.checks.size(),
+                  r.checks.size() == 1 ? "" : "s",
+                  pc::to_string(*design.methods.check).c_str(),
+                  show(r.check_seconds, "n/a", 3).c_str());
+    std::printf("\n");
+    for (const pc::DesignInterval& b : r.beyond_model)
+      std::printf("  beyond the %s model: %s in [%s, %s] (the spots would touch there; the FFT "
+                  "method, --set solver.method=fft, solves it)\n",
+                  pc::to_string(design.methods.fast).c_str(), key.c_str(),
+                  show(b.from, "n/a", 6).c_str(), show(b.to, "n/a", 6).c_str());
+    const auto end_text = [&](pc::DesignBound kind, int target) {
+      if (kind == pc::DesignBound::range) return std::string("the range's end");
+      if (kind == pc::DesignBound::model_limit) return std::string("the model's limit");
+      return targets[static_cast<std::size_t>(target)].text();
+    };
+    if (r.met && !r.roots.empty()) {
+      std::printf("met at %s =", key.c_str());
+      for (std::size_t k = 0; k < r.roots.size(); ++k)
+        std::printf("%s %s", k > 0 ? "," : "", show(r.roots[k], "n/a", 8).c_str());
+      std::printf("\n");
+    } else if (r.met) {
+      for (const pc::DesignInterval& f : r.feasible)
+        std::printf("met for %s in [%s, %s] (from %s to %s)\n", key.c_str(),
+                    show(f.from, "n/a", 8).c_str(), show(f.to, "n/a", 8).c_str(),
+                    end_text(f.from_kind, f.from_target).c_str(),
+                    end_text(f.to_kind, f.to_target).c_str());
+    } else if (r.best) {
+      std::printf("NOT met in the range; closest at %s = %s: %s (%s off)\n", key.c_str(),
+                  show(r.best->x, "n/a", 8).c_str(), design_values(*r.best, targets).c_str(),
+                  percent(r.best_violation).c_str());
+    } else {
+      std::printf("NOT met: %s\n", r.note.c_str());
+    }
+    for (const pc::DesignCheck& c : r.checks) {
+      std::printf("  check at %s = %s (%s):", key.c_str(), show(c.x, "n/a", 8).c_str(),
+                  c.why.c_str());
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        const double fv = c.fast.ok() ? c.fast.values[k] : std::nan("");
+        const double ev = c.exact.ok() ? c.exact.values[k] : std::nan("");
+        std::printf("%s %s %s (%s), %s (%s), %s", k > 0 ? ";" : "", targets[k].result.c_str(),
+                    show(fv, "n/a", 5).c_str(), pc::to_string(design.methods.fast).c_str(),
+                    show(ev, c.exact.status.c_str(), 5).c_str(),
+                    pc::to_string(*design.methods.check).c_str(),
+                    percent(c.difference[k]).c_str());
+      }
+      std::printf("\n");
+    }
+    std::printf("wrote %s: design.json, samples.csv\n", out.dir().c_str());
+  }
+  return r.met ? kExitOk : kExitTargetNotMet;
+}
+
+int run_design_map(const DesignArguments& d) {
+  const Arguments& args = d.common;
+  if (!args.max_memory.empty()) pc::set_memory_limit(parse_size(args.max_memory));
+  if (d.vary.size() != 2)
+    throw pc::InputError("--vary", std::to_string(d.vary.size()) + " keys",
+                         "two axes KEY=FROM:TO:N for `design map`");
+  const pc::DesignAxis first = pc::parse_design_axis(d.vary[0]);
+  const pc::DesignAxis second = pc::parse_design_axis(d.vary[1]);
+  const std::vector<pc::DesignTarget> targets = design_targets(d);
+  const std::string base_dir = pc::case_folder(args.case_file);
+  const pc::CaseTables tables = design_tables(args, base_dir);
+  pc::OutputFolder out(output_folder(args), args.force);
+  const pc::DesignMap map = pc::design_map(tables, base_dir, args.case_file, first, second,
+                                           targets, progress_printer(args, ""));
+  clear_progress(args);
+  out.write(pc::design_map_files(map));
+  out.commit();
+  if (!args.quiet) {
+    std::size_t ok = 0, feasible = 0;
+    for (std::size_t k = 0; k < map.status.size(); ++k) {
+      ok += map.status[k] == "ok" ? 1 : 0;
+      feasible += map.feasible[k] ? 1 : 0;
+    }
+    std::printf("design map: %s (%zu values) x %s (%zu values) by the %s method: %zu points "
+                "in %s s, %zu solved",
+                first.key.c_str(), first.values.size(), second.key.c_str(),
+                second.values.size(), pc::to_string(map.method).c_str(), map.status.size(),
+                show(map.seconds, "n/a", 3).c_str(), ok);
+    if (!targets.empty()) std::printf(", %zu meet every target", feasible);
+    std::printf("\nwrote %s: map.csv, map.npy, map.json (python3 -m pericontact.plot %s draws "
+                "it)\n",
+                out.dir().c_str(), out.dir().c_str());
+  }
+  return kExitOk;
+}
+
 void add_common_options(CLI::App& command, Arguments& args) {
-  args.command = command.get_name();
+  // design map's folder is out/<case>/design_map
+  const CLI::App* parent = command.get_parent();
+  args.command = parent != nullptr && parent->get_name() == "design"
+                     ? parent->get_name() + "_" + command.get_name()
+                     : command.get_name();
   command.add_option("case", args.case_file, "The case file (TOML), see docs/input.md")
       ->required()
       ->type_name("CASE.toml");
@@ -669,10 +844,81 @@ int run_cli(int argc, char** argv) {
           "Example: pericontact stress examples/stress_fig7.toml\n\n") +
       kExitCodes);
 
+  DesignArguments design_args;
+  CLI::App* design = app.add_subcommand(
+      "design", "Find the values of one key that meet targets on the results (and maps)");
+  add_common_options(*design, design_args.common);
+  design->get_option("case")->required(false);
+  design->add_option("--vary", design_args.vary, "The key to vary: any numeric key --set takes")
+      ->type_name("KEY")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  design->add_option("--in", design_args.within, "The range of the key: FROM,TO")
+      ->type_name("FROM,TO");
+  design
+      ->add_option("--target", design_args.targets,
+                   "A target on a result (repeatable, all must hold): RESULT<=VALUE,\n"
+                   "RESULT>=VALUE or RESULT=VALUE, e.g. max_pressure<=1.2e3")
+      ->type_name("RESULT<=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  design->add_option("--samples", design_args.samples,
+                     "Values of the key sampled before the roots are refined (default 33)")
+      ->check(CLI::Range(3, 10001))
+      ->type_name("N");
+  design->footer(
+      std::string(
+          "Samples the key over the range with the fast method (the localization method;\n"
+          "solver.method = \"fft\" or a height map: the FFT method), refines every change of a\n"
+          "target by Brent's method and every end of the model's range (spots that would\n"
+          "touch) by bisection, and checks the answer with the exact FFT method, printing\n"
+          "both values and their difference. Targets with `=` give the values of the key\n"
+          "where they are met; inequalities the intervals where all of them hold.\n"
+          "\n"
+          "Results: contact_radius, contact_area_fraction, max_pressure, centre_pressure,\n"
+          "mean_pressure, load_per_indenter, load_per_cell, nominal_pressure, a_over_l,\n"
+          "P_prime, pbar_prime, approach, mean_gap, spots_per_cell, entry_nominal_pressure,\n"
+          "tau_max, von_mises, tau_max_depth, von_mises_depth, yield_nominal_pressure (with\n"
+          "stress.yield_stress), levels[m].contact_radius, .load_per_indenter, .max_pressure,\n"
+          ".centre_pressure, .in_contact, .entry_nominal_pressure.\n"
+          "\n"
+          "Files written in DIR (default out/<case file name>/design):\n"
+          "  design.json   the answer (roots or feasible intervals), the stretches beyond the\n"
+          "                model, the checks, the closest point where not met, the samples\n"
+          "  samples.csv   the key, each target's result and the status at every sample\n"
+          "\n"
+          "  pericontact design map CASE.toml --vary KEY=FROM:TO:N --vary KEY2=FROM:TO:N\n"
+          "      [--target ...]   solves the grid (in parallel) and writes map.csv, map.npy,\n"
+          "                       map.json into DIR (default out/<case file name>/design_map)\n"
+          "\n"
+          "Example: pericontact design examples/design_steel_texture.toml --vary lattice.pitch\n"
+          "           --in 5,40 --target max_pressure<=1.2e3 --target contact_area_fraction>=0.03\n\n") +
+      kExitCodes);
+  DesignArguments map_args;
+  CLI::App* design_map = design->add_subcommand(
+      "map", "Solve a grid of two keys and map every result (and where the targets hold)");
+  add_common_options(*design_map, map_args.common);
+  design_map
+      ->add_option("--vary", map_args.vary,
+                   "An axis: KEY=FROM:TO:N (N values, ends included) or KEY=V1,V2,...; twice")
+      ->type_name("KEY=FROM:TO:N")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  design_map
+      ->add_option("--target", map_args.targets,
+                   "A target whose region the map marks (repeatable): RESULT<=VALUE, ...")
+      ->type_name("RESULT<=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  design_map->footer(std::string("Example: pericontact design map examples/design_steel_texture.toml\n"
+                                 "           --vary lattice.pitch=5:40:60 --vary "
+                                 "load.nominal_pressure=1:50:60\n\n") +
+                     kExitCodes);
+
   // A mistyped command: say which one was meant.
   if (argc > 1 && argv[1][0] != '-') {
     const std::string given = argv[1];
-    const std::vector<std::string> commands = {"solve", "sweep", "compare", "stress"};
+    const std::vector<std::string> commands = {"solve", "sweep", "compare", "stress", "design"};
     if (std::find(commands.begin(), commands.end(), given) == commands.end()) {
       std::fprintf(stderr,
                    "pericontact: unknown command '%s'; %scommands: %s (pericontact --help)\n",
@@ -689,6 +935,12 @@ int run_cli(int argc, char** argv) {
   }
 
   try {
+    if (design_map->parsed()) return run_design_map(map_args);
+    if (design->parsed()) {
+      if (design_args.common.case_file.empty())
+        throw pc::InputError("case", "(missing)", "pericontact design CASE.toml --vary KEY ...");
+      return run_design(design_args);
+    }
     if (solve->parsed()) return run_all(solve_args, check_solve, run_solve);
     if (compare->parsed()) return run_all(compare_args, check_compare, run_compare);
     if (stress->parsed()) return run_all(stress_args, check_stress, run_stress);

@@ -97,6 +97,7 @@ Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions
     } catch (const ModelLimitError& error) {
       // The same error, with the largest value of every load quantity the model carries.
       std::vector<std::pair<std::string, double>> largest;
+      if (!options.model_limit_values) throw;
       if (const std::optional<Solution> limit = model_limit(problem, options.localization)) {
         for (const std::string& name : load_quantity_names()) {
           const double value = load_quantity_value(*limit, load_quantity(name));

@@ -23,6 +23,9 @@ struct SolverOptions {
   /// Several levels: solve() also finds the load at which each level enters contact, by the
   /// same method (study/entry_loads.hpp).
   bool entry_loads = true;
+  /// A load beyond the localization model: the error also gives the largest value of every
+  /// load quantity the model carries (several solves more); a design's search does without.
+  bool model_limit_values = true;
   /// Throws InputError naming the field where a value is outside its range.
   void validate() const;
 };
