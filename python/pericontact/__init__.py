@@ -14,7 +14,8 @@ file (docs/input.md)::
     c = pc.compare(case)                      # dict equal to comparison.json
     st = pc.stress(case)                      # profiles, maxima, yield onset
 
-Studies: :func:`solve`, :func:`sweep`, :func:`compare`, :func:`stress`. Cases: :class:`Case`.
+Studies: :func:`solve`, :func:`sweep`, :func:`compare`, :func:`stress`; design studies in
+:mod:`pericontact.design` (``pc.design.solve_for``, ``pc.design.map``). Cases: :class:`Case`.
 Results: :class:`Result`, :class:`Sweep`, :class:`Comparison`, :class:`Stress`. Errors:
 :class:`InputError` (a ValueError naming the key), :class:`ModelLimitError`.
 Figures of the seed paper: ``python3 -m pericontact.figures``; plots of a command-line run:
@@ -31,7 +32,8 @@ _os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 from ._api import (Case, Comparison, InputError, ModelLimitError, Result, Stress, Sweep,
                    compare, memory_limit, set_memory_limit, solve, stress, sweep)
 from ._core import version as __version__
+from . import design
 
 __all__ = ["Case", "Comparison", "InputError", "ModelLimitError", "Result", "Stress", "Sweep",
-           "compare", "memory_limit", "set_memory_limit", "solve", "stress", "sweep",
+           "compare", "design", "memory_limit", "set_memory_limit", "solve", "stress", "sweep",
            "__version__"]

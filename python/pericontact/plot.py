@@ -19,6 +19,8 @@ Draws whatever OUTDIR holds:
 - plane_K.npy (stress maps): tau_max and von Mises  -> plot_plane_K.png
 - pressure.npy, gap.npy, displacement.npy, height.npy (FFT solve): every field written
   -> plot_fields.png, and the largest contact spot close up -> plot_largest_spot.png
+- map.json, map.npy (design map): contours of the targets' results over the two keys, each
+  target's boundary, the region where all hold hatched  -> plot_map.png
 
 Axes carry the quantity's name and symbol, "[case units]" where it has the units of the case
 file and none for the seed's dimensionless groups. Maps show one period (--periods N: N x N).
@@ -580,6 +582,64 @@ def _fields(plt, folder, written, periods):
     _save(plt, fig, folder, "plot_largest_spot.png", written)
 
 
+def _design_map(plt, folder, written):
+    """A design map (map.json, map.npy): contours of the targets' results (or of the radius,
+    the area fraction and the peak pressure), each target's boundary drawn, the region where
+    every target holds shaded, the points beyond the model grey."""
+    meta = _json(folder, "map.json")
+    path = os.path.join(folder, "map.npy")
+    if not meta or not os.path.isfile(path):
+        return
+    data = np.load(path)
+    names = meta["results"]
+    (ax_x, ax_y) = meta["axes"]
+    x, y = np.array(ax_x["values"]), np.array(ax_y["values"])
+    targets = meta.get("targets", [])
+    shown = list(dict.fromkeys(t["result"] for t in targets if t["result"] in names))
+    for default in ("contact_radius", "mean_contact_radius", "contact_area_fraction",
+                    "max_pressure"):
+        if len(shown) < 3 and default in names and default not in shown:
+            shown.append(default)
+    if not shown:
+        return
+    feasible = None
+    if targets:
+        feasible = np.ones(data.shape[1:], dtype=bool)
+        for t in targets:
+            v = data[names.index(t["result"])]
+            with np.errstate(invalid="ignore"):
+                holds = {"<=": v <= t["value"], ">=": v >= t["value"],
+                         "=": np.isclose(v, t["value"], rtol=1e-3)}[t["relation"]]
+            feasible &= holds
+    fig, axes = plt.subplots(1, len(shown), figsize=(5.4 * len(shown), 4.6), squeeze=False)
+    for a, name in zip(axes.flat, shown):
+        v = np.ma.masked_invalid(data[names.index(name)])
+        a.set_facecolor("0.85")  # no result: beyond the model (or not converged)
+        filled = a.contourf(x, y, v.T, levels=14, cmap="viridis")
+        fig.colorbar(filled, ax=a, shrink=0.85, label=label(name))
+        from matplotlib.lines import Line2D
+        handles = []
+        for k, t in enumerate(targets):
+            w = np.ma.masked_invalid(data[names.index(t["result"])])
+            color, style = ("red", "white", "orange", "magenta")[k % 4], ("-", "--", "-.", ":")[k % 4]
+            if np.nanmin(w) < t["value"] < np.nanmax(w):
+                a.contour(x, y, w.T, levels=[t["value"]], colors=color, linewidths=1.8,
+                          linestyles=style)
+            handles.append(Line2D([], [], color=color, ls=style, lw=1.8, label=t["text"]))
+        if handles:
+            a.legend(handles=handles, fontsize=7, loc="upper right", framealpha=0.8)
+        if feasible is not None and feasible.any():
+            a.contourf(x, y, feasible.T.astype(float), levels=[0.5, 1.5], colors="none",
+                       hatches=["//"])
+        a.set_xlabel(label(ax_x["key"]))
+        a.set_ylabel(label(ax_y["key"]))
+        a.set_title(label(name).split(" [")[0], fontsize=9)
+    note = "; hatched: every target holds" if feasible is not None else ""
+    fig.suptitle("Design map by the %s method (%d points; grey: no result, beyond the model%s)"
+                 % (meta.get("method", "?"), meta.get("points", 0), note), fontsize=10)
+    _save(plt, fig, folder, "plot_map.png", written)
+
+
 def plot(folder, periods=1):
     """Draws every plot the files in ``folder`` allow, lists them in the folder's manifest
     (so that the next run into the folder replaces them with its own files) and returns the
@@ -597,6 +657,7 @@ def plot(folder, periods=1):
     _stress_profiles(plt, folder, written)
     _planes(plt, folder, written, periods)
     _fields(plt, folder, written, periods)
+    _design_map(plt, folder, written)
     _record(folder, [os.path.basename(w) for w in written])
     return written
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "pericontact/error.hpp"
+#include "pericontact/io/case_design.hpp"
 #include "pericontact/io/case_reader.hpp"
 #include "pericontact/io/writers.hpp"
 #include "pericontact/resources.hpp"
@@ -446,6 +447,82 @@ PYBIND11_MODULE(_core, m) {
         }
       },
       py::arg("case"), py::arg("progress"));
+  // Design studies: the case's tables (as the Python Case holds them) with one key varied.
+  m.def(
+      "design_solve",
+      [](const py::dict& tables, const std::string& base_dir, const std::string& source,
+         const std::string& key, double from, double to, const std::vector<std::string>& texts,
+         int samples, const py::object& progress) {
+        const pc::CaseTables case_tables = to_tables(tables, "");
+        std::vector<pc::DesignTarget> targets;
+        for (const std::string& t : texts) targets.push_back(pc::parse_design_target(t));
+        pc::DesignOptions options;
+        options.samples = samples;
+        pc::Progress report = make_progress(progress);
+        nlohmann::json out;
+        {
+          py::gil_scoped_release release;
+          out = pc::design_json(pc::design_case(case_tables, base_dir, source, key, from, to,
+                                                targets, options, report));
+        }
+        return to_python(out);
+      },
+      py::arg("tables"), py::arg("base_dir"), py::arg("source"), py::arg("key"), py::arg("from"),
+      py::arg("to"), py::arg("targets"), py::arg("samples"), py::arg("progress"));
+  m.def(
+      "design_map",
+      [](const py::dict& tables, const std::string& base_dir, const std::string& source,
+         const std::string& key1, const std::vector<double>& values1, const std::string& key2,
+         const std::vector<double>& values2, const std::vector<std::string>& texts,
+         const py::object& progress) {
+        const pc::CaseTables case_tables = to_tables(tables, "");
+        std::vector<pc::DesignTarget> targets;
+        for (const std::string& t : texts) targets.push_back(pc::parse_design_target(t));
+        for (const auto* v : {&values1, &values2})
+          if (v->size() < 2 || v->size() > 1000)
+            throw pc::InputError("values", std::to_string(v->size()) + " values",
+                                 "2 to 1000 values per key");
+        const pc::DesignAxis first{pc::canonical_case_key(key1), values1};
+        const pc::DesignAxis second{pc::canonical_case_key(key2), values2};
+        pc::Progress report = make_progress(progress);
+        std::optional<pc::DesignMap> map;
+        {
+          py::gil_scoped_release release;
+          map = pc::design_map(case_tables, base_dir, source, first, second, targets, report);
+        }
+        const std::size_t n1 = values1.size(), n2 = values2.size();
+        py::dict results;
+        for (std::size_t r = 0; r < map->results.size(); ++r) {
+          py::array_t<double> a({n1, n2});
+          auto view = a.mutable_unchecked<2>();
+          for (std::size_t i = 0; i < n1; ++i)
+            for (std::size_t j = 0; j < n2; ++j)
+              view(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = map->at(r, i, j);
+          results[py::str(map->results[r])] = a;
+        }
+        py::list status;
+        py::array_t<bool> feasible({n1, n2});
+        auto fv = feasible.mutable_unchecked<2>();
+        for (std::size_t i = 0; i < n1; ++i) {
+          py::list row;
+          for (std::size_t j = 0; j < n2; ++j) {
+            row.append(map->status[i * n2 + j]);
+            fv(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = map->feasible[i * n2 + j];
+          }
+          status.append(row);
+        }
+        py::dict out;
+        out["keys"] = py::make_tuple(first.key, second.key);
+        out["results"] = results;
+        out["status"] = status;
+        out["feasible"] = feasible;
+        out["method"] = pc::to_string(map->method);
+        out["seconds"] = map->seconds;
+        return out;
+      },
+      py::arg("tables"), py::arg("base_dir"), py::arg("source"), py::arg("key1"),
+      py::arg("values1"), py::arg("key2"), py::arg("values2"), py::arg("targets"),
+      py::arg("progress"));
   m.def(
       "write_files",
       [](const std::string& dir, const py::list& files, bool force) {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <regex>
 
 #include "pericontact/error.hpp"
@@ -460,9 +461,12 @@ DesignMap design_map(const CaseTables& tables, const std::string& base_dir,
   std::vector<std::vector<Headline>> headlines(points);
   std::vector<DesignPoint> results(points);
   std::atomic<std::size_t> done{0};
+  std::atomic<bool> stopping{false};
+  std::exception_ptr stopped;  // the progress callback's exception (a Ctrl-C), rethrown after
   const int threads = default_threads();
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
   for (std::size_t k = 0; k < points; ++k) {
+    if (stopping) continue;
     const double x = first.values[k / n2], y = second.values[k % n2];
     results[k] = guarded(x, [&] {
       CaseTables t = tables;
@@ -474,9 +478,15 @@ DesignMap design_map(const CaseTables& tables, const std::string& base_dir,
     if (progress && omp_get_thread_num() == 0) {
       char text[64];
       std::snprintf(text, sizeof text, "design map: %zu of %zu points", now, points);
-      progress(text);
+      try {
+        progress(text);
+      } catch (...) {
+        stopped = std::current_exception();  // only this thread writes it
+        stopping = true;
+      }
     }
   }
+  if (stopped) std::rethrow_exception(stopped);
   // The columns: every headline result met, then the targets' results not among them.
   for (const auto& list : headlines)
     for (const Headline& h : list)
