@@ -29,6 +29,7 @@ set(PERICONTACT_TESTS
   test_case_family
   test_level_attribution
   test_map_reports_cli
+  test_design
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)
@@ -58,7 +59,7 @@ set_tests_properties(LibraryExample.SeedFig4 PROPERTIES PASS_REGULAR_EXPRESSION
 # The Python suite (tests/python): the module against the command line and the seed's figures.
 # One ctest entry per file, so that ctest -j runs them side by side.
 if(PERICONTACT_BUILD_PYTHON)
-  foreach(suite IN ITEMS test_api test_cli_set test_plot test_figures)
+  foreach(suite IN ITEMS test_api test_cli_set test_plot test_figures test_design)
     add_test(NAME python.${suite}
              COMMAND ${PERICONTACT_PYTHON} -m pytest -q -p no:cacheprovider
                      ${PROJECT_SOURCE_DIR}/tests/python/${suite}.py)
