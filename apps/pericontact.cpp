@@ -560,7 +560,7 @@ int run_design(const DesignArguments& d) {
   const std::vector<pc::DesignTarget> targets = design_targets(d);
   if (targets.empty())
     throw pc::InputError("--target", "(none)",
-                         "at least one target, e.g. --target max_pressure<=1.2e3");
+                         "at least one target, e.g. --target 'max_pressure<=1.2e3'");
   const std::string base_dir = pc::case_folder(args.case_file);
   const pc::CaseTables tables = design_tables(args, base_dir);
   pc::OutputFolder out(output_folder(args), args.force);
@@ -584,15 +584,15 @@ int run_design(const DesignArguments& d) {
                 show(r.fast_seconds, "n/a", 3).c_str());
     if (design.methods.check)
       std::printf("; %zu answer%s checked by the %s method in %s s", r.checks.size(),
-                  r.checks.size() == 1 ? "" : "s",
-                  pc::to_string(*design.methods.check).c_str(),
+                  r.checks.size() == 1 ? "" : "s", pc::to_string(*design.methods.check).c_str(),
                   show(r.check_seconds, "n/a", 3).c_str());
     std::printf("\n");
     for (const pc::DesignInterval& b : r.beyond_model)
-      std::printf("  beyond the %s model: %s in [%s, %s] (the spots would touch there; the FFT "
-                  "method, --set solver.method=fft, solves it)\n",
-                  pc::to_string(design.methods.fast).c_str(), key.c_str(),
-                  show(b.from, "n/a", 6).c_str(), show(b.to, "n/a", 6).c_str());
+      std::printf(
+          "  beyond the %s model: %s in [%s, %s] (the spots would touch there; the FFT "
+          "method, --set solver.method=fft, solves it)\n",
+          pc::to_string(design.methods.fast).c_str(), key.c_str(), show(b.from, "n/a", 6).c_str(),
+          show(b.to, "n/a", 6).c_str());
     const auto end_text = [&](pc::DesignBound kind, int target) {
       if (kind == pc::DesignBound::range) return std::string("the range's end");
       if (kind == pc::DesignBound::model_limit) return std::string("the model's limit");
@@ -625,8 +625,7 @@ int run_design(const DesignArguments& d) {
         std::printf("%s %s %s (%s), %s (%s), %s", k > 0 ? ";" : "", targets[k].result.c_str(),
                     show(fv, "n/a", 5).c_str(), pc::to_string(design.methods.fast).c_str(),
                     show(ev, c.exact.status.c_str(), 5).c_str(),
-                    pc::to_string(*design.methods.check).c_str(),
-                    percent(c.difference[k]).c_str());
+                    pc::to_string(*design.methods.check).c_str(), percent(c.difference[k]).c_str());
       }
       std::printf("\n");
     }
@@ -647,8 +646,8 @@ int run_design_map(const DesignArguments& d) {
   const std::string base_dir = pc::case_folder(args.case_file);
   const pc::CaseTables tables = design_tables(args, base_dir);
   pc::OutputFolder out(output_folder(args), args.force);
-  const pc::DesignMap map = pc::design_map(tables, base_dir, args.case_file, first, second,
-                                           targets, progress_printer(args, ""));
+  const pc::DesignMap map = pc::design_map(tables, base_dir, args.case_file, first, second, targets,
+                                           progress_printer(args, ""));
   clear_progress(args);
   out.write(pc::design_map_files(map));
   out.commit();
@@ -658,15 +657,17 @@ int run_design_map(const DesignArguments& d) {
       ok += map.status[k] == "ok" ? 1 : 0;
       feasible += map.feasible[k] ? 1 : 0;
     }
-    std::printf("design map: %s (%zu values) x %s (%zu values) by the %s method: %zu points "
-                "in %s s, %zu solved",
-                first.key.c_str(), first.values.size(), second.key.c_str(),
-                second.values.size(), pc::to_string(map.method).c_str(), map.status.size(),
-                show(map.seconds, "n/a", 3).c_str(), ok);
+    std::printf(
+        "design map: %s (%zu values) x %s (%zu values) by the %s method: %zu points "
+        "in %s s, %zu solved",
+        first.key.c_str(), first.values.size(), second.key.c_str(), second.values.size(),
+        pc::to_string(map.method).c_str(), map.status.size(), show(map.seconds, "n/a", 3).c_str(),
+        ok);
     if (!targets.empty()) std::printf(", %zu meet every target", feasible);
-    std::printf("\nwrote %s: map.csv, map.npy, map.json (python3 -m pericontact.plot %s draws "
-                "it)\n",
-                out.dir().c_str(), out.dir().c_str());
+    std::printf(
+        "\nwrote %s: map.csv, map.npy, map.json (python3 -m pericontact.plot %s draws "
+        "it)\n",
+        out.dir().c_str(), out.dir().c_str());
   }
   return kExitOk;
 }
@@ -858,12 +859,13 @@ int run_cli(int argc, char** argv) {
   design
       ->add_option("--target", design_args.targets,
                    "A target on a result (repeatable, all must hold): RESULT<=VALUE,\n"
-                   "RESULT>=VALUE or RESULT=VALUE, e.g. max_pressure<=1.2e3")
+                   "RESULT>=VALUE or RESULT=VALUE, quoted for the shell: 'max_pressure<=1.2e3'")
       ->type_name("RESULT<=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  design->add_option("--samples", design_args.samples,
-                     "Values of the key sampled before the roots are refined (default 33)")
+  design
+      ->add_option("--samples", design_args.samples,
+                   "Values of the key sampled before the roots are refined (default 33)")
       ->check(CLI::Range(3, 10001))
       ->type_name("N");
   design->footer(
@@ -892,7 +894,8 @@ int run_cli(int argc, char** argv) {
           "                       map.json into DIR (default out/<case file name>/design_map)\n"
           "\n"
           "Example: pericontact design examples/design_steel_texture.toml --vary lattice.pitch\n"
-          "           --in 5,40 --target max_pressure<=1.2e3 --target contact_area_fraction>=0.03\n\n") +
+          "           --in 5,40 --target 'max_pressure<=1.2e3'\n"
+          "           --target 'contact_area_fraction>=0.03'\n\n") +
       kExitCodes);
   DesignArguments map_args;
   CLI::App* design_map = design->add_subcommand(
@@ -910,10 +913,12 @@ int run_cli(int argc, char** argv) {
       ->type_name("RESULT<=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  design_map->footer(std::string("Example: pericontact design map examples/design_steel_texture.toml\n"
-                                 "           --vary lattice.pitch=5:40:60 --vary "
-                                 "load.nominal_pressure=1:50:60\n\n") +
-                     kExitCodes);
+  design_map->footer(
+      std::string("Example: pericontact design map examples/design_steel_texture.toml\n"
+                  "           --vary lattice.pitch=5:40:60 --vary "
+                  "load.nominal_pressure=1:50:60\n"
+                  "           --target 'max_pressure<=1.2e3'\n\n") +
+      kExitCodes);
 
   // A mistyped command: say which one was meant.
   if (argc > 1 && argv[1][0] != '-') {

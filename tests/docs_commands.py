@@ -75,7 +75,7 @@ def collect(source):
                 if command:
                     items.append(("%s:%d" % (name, line + k), "sh", command))
         # commands quoted in the text, outside the blocks
-        for m in re.finditer(r"`((?:build/)?pericontact (?:solve|sweep|compare|stress) "
+        for m in re.finditer(r"`((?:build/)?pericontact (?:solve|sweep|compare|stress|design(?: map)?) "
                              r"examples/[^`]+)`", text):
             if any(a <= m.start() < b for a, b in blocks):
                 continue
@@ -83,8 +83,8 @@ def collect(source):
                           m.group(1)))
     for case in sorted(glob.glob(os.path.join(source, "examples", "*.toml"))):
         for k, raw in enumerate(open(case, encoding="utf-8").read().splitlines()):
-            m = re.match(r"#\s*(?:Run:)?\s*(pericontact (?:solve|sweep|compare|stress) "
-                         r"examples/\S+\.toml(?: --set \S+)*)", raw)
+            m = re.match(r"#\s*(?:Run:)?\s*(pericontact (?:solve|sweep|compare|stress|design(?: map)?) "
+                         r"examples/\S+\.toml.*?)(?:\s{2,}\(.*)?$", raw)
             if m:
                 items.append(("%s:%d" % (os.path.relpath(case, source), k + 1), "sh",
                               m.group(1)))

@@ -195,8 +195,8 @@ TEST(CaseDesign, AMapIsTheSolvesAtItsPoints) {
   const pc::CaseTables tables = pc::parse_case_tables(kSteel);
   const pc::DesignAxis pitch = pc::parse_design_axis("lattice.pitch=5:40:4");
   const pc::DesignAxis load = pc::parse_design_axis("load.nominal_pressure=1,20,50");
-  const pc::DesignMap map = pc::design_map(tables, ".", "<steel>", pitch, load,
-                                           {target("max_pressure<=1200")});
+  const pc::DesignMap map =
+      pc::design_map(tables, ".", "<steel>", pitch, load, {target("max_pressure<=1200")});
   ASSERT_EQ(map.status.size(), 12U);
   const auto column = static_cast<std::size_t>(
       std::find(map.results.begin(), map.results.end(), "max_pressure") - map.results.begin());

@@ -507,7 +507,8 @@ PYBIND11_MODULE(_core, m) {
           py::list row;
           for (std::size_t j = 0; j < n2; ++j) {
             row.append(map->status[i * n2 + j]);
-            fv(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = map->feasible[i * n2 + j];
+            fv(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) =
+                map->feasible[i * n2 + j];
           }
           status.append(row);
         }

@@ -24,11 +24,21 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 const std::vector<std::string>& plain_results() {
-  static const std::vector<std::string> names = {
-      "contact_radius",  "contact_area_fraction", "max_pressure", "centre_pressure",
-      "mean_pressure",   "load_per_indenter",     "load_per_cell", "nominal_pressure",
-      "a_over_l",        "P_prime",               "pbar_prime",    "approach",
-      "mean_gap",        "spots_per_cell",        "entry_nominal_pressure"};
+  static const std::vector<std::string> names = {"contact_radius",
+                                                 "contact_area_fraction",
+                                                 "max_pressure",
+                                                 "centre_pressure",
+                                                 "mean_pressure",
+                                                 "load_per_indenter",
+                                                 "load_per_cell",
+                                                 "nominal_pressure",
+                                                 "a_over_l",
+                                                 "P_prime",
+                                                 "pbar_prime",
+                                                 "approach",
+                                                 "mean_gap",
+                                                 "spots_per_cell",
+                                                 "entry_nominal_pressure"};
   return names;
 }
 const std::vector<std::string>& stress_results() {
@@ -101,8 +111,9 @@ double result_value(const std::string& name, const Solution& s, const StressRepo
   if (name == "tau_max_depth") return stress->maxima.tau_max.z;
   if (name == "von_mises_depth") return stress->maxima.von_mises.z;
   if (name == "yield_nominal_pressure")
-    return stress->yield_onset && stress->yield_onset->reached ? stress->yield_onset->nominal_pressure
-                                                               : kNaN;
+    return stress->yield_onset && stress->yield_onset->reached
+               ? stress->yield_onset->nominal_pressure
+               : kNaN;
   return kNaN;
 }
 
@@ -215,13 +226,13 @@ DesignTarget parse_design_target(const std::string& text) {
   DesignTarget t;
   t.result = m[1].str();
   const std::string relation = m[2].str();
-  t.relation = relation == "=" ? DesignRelation::equal
+  t.relation = relation == "="    ? DesignRelation::equal
                : relation == "<=" ? DesignRelation::at_most
                                   : DesignRelation::at_least;
   const auto [level, field] = level_result(t.result);
-  const bool known = level >= 0 ? contains(level_results(), field)
-                                : contains(plain_results(), t.result) ||
-                                      contains(stress_results(), t.result);
+  const bool known =
+      level >= 0 ? contains(level_results(), field)
+                 : contains(plain_results(), t.result) || contains(stress_results(), t.result);
   if (!known)
     throw InputError(key, t.result,
                      "an unknown result; " + did_you_mean(t.result, design_result_names()) +
@@ -279,8 +290,9 @@ CaseDesign design_case(const CaseTables& tables, const std::string& base_dir,
       if (!first) first = std::move(input);
     } catch (const InputError& raw) {
       const InputError e = in_case_terms(raw);
-      throw InputError(e.key(), e.value(),
-                       e.allowed() + " (at " + design.key + " = " + format_value(x) + ", an end of --in)");
+      throw InputError(
+          e.key(), e.value(),
+          e.allowed() + " (at " + design.key + " = " + format_value(x) + ", an end of --in)");
     }
   }
   if (!first->load)
@@ -294,10 +306,10 @@ CaseDesign design_case(const CaseTables& tables, const std::string& base_dir,
   design.methods = design_methods(*first);
   const DesignEvaluator fast =
       case_design_evaluator(tables, base_dir, source, design.key, targets, design.methods.fast);
-  const DesignEvaluator exact =
-      design.methods.check ? case_design_evaluator(tables, base_dir, source, design.key, targets,
-                                                   *design.methods.check)
-                           : DesignEvaluator{};
+  const DesignEvaluator exact = design.methods.check
+                                    ? case_design_evaluator(tables, base_dir, source, design.key,
+                                                            targets, *design.methods.check)
+                                    : DesignEvaluator{};
   design.result = design_solve(fast, exact, from, to, targets, options, progress);
   return design;
 }

@@ -50,7 +50,7 @@ struct DesignOptions {
   /// Relative to the range: where the fast method's model ends, to this (its solves close to
   /// the limit are the slowest of all).
   double limit_tolerance = 1e-4;
-  int max_checks = 8;         ///< answers checked by the exact method
+  int max_checks = 8;  ///< answers checked by the exact method
   void validate() const;
 };
 
@@ -89,7 +89,7 @@ struct DesignResult {
   std::optional<DesignPoint> best;
   double best_violation = std::numeric_limits<double>::quiet_NaN();
   std::vector<DesignCheck> checks;
-  std::string note;  ///< what limited the answer, where anything did
+  std::string note;            ///< what limited the answer, where anything did
   double seconds = 0.0;        ///< in all
   double fast_seconds = 0.0;   ///< of it, in the fast method's evaluations
   double check_seconds = 0.0;  ///< in the checks (both methods)
