@@ -643,7 +643,8 @@ def _design_map(plt, folder, written):
 def plot(folder, periods=1):
     """Draws every plot the files in ``folder`` allow, lists them in the folder's manifest
     (so that the next run into the folder replaces them with its own files) and returns the
-    PNG paths written."""
+    PNG paths written. A case's folder (out/<case>, holding the commands' folders) draws each
+    command's folder."""
     if not os.path.isdir(folder):
         raise FileNotFoundError("%s: not a folder (give the --output folder of a run)" % folder)
     plt = _pyplot()
@@ -659,6 +660,12 @@ def plot(folder, periods=1):
     _fields(plt, folder, written, periods)
     _design_map(plt, folder, written)
     _record(folder, [os.path.basename(w) for w in written])
+    if not written and not os.path.isfile(os.path.join(folder, _MANIFEST)):
+        # a case's folder (out/<case>): the commands' folders in it, each drawn
+        for name in sorted(os.listdir(folder)):
+            sub = os.path.join(folder, name)
+            if os.path.isfile(os.path.join(sub, _MANIFEST)):
+                written += plot(sub, periods)
     return written
 
 

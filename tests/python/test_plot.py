@@ -80,6 +80,11 @@ def test_solve_compare_stress_plot_keep_every_file(tmp_path):
         kept[command] = _tree(folder)
     for command in ("solve", "compare", "stress"):
         assert _tree(tmp_path / "out" / "seed_fig6" / command) == kept[command], command
+    # The case's folder draws every command's folder (again: the same files, replaced whole).
+    code, out, err = plot(tmp_path / "out" / "seed_fig6")
+    assert code == 0, err
+    assert sorted(os.path.relpath(p, tmp_path / "out" / "seed_fig6").split(os.sep)[0]
+                  for p in out.split()) == ["compare", "solve", "stress"]
     # Running solve again replaces its folder whole (its plot goes too) and touches no other.
     code, _, err = run_cli("solve", case, "-q", cwd=tmp_path)
     assert code == 0, err
