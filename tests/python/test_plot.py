@@ -85,6 +85,7 @@ def test_solve_compare_stress_plot_keep_every_file(tmp_path):
     assert code == 0, err
     assert sorted(os.path.relpath(p, tmp_path / "out" / "seed_fig6").split(os.sep)[0]
                   for p in out.split()) == ["compare", "solve", "stress"]
+    kept = {c: _tree(tmp_path / "out" / "seed_fig6" / c) for c in kept}
     # Running solve again replaces its folder whole (its plot goes too) and touches no other.
     code, _, err = run_cli("solve", case, "-q", cwd=tmp_path)
     assert code == 0, err
