@@ -1,7 +1,10 @@
 /// The `--set` settings and the family they expand to, on arbitrary text: a case file, a line
 /// "--set", then one setting per line ("lattice.pitch=0.25,0.5"). It must answer with a family
 /// or an InputError / ModelLimitError, and a family must keep its promises: at most
-/// kMaxFamilyRuns runs, each in a folder of its own, every setting applied to every run.
+/// kMaxFamilyRuns runs, each in a folder of its own, every setting applied to every run. Each
+/// setting line is also read as a design's target and as a design map's axis: a target or an
+/// axis, or an InputError.
+#include <cmath>
 #include <cstdint>
 #include <set>
 #include <sstream>
@@ -10,6 +13,7 @@
 
 #include "fuzz_common.hpp"
 #include "pericontact/error.hpp"
+#include "pericontact/io/case_design.hpp"
 #include "pericontact/io/case_family.hpp"
 
 namespace {
@@ -30,6 +34,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (split != std::string::npos) {
     std::istringstream lines(text.substr(split + 7));
     for (std::string line; std::getline(lines, line);) sets.push_back(line);
+  }
+  for (const std::string& setting : sets) {
+    try {
+      const pc::DesignTarget target = pc::parse_design_target(setting);
+      require(!target.result.empty() && std::isfinite(target.value));
+    } catch (const pc::InputError&) {
+    }
+    try {
+      const pc::DesignAxis axis = pc::parse_design_axis(setting);
+      require(axis.values.size() >= 2 && axis.values.size() <= 1000);
+      for (const double v : axis.values) require(std::isfinite(v));
+    } catch (const pc::InputError&) {
+    }
   }
   try {
     // Each run is read in full (a generated surface made anew): families of a few hundred runs
