@@ -4,6 +4,7 @@
 /// in-plane stress conventions), the principal stresses of known tensors.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -148,6 +149,90 @@ TEST(PeriodicStress, ConventionsAreTheDocumentedValues) {
   EXPECT_DOUBLE_EQ(mean_in_plane_stress(MeanStress::seed, 2.0, 0.3), -1.6);
   EXPECT_DOUBLE_EQ(mean_in_plane_stress(MeanStress::uniaxial_strain, 2.0, 0.3), -0.6 / 0.7);
   EXPECT_DOUBLE_EQ(mean_in_plane_stress(MeanStress::zero, 2.0, 0.3), 0.0);
+}
+
+TEST(PeriodicStress, FrictionTractionsAtTheSurfaceAndEquilibriumBelow) {
+  // A smooth periodic pressure with the friction traction mu p at 30 degrees: at z = 0 the
+  // stresses carry the tractions (sigma_zz = -p, sigma_xz = -mu p cos, sigma_yz = -mu p sin),
+  // and below they are in equilibrium (central differences of the field itself). The friction
+  // alone (normal = false) is the difference of the two fields.
+  const double lx = 1.0, ly = 1.3, mu = 0.4, angle = std::numbers::pi / 6.0, nu = 0.3;
+  const PeriodicGrid grid{lx, ly, 32, 48};
+  std::vector<double> p(grid.size());
+  const auto pressure = [&](double x, double y) {
+    return 1.0 + 0.5 * std::cos(2 * std::numbers::pi * x / lx) +
+           0.3 * std::sin(2 * std::numbers::pi * (x / lx + 2 * y / ly));
+  };
+  for (int i = 0; i < grid.nx; ++i)
+    for (int j = 0; j < grid.ny; ++j)
+      p[static_cast<std::size_t>(i) * grid.ny + j] = pressure(grid.x(i), grid.y(j));
+  const Friction friction{mu, angle};
+  const PeriodicStress both(grid, p, nu, MeanStress::seed, friction);
+  const PeriodicStress plain(grid, p, nu, MeanStress::seed);
+  const PeriodicStress alone(grid, p, nu, MeanStress::seed, friction, false);
+  for (const auto& [x, y] : {std::pair{0.13, 0.71}, std::pair{0.5, 0.2}, std::pair{0.91, 1.1}}) {
+    const StressTensor s = both.profile(x, y, {0.0}).front();
+    const double q = pressure(x, y);
+    EXPECT_NEAR(s.szz, -q, 1e-12);
+    EXPECT_NEAR(s.sxz, -mu * q * std::cos(angle), 1e-12);
+    EXPECT_NEAR(s.syz, -mu * q * std::sin(angle), 1e-12);
+    const double z = 0.07, h = 1e-4;
+    const auto at = [&](double dx, double dy, double dz) {
+      return both.profile(x + dx, y + dy, {z + dz}).front();
+    };
+    const StressTensor px = at(h, 0, 0), mx = at(-h, 0, 0), py = at(0, h, 0), my = at(0, -h, 0),
+                       pz = at(0, 0, h), mz = at(0, 0, -h);
+    const double fx = (px.sxx - mx.sxx + py.sxy - my.sxy + pz.sxz - mz.sxz) / (2 * h);
+    const double fy = (px.sxy - mx.sxy + py.syy - my.syy + pz.syz - mz.syz) / (2 * h);
+    const double fz = (px.sxz - mx.sxz + py.syz - my.syz + pz.szz - mz.szz) / (2 * h);
+    EXPECT_NEAR(fx, 0.0, 1e-6);
+    EXPECT_NEAR(fy, 0.0, 1e-6);
+    EXPECT_NEAR(fz, 0.0, 1e-6);
+    // Compatibility (Beltrami-Michell): lap sigma_ij + (1/(1 + nu)) d_i d_j sigma_kk = 0, by
+    // second differences; each term is of order (2 pi)^2 ~ 40 here, a wrong field O(1) off.
+    {
+      const double g = 2e-3;
+      const auto field = [&](double dx, double dy, double dz) {
+        return both.profile(x + dx, y + dy, {z + dz}).front();
+      };
+      const StressTensor o = field(0, 0, 0);
+      const auto trace = [](const StressTensor& t) { return t.sxx + t.syy + t.szz; };
+      const auto lap = [&](double StressTensor::*c) {
+        double sum = -6.0 * (o.*c);
+        for (const auto& d : {std::array<double, 3>{g, 0, 0},
+                              {-g, 0, 0},
+                              {0, g, 0},
+                              {0, -g, 0},
+                              {0, 0, g},
+                              {0, 0, -g}})
+          sum += field(d[0], d[1], d[2]).*c;
+        return sum / (g * g);
+      };
+      const double sxx_xx =
+          (trace(field(g, 0, 0)) - 2 * trace(o) + trace(field(-g, 0, 0))) / (g * g);
+      const double s_xz = (trace(field(g, 0, g)) - trace(field(g, 0, -g)) - trace(field(-g, 0, g)) +
+                           trace(field(-g, 0, -g))) /
+                          (4 * g * g);
+      const double s_zz = (trace(field(0, 0, g)) - 2 * trace(o) + trace(field(0, 0, -g))) / (g * g);
+      EXPECT_NEAR(lap(&StressTensor::sxx) + sxx_xx / (1 + nu), 0.0, 0.02);
+      EXPECT_NEAR(lap(&StressTensor::sxz) + s_xz / (1 + nu), 0.0, 0.02);
+      EXPECT_NEAR(lap(&StressTensor::szz) + s_zz / (1 + nu), 0.0, 0.02);
+    }
+    // the friction's field is what it adds
+    const StressTensor a = alone.profile(x, y, {z}).front(), b = plain.profile(x, y, {z}).front(),
+                       c = both.profile(x, y, {z}).front();
+    EXPECT_NEAR(c.sxx, a.sxx + b.sxx, 1e-12);
+    EXPECT_NEAR(c.sxz, a.sxz + b.sxz, 1e-12);
+    EXPECT_NEAR(c.szz, a.szz + b.szz, 1e-12);
+  }
+  // The maps are the profiles at the pixel centres.
+  const auto plane = both.plane(0.05);
+  const StressTensor s = both.profile(grid.x(5), grid.y(7), {0.05}).front();
+  const std::size_t k = 5 * static_cast<std::size_t>(grid.ny) + 7;
+  EXPECT_NEAR(plane[0][k], s.sxx, 1e-12);
+  EXPECT_NEAR(plane[4][k], s.sxz, 1e-12);
+  EXPECT_NEAR(plane[5][k], s.syz, 1e-12);
+  EXPECT_NEAR(plane[2][k], s.szz, 1e-12);
 }
 
 TEST(StressMeasures, PrincipalStressesOfKnownTensors) {

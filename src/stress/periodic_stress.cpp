@@ -9,6 +9,17 @@
 /// i P k z e^{-k z} e^{i q.x}; rotating from (x', y') to (x, y) with the direction cosines c, s of
 /// q gives the six components. The q = 0 mode is sigma_zz = -p-bar with the chosen mean in-plane
 /// stress.
+///
+/// A tangential traction wave T cos(k x') along a direction (fx, fy) of the surface splits into
+/// Q = T (f . q/k) along the wave and S = T (f x q/k) across it. Along (plane strain, Airy
+/// function Q z e^{-kz} sin(k x') / k):
+///   sigma_x'z = -Q (1 - k z) e^{-k z} cos(k x'),  sigma_zz = -Q k z e^{-k z} sin(k x'),
+///   sigma_x'x' = -Q (2 - k z) e^{-k z} sin(k x'),  sigma_y'y' = -2 nu Q e^{-k z} sin(k x');
+/// across (anti-plane shear, u_y' = S e^{-k z} cos(k x') / (G k)):
+///   sigma_y'z = -S e^{-k z} cos(k x'),  sigma_x'y' = -S e^{-k z} sin(k x').
+/// At z = 0 the traction on the half-space (-sigma_iz) is T f, and sigma_zz = 0. Friction in
+/// full sliding is the traction mu p(x, y) along the sliding direction: its modes are mu P(q);
+/// its mean, mu p-bar, a uniform shear.
 #include "pericontact/stress/periodic_stress.hpp"
 
 #include <fftw3.h>
@@ -32,23 +43,51 @@ constexpr double kPi = std::numbers::pi;
 /// exp(-k z) below exp(-kCutoff) is dropped (1e-22 of the mode's surface amplitude).
 constexpr double kCutoff = 50.0;
 
-/// The six components of a mode of unit amplitude at k z, in the grid's axes.
+/// The six components of a mode of unit pressure amplitude at k z, in the grid's axes, as
+/// complex factors of the mode's coefficient: the pressure's (when `normal`) and that of the
+/// friction traction mu p along (fx, fy) (when mu > 0).
 struct ModeStress {
-  double sxx, syy, szz, sxy, shear;  ///< shear: the factor of i for sigma_xz / c = sigma_yz / s
+  std::complex<double> sxx, syy, szz, sxy, sxz, syz;
 };
 
-ModeStress mode_stress(double kz, double e, double c, double s, double nu) {
-  const double along = -(1.0 - kz) * e;  // sigma_x'x'
-  const double across = -2.0 * nu * e;   // sigma_y'y'
-  return {along * c * c + across * s * s, along * s * s + across * c * c, -(1.0 + kz) * e,
-          (along - across) * c * s, kz * e};
+ModeStress mode_stress(double kz, double e, double c, double s, double nu, bool normal, double mu,
+                       double fx, double fy) {
+  using C = std::complex<double>;
+  const C i(0.0, 1.0);
+  ModeStress m{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  if (normal) {
+    const double along = -(1.0 - kz) * e;  // sigma_x'x'
+    const double across = -2.0 * nu * e;   // sigma_y'y'
+    m.sxx = along * c * c + across * s * s;
+    m.syy = along * s * s + across * c * c;
+    m.szz = -(1.0 + kz) * e;
+    m.sxy = (along - across) * c * s;
+    m.sxz = i * (kz * e * c);
+    m.syz = i * (kz * e * s);
+  }
+  if (mu > 0.0) {
+    // The traction mu P along (fx, fy): Q along the wave (plane strain in x'z), S across it
+    // (anti-plane shear), each solved in the wave's axes and rotated.
+    const double q = mu * (fx * c + fy * s), t = mu * (-fx * s + fy * c);
+    const C p11 = i * (q * (2.0 - kz) * e), p22 = i * (2.0 * nu * q * e), p12 = i * (t * e);
+    const C p1z = -q * (1.0 - kz) * e, p2z = -t * e, pzz = i * (q * kz * e);
+    m.sxx += c * c * p11 + s * s * p22 - 2.0 * c * s * p12;
+    m.syy += s * s * p11 + c * c * p22 + 2.0 * c * s * p12;
+    m.sxy += c * s * (p11 - p22) + (c * c - s * s) * p12;
+    m.sxz += c * p1z - s * p2z;
+    m.syz += s * p1z + c * p2z;
+    m.szz += pzz;
+  }
+  return m;
 }
 
 }  // namespace
 
 PeriodicStress::PeriodicStress(const PeriodicGrid& grid, const std::vector<double>& pressure,
-                               double poisson, MeanStress convention)
-    : grid_(grid), poisson_(poisson) {
+                               double poisson, MeanStress convention, const Friction& friction,
+                               bool normal)
+    : grid_(grid), poisson_(poisson), friction_(friction), normal_(normal) {
+  friction.validate();
   if (pressure.size() != grid.size()) {
     throw std::invalid_argument("PeriodicStress: pressure field size does not match the grid");
   }
@@ -70,7 +109,7 @@ PeriodicStress::PeriodicStress(const PeriodicGrid& grid, const std::vector<doubl
     fftw_destroy_plan(plan);
   }
   nominal_ = spectrum[0].real() / static_cast<double>(n);
-  mean_in_plane_ = mean_in_plane_stress(convention, nominal_, poisson);
+  mean_in_plane_ = normal ? mean_in_plane_stress(convention, nominal_, poisson) : 0.0;
   for (int i = 0; i < nx; ++i) {
     const int fi = i <= nx / 2 ? i : i - nx;
     for (int j = 0; j < nyh; ++j) {
@@ -108,8 +147,12 @@ std::vector<StressTensor> PeriodicStress::profile(double x, double y,
       throw InputError("z", format_value(depths[d]), "depths must be >= 0");
     }
     out[d].sxx = out[d].syy = mean_in_plane_;
-    out[d].szz = -nominal_;
+    out[d].szz = normal_ ? -nominal_ : 0.0;
+    // the mean friction traction: a uniform shear
+    out[d].sxz = -friction_.coefficient * nominal_ * friction_.cx();
+    out[d].syz = -friction_.coefficient * nominal_ * friction_.cy();
   }
+  const double mu = friction_.coefficient, fx = friction_.cx(), fy = friction_.cy();
   const double nu = poisson_;
   // Ascending, equally spaced depths (the usual profile): exp(-k z) by a running product.
   bool uniform = depths.size() > 2;
@@ -124,7 +167,6 @@ std::vector<StressTensor> PeriodicStress::profile(double x, double y,
     const std::complex<double> a =
         m.weight * m.coefficient * std::polar(1.0, m.qx * x0 + m.qy * y0);
     const double c = m.qx / m.k, s = m.qy / m.k;
-    const double re = a.real(), im = a.imag();
     const double ratio = uniform ? std::exp(-m.k * (depths[1] - depths[0])) : 0.0;
     double e = uniform ? std::exp(-m.k * depths[0]) : 0.0;
     for (std::size_t d = 0; d < depths.size(); ++d, e *= ratio) {
@@ -133,15 +175,15 @@ std::vector<StressTensor> PeriodicStress::profile(double x, double y,
         if (ascending) break;
         continue;
       }
-      const ModeStress f = mode_stress(kz, uniform ? e : std::exp(-kz), c, s, nu);
+      const ModeStress f =
+          mode_stress(kz, uniform ? e : std::exp(-kz), c, s, nu, normal_, mu, fx, fy);
       StressTensor& t = out[d];
-      t.sxx += re * f.sxx;
-      t.syy += re * f.syy;
-      t.szz += re * f.szz;
-      t.sxy += re * f.sxy;
-      // Re(i a) = -Im(a)
-      t.sxz -= im * f.shear * c;
-      t.syz -= im * f.shear * s;
+      t.sxx += (a * f.sxx).real();
+      t.syy += (a * f.syy).real();
+      t.szz += (a * f.szz).real();
+      t.sxy += (a * f.sxy).real();
+      t.sxz += (a * f.sxz).real();
+      t.syz += (a * f.syz).real();
     }
   }
   return out;
@@ -152,22 +194,23 @@ std::array<std::vector<double>, 6> PeriodicStress::plane(double z) const {
   const int nx = grid_.nx, ny = grid_.ny, nyh = ny / 2 + 1;
   std::array<std::vector<std::complex<double>>, 6> spectra;
   for (auto& s : spectra) s.assign(static_cast<std::size_t>(nx) * nyh, 0.0);
-  const double values[6] = {mean_in_plane_, mean_in_plane_, -nominal_, 0.0, 0.0, 0.0};
+  const double mu = friction_.coefficient, fx = friction_.cx(), fy = friction_.cy();
+  const double values[6] = {mean_in_plane_,      mean_in_plane_,     normal_ ? -nominal_ : 0.0, 0.0,
+                            -mu * nominal_ * fx, -mu * nominal_ * fy};
   for (int c = 0; c < 6; ++c) spectra[c][0] = values[c];
-  const std::complex<double> i_unit(0.0, 1.0);
   for (const Mode& m : modes_) {
     const double kz = m.k * z;
     if (kz > kCutoff) break;  // sorted by |q|
     const double c = m.qx / m.k, s = m.qy / m.k;
-    const ModeStress f = mode_stress(kz, std::exp(-kz), c, s, poisson_);
+    const ModeStress f = mode_stress(kz, std::exp(-kz), c, s, poisson_, normal_, mu, fx, fy);
     const std::complex<double> a = m.coefficient;
     const std::size_t at = m.at;
     spectra[0][at] += a * f.sxx;
     spectra[1][at] += a * f.syy;
     spectra[2][at] += a * f.szz;
     spectra[3][at] += a * f.sxy;
-    spectra[4][at] += i_unit * a * (f.shear * c);
-    spectra[5][at] += i_unit * a * (f.shear * s);
+    spectra[4][at] += a * f.sxz;
+    spectra[5][at] += a * f.syz;
   }
   std::array<std::vector<double>, 6> out;
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());

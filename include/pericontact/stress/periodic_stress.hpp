@@ -4,6 +4,7 @@
 #include <complex>
 #include <vector>
 
+#include "pericontact/geometry/friction.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/stress/stress_tensor.hpp"
 
@@ -15,8 +16,12 @@ namespace pericontact {
 /// pressure is taken as band limited (the spectral interpretation of the grid values).
 class PeriodicStress {
  public:
+  /// With `friction` active, the surface also carries the traction mu p along its direction
+  /// (Cerruti's problem, mode by mode); `normal` = false leaves the pressure's own field out
+  /// (the friction's field alone, to add to another method's normal field).
   PeriodicStress(const PeriodicGrid& grid, const std::vector<double>& pressure, double poisson,
-                 MeanStress convention = MeanStress::seed);
+                 MeanStress convention = MeanStress::seed, const Friction& friction = {},
+                 bool normal = true);
 
   /// The stress at (x, y) and depths z (>= 0), by direct summation over the modes.
   std::vector<StressTensor> profile(double x, double y, const std::vector<double>& depths) const;
@@ -37,6 +42,8 @@ class PeriodicStress {
   };
   PeriodicGrid grid_;
   double poisson_;
+  Friction friction_;
+  bool normal_ = true;
   double nominal_;
   double mean_in_plane_;
   std::vector<Mode> modes_;  ///< every non-zero mode of the half spectrum
