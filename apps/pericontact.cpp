@@ -521,7 +521,9 @@ pc::CaseTables design_tables(const Arguments& args, const std::string& base_dir)
   if (family.runs.size() != 1)
     throw pc::InputError("--set", "\"" + family.runs.front().label + " ...\"",
                          "a design varies its own key (--vary): give --set single values");
-  return family.runs.front().tables;
+  pc::CaseTables tables = family.runs.front().tables;
+  if (args.rings) pc::set_case_key(tables, "solver.rings", pc::CaseTables(*args.rings));
+  return tables;
 }
 
 std::vector<pc::DesignTarget> design_targets(const DesignArguments& d) {

@@ -73,22 +73,25 @@ namespace {
 /// The CPU quota of the process's cgroup in cores (quota / period), or 0 where there is none:
 /// cgroup v2's cpu.max ("max 100000" is none) or v1's cpu.cfs_quota_us (-1 is none).
 double cgroup_cpu_quota() {
-  // The process's own cgroup (v2: the line "0::/path"); the root's files where it has none.
-  std::string path = "/";
+  // The process's own cgroup (v2: the line "0::/path") and every one above it: the smallest
+  // quota on the way applies.
+  std::string path;
   std::ifstream self("/proc/self/cgroup");
   for (std::string line; std::getline(self, line);)
     if (line.rfind("0::", 0) == 0) path = line.substr(3);
-  for (const std::string& dir :
-       {std::string("/sys/fs/cgroup") + path, std::string("/sys/fs/cgroup")}) {
-    std::ifstream v2(dir + "/cpu.max");
+  double smallest = 0.0;
+  for (;;) {
+    std::ifstream v2("/sys/fs/cgroup" + path + "/cpu.max");
     std::string quota;
     double period = 0.0;
-    if (v2 >> quota >> period) {
-      if (quota == "max" || !(period > 0.0)) return 0.0;
-      const double q = std::strtod(quota.c_str(), nullptr);
-      return q > 0.0 ? q / period : 0.0;
+    if (v2 >> quota >> period && quota != "max" && period > 0.0) {
+      const double q = std::strtod(quota.c_str(), nullptr) / period;
+      if (q > 0.0 && (smallest == 0.0 || q < smallest)) smallest = q;
     }
+    if (path.empty() || path == "/") break;
+    path = path.substr(0, path.find_last_of('/'));
   }
+  if (smallest > 0.0) return smallest;
   std::ifstream quota_v1("/sys/fs/cgroup/cpu/cpu.cfs_quota_us");
   std::ifstream period_v1("/sys/fs/cgroup/cpu/cpu.cfs_period_us");
   double quota = 0.0, period = 0.0;

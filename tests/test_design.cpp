@@ -130,6 +130,39 @@ TEST(DesignSolve, TheAnswerIsCheckedByTheSecondMethod) {
   EXPECT_NEAR(r.checks[0].difference[0], (4.0 - 4.04) / 4.04, 1e-6);
 }
 
+TEST(DesignSolve, ABoundaryWhereTheMethodGivesNoResultIsNotAnAnswer) {
+  // x = 0.51 lies where the method fails (0.505 < x < 0.515): no root is claimed there, and
+  // the note says which boundary is unresolved.
+  const pc::DesignEvaluator gap = [](double x) {
+    pc::DesignPoint p;
+    if (x > 0.505 && x < 0.515) {
+      p.status = "not_converged";
+      return p;
+    }
+    p.values = {x};
+    return p;
+  };
+  const pc::DesignResult r = pc::design_solve(gap, {}, 0.0, 1.0, {target("a_over_l=0.51")});
+  EXPECT_TRUE(r.roots.empty());
+  EXPECT_FALSE(r.met);
+  EXPECT_NE(r.note.find("not resolved"), std::string::npos) << r.note;
+}
+
+TEST(DesignSolve, TheClosestPointHasAResult) {
+  // A result missing (NaN) below x = 5 is no "0 % off": the closest point is x = 10 (x >= 20
+  // is 50 % off there).
+  const pc::DesignEvaluator partly = [](double x) {
+    pc::DesignPoint p;
+    p.values = {x < 5.0 ? std::nan("") : x};
+    return p;
+  };
+  const pc::DesignResult r = pc::design_solve(partly, {}, 0.0, 10.0, {target("a_over_l>=20")});
+  EXPECT_FALSE(r.met);
+  ASSERT_TRUE(r.best.has_value());
+  EXPECT_EQ(r.best->x, 10.0);
+  EXPECT_NEAR(r.best_violation, 0.5, 1e-12);
+}
+
 TEST(DesignSolve, BadQuestionsAreRefusedNamingTheOption) {
   EXPECT_THROW(pc::design_solve(functions({line}), {}, 1.0, 1.0, {target("a_over_l=1")}),
                pc::InputError);
@@ -144,6 +177,7 @@ TEST(DesignSolve, BadQuestionsAreRefusedNamingTheOption) {
   EXPECT_THROW(pc::parse_design_target("max_pressure<3"), pc::InputError);
   EXPECT_THROW(pc::parse_design_target("max_pressure<=abc"), pc::InputError);
   EXPECT_NO_THROW(pc::parse_design_target("levels[2].contact_radius >= 0.1"));
+  EXPECT_THROW(pc::parse_design_axis("lattice.pitch=5,1,3"), pc::InputError);  // not increasing
 }
 
 const char* const kSteel =

@@ -130,7 +130,7 @@ def _manifest_of(folder):
             try:
                 with open(path) as f:
                     files = json.load(f).get("files", [])
-            except (OSError, ValueError):
+            except (OSError, ValueError, AttributeError):
                 return None, None
             if not rel or any(name.startswith(rel + "/") for name in files):
                 return path, rel
@@ -148,6 +148,18 @@ def _record(folder, names):
     manifest, rel = _manifest_of(folder)
     if manifest is None or not names:
         return
+    import fcntl
+    # one writer at a time (two plots of one family's runs side by side): a lock on the folder
+    # itself, which leaves no file behind
+    folder_fd = os.open(os.path.dirname(manifest) or ".", os.O_RDONLY)
+    try:
+        fcntl.flock(folder_fd, fcntl.LOCK_EX)
+        _update_manifest(manifest, rel, names)
+    finally:
+        os.close(folder_fd)
+
+
+def _update_manifest(manifest, rel, names):
     with open(manifest) as f:
         content = json.load(f)
     for key in ("files", "plots"):
@@ -386,6 +398,8 @@ def _family_table(plt, folder, written):
     fig, axes = plt.subplots(nrows, cols, figsize=(4.6 * cols, 3.6 * nrows), squeeze=False)
     for a, name in zip(axes.flat, shown):
         for k, (group, members) in enumerate(groups.items()):
+            members = sorted(members, key=lambda r: (_number(r[varied]) if numeric
+                                                     else categories.index(r[varied])))
             x = [(_number(r[varied]) if numeric else categories.index(r[varied]))
                  for r in members]
             y = [_number(r[name]) if r["status"] in ("ok", "not_converged") else np.nan
@@ -649,17 +663,20 @@ def plot(folder, periods=1):
         raise FileNotFoundError("%s: not a folder (give the --output folder of a run)" % folder)
     plt = _pyplot()
     written = []
-    _profiles(plt, folder, written)
-    _comparison(plt, folder, written)
-    _curve(plt, folder, written)
-    _family_table(plt, folder, written)
-    if not any(w.endswith("plot_family.png") for w in written):
-        _family(plt, folder, written)
-    _stress_profiles(plt, folder, written)
-    _planes(plt, folder, written, periods)
-    _fields(plt, folder, written, periods)
-    _design_map(plt, folder, written)
-    _record(folder, [os.path.basename(w) for w in written])
+    try:
+        _profiles(plt, folder, written)
+        _comparison(plt, folder, written)
+        _curve(plt, folder, written)
+        _family_table(plt, folder, written)
+        if not any(w.endswith("plot_family.png") for w in written):
+            _family(plt, folder, written)
+        _stress_profiles(plt, folder, written)
+        _planes(plt, folder, written, periods)
+        _fields(plt, folder, written, periods)
+        _design_map(plt, folder, written)
+    finally:
+        # what was drawn is listed even where a later plot failed
+        _record(folder, [os.path.basename(w) for w in written])
     if not written and not os.path.isfile(os.path.join(folder, _MANIFEST)):
         # a case's folder (out/<case>): the commands' folders in it, each drawn
         for name in sorted(os.listdir(folder)):

@@ -478,10 +478,15 @@ PYBIND11_MODULE(_core, m) {
         const pc::CaseTables case_tables = to_tables(tables, "");
         std::vector<pc::DesignTarget> targets;
         for (const std::string& t : texts) targets.push_back(pc::parse_design_target(t));
-        for (const auto* v : {&values1, &values2})
+        for (const auto* v : {&values1, &values2}) {
           if (v->size() < 2 || v->size() > 1000)
             throw pc::InputError("values", std::to_string(v->size()) + " values",
                                  "2 to 1000 values per key");
+          for (std::size_t k = 0; k < v->size(); ++k)
+            if (!std::isfinite((*v)[k]) || (k > 0 && !((*v)[k] > (*v)[k - 1])))
+              throw pc::InputError("values", pc::format_value((*v)[k]),
+                                   "finite values that increase (each once)");
+        }
         const pc::DesignAxis first{pc::canonical_case_key(key1), values1};
         const pc::DesignAxis second{pc::canonical_case_key(key2), values2};
         pc::Progress report = make_progress(progress);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "pericontact/error.hpp"
+#include "pericontact/geometry/friction.hpp"
 
 namespace pericontact {
 
@@ -41,7 +42,8 @@ Material Material::from_young(double indenter_E, double indenter_nu, double half
                      "the contact modulus E* it gives with the other moduli and Poisson ratios, " +
                          format_value(contact_modulus) + ", must lie in [" +
                          format_value(kMinModulus) + ", " + format_value(kMaxModulus) + "]");
-  return Material{contact_modulus, halfspace_nu};
+  return Material{contact_modulus, halfspace_nu,
+                  pericontact::dundurs_beta(indenter_E, indenter_nu, halfspace_E, halfspace_nu)};
 }
 
 Material Material::from_contact_modulus(double contact_modulus, double halfspace_nu) {
@@ -50,7 +52,7 @@ Material Material::from_contact_modulus(double contact_modulus, double halfspace
                      "must be finite and > 0");
   check_modulus("material.contact_modulus", contact_modulus);
   check_poisson("material.halfspace_nu", halfspace_nu);
-  return Material{contact_modulus, halfspace_nu};
+  return Material{contact_modulus, halfspace_nu, std::nullopt};
 }
 
 }  // namespace pericontact

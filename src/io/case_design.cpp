@@ -22,6 +22,8 @@ namespace pericontact {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// A map's point meets an `=` target within this relative difference (its grid is coarse).
+constexpr double kMapEqualTolerance = 1e-3;
 
 const std::vector<std::string>& plain_results() {
   static const std::vector<std::string> names = {"contact_radius",
@@ -429,6 +431,9 @@ DesignAxis parse_design_axis(const std::string& text) {
     }
     if (axis.values.size() < 2 || axis.values.size() > 1000)
       throw InputError(key, text, "2 to 1000 values");
+    for (std::size_t k = 1; k < axis.values.size(); ++k)
+      if (!(axis.values[k] > axis.values[k - 1]))
+        throw InputError(key, text, "the values must increase (each once)");
   }
   return axis;
 }
@@ -475,7 +480,9 @@ DesignMap design_map(const CaseTables& tables, const std::string& base_dir,
   std::atomic<std::size_t> done{0};
   std::atomic<bool> stopping{false};
   std::exception_ptr stopped;  // the progress callback's exception (a Ctrl-C), rethrown after
-  const int threads = default_threads();
+  // The FFT method runs its own threads, each solve within the memory limit: one point at a
+  // time. The localization method's solves are small and serial: the points side by side.
+  const int threads = map.method == Method::fft ? 1 : default_threads();
 #pragma omp parallel for schedule(dynamic) num_threads(threads)
   for (std::size_t k = 0; k < points; ++k) {
     if (stopping) continue;
@@ -521,7 +528,8 @@ DesignMap design_map(const CaseTables& tables, const std::string& base_dir,
     }
     bool all = results[k].ok() && !targets.empty();
     for (std::size_t t = 0; all && t < targets.size(); ++t)
-      all = design_violation(targets[t], results[k].values[t]) <= 0.0;
+      all = design_violation(targets[t], results[k].values[t]) <=
+            (targets[t].relation == DesignRelation::equal ? kMapEqualTolerance : 0.0);
     map.feasible[k] = all;
   }
   map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -36,9 +36,11 @@ namespace {
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTables = {"material", "lattice", "indenter", "level",  "surface",
-                                          "load",     "solver",  "sweep",    "stress", "output"};
+const std::vector<std::string> kTables = {"material", "lattice", "indenter", "level",
+                                          "surface",  "load",    "solver",   "sweep",
+                                          "stress",   "output",  "friction"};
 const std::vector<std::string> kOutputKeys = {"fields", "formats"};
+const std::vector<std::string> kFrictionKeys = {"coefficient", "direction"};
 const std::vector<std::string> kTopLevelKeys = {"title"};
 const std::vector<std::string> kMaterialKeys = {
     "contact_modulus", "halfspace_nu", "halfspace_poisson", "indenter_E",
@@ -866,6 +868,27 @@ std::vector<std::string> string_list(const Section& section, const std::string& 
   return out;
 }
 
+/// [friction]: full sliding with Coulomb friction (the coefficient, the sliding direction in
+/// degrees from x).
+Friction read_friction(const Section& section, const Material& material, Json& resolved) {
+  Friction out;
+  if (!section.present()) return out;
+  section.check_keys(kFrictionKeys);
+  out.coefficient = section.number("coefficient").value_or(0.0);
+  const double degrees = section.number("direction").value_or(0.0);
+  out.direction = degrees * std::numbers::pi / 180.0;
+  if (!(out.coefficient >= 0.0 && out.coefficient <= 1.0))
+    throw InputError("friction.coefficient", section.text("coefficient"),
+                     "the Coulomb coefficient mu of full sliding, 0 ... 1");
+  if (!(std::abs(degrees) <= 3600.0))
+    throw InputError("friction.direction", section.text("direction"),
+                     "the sliding direction in degrees from the x axis, -3600 ... 3600");
+  resolved = {{"coefficient", out.coefficient},
+              {"direction", degrees},
+              {"dundurs_beta", material.dundurs_beta ? Json(*material.dundurs_beta) : Json()}};
+  return out;
+}
+
 /// [output]: which grid fields are written, in which formats.
 OutputOptions read_output(const Section& section, Json& resolved) {
   section.check_keys(kOutputKeys);
@@ -1380,6 +1403,10 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
 
   Json output_json;
   OutputOptions output = read_output(Section(sub_table(root, "output"), "output"), output_json);
+  Json friction_json;
+  const Friction friction = read_friction(Section(sub_table(root, "friction"), "friction"),
+                                          problem.material, friction_json);
+  stress.field.friction = friction;
 
   resolved["material"] = material_json;
   resolved["lattice"] = lattice_json;
@@ -1391,6 +1418,7 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   resolved["sweep"] = sweep_json;
   if (sub_table(root, "stress") != nullptr) resolved["stress"] = stress_json;
   if (sub_table(root, "output") != nullptr) resolved["output"] = output_json;
+  if (sub_table(root, "friction") != nullptr) resolved["friction"] = friction_json;
   resolved["source"] = source;
   Case result{std::move(problem),
               load,
@@ -1399,6 +1427,7 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
               std::move(sweep),
               std::move(stress),
               std::move(output),
+              friction,
               std::move(resolved),
               std::move(source)};
   return result;

@@ -200,7 +200,17 @@ DesignResult design_solve(const DesignEvaluator& fast, const DesignEvaluator& ex
           return g(targets[k], p, k);
         };
         const Root r = brent_root(f, a.x, b.x, ga, gb, tol);
-        roots.emplace_back(r.x, static_cast<int>(k));
+        if (r.converged) {
+          roots.emplace_back(r.x, static_cast<int>(k));
+        } else {
+          // no result somewhere between (or no convergence): the boundary stays unresolved
+          char text[160];
+          std::snprintf(text, sizeof text,
+                        "%starget %zu changes between %.8g and %.8g, where the method gave no "
+                        "result everywhere: that boundary is not resolved",
+                        out.note.empty() ? "" : "; ", k + 1, a.x, b.x);
+          out.note += text;
+        }
       }
       const DesignPoint& last = run.points.back();
       if (g(targets[k], last, k) == 0.0) roots.emplace_back(last.x, static_cast<int>(k));
@@ -219,6 +229,9 @@ DesignResult design_solve(const DesignEvaluator& fast, const DesignEvaluator& ex
       if (!out.roots.empty() && std::fabs(out.roots.back() - x) <= tol) continue;
       const DesignPoint p = evaluate(x);
       if (!inequalities_hold(targets, p, kSlack)) continue;
+      if (!(design_violation(targets[static_cast<std::size_t>(k)],
+                             p.values[static_cast<std::size_t>(k)]) <= 1e-6))
+        continue;  // not the target's own root after all
       bool all = true;
       for (std::size_t m = 0; m < targets.size(); ++m)
         if (targets[m].relation == DesignRelation::equal && static_cast<int>(m) != k &&
@@ -268,8 +281,12 @@ DesignResult design_solve(const DesignEvaluator& fast, const DesignEvaluator& ex
     for (const DesignPoint& p : seen) {
       if (!p.ok()) continue;
       double worst = 0.0;
-      for (std::size_t k = 0; k < targets.size(); ++k)
-        worst = std::max(worst, design_violation(targets[k], p.values[k]));
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        const double v = design_violation(targets[k], p.values[k]);
+        worst = std::isnan(v) ? std::numeric_limits<double>::infinity() : std::max(worst, v);
+        if (std::isinf(worst)) break;
+      }
+      if (std::isinf(worst)) continue;  // a result missing there
       if (!out.best || worst < out.best_violation) {
         out.best = p;
         out.best_violation = worst;

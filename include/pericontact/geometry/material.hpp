@@ -1,6 +1,8 @@
 #pragma once
 /// Elastic materials of the indenters and the half-space.
 
+#include <optional>
+
 namespace pericontact {
 
 /// The moduli accepted (in any unit of pressure): beyond them pressures, their squares in the
@@ -13,6 +15,9 @@ inline constexpr double kMaxModulus = 1e100;
 struct Material {
   double contact_modulus = 1.0;  ///< E* = ((1-nu1^2)/E1 + (1-nu2^2)/E2)^-1  [pressure]
   double halfspace_nu = 0.3;  ///< nu2, the half-space's Poisson ratio  [-]; used for stresses only
+  /// Dundurs' beta of the pair (geometry/friction.hpp), where the bodies' moduli are given
+  /// (from_young); unknown from the contact modulus alone.
+  std::optional<double> dundurs_beta;
 
   /// E* from the Young moduli and Poisson ratios of indenter (1) and half-space (2).
   /// A rigid indenter is indenter_E = infinity. Throws InputError for E <= 0 or nu outside (-1,

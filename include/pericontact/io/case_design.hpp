@@ -72,7 +72,8 @@ struct DesignAxis {
   std::string key;
   std::vector<double> values;
 };
-/// "KEY=FROM:TO:N" (N from 2 to 1000) or "KEY=V1,V2,...". Throws InputError (key "--vary").
+/// "KEY=FROM:TO:N" (N from 2 to 1000) or "KEY=V1,V2,..." (increasing). Throws InputError (key
+/// "--vary").
 DesignAxis parse_design_axis(const std::string& text);
 
 /// A map of the results over two keys.
@@ -84,7 +85,8 @@ struct DesignMap {
   /// results x first x second, C order: values[(r * n1 + i) * n2 + j]; NaN where none.
   std::vector<double> values;
   std::vector<std::string> status;  ///< n1 x n2: ok, beyond_model, not_converged, input_error
-  std::vector<bool> feasible;       ///< n1 x n2: every target holds (with targets)
+  /// n1 x n2: every target holds (with targets; an `=` target within 1e-3 relative)
+  std::vector<bool> feasible;
   double seconds = 0.0;
   double at(std::size_t r, std::size_t i, std::size_t j) const {
     return values[(r * first.values.size() + i) * second.values.size() + j];

@@ -61,6 +61,7 @@ struct Case {
   std::optional<SweepSpec> sweep;       ///< from [sweep]; required by `sweep`
   StressReportOptions stress;           ///< from [stress] (defaults where it is absent)
   OutputOptions output;                 ///< from [output] (defaults where it is absent)
+  Friction friction;                    ///< from [friction] (none where it is absent)
   nlohmann::json resolved;              ///< the input with defaults filled in, for the output
   std::string source;                   ///< file name, or "<string>"
 };

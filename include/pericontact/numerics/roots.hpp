@@ -11,8 +11,9 @@ struct Root {
   bool converged = false;  ///< the bracket shrank below the tolerance (or f(x) = 0)
 };
 
-/// Brent's method (inverse quadratic interpolation, the secant and bisection, safeguarded so
-/// that the bracket at least halves every two steps) for a root of `f` in [a, b], where fa =
+/// Brent's method (inverse quadratic interpolation or the secant where it shrinks the bracket
+/// fast enough, bisection otherwise: superlinear at a simple root, never much slower than
+/// bisection's count of steps squared) for a root of `f` in [a, b], where fa =
 /// f(a) and fb = f(b) differ in sign. Stops when the bracket is shorter than `x_tolerance`
 /// (plus a few units of round-off of x), at an exact zero, or after `max_evaluations`. A NaN
 /// from f ends the search (converged false, x the last point where f was finite).

@@ -19,6 +19,8 @@ struct StressFieldOptions {
   SpotStressOptions spot;                     ///< the localization method's near region
   int map_nx = 0;  ///< the localization method's map grid, 2 ... 4096; 0 = 48 points along x
   int map_ny = 0;  ///< and square pixels
+  /// Full sliding: the spots carry the traction mu p along the sliding direction as well.
+  Friction friction;
   /// Throws InputError naming the field ("map_grid", "near_radius", "blend_width") where a value
   /// is outside its range.
   void validate() const;
