@@ -30,6 +30,7 @@ set(PERICONTACT_TESTS
   test_level_attribution
   test_map_reports_cli
   test_design
+  test_friction
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)

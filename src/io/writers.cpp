@@ -628,6 +628,7 @@ Json stress_json(const Case& input, const StressReport& report) {
                  {"criterion", to_string(settings.criterion)},
                  {"tau_max", point_json(report.maxima.tau_max)},
                  {"von_mises", point_json(report.maxima.von_mises)},
+                 {"tensile", point_json(report.maxima.tensile)},
                  {"fields", stress_field_names()},
                  {"profiles", profiles},
                  {"planes", planes},
@@ -641,6 +642,11 @@ Json stress_json(const Case& input, const StressReport& report) {
         "surface there; tau_max and von_mises are the largest values the search reached and "
         "depend on its resolution";
   }
+  const Friction& friction = settings.field.friction;
+  const std::optional<double>& beta = input.problem.material.dundurs_beta;
+  stress["friction"] = {{"coefficient", friction.coefficient},
+                        {"direction", friction.direction * 180.0 / std::numbers::pi},
+                        {"dundurs_beta", beta ? Json(*beta) : Json(nullptr)}};
   stress["yield_stress"] = settings.yield_stress ? Json(*settings.yield_stress) : Json(nullptr);
   if (report.yield_onset) {
     const YieldOnset& onset = *report.yield_onset;
@@ -650,6 +656,7 @@ Json stress_json(const Case& input, const StressReport& report) {
                                {"x", onset.where.x},
                                {"y", onset.where.y},
                                {"z", onset.where.z},
+                               {"at_surface", onset.where.z <= 1e-9 * report.max_depth},
                                {"measure", onset.where.value},
                                {"solves", onset.solves}};
     } else {

@@ -19,6 +19,7 @@ constexpr int kSearchPoints = 16;  // per primitive-cell edge (localization meth
 constexpr int kSearchDepths = 32;  // graded toward the surface: z_k = D (k / 31)^2
 constexpr int kCandidates = 3;     // grid maxima refined by the compass search, per measure
 constexpr int kDefaultMapPoints = 48;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// The map grid of the localization method: the lattice's rectangular cell, or (for a lattice
 /// without one) a box over the primitive cell.
@@ -74,6 +75,25 @@ StressField::StressField(const Problem& problem, const Solution& solution,
     grid_ = localization_map_grid(lattice, options);
     // The spots stand at the site's position (the localization solution is about its centre).
     origin_ = problem.basis.front().position;
+    if (options.friction.active()) {
+      // The friction traction's field: the periodic solution of mu p on a grid of the cell,
+      // about 32 pixels per contact radius (each pixel the mean of 4 x 4 values), added to the
+      // normal field of the spots' quadrature.
+      const RectangularCell cell = rectangular_cell(lattice);
+      const double dx = std::max(solution.localization->contact_radius / 32.0, cell.lx / 2048.0);
+      int nx = static_cast<int>(std::ceil(cell.lx / dx)),
+          ny = static_cast<int>(std::ceil(cell.ly / dx));
+      nx += nx % 2, ny += ny % 2;
+      const PeriodicGrid fine{cell.lx, cell.ly, nx, ny};
+      std::vector<double> map = localization_pressure_map(lattice, *solution.localization, fine, 4);
+      double mean = 0.0;
+      for (const double v : map) mean += v;
+      mean /= static_cast<double>(map.size());
+      if (mean > 0.0)
+        for (double& v : map) v *= solution.nominal_pressure / mean;
+      friction_ = std::make_unique<PeriodicStress>(fine, map, nu, options.mean_stress,
+                                                   options.friction, false);
+    }
     spot_ = origin_;
     const Vec2 hole = lattice.deepest_hole();
     gap_ = {hole[0] + origin_[0], hole[1] + origin_[1]};
@@ -100,7 +120,8 @@ StressField::StressField(const Problem& problem, const Solution& solution,
     mean /= static_cast<double>(map.size());
     if (mean > 0.0)
       for (double& v : map) v *= solution.nominal_pressure / mean;
-    periodic_ = std::make_unique<PeriodicStress>(grid_, map, nu, options.mean_stress);
+    periodic_ =
+        std::make_unique<PeriodicStress>(grid_, map, nu, options.mean_stress, options.friction);
     multi_level_ = true;
     nominal_ = periodic_->nominal_pressure();
     spot_ = problem.basis[highest_site(problem)].position;
@@ -123,7 +144,8 @@ StressField::StressField(const Problem& problem, const Solution& solution,
   if (!solution.fft)
     throw std::invalid_argument("StressField: the solution holds neither method's result");
   const FftSolution& field = solution.fft->field;
-  periodic_ = std::make_unique<PeriodicStress>(field.grid, field.pressure, nu, options.mean_stress);
+  periodic_ = std::make_unique<PeriodicStress>(field.grid, field.pressure, nu, options.mean_stress,
+                                               options.friction);
   grid_ = field.grid;
   nominal_ = periodic_->nominal_pressure();
   const auto at = [&](std::size_t k) {
@@ -154,14 +176,32 @@ StressField::~StressField() = default;
 StressField::StressField(StressField&&) noexcept = default;
 StressField& StressField::operator=(StressField&&) noexcept = default;
 
+namespace {
+StressTensor sum(const StressTensor& a, const StressTensor& b) {
+  return {a.sxx + b.sxx, a.syy + b.syy, a.szz + b.szz, a.sxy + b.sxy, a.sxz + b.sxz, a.syz + b.syz};
+}
+}  // namespace
+
 StressTensor StressField::at(double x, double y, double z) const {
-  if (localization_) return localization_->at(x - origin_[0], y - origin_[1], z);
+  if (localization_) {
+    const StressTensor normal = localization_->at(x - origin_[0], y - origin_[1], z);
+    if (!friction_) return normal;
+    return sum(normal, friction_->profile(x - origin_[0], y - origin_[1], {z}).front());
+  }
   return periodic_->profile(x, y, {z}).front();
 }
 
 std::vector<StressTensor> StressField::profile(double x, double y,
                                                const std::vector<double>& depths) const {
-  if (localization_) return localization_->profile(x - origin_[0], y - origin_[1], depths);
+  if (localization_) {
+    std::vector<StressTensor> out = localization_->profile(x - origin_[0], y - origin_[1], depths);
+    if (friction_) {
+      const std::vector<StressTensor> f =
+          friction_->profile(x - origin_[0], y - origin_[1], depths);
+      for (std::size_t k = 0; k < out.size(); ++k) out[k] = sum(out[k], f[k]);
+    }
+    return out;
+  }
   return periodic_->profile(x, y, depths);
 }
 
@@ -176,7 +216,7 @@ std::vector<StressTensor> StressField::plane(double z) const {
 #pragma omp parallel for schedule(dynamic, 16) num_threads(default_threads())
   for (long k = 0; k < n; ++k) {
     const int i = static_cast<int>(k / grid_.ny), j = static_cast<int>(k % grid_.ny);
-    out[k] = localization_->at(grid_.x(i) - origin_[0], grid_.y(j) - origin_[1], z);
+    out[k] = at(grid_.x(i), grid_.y(j), z);
   }
   return out;
 }
@@ -196,13 +236,13 @@ std::array<double, 12> stress_record(const StressTensor& s) {
 
 StressMaxima stress_maxima(const StressField& field, double max_depth, const StressMaxima* start) {
   struct Sample {
-    double x, y, z, tau, vm;
+    double x, y, z, tau, vm, s1;
   };
   std::vector<Sample> samples;
   if (start) {
     for (const StressPoint& p : {start->tau_max, start->von_mises}) {
       const StressMeasures m = measures(field.at(p.x, p.y, p.z));
-      samples.push_back({p.x, p.y, p.z, m.tau_max, m.von_mises});
+      samples.push_back({p.x, p.y, p.z, m.tau_max, m.von_mises, -kInf});
     }
   }
   // Depths: graded toward the surface over the stressed layer (1.5 nearest-neighbour distances,
@@ -241,7 +281,7 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
       for (std::size_t k = 0; k < plane.size(); ++k) {
         const StressMeasures m = measures(plane[k]);
         const int i = static_cast<int>(k / g.ny), j = static_cast<int>(k % g.ny);
-        samples.push_back({g.x(i), g.y(j), z, m.tau_max, m.von_mises});
+        samples.push_back({g.x(i), g.y(j), z, m.tau_max, m.von_mises, z == 0.0 ? m.s1 : -kInf});
       }
     }
   } else {
@@ -258,7 +298,8 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
     for (std::size_t c = 0; c < points.size(); ++c)
       for (std::size_t k = 0; k < depths.size(); ++k) {
         const StressMeasures m = measures(columns[c][k]);
-        samples.push_back({points[c][0], points[c][1], depths[k], m.tau_max, m.von_mises});
+        samples.push_back({points[c][0], points[c][1], depths[k], m.tau_max, m.von_mises,
+                           depths[k] == 0.0 ? m.s1 : -kInf});
       }
   }
   // Step sizes of the compass search: the search grid's spacing.
@@ -268,10 +309,14 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
   const double reduce = start ? 0.25 : 1.0;  // a warm start is close to the maximum already
   h *= reduce;
 
-  auto refine = [&](bool von_mises) {
+  // which: 0 tau_max, 1 von Mises, 2 the surface's largest principal stress (z stays 0)
+  auto refine = [&](int which) {
+    const bool von_mises = which == 1, tensile = which == 2;
     std::vector<std::size_t> order(samples.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    const auto value = [&](std::size_t k) { return von_mises ? samples[k].vm : samples[k].tau; };
+    const auto value = [&](std::size_t k) {
+      return tensile ? samples[k].s1 : von_mises ? samples[k].vm : samples[k].tau;
+    };
     const std::size_t top = std::min<std::size_t>(order.size(), 64);
     std::partial_sort(order.begin(), order.begin() + top, order.end(),
                       [&](std::size_t a, std::size_t b) { return value(a) > value(b); });
@@ -289,18 +334,18 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
     for (const Sample& s : starts) {
       const auto measure = [&](double x, double y, double z) {
         const StressMeasures m = measures(field.at(x, y, z));
-        return von_mises ? m.von_mises : m.tau_max;
+        return tensile ? m.s1 : von_mises ? m.von_mises : m.tau_max;
       };
       double x = s.x, y = s.y, z = s.z, f = measure(x, y, z);
-      const double hz = reduce * depth_step(s.z);
+      const double hz = tensile ? 0.0 : reduce * depth_step(s.z);
       double step = h, step_z = hz;
-      for (int it = 0; it < 400 && (step > 1e-7 * h || step_z > 1e-7 * hz); ++it) {
+      for (int it = 0; it < 400 && (step > 1e-7 * h || (!tensile && step_z > 1e-7 * hz)); ++it) {
         bool moved = false;
         const double trial[6][3] = {{step, 0, 0},  {-step, 0, 0},  {0, step, 0},
                                     {0, -step, 0}, {0, 0, step_z}, {0, 0, -step_z}};
         for (const auto& d : trial) {
           const double zz = std::clamp(z + d[2], 0.0, max_depth);
-          if (d[2] != 0.0 && zz == z) continue;
+          if (d[2] != 0.0 && (zz == z || tensile)) continue;
           const double g = measure(x + d[0], y + d[1], zz);
           if (g > f) {
             x += d[0], y += d[1], z = zz, f = g;
@@ -314,7 +359,16 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
     }
     return best;
   };
-  return {refine(false), refine(true)};
+  StressMaxima out{refine(0), refine(1), {}};
+  if (!start) {
+    out.tensile = refine(2);
+  } else {
+    // a warm start (the yield search) refines from the last maxima: the surface's as well
+    const StressMeasures m = measures(field.at(start->tensile.x, start->tensile.y, 0.0));
+    samples.push_back({start->tensile.x, start->tensile.y, 0.0, -kInf, -kInf, m.s1});
+    out.tensile = refine(2);
+  }
+  return out;
 }
 
 std::string to_string(YieldCriterion criterion) {

@@ -316,6 +316,23 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
   const Progress solving =
       progress ? Progress([&](const std::string& m) { progress("solving: " + m); }) : Progress();
   report.solution = solve(problem, load, options, solving);
+  if (const Friction& f = stress.field.friction; f.active()) {
+    // The pressure is the frictionless one: exact where the bodies are elastically similar.
+    const std::optional<double>& beta = problem.material.dundurs_beta;
+    if (!beta) {
+      report.solution.warnings.push_back(
+          "friction: the pressure is the frictionless one, exact for elastically similar bodies "
+          "(Dundurs' beta = 0); with the contact modulus alone beta is unknown: give indenter_E, "
+          "indenter_nu, halfspace_E and halfspace_nu to have it checked");
+    } else if (std::abs(f.coefficient * *beta) > 1e-3) {
+      report.solution.warnings.push_back(
+          "friction: the pressure is the frictionless one (the tangential traction's effect on "
+          "the normal displacement left out), while |mu beta| = " +
+          format_value(std::abs(f.coefficient * *beta), 3) +
+          " (Dundurs' beta = " + format_value(*beta, 3) +
+          "): the pressure, and the stresses from it, are off by about that fraction");
+    }
+  }
   const StressField field(problem, report.solution, stress.field);
   report.halfspace_nu = problem.material.halfspace_nu;
   report.mean_stress = stress.field.mean_stress;

@@ -70,6 +70,9 @@ class StressField {
  private:
   std::unique_ptr<LocalizationStress> localization_;
   std::unique_ptr<PeriodicStress> periodic_;
+  /// The localization method with friction: the traction's field, added to the spots' normal
+  /// field.
+  std::unique_ptr<PeriodicStress> friction_;
   bool multi_level_ = false;
   PeriodicGrid grid_;
   Vec2 spot_{0.0, 0.0}, gap_{0.0, 0.0}, first_{1.0, 0.0}, second_{0.0, 1.0};
@@ -93,6 +96,9 @@ struct StressPoint {
 struct StressMaxima {
   StressPoint tau_max;
   StressPoint von_mises;
+  /// The largest principal stress on the surface (z = 0): the tensile stress that opens cracks
+  /// at a spot's edge (negative where the surface is in compression everywhere).
+  StressPoint tensile;
 };
 /// The largest tau_max and von Mises stress in the cell for 0 <= z <= max_depth: a search on a
 /// grid over the primitive cell (16 x 16 points, or the FFT grid; depths graded toward the
