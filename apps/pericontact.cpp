@@ -393,8 +393,15 @@ int run_stress(const Arguments& args, const Run& run, const pc::Case& input) {
                 show(p.value / pbar, "n/a", 4).c_str(), show(p.x, "n/a", 4).c_str(),
                 show(p.y, "n/a", 4).c_str(), show(p.z, "n/a", 4).c_str());
   };
+  if (const pc::Friction& f = input.stress.field.friction; f.active()) {
+    const std::optional<double>& beta = input.problem.material.dundurs_beta;
+    std::printf("  sliding   mu = %s along %s deg from x (Dundurs' beta = %s)\n",
+                show(f.coefficient).c_str(), show(f.direction * 180.0 / std::numbers::pi).c_str(),
+                beta ? show(*beta, "n/a", 3).c_str() : "unknown");
+  }
   line("max tau_max", report->maxima.tau_max);
   line("max von Mises", report->maxima.von_mises);
+  line("max tensile (surface)", report->maxima.tensile);
   if (!report->maxima_bounded)
     std::printf(
         "  (the indenter, %s, has an unbounded pressure, and the stresses at the\n"
@@ -405,10 +412,12 @@ int run_stress(const Arguments& args, const Run& run, const pc::Case& input) {
     if (!onset.reached) {
       std::printf("yield onset           not found: %s\n", onset.note.c_str());
     } else {
-      std::printf("yield onset (%s)  pbar = %s at x = %s, y = %s, z = %s (%d solves)\n",
+      std::printf("yield onset (%s)  pbar = %s at x = %s, y = %s, z = %s, %s (%d solves)\n",
                   input.stress.criterion == pc::YieldCriterion::tresca ? "Tresca" : "von Mises",
                   show(onset.nominal_pressure).c_str(), show(onset.where.x, "n/a", 4).c_str(),
                   show(onset.where.y, "n/a", 4).c_str(), show(onset.where.z, "n/a", 4).c_str(),
+                  onset.where.z <= 1e-9 * report->max_depth ? "at the surface"
+                                                            : "below the surface",
                   onset.solves);
     }
   }

@@ -498,7 +498,8 @@ class Stress(_Files):
         self.profiles = {name[len("profile_"):-len(".csv")]: _csv(content)
                          for name, content in self.files().items()
                          if name.startswith("profile_") and name.endswith(".csv")}
-        self.maxima = {k: self.stress[k] for k in ("tau_max", "von_mises") if k in self.stress}
+        self.maxima = {k: self.stress[k] for k in ("tau_max", "von_mises", "tensile")
+                       if k in self.stress}
         self.yield_onset = self.stress.get("yield_onset")
 
     def __repr__(self):

@@ -32,7 +32,8 @@ NU = 0.3
 
 def _sphere_case(pitch, load_key, load_value, **solver):
     tables = {
-        "material": {"contact_modulus": 1.0, "halfspace_nu": NU},
+        "material": {"indenter_E": 2.0 * (1.0 - NU ** 2), "indenter_nu": NU,
+                     "halfspace_E": 2.0 * (1.0 - NU ** 2), "halfspace_nu": NU},
         "lattice": {"kind": "hexagonal", "pitch": float(pitch)},
         "indenter": {"shape": "sphere", "radius": 1.0},
         "load": {load_key: float(load_value)},
@@ -252,6 +253,37 @@ def fig7(out, plt):
     return fig, data
 
 
+def fig7_friction(out, plt):
+    """Fig. 7's curve 1 (pbar' = 0.12, l' = 1, through Oz) under sliding, mu = 0, 0.2, 0.4: the
+    friction pulls the largest principal shear toward the surface."""
+    data = {}
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    case = _sphere_case(1.0, "pbar_prime", 0.12)
+    for mu, color in ((0.0, "k"), (0.2, "tab:blue"), (0.4, "tab:red")):
+        sliding = case.with_({"friction.coefficient": mu})
+        for method, style in (("localization", "-"), ("fft", "o")):
+            st = pc.stress(sliding, method=method, max_depth=1.0, points=81, yield_stress=None)
+            pbar = st.solution.nominal_pressure
+            prof = st.profiles["spot_centre"]
+            key = "%s_mu%g" % (method, mu)
+            data["z_" + key] = prof["z"]
+            data["tau_max_over_pbar_" + key] = prof["tau_max"] / pbar
+            data["tensile_over_pbar_" + key] = [st.stress["tensile"]["max"] / pbar]
+            data["tau_max_max_z_" + key] = [st.maxima["tau_max"]["z"]]
+            if method == "localization":
+                ax.plot(prof["z"], prof["tau_max"] / pbar, style, color=color,
+                        label=r"$\mu$ = %g" % mu)
+            else:
+                ax.plot(prof["z"][::5], (prof["tau_max"] / pbar)[::5], "o", ms=3, mfc="none",
+                        color=color)
+    ax.set_xlabel("z/R")
+    ax.set_ylabel(r"$\tau_{max} / \bar p$ on the spot's axis Oz")
+    ax.set_title("Fig. 7, curve 1 (pbar' = 0.12, l' = 1) under sliding friction\n"
+                 "solid localization, o exact (FFT)", fontsize=9)
+    ax.legend(fontsize=8)
+    return fig, data
+
+
 def _tiled_plane(st, pitch):
     """tau_max / pbar of the map, tiled over the seed's window of the plane."""
     plane = st.planes[0]
@@ -400,7 +432,7 @@ def applicability(out, plt):
     return fig, rows
 
 
-FIGURES = ("fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "applicability")
+FIGURES = ("fig3", "fig4", "fig5", "fig6", "fig7", "fig7_friction", "fig8", "applicability")
 
 
 def _examples_dir():

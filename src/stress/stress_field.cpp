@@ -77,10 +77,10 @@ StressField::StressField(const Problem& problem, const Solution& solution,
     origin_ = problem.basis.front().position;
     if (options.friction.active()) {
       // The friction traction's field: the periodic solution of mu p on a grid of the cell,
-      // about 32 pixels per contact radius (each pixel the mean of 4 x 4 values), added to the
-      // normal field of the spots' quadrature.
+      // about 16 pixels per contact radius (each pixel the mean of 4 x 4 values; as the
+      // multi-level stresses), added to the normal field of the spots' quadrature.
       const RectangularCell cell = rectangular_cell(lattice);
-      const double dx = std::max(solution.localization->contact_radius / 32.0, cell.lx / 2048.0);
+      const double dx = std::max(solution.localization->contact_radius / 16.0, cell.lx / 1024.0);
       int nx = static_cast<int>(std::ceil(cell.lx / dx)),
           ny = static_cast<int>(std::ceil(cell.ly / dx));
       nx += nx % 2, ny += ny % 2;

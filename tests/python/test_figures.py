@@ -102,3 +102,21 @@ def test_fig8_maps_of_both_methods_agree(made):
     loc = np.mean(fig8["tau_max_over_pbar_localization_a"])
     fft = np.mean(fig8["tau_max_over_pbar_fft_a"])
     assert loc == pytest.approx(fft, rel=0.02)
+
+
+def test_fig7_under_friction_both_methods_and_the_far_field(made):
+    f = read(made / "fig7_friction.csv")
+    for mu in (0, 0.2, 0.4):
+        loc = f["tau_max_over_pbar_localization_mu%g" % mu]
+        fft = f["tau_max_over_pbar_fft_mu%g" % mu]
+        np.testing.assert_allclose(loc, fft, rtol=0.02, atol=0.01)
+    # Deep below the spots (z = l) the friction adds the mean traction's uniform shear mu pbar
+    # to the frictionless state: tau_max^2 grows by (mu pbar)^2 (the waves of either have
+    # decayed to a few per cent there).
+    base = f["tau_max_over_pbar_localization_mu0"][-1]
+    for mu in (0.2, 0.4):
+        deep = f["tau_max_over_pbar_localization_mu%g" % mu][-1]
+        assert deep ** 2 - base ** 2 == pytest.approx(mu ** 2, rel=0.03), mu
+    # friction raises the shear at the surface: the spot axis' top grows with mu
+    assert f["tau_max_over_pbar_localization_mu0.4"][0] > \
+        2 * f["tau_max_over_pbar_localization_mu0"][0]
