@@ -741,3 +741,90 @@ TEST_F(HeightMapFile, MalformedCsvNamesTheLine) {
   EXPECT_THROW(read_height_map(write("one_row.csv", "1, 2, 3\n"), 1.0, 1.0), InputError);
   EXPECT_THROW(read_height_map((dir_ / "missing.csv").string(), 1.0, 1.0), InputError);
 }
+
+// ---------------------------------------------------------------------------------------------
+// The hardness limit: 0 <= p <= H (an elastic-perfectly plastic surface). A bound far above
+// every pressure changes nothing; a flat punch pressed far enough carries p = H on its whole
+// face; a hard-pressed array's real area tends to the load over H.
+
+TEST(Hardness, ABoundAboveEveryPressureChangesNothing) {
+  const double E = 2.0, R = 1.0, a = 0.1, L = 8.0 * a;
+  const double P = 4.0 * E * a * a * a / (3.0 * R);
+  const PeriodicGrid grid{L, L, 128, 128};
+  const HeightMap map = sample(grid, [&](double x, double y) {
+    return (std::pow(x - 0.5 * L, 2) + std::pow(y - 0.5 * L, 2)) / (2.0 * R);
+  });
+  PeriodicContactSolver elastic(map, E, options(FftKernel::spectral, 1e-10));
+  FftOptions bounded_options = options(FftKernel::spectral, 1e-10);
+  const double p0 = 3.0 * P / (2.0 * kPi * a * a);
+  bounded_options.hardness = 10.0 * p0;
+  PeriodicContactSolver bounded(map, E, bounded_options);
+  const FftSolution e = elastic.solve_nominal_pressure(P / (L * L));
+  const FftSolution b = bounded.solve_nominal_pressure(P / (L * L));
+  ASSERT_TRUE(e.report.converged && b.report.converged);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < e.pressure.size(); ++k)
+    worst = std::max(worst, std::abs(e.pressure[k] - b.pressure[k]));
+  EXPECT_LT(worst, 1e-8 * p0);
+  EXPECT_EQ(b.plastic_area_fraction, 0.0);
+}
+
+TEST(Hardness, AFlatPunchPressedFarEnoughCarriesTheHardnessOnItsWholeFace) {
+  // A rigid flat punch of radius a (a cliff of 10 a around it, never reached): pressed by
+  // delta, elastically p >= E* delta / (pi a) on the face (its least, at the centre, is half the
+  // mean); with H below that, every pixel of the face is at H and the load is H times the face.
+  const double E = 1.0, a = 0.2, L = 1.0, delta = 0.01;
+  const PeriodicGrid grid{L, L, 128, 128};
+  const HeightMap map = sample(grid, [&](double x, double y) {
+    return std::hypot(x - 0.5 * L, y - 0.5 * L) < a ? 0.0 : 10.0 * a;
+  });
+  FftOptions o = options(FftKernel::spectral, 1e-10);
+  o.hardness = 0.5 * E * delta / (kPi * a);
+  PeriodicContactSolver solver(map, E, o);
+  const FftSolution s = solver.solve_approach(delta);
+  ASSERT_TRUE(s.report.converged);
+  std::size_t face = 0;
+  for (std::size_t k = 0; k < s.pressure.size(); ++k) {
+    if (map.height[k] == 0.0) {
+      ++face;
+      EXPECT_EQ(s.pressure[k], o.hardness) << k;
+    } else {
+      EXPECT_EQ(s.pressure[k], 0.0) << k;
+    }
+  }
+  EXPECT_NEAR(s.plastic_area_fraction, static_cast<double>(face) / grid.size(), 1e-15);
+  EXPECT_NEAR(s.nominal_pressure, o.hardness * static_cast<double>(face) / grid.size(),
+              1e-12 * o.hardness);
+}
+
+TEST(Hardness, TheRealAreaTendsToTheLoadOverTheHardness) {
+  // Spheres on a square lattice at a nominal pressure near the hardness: p <= H everywhere, so
+  // the area fraction A >= pbar / H, and A H / pbar -> 1 as H comes down to pbar (the contact
+  // nearly all plastic). The plastic part grows as H falls.
+  const double E = 1.0, R = 1.0, L = 1.0, pbar = 0.01;
+  const PeriodicGrid grid{L, L, 128, 128};
+  const HeightMap map = sample(grid, [&](double x, double y) {
+    return (std::pow(x - 0.5 * L, 2) + std::pow(y - 0.5 * L, 2)) / (2.0 * R);
+  });
+  double previous_ratio = std::numeric_limits<double>::infinity(), previous_plastic = 0.0;
+  for (const double factor : {8.0, 4.0, 2.0, 1.25}) {
+    FftOptions o = options(FftKernel::spectral, 1e-9);
+    o.hardness = factor * pbar;
+    PeriodicContactSolver solver(map, E, o);
+    const FftSolution s = solver.solve_nominal_pressure(pbar);
+    ASSERT_TRUE(s.report.converged) << factor;
+    double p_max = 0.0;
+    for (const double p : s.pressure) p_max = std::max(p_max, p);
+    EXPECT_LE(p_max, o.hardness);
+    const double ratio = s.pixel_area_fraction * o.hardness / pbar;
+    EXPECT_GE(ratio, 1.0 - 1e-12) << factor;
+    // closer to 1 as H falls (to the pixel: a ring of one free pixel more or less); measured
+    // 1.088, 1.008, 1.000, 1.001
+    EXPECT_LT(ratio, previous_ratio + 2e-3) << factor;
+    EXPECT_GE(s.plastic_area_fraction, previous_plastic) << factor;
+    previous_ratio = ratio;
+    previous_plastic = s.plastic_area_fraction;
+    if (factor <= 2.0) EXPECT_LT(ratio, 1.01) << factor;  // the contact nearly all plastic
+    if (factor == 8.0) EXPECT_GT(ratio, 1.02);  // an elastic ring around the plastic core
+  }
+}

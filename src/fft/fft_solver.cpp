@@ -20,6 +20,8 @@
 #include <fftw3.h>
 #include <omp.h>
 
+#include <optional>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,6 +34,7 @@
 
 #include "../numerics/fftw_planner.hpp"
 #include "pericontact/error.hpp"
+#include "pericontact/numerics/roots.hpp"
 #include "pericontact/resources.hpp"
 
 namespace pericontact {
@@ -118,6 +121,8 @@ void FftOptions::validate() const {
   if (max_iterations < 1 || max_iterations > 1000000)
     throw InputError("max_iterations", std::to_string(max_iterations),
                      "must be an integer in [1, 1000000]");
+  if (!(hardness > 0.0))
+    throw InputError("hardness", format_value(hardness), "must be > 0 (the surface's hardness)");
   if (threads < 0 || threads > 1024)
     throw InputError("threads", std::to_string(threads),
                      "must be an integer in [0, 1024] (0 = all cores)");
@@ -401,7 +406,87 @@ FftSolution PeriodicContactSolver::solve_nominal_pressure(double nominal_pressur
   if (!(nominal_pressure > 0.0) || !std::isfinite(nominal_pressure)) {
     throw InputError("load.nominal_pressure", format_value(nominal_pressure), "> 0");
   }
+  if (std::isfinite(options_.hardness)) return solve_bounded_load(nominal_pressure, std::move(start));
   return solve(true, nominal_pressure, std::move(start));
+}
+
+FftSolution PeriodicContactSolver::solve_bounded_load(double target, std::vector<double>&& start) {
+  // The bound-constrained problem is solved at prescribed approaches (where the bound acts
+  // point by point), the approach found by Brent's method on the nominal pressure, which grows
+  // with it. The elastic solve at the load gives the lower end: plasticity only lowers the
+  // pressure at a given approach.
+  const double H = options_.hardness;
+  if (!(target < H))
+    throw InputError("material.hardness", format_value(H),
+                     "must exceed the nominal pressure " + format_value(target) +
+                         " (the pressure never exceeds the hardness, and its mean is the nominal "
+                         "pressure)");
+  const auto begun = std::chrono::steady_clock::now();
+  FftReport total;
+  const auto add = [&](const FftReport& r) {
+    total.iterations += r.iterations;
+    total.convolutions += r.convolutions;
+    total.preconditioner_convolutions += r.preconditioner_convolutions;
+    total.direct_corrections += r.direct_corrections;
+    total.refreshes += r.refreshes;
+    total.iteration_seconds += r.iteration_seconds;
+  };
+  options_.hardness = std::numeric_limits<double>::infinity();
+  FftSolution elastic;
+  try {
+    elastic = solve(true, target, std::move(start));
+  } catch (...) {
+    options_.hardness = H;
+    throw;
+  }
+  options_.hardness = H;
+  if (elastic.max_pressure <= H) return elastic;  // the bound is not reached: the elastic answer
+  add(elastic.report);
+  const double lo_delta = elastic.approach;
+  std::vector<double> warm = elastic.pressure;
+  std::optional<FftSolution> best;
+  const auto at = [&](double delta) {
+    FftSolution s = solve(false, delta, std::vector<double>(warm));
+    add(s.report);
+    warm = s.pressure;
+    const double f = s.nominal_pressure - target;
+    if (!best || std::abs(f) < std::abs(best->nominal_pressure - target)) best = std::move(s);
+    return f;
+  };
+  double a = lo_delta, fa = at(a);
+  // the upper end: steps that double until the load is passed (the surface's height range
+  // bounds them: at the top of the surface every point is in contact)
+  double h_min = std::numeric_limits<double>::infinity(), h_max = -h_min;
+  for (const double v : surface_->height) {
+    h_min = std::min(h_min, v);
+    if (surface_->reachable(v)) h_max = std::max(h_max, v);
+  }
+  double step = std::max(0.25 * (lo_delta - h_min), 1e-12 * std::max(1.0, std::abs(lo_delta)));
+  double b = a, fb = fa;
+  for (int k = 0; k < 60 && fb < 0.0; ++k) {
+    a = b, fa = fb;
+    b = a + step;
+    fb = at(b);
+    step *= 2.0;
+  }
+  bool met = fb >= 0.0 && fa <= 0.0;
+  if (met && fa < 0.0 && fb > 0.0) {
+    const double tolerance = 1e-13 * std::max(std::abs(b), std::abs(b - h_min));
+    brent_root(at, a, b, fa, fb, tolerance, 80);
+  }
+  FftSolution out = std::move(*best);
+  const double miss = std::abs(out.nominal_pressure - target) / target;
+  total.residual = out.report.residual;
+  total.best_residual = out.report.best_residual;
+  total.converged = out.report.converged && miss <= 1e-9;
+  total.stagnated = out.report.stagnated;
+  total.tolerance = out.report.tolerance;
+  total.max_iterations = out.report.max_iterations;
+  total.threads = out.report.threads;
+  total.setup_seconds = setup_seconds_;
+  total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+  out.report = total;
+  return out;
 }
 
 FftSolution PeriodicContactSolver::solve_approach(double approach,
@@ -462,12 +547,21 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   const double h_scale = std::max({h_max - h_min, elastic, std::numeric_limits<double>::min()});
 
   const double total_load = load_controlled ? target * static_cast<double>(m.n) : 0.0;
+  // The hardness bound: a point is free (in the conjugate-gradient set) for 0 < p < H, plastic
+  // at p = H. H = infinity leaves every test as in the elastic problem.
+  const double H = options_.hardness;
+  const bool bounded = std::isfinite(H);
+  if (bounded && load_controlled && !(target < H))
+    throw InputError("material.hardness", format_value(H),
+                     "must exceed the nominal pressure " + format_value(target) +
+                         " (the pressure never exceeds the hardness, and its mean is the nominal "
+                         "pressure)");
   // Start: uniform pressure (load control; its displacement is zero) or the overlap of the
   // undeformed surfaces, pressed with the stiffness of the cell's longest wave (approach).
   double start_sum = 0.0;
   if (load_controlled) {
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      p[i] = given ? std::max(0.0, p[i]) : target;
+      p[i] = given ? std::min(std::max(0.0, p[i]), H) : target;
       start_sum += p[i];
     }
     if (!(start_sum > 0.0)) {  // an empty start: uniform instead
@@ -479,7 +573,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     const double stiffness = modulus_ * kPi / std::max(surface_->grid.lx, surface_->grid.ly);
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       const double overlap = std::max(0.0, target - h[i]) * stiffness;
-      p[i] = given ? std::max(overlap, p[i]) : overlap;
+      p[i] = std::min(given ? std::max(overlap, p[i]) : overlap, H);
     }
   }
 
@@ -503,13 +597,15 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
            k < static_cast<std::size_t>(i + 1) * cols; ++k) {
         if (add_h) v[k] += h[k];
         const double vk = v[k];
-        if (p[k] > 0.0) {
+        if (p[k] > 0.0 && p[k] < H) {
           ++contacts;
           count += 1.0;
           v_sum += vk;
           v_sq += (vk - shift) * (vk - shift);
           t_sum += t[k];
           p_sum += p[k];
+        } else if (p[k] == H) {
+          p_sum += H;  // a plastic point carries its load, outside the set
         }
       }
       row_contacts[static_cast<std::size_t>(i)] = contacts;
@@ -520,7 +616,26 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   // pass. Under load control p is rescaled to the load: the scale enters the convolution and
   // the pass applies it to p.
   const auto refresh = [&](double p_sum, double shift) {
-    const double c = load_controlled && p_sum > 0.0 ? total_load / p_sum : 1.0;
+    double c = load_controlled && p_sum > 0.0 ? total_load / p_sum : 1.0;
+    if (bounded && load_controlled) {
+      // Only the free points take the load's correction: the plastic ones stay at H (a free
+      // point scaled past H becomes plastic).
+      double free_sum = 0.0, plastic_sum = 0.0;
+#pragma omp parallel for reduction(+ : free_sum, plastic_sum) num_threads(threads) schedule(static)
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (p[i] == H)
+          plastic_sum += H;
+        else
+          free_sum += p[i];
+      }
+      const double scale = free_sum > 0.0 ? (total_load - plastic_sum) / free_sum : 1.0;
+      if (scale > 0.0 && scale != 1.0) {
+#pragma omp parallel for num_threads(threads) schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i)
+          if (p[i] != H) p[i] = std::min(p[i] * scale, H);
+      }
+      c = 1.0;
+    }
     m.convolve(p, v, c);
     ++report.convolutions;
     if (c != 1.0) {
@@ -547,12 +662,40 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   std::vector<double> best_at;  ///< best residual after each iteration
 
   while (report.iterations < options_.max_iterations) {
+    if (sums.count == 0.0 && bounded && !load_controlled) {
+      // Every point in contact plastic: those whose surface lies above the level unload (a
+      // start from a deeper approach), and the iteration goes on from there.
+      long released = 0;
+#pragma omp parallel for reduction(+ : released) num_threads(threads) schedule(static)
+      for (std::ptrdiff_t i = 0; i < n; ++i)
+        if (p[i] == H && v[i] > target) {
+          p[i] = 0.0;
+          ++released;
+        }
+      if (released > 0) {
+        sums = refresh(0.0, shift);
+        restart = true;
+        clean = false;
+        if (sums.count == 0.0 && sums.p_sum == 0.0) {
+          // nothing left in contact: start again from the overlap
+          const double stiffness = modulus_ * kPi / std::max(surface_->grid.lx, surface_->grid.ly);
+          for (std::ptrdiff_t i = 0; i < n; ++i)
+            p[i] = std::min(std::max(0.0, target - h[i]) * stiffness, H);
+          sums = refresh(0.0, shift);
+        }
+        continue;
+      }
+    }
     if (sums.count == 0.0) {
-      // No contact: exact under approach control below the first touch (every gap is open,
-      // p = 0); anything else is a failure, not a solution.
+      // No free point: exact under approach control below the first touch (every gap is open,
+      // p = 0), or where every point in contact is plastic (p = H) and carries the load; anything
+      // else is a failure, not a solution.
       const bool open = !load_controlled && target <= h_min;
-      residual = open ? 0.0 : std::numeric_limits<double>::infinity();
-      report.converged = open;
+      const bool plastic = bounded && sums.p_sum > 0.0 &&
+                           (!load_controlled ||
+                            std::abs(sums.p_sum - total_load) <= 1e-12 * total_load);
+      residual = open || plastic ? 0.0 : std::numeric_limits<double>::infinity();
+      report.converged = open || plastic;
       break;
     }
     // The level the set's v is driven to: its mean (load control) or delta (approach control).
@@ -606,7 +749,8 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
             continue;
           }
           const std::size_t row = static_cast<std::size_t>(i) * ny;
-          for (int j = 0; j < ny; ++j) buffer.real[j] = p[row + j] > 0.0 ? v[row + j] - level : 0.0;
+          for (int j = 0; j < ny; ++j)
+            buffer.real[j] = p[row + j] > 0.0 && p[row + j] < H ? v[row + j] - level : 0.0;
           fftw_execute_dft_r2c(m.row_forward, buffer.real.data, buffer.half.data);
           std::memcpy(out, buffer.half.data, sizeof(fftw_complex) * nyh);
         }
@@ -622,7 +766,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
           fftw_execute_dft_c2r(m.row_backward, buffer.half.data, buffer.real.data);
           for (int j = 0; j < ny; ++j) {
             const std::size_t k = row + j;
-            if (p[k] > 0.0) {
+            if (p[k] > 0.0 && p[k] < H) {
               const double zk = buffer.real[j];
               z[k] = zk;
               z_sum += zk;
@@ -680,7 +824,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
         for (int j = 0; j < ny; ++j) {
           const std::size_t k = row + j;
           double ti = 0.0;
-          if (p[k] > 0.0) {
+          if (p[k] > 0.0 && p[k] < H) {
             const double e = v[k] - vbar;
             ti = (use_z ? m.z[k] - z_mean : e) + beta * t[k] - t_shift;
             et += e * ti;
@@ -715,27 +859,39 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
             const double vk = v[k] - tau * buffer.real[j];
             v[k] = vk;
             double pk = p[k];
-            if (pk > 0.0) {
+            if (pk > 0.0 && pk < H) {
               pk -= tau * t[k];
               if (pk <= 0.0) {
                 if (buffer.changes.size() <= kDirectPoints) buffer.changes.emplace_back(k, -pk);
                 pk = 0.0;
                 ++changed;
+              } else if (pk >= H) {  // the point reaches the hardness: plastic
+                if (buffer.changes.size() <= kDirectPoints) buffer.changes.emplace_back(k, H - pk);
+                pk = H;
+                ++changed;
               }
-            } else if (e_old < 0.0) {
-              pk = -tau * e_old;  // overlap: the point joins the set
+            } else if (pk == 0.0 && e_old < 0.0) {
+              pk = std::min(-tau * e_old, H);  // overlap: the point joins the set
               if (buffer.changes.size() <= kDirectPoints) buffer.changes.emplace_back(k, pk);
+              ++changed;
+              ++joined;
+            } else if (pk == H && e_old > 0.0) {
+              // a plastic point whose surface lies above the level: it unloads into the set
+              pk = std::max(H - tau * e_old, 0.0);
+              if (buffer.changes.size() <= kDirectPoints) buffer.changes.emplace_back(k, pk - H);
               ++changed;
               ++joined;
             }
             p[k] = pk;
-            if (pk > 0.0) {
+            if (pk > 0.0 && pk < H) {
               ++contacts;
               count += 1.0;
               v_sum += vk;
               v_sq += (vk - vbar) * (vk - vbar);
               t_sum += t[k];
               p_sum += pk;
+            } else if (pk == H) {
+              p_sum += H;
             }
           }
           row_contacts[static_cast<std::size_t>(i)] = contacts;
@@ -780,13 +936,15 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   out.grid = surface_->grid;
   const double delta =
       load_controlled ? (sums.count > 0 ? sums.v_sum / sums.count : h_min) : target;
-  double p_sum = 0.0, p_max = 0.0;
+  double p_sum = 0.0, p_max = 0.0, contacts = 0.0, plastic = 0.0;
   // The gap into t's array, the displacement in v's place: the arrays become the solution's.
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     t[i] = p[i] > 0.0 ? 0.0 : std::max(0.0, v[i] - delta);
     v[i] -= h[i];
     p_sum += p[i];
     p_max = std::max(p_max, p[i]);
+    if (p[i] > 0.0) contacts += 1.0;
+    if (p[i] == H) plastic += 1.0;
   }
   out.pressure = std::move(m.p);
   out.displacement = std::move(m.v);
@@ -796,7 +954,8 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   m.t = {};
   out.nominal_pressure = p_sum / static_cast<double>(m.n);
   out.approach = delta;
-  out.pixel_area_fraction = sums.count / static_cast<double>(m.n);
+  out.pixel_area_fraction = (bounded ? contacts : sums.count) / static_cast<double>(m.n);
+  out.plastic_area_fraction = plastic / static_cast<double>(m.n);
   out.max_pressure = p_max;
   report.residual = residual;
   report.best_residual = std::min(best, residual);

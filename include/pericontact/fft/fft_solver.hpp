@@ -4,6 +4,7 @@
 /// the elastic response applied by FFT, the constrained problem solved by the conjugate-gradient
 /// method of Polonsky & Keer (1999).
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +35,10 @@ struct FftOptions {
   bool preconditioner = true;
   int threads = 0;  ///< threads of the transforms and loops, 0 ... 1024; 0 = all cores from
                     ///< 256 x 256 pixels on, one below
+  /// The surface's hardness H: the pressure is bounded, 0 <= p <= H (an elastic-perfectly
+  /// plastic surface; where p = H the surfaces may overlap, the plastic deformation). Infinity:
+  /// none (the elastic problem, unchanged).
+  double hardness = std::numeric_limits<double>::infinity();
   /// Throws InputError naming the field ("tolerance", "max_iterations", "threads") where a value
   /// is outside its range.
   void validate() const;
@@ -72,6 +77,7 @@ struct FftSolution {
   /// deformed surface; the gap is g = h + w - delta  [length].
   double approach = 0.0;
   double pixel_area_fraction = 0.0;  ///< pixels in contact / all pixels
+  double plastic_area_fraction = 0.0;  ///< pixels at the hardness (p = H) / all pixels
   double max_pressure = 0.0;
   FftReport report;
 };
@@ -121,6 +127,8 @@ class PeriodicContactSolver {
 
  private:
   FftSolution solve(bool load_controlled, double target, std::vector<double>&& start);
+  /// The nominal pressure prescribed with a hardness: approaches solved until the load is met.
+  FftSolution solve_bounded_load(double target, std::vector<double>&& start);
   struct Impl;
   std::shared_ptr<const HeightMap> surface_;
   double modulus_;
