@@ -270,6 +270,10 @@ void print_fft(const pc::Case& input, const pc::Solution& s) {
               show(s.max_pressure, "unbounded").c_str(), err(error.max_pressure).c_str());
   std::printf("  real contact area fraction     = %-12s %s\n",
               show(s.contact_area_fraction).c_str(), err(error.contact_area_fraction).c_str());
+  if (s.plastic_area_fraction)
+    std::printf("  plastic area fraction (p = H)  = %s  (hardness H = %s)\n",
+                show(*s.plastic_area_fraction).c_str(),
+                show(input.solver.fft.solver.hardness).c_str());
   if (lattice && s.isolated) {
     std::printf("  isolated (%s) radius at the same P = %s  (%s)\n",
                 s.isolated ? s.isolated->name.c_str() : "none",

@@ -825,6 +825,6 @@ TEST(Hardness, TheRealAreaTendsToTheLoadOverTheHardness) {
     previous_ratio = ratio;
     previous_plastic = s.plastic_area_fraction;
     if (factor <= 2.0) EXPECT_LT(ratio, 1.01) << factor;  // the contact nearly all plastic
-    if (factor == 8.0) EXPECT_GT(ratio, 1.02);  // an elastic ring around the plastic core
+    if (factor == 8.0) EXPECT_GT(ratio, 1.02);            // an elastic ring around the plastic core
   }
 }

@@ -20,8 +20,6 @@
 #include <fftw3.h>
 #include <omp.h>
 
-#include <optional>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,6 +27,7 @@
 #include <limits>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -406,7 +405,8 @@ FftSolution PeriodicContactSolver::solve_nominal_pressure(double nominal_pressur
   if (!(nominal_pressure > 0.0) || !std::isfinite(nominal_pressure)) {
     throw InputError("load.nominal_pressure", format_value(nominal_pressure), "> 0");
   }
-  if (std::isfinite(options_.hardness)) return solve_bounded_load(nominal_pressure, std::move(start));
+  if (std::isfinite(options_.hardness))
+    return solve_bounded_load(nominal_pressure, std::move(start));
   return solve(true, nominal_pressure, std::move(start));
 }
 
@@ -691,9 +691,9 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
       // p = 0), or where every point in contact is plastic (p = H) and carries the load; anything
       // else is a failure, not a solution.
       const bool open = !load_controlled && target <= h_min;
-      const bool plastic = bounded && sums.p_sum > 0.0 &&
-                           (!load_controlled ||
-                            std::abs(sums.p_sum - total_load) <= 1e-12 * total_load);
+      const bool plastic =
+          bounded && sums.p_sum > 0.0 &&
+          (!load_controlled || std::abs(sums.p_sum - total_load) <= 1e-12 * total_load);
       residual = open || plastic ? 0.0 : std::numeric_limits<double>::infinity();
       report.converged = open || plastic;
       break;

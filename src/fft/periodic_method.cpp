@@ -291,6 +291,7 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                               double radius_hint) {
   const auto start = std::chrono::steady_clock::now();
   PeriodicResult result;
+  result.hardness = options.solver.hardness;
   const double modulus = problem.material.contact_modulus;
   const bool lattice = problem.has_indenters();
   // The sub-pixel edge law (p ~ s^1/2) holds for smooth surfaces, not at a flat punch's edge.

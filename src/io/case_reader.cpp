@@ -44,7 +44,7 @@ const std::vector<std::string> kFrictionKeys = {"coefficient", "direction"};
 const std::vector<std::string> kTopLevelKeys = {"title"};
 const std::vector<std::string> kMaterialKeys = {
     "contact_modulus", "halfspace_nu", "halfspace_poisson", "indenter_E",
-    "indenter_nu",     "halfspace_E",  "halfspace_nu"};
+    "indenter_nu",     "halfspace_E",  "halfspace_nu",      "hardness"};
 const std::vector<std::string> kYoungKeys = {"indenter_E", "indenter_nu", "halfspace_E",
                                              "halfspace_nu"};
 const std::vector<std::string> kLatticeKeys = {"kind", "pitch", "vectors"};
@@ -1352,8 +1352,24 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   }
   Problem problem = *built;
   if (problem.has_indenters()) check_scales(problem, root);
-  const SolverOptions solver =
+  SolverOptions solver =
       read_solver(Section(sub_table(root, "solver"), "solver"), solver_json, surface.has_value());
+  {
+    // [material] hardness: the surface's bound on the pressure (the FFT method's)
+    const Section material_section(sub_table(root, "material"), "material");
+    if (material_section.has("hardness")) {
+      const double H = material_section.positive("hardness", "the surface's hardness H");
+      if (!(H <= kMaxModulus))
+        throw InputError("material.hardness", material_section.text("hardness"),
+                         "a pressure in (0, 1e100]");
+      solver.fft.solver.hardness = H;
+      material_json["hardness"] = H;
+      if (solver.method != Method::fft)
+        throw InputError("material.hardness", material_section.text("hardness"),
+                         "a hardness limit (p <= H) is solved by the FFT method only: set "
+                         "solver.method = \"fft\" (the localization method's spots are elastic)");
+    }
+  }
   const std::string method = to_string(solver.method);
   auto load = read_load(Section(sub_table(root, "load"), "load"), problem, load_json);
   if (load) {

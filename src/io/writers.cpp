@@ -165,6 +165,10 @@ void add_fft_keys(const Case& input, const Solution& solution, Json& j) {
   j["approach"] = json_number(field.approach);
   j["mean_gap"] = json_number(result.figures.mean_gap);
   j["pixel_area_fraction"] = json_number(result.figures.pixel_area_fraction);
+  if (solution.plastic_area_fraction) {
+    j["plastic_area_fraction"] = json_number(*solution.plastic_area_fraction);
+    j["hardness"] = json_number(input.solver.fft.solver.hardness);
+  }
   j["cell"] = {{"lx", g.lx}, {"ly", g.ly}, {"indenters", result.indenters_per_cell}};
   j["solver"] = {
       {"method", "fft"},

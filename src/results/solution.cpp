@@ -348,6 +348,7 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
   s.max_pressure = bounded ? f.max_pressure : kNaN;
   s.contact_area_fraction = f.contact_area_fraction;
   s.pixel_area_fraction = f.pixel_area_fraction;
+  if (std::isfinite(result.hardness)) s.plastic_area_fraction = result.field.plastic_area_fraction;
   s.approach = f.approach;
   s.mean_gap = f.mean_gap;
   s.spots_per_cell = static_cast<int>(result.spots.size());

@@ -23,6 +23,11 @@ std::string short_number(double value) {
 
 Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOptions& options,
                    const Progress& progress) {
+  if (std::isfinite(options.fft.solver.hardness))
+    throw InputError("material.hardness", format_value(options.fft.solver.hardness),
+                     "`compare` runs the localization method too, whose spots are elastic: solve "
+                     "a hardness limit by the FFT method (`pericontact solve`, solver.method = "
+                     "\"fft\")");
   if (!problem.has_indenters())
     throw InputError("surface", "(given)",
                      "`compare` needs a lattice of axisymmetric indenters ([lattice] and "

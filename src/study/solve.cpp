@@ -86,6 +86,10 @@ Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions
     throw InputError("method", "\"both\"",
                      "one solve runs one method: \"localization\" or \"fft\"; compare() runs both");
   const bool levels = problem.has_indenters() && problem.basis.size() > 1 && options.entry_loads;
+  if (options.method == Method::localization && std::isfinite(options.fft.solver.hardness))
+    throw InputError("material.hardness", format_value(options.fft.solver.hardness),
+                     "a hardness limit (p <= H) is solved by the FFT method only: set "
+                     "solver.method = \"fft\"");
   if (options.method == Method::localization) {
     const LocalizationMethod method(problem, options.localization);
     try {

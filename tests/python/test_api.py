@@ -468,3 +468,35 @@ def test_a_load_beyond_the_model_is_named_by_the_cases_own_key(example):
     # the largest P' it carries, in the message as in .largest
     assert "the largest load.P_prime the model carries is about %.3g" % \
         error.value.largest["P_prime"] in message
+
+
+def test_hardness_and_friction_are_keys_of_the_case(tmp_path):
+    tables = {"material": {"indenter_E": 1.0, "indenter_nu": 0.3, "halfspace_E": 1.0,
+                           "halfspace_nu": 0.3},
+              "lattice": {"kind": "square", "pitch": 1.0},
+              "indenter": {"shape": "sphere", "radius": 1.0},
+              "load": {"nominal_pressure": 0.002},
+              "solver": {"method": "fft", "grid": [128, 128], "target_error": 0}}
+    case = pc.Case(tables)
+    elastic = pc.solve(case)
+    # H below the elastic peak: the peak is H, part of the contact plastic, the area larger
+    hard = pc.solve(case.with_({"material.hardness": 0.5 * elastic.max_pressure}))
+    assert hard.max_pressure == pytest.approx(0.5 * elastic.max_pressure, rel=1e-12)
+    assert 0 < hard.summary()["plastic_area_fraction"] < hard.pixel_area_fraction
+    assert hard.pixel_area_fraction > elastic.pixel_area_fraction
+    assert hard.nominal_pressure == pytest.approx(0.002, rel=1e-9)
+    with pytest.raises(pc.InputError) as error:
+        pc.solve(case.with_({"material.hardness": 0.01, "solver.method": "localization"}))
+    assert error.value.key == "material.hardness" and "FFT" in str(error.value)
+    with pytest.raises(pc.InputError) as error:
+        case.with_({"friction.coefficient": 1.5})
+    assert error.value.key == "friction.coefficient"
+    with pytest.raises(pc.InputError) as error:
+        case.with_({"friction.angle": 10})
+    assert error.value.key.startswith("friction")
+    # friction reaches the stresses: the surface's tensile maximum grows with mu, beta is 0
+    st0 = pc.stress(case, max_depth=0.3, points=31)
+    st = pc.stress(case.with_({"friction.coefficient": 0.3}), max_depth=0.3, points=31)
+    assert st.stress["friction"] == {"coefficient": 0.3, "direction": 0.0, "dundurs_beta": 0.0}
+    assert st.maxima["tensile"]["max"] > 1.5 * st0.maxima["tensile"]["max"]
+    assert st.maxima["tensile"]["z"] == 0.0

@@ -76,7 +76,7 @@ struct FftSolution {
   /// Rigid approach delta: the indenters' lowest point lies delta below the mean plane of the
   /// deformed surface; the gap is g = h + w - delta  [length].
   double approach = 0.0;
-  double pixel_area_fraction = 0.0;  ///< pixels in contact / all pixels
+  double pixel_area_fraction = 0.0;    ///< pixels in contact / all pixels
   double plastic_area_fraction = 0.0;  ///< pixels at the hardness (p = H) / all pixels
   double max_pressure = 0.0;
   FftReport report;

@@ -96,6 +96,8 @@ struct PeriodicResult {
   std::vector<Spot> spots;
   PeriodicFigures figures;
   int indenters_per_cell = 0;  ///< 0 for a height map
+  /// The surface's hardness the solve bounded the pressure by (infinity: none).
+  double hardness = std::numeric_limits<double>::infinity();
   /// The rectangular cell's indenters (cell_indenters()), whose indices the surface's owners
   /// and the spots' shares carry; empty for a height map.
   std::vector<CellIndenter> indenters;

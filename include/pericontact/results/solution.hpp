@@ -116,7 +116,9 @@ struct Solution {
   double mean_pressure = kNaN;                ///< P / (pi a^2); NaN for a map  [pressure]
   double contact_area_fraction = kNaN;        ///< real contact area / nominal area  [-]
   std::optional<double> pixel_area_fraction;  ///< the FFT method: contact pixels / all pixels
-  std::optional<double> approach;             ///< the FFT method: the rigid approach  [length]
+  /// The FFT method with a hardness: the pixels at p = H / all pixels (the plastic contact).
+  std::optional<double> plastic_area_fraction;
+  std::optional<double> approach;     ///< the FFT method: the rigid approach  [length]
   std::optional<double> mean_gap;     ///< the FFT method: the gap's mean over the cell  [length]
   std::optional<int> spots_per_cell;  ///< the FFT method: contact spots in the rectangular cell
   /// The FFT method on a lattice: some spot holds the surfaces of more than one indenter (the
