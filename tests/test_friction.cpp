@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "pericontact/geometry/friction.hpp"
+#include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/problem.hpp"
 #include "pericontact/stress/stress_field.hpp"
 #include "pericontact/study/solve.hpp"
@@ -138,3 +140,76 @@ TEST(SlidingHertz, BothMethodsGiveOneField) {
 }
 
 }  // namespace
+
+namespace {
+
+/// A rigid sphere on an elastic half-space (beta = (1 - 2 nu) / (2 (1 - nu)) = 0.286), sliding
+/// with mu along `direction`, by the FFT method on 128^2 of a unit square cell.
+pc::Solution rigid_sliding(double mu, double direction) {
+  const pc::Problem problem(
+      pc::Material::from_young(std::numeric_limits<double>::infinity(), 0.0, 1.0, kNu),
+      pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
+  pc::SolverOptions options;
+  options.method = pc::Method::fft;
+  options.fft.nx = options.fft.ny = 128;
+  options.fft.target_error = 0.0;
+  options.fft.error_estimate = false;
+  options.fft.solver.tolerance = 1e-11;
+  options.fft.friction_coupling = mu * *problem.material.dundurs_beta;
+  options.fft.friction_direction = direction;
+  return pc::solve(problem, pc::LoadSpec{pc::LoadKind::nominal_pressure, 0.002}, options);
+}
+
+/// The pressure's centroid along x about the indenter at the origin (the cell wrapped round).
+double centroid_x(const pc::Solution& s) {
+  const pc::FftSolution& f = s.fft->field;
+  double sum = 0.0, moment = 0.0;
+  for (int i = 0; i < f.grid.nx; ++i)
+    for (int j = 0; j < f.grid.ny; ++j) {
+      const double p = f.pressure[static_cast<std::size_t>(i) * f.grid.ny + j];
+      sum += p;
+      moment += p * pc::periodic_offset(f.grid.x(i), f.grid.lx);
+    }
+  return moment / sum;
+}
+
+}  // namespace
+
+TEST(SlidingDissimilar, BetaIsDundursForARigidIndenter) {
+  EXPECT_NEAR(pc::dundurs_beta(std::numeric_limits<double>::infinity(), 0.0, 1.0, 0.3), 0.4 / 1.4,
+              1e-15);
+  EXPECT_EQ(pc::dundurs_beta(2.0, 0.3, 2.0, 0.3), 0.0);  // similar bodies
+  // swapping the bodies' materials flips its sign
+  EXPECT_NEAR(pc::dundurs_beta(1.0, 0.2, 3.0, 0.4), -pc::dundurs_beta(3.0, 0.4, 1.0, 0.2), 1e-15);
+}
+
+TEST(SlidingDissimilar, TheCoupledPressureShiftsInProportionAndMirrorsWithTheDirection) {
+  // The friction traction's normal displacement tilts the pressure along the sliding direction:
+  // at first order the centroid moves in proportion to mu beta; sliding the other way mirrors
+  // the pressure; across the direction nothing moves; the load stays the load.
+  const pc::Solution none = rigid_sliding(0.0, 0.0);
+  const pc::Solution a = rigid_sliding(0.1, 0.0), b = rigid_sliding(0.2, 0.0);
+  const pc::Solution back = rigid_sliding(0.2, std::numbers::pi);
+  ASSERT_TRUE(a.converged() && b.converged() && back.converged());
+  EXPECT_NEAR(centroid_x(none), 0.0, 1e-12);
+  const double da = centroid_x(a), db = centroid_x(b);
+  EXPECT_GT(std::abs(da), 1e-4 * a.contact_radius);
+  EXPECT_NEAR(db / da, 2.0, 0.05);  // linear in mu beta (measured within 1 %)
+  EXPECT_NEAR(centroid_x(back), -db, 1e-9);
+  const pc::FftSolution& f = b.fft->field;
+  const pc::FftSolution& g = back.fft->field;
+  // The pixel centres sit at (i + 1/2) dx: x -> -x maps pixel i to nx - 1 - i.
+  double mirror = 0.0, peak = 0.0;
+  for (int i = 0; i < f.grid.nx; ++i)
+    for (int j = 0; j < f.grid.ny; ++j) {
+      const double p = f.pressure[static_cast<std::size_t>(i) * f.grid.ny + j];
+      const double q = g.pressure[static_cast<std::size_t>(f.grid.nx - 1 - i) * f.grid.ny + j];
+      mirror = std::max(mirror, std::abs(p - q));
+      peak = std::max(peak, p);
+    }
+  EXPECT_LT(mirror, 1e-8 * peak);
+  EXPECT_NEAR(b.nominal_pressure, 0.002, 1e-12);
+  // Sliding along y moves the centroid along y only.
+  const pc::Solution across = rigid_sliding(0.2, std::numbers::pi / 2);
+  EXPECT_NEAR(centroid_x(across), 0.0, 1e-9);
+}

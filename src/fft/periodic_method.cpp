@@ -1,11 +1,16 @@
 #include "pericontact/fft/periodic_method.hpp"
 
+#include <fftw3.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <limits>
+#include <mutex>
 #include <numbers>
 
+#include "../numerics/fftw_planner.hpp"
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/surface.hpp"
 #include "pericontact/localization/multi_level_solver.hpp"
@@ -285,6 +290,55 @@ PeriodicGrid choose_grid(const Problem& problem, const FftMethodOptions& options
   return grid;
 }
 
+namespace {
+
+/// The normal displacement of the surfaces that the friction traction mu p along (cos, sin)
+/// of `direction` makes between bodies of Dundurs' beta: coupling = mu beta; by the spectral
+/// multiplier -i coupling (q/|q| . f) 2 / (E* |q|) (the difference of the two bodies' Cerruti
+/// displacements; Nyquist modes, which a real field cannot carry as an odd part, left out).
+std::vector<double> tangential_displacement(const PeriodicGrid& grid,
+                                            const std::vector<double>& pressure, double modulus,
+                                            double coupling, double direction) {
+  const int nx = grid.nx, ny = grid.ny, nyh = ny / 2 + 1;
+  std::vector<double> in(pressure);
+  std::vector<std::complex<double>> spectrum(static_cast<std::size_t>(nx) * nyh);
+  std::vector<double> out(grid.size());
+  const std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  prepare_fftw_planner();
+  fftw_plan_with_nthreads(1);
+  fftw_plan forward =
+      fftw_plan_dft_r2c_2d(nx, ny, in.data(), reinterpret_cast<fftw_complex*>(spectrum.data()),
+                           FFTW_ESTIMATE | FFTW_UNALIGNED);
+  fftw_execute(forward);
+  fftw_destroy_plan(forward);
+  const double fx = std::cos(direction), fy = std::sin(direction);
+  const double n = static_cast<double>(grid.size());
+  for (int i = 0; i < nx; ++i) {
+    const int fi = i <= nx / 2 ? i : i - nx;
+    for (int j = 0; j < nyh; ++j) {
+      std::complex<double>& c = spectrum[static_cast<std::size_t>(i) * nyh + j];
+      const bool nyquist = (nx % 2 == 0 && i == nx / 2) || (ny % 2 == 0 && j == ny / 2);
+      if ((i == 0 && j == 0) || nyquist) {
+        c = 0.0;
+        continue;
+      }
+      const double qx = 2.0 * std::numbers::pi * fi / grid.lx,
+                   qy = 2.0 * std::numbers::pi * j / grid.ly;
+      const double q = std::hypot(qx, qy);
+      const double along = (qx * fx + qy * fy) / q;
+      c *= std::complex<double>(0.0, -coupling * along * 2.0 / (modulus * q)) / n;
+    }
+  }
+  fftw_plan backward =
+      fftw_plan_dft_c2r_2d(nx, ny, reinterpret_cast<fftw_complex*>(spectrum.data()), out.data(),
+                           FFTW_ESTIMATE | FFTW_UNALIGNED);
+  fftw_execute(backward);
+  fftw_destroy_plan(backward);
+  return out;
+}
+
+}  // namespace
+
 PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                               const FftMethodOptions& options,
                               const std::function<void(const std::string&)>& progress,
@@ -369,9 +423,43 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                    format_value(residual, 2));
       });
     }
-    return load.kind == LoadKind::approach
-               ? solver.solve_approach(load.value, std::move(first))
-               : solver.solve_nominal_pressure(nominal, std::move(first));
+    FftSolution field = load.kind == LoadKind::approach
+                            ? solver.solve_approach(load.value, std::move(first))
+                            : solver.solve_nominal_pressure(nominal, std::move(first));
+    if (options.friction_coupling == 0.0) return field;
+    // Friction between dissimilar bodies: the traction's normal displacement w_t(p) changes the
+    // gap; solved again on h + w_t until the pressure stops changing (a contraction of about
+    // |mu beta| a step), each solve starting from the last pressure.
+    FftReport total = field.report;
+    std::vector<double> w;
+    for (int outer = 0; outer < 100; ++outer) {
+      w = tangential_displacement(surface->grid, field.pressure, modulus, options.friction_coupling,
+                                  options.friction_direction);
+      HeightMap shifted = *surface;
+      for (std::size_t k = 0; k < w.size(); ++k) shifted.height[k] += w[k];
+      PeriodicContactSolver coupled(std::make_shared<const HeightMap>(std::move(shifted)), modulus,
+                                    options.solver);
+      const std::vector<double> previous = field.pressure;
+      field = load.kind == LoadKind::approach ? coupled.solve_approach(load.value, previous)
+                                              : coupled.solve_nominal_pressure(nominal, previous);
+      total.iterations += field.report.iterations;
+      total.convolutions += field.report.convolutions;
+      total.seconds += field.report.seconds;
+      double change = 0.0, peak = 0.0;
+      for (std::size_t k = 0; k < previous.size(); ++k) {
+        change = std::max(change, std::abs(field.pressure[k] - previous[k]));
+        peak = std::max(peak, field.pressure[k]);
+      }
+      if (!field.report.converged || change <= 1e-9 * peak) break;
+    }
+    // the displacement reported is the whole one, normal and tangential: gap = h + w - delta
+    w = tangential_displacement(surface->grid, field.pressure, modulus, options.friction_coupling,
+                                options.friction_direction);
+    for (std::size_t k = 0; k < w.size(); ++k) field.displacement[k] += w[k];
+    total.residual = field.report.residual;
+    total.converged = field.report.converged;
+    field.report = total;
+    return field;
   };
   const PeriodicGrid fine = result.surface->grid;
   if (!lattice || options.nx > 0)

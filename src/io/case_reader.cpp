@@ -1423,6 +1423,11 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   const Friction friction = read_friction(Section(sub_table(root, "friction"), "friction"),
                                           problem.material, friction_json);
   stress.field.friction = friction;
+  // Dissimilar bodies: the FFT method solves the pressure with the traction's coupling.
+  if (friction.active() && problem.material.dundurs_beta) {
+    solver.fft.friction_coupling = friction.coefficient * *problem.material.dundurs_beta;
+    solver.fft.friction_direction = friction.direction;
+  }
 
   resolved["material"] = material_json;
   resolved["lattice"] = lattice_json;

@@ -94,6 +94,13 @@ Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions
     const LocalizationMethod method(problem, options.localization);
     try {
       Solution s = method.solve(load);
+      if (std::abs(options.fft.friction_coupling) > 1e-3)
+        s.warnings.push_back(
+            "friction: the localization method's pressure is the frictionless one (uncoupled), "
+            "while |mu beta| = " +
+            format_value(std::abs(options.fft.friction_coupling), 3) +
+            " (Dundurs' beta of dissimilar bodies): the pressure and the stresses are off by about "
+            "that fraction; the FFT method (solver.method = \"fft\") solves it coupled");
       if (levels) attach_entry_loads(s, entry_loads(problem, options, progress));
       return s;
     } catch (const NotAContactError&) {

@@ -324,14 +324,7 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
           "friction: the pressure is the frictionless one, exact for elastically similar bodies "
           "(Dundurs' beta = 0); with the contact modulus alone beta is unknown: give indenter_E, "
           "indenter_nu, halfspace_E and halfspace_nu to have it checked");
-    } else if (std::abs(f.coefficient * *beta) > 1e-3) {
-      report.solution.warnings.push_back(
-          "friction: the pressure is the frictionless one (the tangential traction's effect on "
-          "the normal displacement left out), while |mu beta| = " +
-          format_value(std::abs(f.coefficient * *beta), 3) +
-          " (Dundurs' beta = " + format_value(*beta, 3) +
-          "): the pressure, and the stresses from it, are off by about that fraction");
-    }
+    }  // a known beta: the FFT method solves it coupled, the localization method warns
   }
   const StressField field(problem, report.solution, stress.field);
   report.halfspace_nu = problem.material.halfspace_nu;

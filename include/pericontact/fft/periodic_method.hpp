@@ -31,6 +31,12 @@ struct FftMethodOptions {
   /// automatic grid (a lattice without solver.grid) is doubled along both axes, up to
   /// kMaxRefinedPixels, each grid started from the last.
   double target_error = 1e-3;
+  /// Full sliding between dissimilar bodies: mu times Dundurs' beta, and the sliding direction
+  /// [rad]. The friction traction mu p then displaces the surfaces normally as well (w_t(q) =
+  /// -i mu beta (q/|q| . f) 2 P(q) / (E* |q|)), and the pressure is solved with that coupling,
+  /// by repeated solves on the gap it changes. 0: uncoupled (beta = 0, or no friction).
+  double friction_coupling = 0.0;
+  double friction_direction = 0.0;
   /// Throws InputError naming the field ("grid", "points_per_radius", or the solver's) where a
   /// value is outside its range.
   void validate() const;
