@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Sliding friction's and the hardness limit's cost against the plain problems (medians):
+
+- the stress report of a sliding Hertz array (mu = 0.3) against the frictionless one, by
+  either method;
+- the FFT solve with a hardness (H = 0.75 p_max) against the elastic solve, on the seed's dense
+  case (l' = 0.25, P' = 0.0044) and on a 1024^2 rough map.
+
+    PYTHONPATH=build/python /usr/bin/python3 bench/friction_hardness.py [--repeats N]
+"""
+import argparse
+import statistics
+import time
+
+import pericontact as pc
+
+
+def median_seconds(f, repeats):
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        out = f()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times), out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+    r = args.repeats
+    sliding = pc.Case({"material": {"indenter_E": 1.0, "indenter_nu": 0.3, "halfspace_E": 1.0,
+                                    "halfspace_nu": 0.3},
+                       "lattice": {"kind": "hexagonal", "pitch": 0.5},
+                       "indenter": {"shape": "sphere", "radius": 1.0},
+                       "load": {"pbar_prime": 0.05},
+                       "solver": {"points_per_radius": 24, "target_error": 0}})
+    print("stress report (profiles, maxima), mu = 0.3 against mu = 0:")
+    for method in ("fft", "localization"):
+        plain, _ = median_seconds(lambda: pc.stress(sliding, method=method), r)
+        rub, _ = median_seconds(
+            lambda: pc.stress(sliding.with_({"friction.coefficient": 0.3}), method=method), r)
+        print("  %-13s %7.3f s  %7.3f s  ratio %.2f" % (method, plain, rub, rub / plain))
+    print("FFT solve with a hardness H = 0.75 p_max against the elastic solve:")
+    seed = pc.Case({"material": {"contact_modulus": 1.0},
+                    "lattice": {"kind": "hexagonal", "pitch": 0.25},
+                    "indenter": {"shape": "sphere", "radius": 1.0},
+                    "load": {"P_prime": 0.0044},
+                    "solver": {"method": "fft", "target_error": 0, "error_estimate": False}})
+    rough = pc.Case({"material": {"contact_modulus": 1.0},
+                     "surface": {"size": [1.0, 1.0],
+                                 "generate": {"hurst": 0.8, "rms_slope": 0.1,
+                                              "grid": [1024, 1024], "seed": 1}},
+                     "load": {"nominal_pressure": 0.005},
+                     "solver": {"target_error": 0, "error_estimate": False}})
+    for name, case in (("seed case", seed), ("1024^2 rough", rough)):
+        t_e, e = median_seconds(lambda: pc.solve(case), r)
+        hard = case.with_({"material.hardness": 0.75 * e.max_pressure})
+        t_h, h = median_seconds(lambda: pc.solve(hard), r)
+        print("  %-13s elastic %6.3f s (%d it), H = 0.75 p_max %6.3f s (%d it): ratio %.2f, "
+              "plastic %.3g of the area" %
+              (name, t_e, e.summary()["solver"]["iterations"], t_h,
+               h.summary()["solver"]["iterations"], t_h / t_e,
+               h.summary()["plastic_area_fraction"]))
+
+
+if __name__ == "__main__":
+    main()
