@@ -412,13 +412,13 @@ int run_stress(const Arguments& args, const Run& run, const pc::Case& input) {
     if (!onset.reached) {
       std::printf("yield onset           not found: %s\n", onset.note.c_str());
     } else {
-      std::printf("yield onset (%s)  pbar = %s at x = %s, y = %s, z = %s, %s (%d solves)\n",
-                  input.stress.criterion == pc::YieldCriterion::tresca ? "Tresca" : "von Mises",
-                  show(onset.nominal_pressure).c_str(), show(onset.where.x, "n/a", 4).c_str(),
-                  show(onset.where.y, "n/a", 4).c_str(), show(onset.where.z, "n/a", 4).c_str(),
-                  onset.where.z <= 1e-9 * report->max_depth ? "at the surface"
-                                                            : "below the surface",
-                  onset.solves);
+      std::printf(
+          "yield onset (%s)  pbar = %s at x = %s, y = %s, z = %s, %s (%d solves)\n",
+          input.stress.criterion == pc::YieldCriterion::tresca ? "Tresca" : "von Mises",
+          show(onset.nominal_pressure).c_str(), show(onset.where.x, "n/a", 4).c_str(),
+          show(onset.where.y, "n/a", 4).c_str(), show(onset.where.z, "n/a", 4).c_str(),
+          onset.where.z <= 1e-9 * report->max_depth ? "at the surface" : "below the surface",
+          onset.solves);
     }
   }
   std::printf("wrote %s: summary.json, %zu profiles, %zu maps%s\n", dir.c_str(),
