@@ -136,7 +136,7 @@ TEST(SlidingHertz, BothMethodsGiveOneField) {
         worst = std::max(worst, std::abs(u - v));
       scale = std::max(scale, std::abs(e.szz));
     }
-  EXPECT_LT(worst / scale, 0.01);  // measured below 0.3 %
+  EXPECT_LT(worst / scale, 0.01);  // measured 0.02 % of the largest |sigma_zz| there
 }
 
 }  // namespace
