@@ -461,7 +461,11 @@ FftSolution PeriodicContactSolver::solve_bounded_load(double target, std::vector
     h_min = std::min(h_min, v);
     if (surface_->reachable(v)) h_max = std::max(h_max, v);
   }
-  double step = std::max(0.25 * (lo_delta - h_min), 1e-12 * std::max(1.0, std::abs(lo_delta)));
+  // The first step from the load's deficit over the secant stiffness of the elastic curve from
+  // first touch, target / (delta - h_min): below its tangent, so the step overshoots a little
+  // and one step usually brackets the load.
+  const double secant = target / std::max(lo_delta - h_min, std::numeric_limits<double>::min());
+  double step = std::max(1.1 * (-fa) / secant, 1e-12 * std::max(1.0, std::abs(lo_delta)));
   double b = a, fb = fa;
   for (int k = 0; k < 60 && fb < 0.0; ++k) {
     a = b, fa = fb;
@@ -665,20 +669,26 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
     if (sums.count == 0.0 && bounded && !load_controlled) {
       // Every point in contact plastic: those whose surface lies above the level unload (a
       // start from a deeper approach), and the iteration goes on from there.
+      // ... and points without pressure that overlap join (with the pressure of the overlap at
+      // the cell's stiffness, as at the start): only then is it a solution.
       long released = 0;
+      const double stiffness = modulus_ * kPi / std::max(surface_->grid.lx, surface_->grid.ly);
 #pragma omp parallel for reduction(+ : released) num_threads(threads) schedule(static)
-      for (std::ptrdiff_t i = 0; i < n; ++i)
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (p[i] == H && v[i] > target) {
           p[i] = 0.0;
           ++released;
+        } else if (p[i] == 0.0 && v[i] < target) {
+          p[i] = std::min((target - v[i]) * stiffness, H);
+          ++released;
         }
+      }
       if (released > 0) {
         sums = refresh(0.0, shift);
         restart = true;
         clean = false;
         if (sums.count == 0.0 && sums.p_sum == 0.0) {
           // nothing left in contact: start again from the overlap
-          const double stiffness = modulus_ * kPi / std::max(surface_->grid.lx, surface_->grid.ly);
           for (std::ptrdiff_t i = 0; i < n; ++i)
             p[i] = std::min(std::max(0.0, target - h[i]) * stiffness, H);
           sums = refresh(0.0, shift);
