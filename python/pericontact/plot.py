@@ -21,6 +21,8 @@ Draws whatever OUTDIR holds:
   -> plot_fields.png, and the largest contact spot close up -> plot_largest_spot.png
 - map.json, map.npy (design map): contours of the targets' results over the two keys, each
   target's boundary, the region where all hold hatched  -> plot_map.png
+- design.json, samples.csv (design): each target's result against the varied key, the target,
+  where all hold, the stretches beyond the model, the exact checks  -> plot_design.png
 
 Axes carry the quantity's name and symbol, "[case units]" where it has the units of the case
 file and none for the seed's dimensionless groups. Maps show one period (--periods N: N x N).
@@ -654,6 +656,43 @@ def _design_map(plt, folder, written):
     _save(plt, fig, folder, "plot_map.png", written)
 
 
+def _design(plt, folder, written):
+    """A design (design.json, samples.csv): each target's result against the varied key, the
+    target's value, the stretches where all hold shaded, those beyond the model grey, and the
+    exact method's checks as markers."""
+    d = _json(folder, "design.json")
+    path = os.path.join(folder, "samples.csv")
+    if not d or not os.path.isfile(path):
+        return
+    samples = _read_csv(path)
+    key = d["key"]
+    x = samples[key]
+    targets = d["targets"]
+    fig, axes = plt.subplots(1, len(targets), figsize=(max(7.5, 5.6 * len(targets)), 4.4),
+                             squeeze=False)
+    for a, t in zip(axes.flat, targets):
+        a.plot(x, samples[t["result"]], "-o", ms=3, color="C0",
+               label="%s method, samples" % d["method"])
+        a.axhline(t["value"], color="k", ls="--", lw=0.9, label=t["text"])
+        for f in d["feasible"]:
+            a.axvspan(f["from"], f["to"], color="tab:green", alpha=0.15, lw=0)
+        for r in d["roots"]:
+            a.axvline(r, color="tab:green", lw=1.2)
+        for b in d["beyond_model"]:
+            a.axvspan(b["from"], b["to"], color="0.8", alpha=0.6, lw=0)
+        for c in d["checks"]:
+            v = (c["exact"].get("values") or {}).get(t["result"])
+            if v is not None:
+                a.plot(c["x"], v, "s", ms=6, mfc="none", color="tab:red")
+        a.set_xlabel(label(key))
+        a.set_ylabel(label(t["result"]))
+        a.legend(fontsize=7)
+    met = "met" if d["met"] else "NOT met"
+    fig.suptitle("Design over %s: %s\ngreen: where every target holds; grey: beyond the model;\n"
+                 "red squares: the exact method's checks" % (key, met), fontsize=9)
+    _save(plt, fig, folder, "plot_design.png", written)
+
+
 def plot(folder, periods=1):
     """Draws every plot the files in ``folder`` allow, lists them in the folder's manifest
     (so that the next run into the folder replaces them with its own files) and returns the
@@ -674,6 +713,7 @@ def plot(folder, periods=1):
         _planes(plt, folder, written, periods)
         _fields(plt, folder, written, periods)
         _design_map(plt, folder, written)
+        _design(plt, folder, written)
     finally:
         # what was drawn is listed even where a later plot failed
         _record(folder, [os.path.basename(w) for w in written])

@@ -63,6 +63,10 @@ def test_where_the_model_ends_is_reported_as_such(tmp_path):
     assert 0.19 < beyond["to"] < 0.2
     assert d["feasible"][0]["from_kind"] == "model_limit"
     assert "beyond the localization model" in out
+    done = subprocess.run([sys.executable, "-m", "pericontact.plot", str(tmp_path)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert os.path.getsize(tmp_path / "plot_design.png") > 15000
 
 
 def test_bad_questions_exit_two_naming_the_option(tmp_path):
