@@ -454,13 +454,8 @@ FftSolution PeriodicContactSolver::solve_bounded_load(double target, std::vector
     return f;
   };
   double a = lo_delta, fa = at(a);
-  // the upper end: steps that double until the load is passed (the surface's height range
-  // bounds them: at the top of the surface every point is in contact)
-  double h_min = std::numeric_limits<double>::infinity(), h_max = -h_min;
-  for (const double v : surface_->height) {
-    h_min = std::min(h_min, v);
-    if (surface_->reachable(v)) h_max = std::max(h_max, v);
-  }
+  // the upper end: steps that double until the load is passed
+  const double h_min = *std::min_element(surface_->height.begin(), surface_->height.end());
   // The first step from the load's deficit over the secant stiffness of the elastic curve from
   // first touch, target / (delta - h_min): below its tangent, so the step overshoots a little
   // and one step usually brackets the load.

@@ -428,8 +428,8 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                             : solver.solve_nominal_pressure(nominal, std::move(first));
     if (options.friction_coupling == 0.0) return field;
     // Friction between dissimilar bodies: the traction's normal displacement w_t(p) changes the
-    // gap; solved again on h + w_t until the pressure stops changing (a contraction of about
-    // |mu beta| a step), each solve starting from the last pressure.
+    // gap; solved again on h + w_t until the pressure stops changing (12 to 19 solves for mu
+    // beta from 0.06 to 0.29, docs/theory.md), each solve starting from the last pressure.
     FftReport total = field.report;
     std::vector<double> w;
     for (int outer = 0; outer < 100; ++outer) {

@@ -360,14 +360,12 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
     return best;
   };
   StressMaxima out{refine(0), refine(1), {}};
-  if (!start) {
-    out.tensile = refine(2);
-  } else {
+  if (start) {
     // a warm start (the yield search) refines from the last maxima: the surface's as well
     const StressMeasures m = measures(field.at(start->tensile.x, start->tensile.y, 0.0));
     samples.push_back({start->tensile.x, start->tensile.y, 0.0, -kInf, -kInf, m.s1});
-    out.tensile = refine(2);
   }
+  out.tensile = refine(2);
   return out;
 }
 
