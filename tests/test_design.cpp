@@ -218,6 +218,7 @@ TEST(CaseDesign, TheAnswerIsWhatADenseScanOfSolvesFinds) {
   EXPECT_GE(d.result.feasible[0].to, last);  // the scan's last feasible pitch lies inside
   EXPECT_LT(d.result.feasible[0].to, last + step);
   EXPECT_EQ(d.result.feasible[0].to_target, 1);  // the area's boundary
+  // the root to 1e-7 of the range (3.5e-6 um of pitch) moves the area by about 3e-8
   EXPECT_NEAR(solve_at(d.result.feasible[0].to).contact_area_fraction, 0.03, 1e-6);
   // The exact method's check at that end: both methods' values, within the method agreement
   // of a sparse array (a/l about 0.1 here: 0.1 %).
