@@ -2,7 +2,7 @@
 """Sliding friction's and the hardness limit's cost against the plain problems (medians):
 
 - the stress report of a sliding Hertz array (mu = 0.3) against the frictionless one, by
-  either method;
+  either method, on a dense array (l' = 0.5) and a sparse one (a/l = 0.1, nearly isolated);
 - the FFT solve with a hardness (H = 0.75 p_max) against the elastic solve, on the seed's dense
   case (l' = 0.25, P' = 0.0044) and on a 1024^2 rough map.
 
@@ -35,12 +35,21 @@ def main():
                        "indenter": {"shape": "sphere", "radius": 1.0},
                        "load": {"pbar_prime": 0.05},
                        "solver": {"points_per_radius": 24, "target_error": 0}})
+    # Hamilton's case of tests/test_friction.cpp: nearly isolated spots, a/l = 0.1
+    sparse = pc.Case({"material": {"indenter_E": 1.0, "indenter_nu": 0.3, "halfspace_E": 1.0,
+                                   "halfspace_nu": 0.3},
+                      "lattice": {"kind": "square", "pitch": 1.0},
+                      "indenter": {"shape": "sphere", "radius": 1.0},
+                      "load": {"load_per_indenter": 4.0 / 3.0 * 0.001 / (2 * (1 - 0.09))},
+                      "solver": {"points_per_radius": 24, "target_error": 0}})
     print("stress report (profiles, maxima), mu = 0.3 against mu = 0:")
-    for method in ("fft", "localization"):
-        plain, _ = median_seconds(lambda: pc.stress(sliding, method=method), r)
-        rub, _ = median_seconds(
-            lambda: pc.stress(sliding.with_({"friction.coefficient": 0.3}), method=method), r)
-        print("  %-13s %7.3f s  %7.3f s  ratio %.2f" % (method, plain, rub, rub / plain))
+    for name, case in (("l' = 0.5", sliding), ("a/l = 0.1", sparse)):
+        for method in ("fft", "localization"):
+            plain, _ = median_seconds(lambda: pc.stress(case, method=method), r)
+            rub, _ = median_seconds(
+                lambda: pc.stress(case.with_({"friction.coefficient": 0.3}), method=method), r)
+            print("  %-10s %-13s %7.3f s  %7.3f s  ratio %.2f" %
+                  (name, method, plain, rub, rub / plain))
     print("FFT solve with a hardness H = 0.75 p_max against the elastic solve:")
     seed = pc.Case({"material": {"contact_modulus": 1.0},
                     "lattice": {"kind": "hexagonal", "pitch": 0.25},

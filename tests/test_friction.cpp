@@ -5,6 +5,7 @@
 /// the surface above mu of about 0.3; the two methods' fields agree.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -12,6 +13,7 @@
 #include "pericontact/geometry/friction.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/problem.hpp"
+#include "pericontact/numerics/quadrature.hpp"
 #include "pericontact/stress/stress_field.hpp"
 #include "pericontact/study/solve.hpp"
 
@@ -112,8 +114,117 @@ TEST(SlidingHertz, FirstYieldMovesToTheSurfaceAboveAFrictionOfAboutPointThree) {
   EXPECT_NEAR(std::remainder(none.von_mises.x, 1.0), 0.0, 0.02 * a);
 }
 
+TEST(CerrutiPointForce, IsInEquilibriumCompatibleAndCarriesItsForce) {
+  // The point-force field of a unit tangential force along (cos 0.4, sin 0.4): div sigma = 0 and
+  // the Beltrami-Michell equations (1 + nu) lap sigma_ij + d_i d_j tr sigma = 0 (central
+  // differences), a free surface away from the force, and -sigma_iz integrated over a plane
+  // z = h gives the force (Gauss-Legendre in the radius, to r = 400 h, the tail closed-form).
+  const double fx = std::cos(0.4), fy = std::sin(0.4);
+  const auto field = [&](const std::array<double, 3>& p) {
+    const pc::StressTensor s = pc::cerruti_point_force(p[0], p[1], p[2], kNu, fx, fy);
+    return std::array<std::array<double, 3>, 3>{
+        {{s.sxx, s.sxy, s.sxz}, {s.sxy, s.syy, s.syz}, {s.sxz, s.syz, s.szz}}};
+  };
+  for (const std::array<double, 3> p :
+       {std::array<double, 3>{0.3, 0.7, 0.4}, {-1.1, 0.2, 0.05}, {0.5, -0.4, 2.0}}) {
+    const double scale = 1.0 / (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);  // ~ |sigma|
+    const auto at = [&](int i, double h, int j = 0, double k = 0.0) {
+      std::array<double, 3> q = p;
+      q[i] += h;
+      q[j] += k;
+      return field(q);
+    };
+    const double h = 1e-5 * std::sqrt(1.0 / scale);
+    for (int i = 0; i < 3; ++i) {
+      double div = 0.0;
+      for (int j = 0; j < 3; ++j) div += (at(j, h)[i][j] - at(j, -h)[i][j]) / (2.0 * h);
+      EXPECT_LT(std::abs(div), 1e-6 * scale / std::sqrt(1.0 / scale));
+    }
+    const double g = 1e-3 * std::sqrt(1.0 / scale);
+    const auto trace = [](const std::array<std::array<double, 3>, 3>& t) {
+      return t[0][0] + t[1][1] + t[2][2];
+    };
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) {
+        double lap = 0.0;
+        for (int k = 0; k < 3; ++k)
+          lap += (at(k, g)[i][j] - 2.0 * field(p)[i][j] + at(k, -g)[i][j]) / (g * g);
+        const double dd = (trace(at(i, g, j, g)) - trace(at(i, g, j, -g)) - trace(at(i, -g, j, g)) +
+                           trace(at(i, -g, j, -g))) /
+                          (4.0 * g * g);
+        EXPECT_LT(std::abs((1.0 + kNu) * lap + dd), 1e-4 * std::abs(lap) + 1e-4 * scale * scale)
+            << i << j;
+      }
+  }
+  const pc::StressTensor surface = pc::cerruti_point_force(0.3, -0.2, 0.0, kNu, fx, fy);
+  EXPECT_EQ(surface.szz, 0.0);
+  EXPECT_EQ(surface.sxz, 0.0);
+  EXPECT_EQ(surface.syz, 0.0);
+  const double depth = 0.5, reach = 400.0 * depth;
+  const pc::GaussLegendre radial(64, 0.0, 1.0);
+  double force_x = 0.0, force_y = 0.0, force_z = 0.0;
+  for (int k = 0; k < 64; ++k) {
+    // r = reach u^2 clusters the nodes under the force
+    const double u = radial.nodes[k], r = reach * u * u, w = radial.weights[k] * 2.0 * reach * u;
+    for (int j = 0; j < 64; ++j) {
+      const double t = 2.0 * std::numbers::pi * (j + 0.5) / 64;
+      const pc::StressTensor s =
+          pc::cerruti_point_force(r * std::cos(t), r * std::sin(t), depth, kNu, fx, fy);
+      const double da = w * r * 2.0 * std::numbers::pi / 64;
+      force_x -= s.sxz * da, force_y -= s.syz * da, force_z -= s.szz * da;
+    }
+  }
+  // the tail beyond the reach carries 3 h / (2 reach) of the force (sigma_iz ~ 1 / r^4 there)
+  EXPECT_NEAR(force_x / (1.0 - 1.5 * depth / reach), fx, 1e-4);
+  EXPECT_NEAR(force_y / (1.0 - 1.5 * depth / reach), fy, 1e-4);
+  EXPECT_NEAR(force_z, 0.0, 1e-9);
+}
+
+TEST(SlidingHertz, TheSurfaceStressesInsideTheSpotAreHamiltons) {
+  // Inside a sliding Hertz contact the friction's surface stresses are linear (Hamilton 1983;
+  // Johnson, Contact Mechanics, 7.2): sigma_xx = -(4 + nu) pi mu p0 x / 8a, sigma_yy =
+  // -3 nu pi mu p0 x / 8a, sigma_xy = -(2 - nu) pi mu p0 y / 8a, sigma_xz = -mu p. Both methods'
+  // friction part (the field at mu = 0.3 less that at mu = 0) on points of the spot; the exact
+  // method on 512^2 (51 pixels per radius).
+  const pc::Problem problem = sparse_spheres();
+  const double mu = 0.3, pi = std::numbers::pi;
+  pc::SolverOptions options;
+  const pc::LoadSpec load{pc::LoadKind::load_per_indenter, hertz_load(problem)};
+  const pc::Solution local = pc::solve(problem, load, options);
+  const pc::Solution exact = fft_solution(problem, 512);
+  for (const pc::Solution* s : {&local, &exact}) {
+    const pc::StressField with(problem, *s, sliding(mu)), without(problem, *s, sliding(0.0));
+    const double p0 = s->isolated->max_pressure, a = s->isolated->contact_radius;
+    double worst = 0.0;
+    for (const double x : {-0.9, -0.5, 0.0, 0.3, 0.8})
+      for (const double y : {0.0, 0.3, -0.4}) {
+        if (x * x + y * y > 0.85) continue;
+        const pc::StressTensor t = with.at(x * a, y * a, 0.0), n = without.at(x * a, y * a, 0.0);
+        const double p = -n.szz;
+        worst = std::max({worst, std::abs(t.sxx - n.sxx + (4.0 + kNu) * pi * mu * p0 * x / 8.0),
+                          std::abs(t.syy - n.syy + 3.0 * kNu * pi * mu * p0 * x / 8.0),
+                          std::abs(t.sxy - n.sxy + (2.0 - kNu) * pi * mu * p0 * y / 8.0),
+                          std::abs(t.sxz + mu * p), std::abs(t.szz - n.szz)});
+      }
+    // measured 0.1 % of mu p0 (localization) and 0.24 % (exact method)
+    EXPECT_LT(worst, (s == &local ? 0.005 : 0.01) * mu * p0)
+        << (s == &local ? "localization" : "fft") << " " << worst / (mu * p0);
+  }
+  // The localization method's largest tensile stress at the surface: at the trailing edge, of
+  // Hamilton's size (the array's neighbours and the spot's 0.06 % smaller radius leave it
+  // measured 0.05 % below).
+  const pc::StressField field(problem, local, sliding(mu));
+  const pc::StressMaxima maxima = pc::stress_maxima(field, 3.0 * local.contact_radius);
+  const double p0 = local.isolated->max_pressure;
+  EXPECT_NEAR(maxima.tensile.value / (p0 * ((1.0 - 2.0 * kNu) / 3.0 + (4.0 + kNu) * pi * mu / 8.0)),
+              1.0, 0.01);
+  EXPECT_NEAR(std::remainder(maxima.tensile.x, 1.0), -local.contact_radius,
+              0.01 * local.contact_radius);
+  EXPECT_NEAR(std::remainder(maxima.tensile.y, 1.0), 0.0, 0.01 * local.contact_radius);
+}
+
 TEST(SlidingHertz, BothMethodsGiveOneField) {
-  // The localization method's field (its spots' quadrature and the friction's periodic field)
+  // The localization method's field (Boussinesq's and Cerruti's solutions over its spots)
   // against the exact method's, below the surface where both are converged.
   const pc::Problem problem = sparse_spheres();
   const pc::Solution exact = fft_solution(problem, 512);

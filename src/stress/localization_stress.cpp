@@ -65,6 +65,41 @@ inline RadialFactors radial_factors(double rho2, double z, double nu) {
           xz * z, xz};
 }
 
+/// The radial factors of Cerruti's point-force field (a unit tangential force along x at the
+/// origin) at horizontal offset (X, Y), rho^2 = X^2 + Y^2, depth z, r = |(X, Y, z)| (Johnson 2.19
+/// gathered by powers of X and Y):
+///   sigma_xx = g1 X + g3 X^3,   sigma_yy = g1y X + g3 X Y^2,   sigma_xy = gy Y + g3 X^2 Y,
+///   sigma_zz = A z^2 X,         sigma_xz = A z X^2,            sigma_yz = A z X Y,
+/// A = -3 / (2 pi r^5); the rest carry (1 - 2 nu) / (2 pi). No term cancels another at any
+/// rho / z. A force along y is the same with x and y exchanged.
+struct CerrutiFactors {
+  double g1, g1y, gy, g3, A;
+};
+inline CerrutiFactors cerruti_factors(double rho2, double z, double nu) {
+  const double b = (1.0 - 2.0 * nu) * 0.5 / kPi;
+  const double r = std::sqrt(rho2 + z * z);
+  const double ir = 1.0 / r, irz = 1.0 / (r + z);
+  const double ir3 = ir * ir * ir, irz2 = irz * irz;
+  const double A = -1.5 / kPi * ir3 * ir * ir;
+  return {b * (ir3 - 3.0 * ir * irz2), b * (ir3 - ir * irz2), -b * ir * irz2,
+          A + b * (ir3 * irz2 + 2.0 * ir * ir * irz2 * irz), A};
+}
+
+/// The field on the axis of a uniform tangential traction q along (fx, fy) on the disc of radius
+/// `radius`: only sigma_xz, sigma_yz = -q (fx, fy) (1 - 3z / 2R + z^3 / 2R^3), R^2 = radius^2 +
+/// z^2 (the other components vanish there by the disc's symmetry).
+StressTensor uniform_shear_disc_axis_stress(double q, double fx, double fy, double radius,
+                                            double z) {
+  StressTensor s;
+  const double R = std::sqrt(radius * radius + z * z);
+  if (R == 0.0) return s;
+  const double zr = z / R;
+  const double h = 1.0 - 1.5 * zr + 0.5 * zr * zr * zr;
+  s.sxz = -q * fx * h;
+  s.syz = -q * fy * h;
+  return s;
+}
+
 /// C-infinity step: 0 at u <= 0, 1 at u >= 1, and its derivative.
 double smooth_step(double u) {
   if (u <= 0.0) return 0.0;
@@ -131,6 +166,20 @@ constexpr int kWindowIntervals = 8192;
 StressTensor boussinesq_point_force(double dx, double dy, double z, double nu) {
   const auto f = radial_factors(dx * dx + dy * dy, z, nu);
   return {f.st + f.D * dx * dx, f.st + f.D * dy * dy, f.zz, f.D * dx * dy, f.xz * dx, f.xz * dy};
+}
+
+StressTensor cerruti_point_force(double dx, double dy, double z, double nu, double fx, double fy) {
+  const auto f = cerruti_factors(dx * dx + dy * dy, z, nu);
+  const double X = dx, Y = dy;
+  StressTensor s;
+  // along x
+  s.sxx = fx * (f.g1 * X + f.g3 * X * X * X) + fy * (f.g1y * Y + f.g3 * Y * X * X);
+  s.syy = fx * (f.g1y * X + f.g3 * X * Y * Y) + fy * (f.g1 * Y + f.g3 * Y * Y * Y);
+  s.sxy = fx * (f.gy * Y + f.g3 * X * X * Y) + fy * (f.gy * X + f.g3 * Y * Y * X);
+  s.szz = f.A * z * z * (fx * X + fy * Y);
+  s.sxz = f.A * z * X * (fx * X + fy * Y);
+  s.syz = f.A * z * Y * (fx * X + fy * Y);
+  return s;
 }
 
 StressTensor uniform_disc_axis_stress(double p, double radius, double z, double nu) {
@@ -240,26 +289,28 @@ SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions
 
 LocalizationStress::LocalizationStress(const Lattice& lattice, const SingleLevelSolution& solution,
                                        double poisson, MeanStress convention,
-                                       SpotStressOptions options)
+                                       SpotStressOptions options, const Friction& friction)
     : LocalizationStress(
           lattice, solution.contact_radius, solution.load_per_indenter,
           [table = std::make_shared<SpotPressureTable>(solution.pressure)](double r, double t) {
             return (*table)(r, t);
           },
-          poisson, convention, options) {}
+          poisson, convention, options, friction) {}
 
 LocalizationStress::LocalizationStress(const Lattice& lattice, double contact_radius,
                                        double load_per_indenter,
                                        std::function<double(double, double)> pressure,
                                        double poisson, MeanStress convention,
-                                       SpotStressOptions options)
+                                       SpotStressOptions options, const Friction& friction)
     : lattice_(lattice),
       a_(contact_radius),
       load_(load_per_indenter),
       pressure_(std::move(pressure)),
-      poisson_(poisson) {
+      poisson_(poisson),
+      friction_(friction) {
   if (!(poisson > -1.0 && poisson <= 0.5))
     throw InputError("material.halfspace_nu", format_value(poisson), "must lie in (-1, 0.5]");
+  friction_.validate();
   const double l = lattice.nearest_distance();
   if (!(a_ > 0.0) || !(a_ < 0.5 * l))
     throw std::invalid_argument("LocalizationStress: the contact radius " + format_value(a_) +
@@ -316,8 +367,8 @@ double LocalizationStress::window(double rho) const {
 StressTensor LocalizationStress::spot_by_rule(const Rule& rule, double ex, double ey, double z,
                                               bool blended) const {
   const double nu = poisson_;
-  const double* X = rule.x.data();
-  const double* Y = rule.y.data();
+  const double* node_x = rule.x.data();
+  const double* node_y = rule.y.data();
   const double* F = rule.force.data();
   const std::size_t n = rule.x.size();
   // The blend's weights in a pass of their own: the window's table lookup in the main loop would
@@ -326,7 +377,7 @@ StressTensor LocalizationStress::spot_by_rule(const Rule& rule, double ex, doubl
   if (blended) {
     weighted.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
-      const double dx = ex - X[k], dy = ey - Y[k];
+      const double dx = ex - node_x[k], dy = ey - node_y[k];
       weighted[k] = F[k] * window(std::sqrt(dx * dx + dy * dy));
     }
     F = weighted.data();
@@ -334,7 +385,7 @@ StressTensor LocalizationStress::spot_by_rule(const Rule& rule, double ex, doubl
   double sxx = 0.0, syy = 0.0, sxy = 0.0, szz = 0.0, sxz = 0.0, syz = 0.0;
 #pragma omp simd reduction(+ : sxx, syy, sxy, szz, sxz, syz)
   for (std::size_t k = 0; k < n; ++k) {
-    const double dx = ex - X[k], dy = ey - Y[k];
+    const double dx = ex - node_x[k], dy = ey - node_y[k];
     const auto f = radial_factors(dx * dx + dy * dy, z, nu);
     const double force = F[k];
     sxx += force * (f.st + f.D * dx * dx);
@@ -343,6 +394,26 @@ StressTensor LocalizationStress::spot_by_rule(const Rule& rule, double ex, doubl
     szz += force * f.zz;
     sxz += force * f.xz * dx;
     syz += force * f.xz * dy;
+  }
+  if (friction_.active()) {
+    // Cerruti's field of the traction mu p along (fx, fy) at the same nodes
+    const double mu = friction_.coefficient, fx = friction_.cx(), fy = friction_.cy();
+    double txx = 0.0, tyy = 0.0, txy = 0.0, tzz = 0.0, txz = 0.0, tyz = 0.0;
+#pragma omp simd reduction(+ : txx, tyy, txy, tzz, txz, tyz)
+    for (std::size_t k = 0; k < n; ++k) {
+      const double X = ex - node_x[k], Y = ey - node_y[k];
+      const auto f = cerruti_factors(X * X + Y * Y, z, nu);
+      const double force = F[k];
+      const double along = fx * X + fy * Y;  // the offset's component along the traction
+      txx += force * (f.g1 * fx * X + f.g1y * fy * Y + f.g3 * X * X * along);
+      tyy += force * (f.g1y * fx * X + f.g1 * fy * Y + f.g3 * Y * Y * along);
+      txy += force * (f.gy * (fx * Y + fy * X) + f.g3 * X * Y * along);
+      tzz += force * f.A * z * z * along;
+      txz += force * f.A * z * X * along;
+      tyz += force * f.A * z * Y * along;
+    }
+    sxx += mu * txx, syy += mu * tyy, sxy += mu * txy;
+    szz += mu * tzz, sxz += mu * txz, syz += mu * tyz;
   }
   StressTensor s;
   s.sxx = sxx, s.syy = syy, s.sxy = sxy, s.szz = szz, s.sxz = sxz, s.syz = syz;
@@ -362,6 +433,8 @@ StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const
     return nodes;
   }();
   const double a = a_, nu = poisson_;
+  const bool sliding = friction_.active();
+  const double mu = friction_.coefficient, fx = friction_.cx(), fy = friction_.cy();
   const double d = std::hypot(ex, ey);
   const double towards = std::atan2(-ey, -ex);  // direction from the point to the spot centre
   const double lo = std::max(0.0, d - a), hi = d + a;
@@ -397,11 +470,16 @@ StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const
       const double wr = (r1 - r0) * 6.0 * u * (1.0 - u) * panel.weights[k] * rho;
       // Angular moments of p on the circle of radius rho around the point.
       double m0 = 0.0, c1 = 0.0, s1 = 0.0, c2 = 0.0, s2 = 0.0;
+      double ccc = 0.0, ccs = 0.0, css = 0.0, sss = 0.0;  // the cubic ones (Cerruti's kernel)
       auto sample = [&](double c, double sn, double w) {
         const double px = ex + rho * c, py = ey + rho * sn;
         const double value = w * pressure_(std::sqrt(px * px + py * py), std::atan2(py, px));
         m0 += value, c1 += value * c, s1 += value * sn;
         c2 += value * (c * c - sn * sn), s2 += value * 2.0 * c * sn;
+        if (sliding) {
+          ccc += value * c * c * c, ccs += value * c * c * sn;
+          css += value * c * sn * sn, sss += value * sn * sn * sn;
+        }
       };
       const bool full = rho < inner;
       if (full && d <= 1e-9 * a) {
@@ -438,20 +516,47 @@ StressTensor LocalizationStress::spot_near(double ex, double ey, double z) const
       s.szz += wr * f.zz * m0;
       s.sxz -= wr * f.xz * rho * c1;
       s.syz -= wr * f.xz * rho * s1;
+      if (sliding) {
+        // Cerruti's kernel at the offset (X, Y) = -rho (cos phi, sin phi), by the moments:
+        // X = -rho c, X^3 = -rho^3 c^3, X^2 = rho^2 c^2, X Y = rho^2 c s, ...
+        const auto g = cerruti_factors(rho * rho, z, nu);
+        const double r3 = rho * rho * rho, r2 = rho * rho, w = wr * mu;
+        const double cc = 0.5 * (m0 + c2), ss = 0.5 * (m0 - c2), cs = 0.5 * s2;
+        s.sxx -= w * (fx * (g.g1 * rho * c1 + g.g3 * r3 * ccc) +
+                      fy * (g.g1y * rho * s1 + g.g3 * r3 * ccs));
+        s.syy -= w * (fx * (g.g1y * rho * c1 + g.g3 * r3 * css) +
+                      fy * (g.g1 * rho * s1 + g.g3 * r3 * sss));
+        s.sxy -= w * (fx * (g.gy * rho * s1 + g.g3 * r3 * ccs) +
+                      fy * (g.gy * rho * c1 + g.g3 * r3 * css));
+        s.szz -= w * g.A * z * z * rho * (fx * c1 + fy * s1);
+        s.sxz += w * g.A * z * r2 * (fx * cc + fy * cs);
+        s.syz += w * g.A * z * r2 * (fx * cs + fy * ss);
+      }
     }
   }
-  if (p0 != 0.0 && inner > 0.0) add(s, uniform_disc_axis_stress(p0, inner, z, nu));
+  if (p0 != 0.0 && inner > 0.0) {
+    add(s, uniform_disc_axis_stress(p0, inner, z, nu));
+    if (sliding) add(s, uniform_shear_disc_axis_stress(mu * p0, fx, fy, inner, z));
+  }
   return s;
 }
 
 StressTensor LocalizationStress::far_field(double z, int sites_within) const {
   // Unit nominal pressure outside the circle of radius s centred on the point, on its axis.
   const double nu = poisson_;
+  // With friction the nominal traction mu p-bar outside the circle too: a uniform shear minus
+  // its disc.
+  const double mu = friction_.coefficient, fx = friction_.cx(), fy = friction_.cy();
   auto outside = [&](double radius) {
     StressTensor t = uniform_disc_axis_stress(-1.0, radius, z, nu);
     t.szz -= 1.0;
     t.sxx += mean_in_plane_;
     t.syy += mean_in_plane_;
+    if (mu > 0.0) {
+      add(t, uniform_shear_disc_axis_stress(-mu, fx, fy, radius, z));
+      t.sxz -= mu * fx;
+      t.syz -= mu * fy;
+    }
     return t;
   };
   StressTensor s;

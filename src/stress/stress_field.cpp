@@ -19,6 +19,10 @@ constexpr int kSearchPoints = 16;  // per primitive-cell edge (localization meth
 constexpr int kSearchDepths = 32;  // graded toward the surface: z_k = D (k / 31)^2
 constexpr int kCandidates = 3;     // grid maxima refined by the compass search, per measure
 constexpr int kDefaultMapPoints = 48;
+// Surface points about the spot's edge for the tensile search (localization method): radii in
+// units of the contact radius, and points per ring.
+constexpr double kEdgeRings[] = {0.9, 0.95, 0.98, 0.995, 1.0, 1.005, 1.02};
+constexpr int kEdgeAngles = 64;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// The map grid of the localization method: the lattice's rectangular cell, or (for a lattice
@@ -70,30 +74,11 @@ StressField::StressField(const Problem& problem, const Solution& solution,
   contact_scale_ = solution.contact_radius;
   layer_scale_ = lattice.nearest_distance();
   if (solution.localization) {
-    localization_ = std::make_unique<LocalizationStress>(lattice, *solution.localization, nu,
-                                                         options.mean_stress, options.spot);
+    localization_ = std::make_unique<LocalizationStress>(
+        lattice, *solution.localization, nu, options.mean_stress, options.spot, options.friction);
     grid_ = localization_map_grid(lattice, options);
     // The spots stand at the site's position (the localization solution is about its centre).
     origin_ = problem.basis.front().position;
-    if (options.friction.active()) {
-      // The friction traction's field: the periodic solution of mu p on a grid of the cell,
-      // about 16 pixels per contact radius (each pixel the mean of 4 x 4 values; as the
-      // multi-level stresses), added to the normal field of the spots' quadrature.
-      const RectangularCell cell = rectangular_cell(lattice);
-      const double dx = std::max(solution.localization->contact_radius / 16.0, cell.lx / 1024.0);
-      int nx = static_cast<int>(std::ceil(cell.lx / dx)),
-          ny = static_cast<int>(std::ceil(cell.ly / dx));
-      nx += nx % 2, ny += ny % 2;
-      const PeriodicGrid fine{cell.lx, cell.ly, nx, ny};
-      std::vector<double> map = localization_pressure_map(lattice, *solution.localization, fine, 4);
-      double mean = 0.0;
-      for (const double v : map) mean += v;
-      mean /= static_cast<double>(map.size());
-      if (mean > 0.0)
-        for (double& v : map) v *= solution.nominal_pressure / mean;
-      friction_ = std::make_unique<PeriodicStress>(fine, map, nu, options.mean_stress,
-                                                   options.friction, false);
-    }
     spot_ = origin_;
     const Vec2 hole = lattice.deepest_hole();
     gap_ = {hole[0] + origin_[0], hole[1] + origin_[1]};
@@ -176,32 +161,14 @@ StressField::~StressField() = default;
 StressField::StressField(StressField&&) noexcept = default;
 StressField& StressField::operator=(StressField&&) noexcept = default;
 
-namespace {
-StressTensor sum(const StressTensor& a, const StressTensor& b) {
-  return {a.sxx + b.sxx, a.syy + b.syy, a.szz + b.szz, a.sxy + b.sxy, a.sxz + b.sxz, a.syz + b.syz};
-}
-}  // namespace
-
 StressTensor StressField::at(double x, double y, double z) const {
-  if (localization_) {
-    const StressTensor normal = localization_->at(x - origin_[0], y - origin_[1], z);
-    if (!friction_) return normal;
-    return sum(normal, friction_->profile(x - origin_[0], y - origin_[1], {z}).front());
-  }
+  if (localization_) return localization_->at(x - origin_[0], y - origin_[1], z);
   return periodic_->profile(x, y, {z}).front();
 }
 
 std::vector<StressTensor> StressField::profile(double x, double y,
                                                const std::vector<double>& depths) const {
-  if (localization_) {
-    std::vector<StressTensor> out = localization_->profile(x - origin_[0], y - origin_[1], depths);
-    if (friction_) {
-      const std::vector<StressTensor> f =
-          friction_->profile(x - origin_[0], y - origin_[1], depths);
-      for (std::size_t k = 0; k < out.size(); ++k) out[k] = sum(out[k], f[k]);
-    }
-    return out;
-  }
+  if (localization_) return localization_->profile(x - origin_[0], y - origin_[1], depths);
   return periodic_->profile(x, y, depths);
 }
 
@@ -301,6 +268,24 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
         samples.push_back({points[c][0], points[c][1], depths[k], m.tau_max, m.von_mises,
                            depths[k] == 0.0 ? m.s1 : -kInf});
       }
+    // The surface's largest principal stress peaks at a spot's edge, where it has a kink (the
+    // pressure's square root): rings of surface points about the edge give the search its start.
+    const double a = field.contact_scale();
+    if (a > 0.0) {
+      const Vec2 c = field.spot_centre();
+      std::vector<Vec2> ring;
+      for (const double f : kEdgeRings)
+        for (int j = 0; j < kEdgeAngles; ++j) {
+          const double t = 2.0 * std::numbers::pi * j / kEdgeAngles;
+          ring.push_back({c[0] + f * a * std::cos(t), c[1] + f * a * std::sin(t)});
+        }
+      std::vector<double> s1(ring.size());
+#pragma omp parallel for schedule(dynamic) num_threads(default_threads())
+      for (long k = 0; k < static_cast<long>(ring.size()); ++k)
+        s1[k] = measures(field.at(ring[k][0], ring[k][1], 0.0)).s1;
+      for (std::size_t k = 0; k < ring.size(); ++k)
+        samples.push_back({ring[k][0], ring[k][1], 0.0, -kInf, -kInf, s1[k]});
+    }
   }
   // Step sizes of the compass search: the search grid's spacing.
   double h = field.method() == "fft"
@@ -338,7 +323,9 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
       };
       double x = s.x, y = s.y, z = s.z, f = measure(x, y, z);
       const double hz = tensile ? 0.0 : reduce * depth_step(s.z);
-      double step = h, step_z = hz;
+      // the tensile peak is a kink at the spot's edge: a step on the edge's scale
+      const double a = field.contact_scale();
+      double step = tensile && a > 0.0 ? std::min(h, 0.02 * a) : h, step_z = hz;
       for (int it = 0; it < 400 && (step > 1e-7 * h || (!tensile && step_z > 1e-7 * hz)); ++it) {
         bool moved = false;
         const double trial[6][3] = {{step, 0, 0},  {-step, 0, 0},  {0, step, 0},

@@ -4,6 +4,7 @@
 #include <functional>
 #include <vector>
 
+#include "pericontact/geometry/friction.hpp"
 #include "pericontact/geometry/lattice.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/problem.hpp"
@@ -16,6 +17,13 @@ namespace pericontact {
 /// The stress at (dx, dy, z) of a unit normal force pressing on the surface at the origin
 /// (Boussinesq's solution), for the Poisson ratio nu; z > 0, or z = 0 away from the origin.
 StressTensor boussinesq_point_force(double dx, double dy, double z, double poisson);
+
+/// The stress at (dx, dy, z) of a unit tangential force along (fx, fy) (a unit vector) acting on
+/// the surface at the origin (Cerruti's solution, Johnson, Contact Mechanics, 2.19, rotated),
+/// for the Poisson ratio nu; z > 0, or z = 0 away from the origin. The traction's sign is the
+/// half-space's: sigma_xz = -q_x at the surface under a traction q (as PeriodicStress).
+StressTensor cerruti_point_force(double dx, double dy, double z, double poisson, double fx,
+                                 double fy);
 
 /// A uniform pressure p on the disc of radius A centred on the axis, at depth z on the axis
 /// (closed form): sigma_zz = -p (1 - z^3/R^3), sigma_xx = sigma_yy = -(p/2) ((1 + 2 nu) -
@@ -60,7 +68,8 @@ inline constexpr double kMaxSpotReach = 50.0;
 SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions options);
 
 /// Stresses from the localization solution (the seed's way): the Boussinesq solution integrated
-/// over the contact spots around the point of interest, each carrying the central spot's
+/// over the contact spots around the point of interest (with friction, Cerruti's solution for the
+/// traction mu p as well), each carrying the central spot's
 /// pressure p(r, theta) (translation symmetry of the lattice), plus the nominal pressure p-bar
 /// over the rest of the surface, outside a circle centred on the point's projection, whose
 /// field on the axis is closed-form. Near the surface the integral over a spot is taken in polar
@@ -69,13 +78,17 @@ SpotStressOptions resolve_spot_options(const Lattice& lattice, SpotStressOptions
 class LocalizationStress {
  public:
   /// `pressure(r, theta)` is the pressure on the spot of radius a centred on every lattice point
-  /// (0 for r >= a), P = load_per_indenter the force it carries.
+  /// (0 for r >= a), P = load_per_indenter the force it carries. With `friction` active every
+  /// spot carries the traction mu p along its direction too (full sliding), and the nominal
+  /// traction mu p-bar stands for the spots beyond, as p-bar does for their pressure.
   LocalizationStress(const Lattice& lattice, double contact_radius, double load_per_indenter,
                      std::function<double(double, double)> pressure, double poisson,
-                     MeanStress convention = MeanStress::seed, SpotStressOptions options = {});
+                     MeanStress convention = MeanStress::seed, SpotStressOptions options = {},
+                     const Friction& friction = {});
   /// The same for a localization solution (its pressure tabulated by SpotPressureTable).
   LocalizationStress(const Lattice& lattice, const SingleLevelSolution& solution, double poisson,
-                     MeanStress convention = MeanStress::seed, SpotStressOptions options = {});
+                     MeanStress convention = MeanStress::seed, SpotStressOptions options = {},
+                     const Friction& friction = {});
 
   /// The stress at (x, y, z), z >= 0.
   StressTensor at(double x, double y, double z) const;
@@ -86,6 +99,7 @@ class LocalizationStress {
   double poisson() const { return poisson_; }
   double near_radius() const { return near_radius_; }
   double blend_width() const { return blend_width_; }
+  const Friction& friction() const { return friction_; }
 
  private:
   struct Rule {
@@ -101,6 +115,7 @@ class LocalizationStress {
   double load_;
   std::function<double(double, double)> pressure_;
   double poisson_;
+  Friction friction_;
   double nominal_;
   double mean_in_plane_;  ///< per unit nominal pressure
   double near_radius_;

@@ -70,9 +70,6 @@ class StressField {
  private:
   std::unique_ptr<LocalizationStress> localization_;
   std::unique_ptr<PeriodicStress> periodic_;
-  /// The localization method with friction: the traction's field, added to the spots' normal
-  /// field.
-  std::unique_ptr<PeriodicStress> friction_;
   bool multi_level_ = false;
   PeriodicGrid grid_;
   Vec2 spot_{0.0, 0.0}, gap_{0.0, 0.0}, first_{1.0, 0.0}, second_{0.0, 1.0};
