@@ -4,7 +4,9 @@
 - the stress report of a sliding Hertz array (mu = 0.3) against the frictionless one, by
   either method, on a dense array (l' = 0.5) and a sparse one (a/l = 0.1, nearly isolated);
 - the FFT solve with a hardness (H = 0.75 p_max) against the elastic solve, on the seed's dense
-  case (l' = 0.25, P' = 0.0044) and on a 1024^2 rough map.
+  case (l' = 0.25, P' = 0.0044) and on a 1024^2 rough map; and a sparse sphere array (128^2)
+  with H = 2 p_bar, nearly all plastic, where the load-controlled iteration gives way to the
+  search by the approach.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/friction_hardness.py [--repeats N]
 """
@@ -62,13 +64,24 @@ def main():
                                               "grid": [1024, 1024], "seed": 1}},
                      "load": {"nominal_pressure": 0.005},
                      "solver": {"target_error": 0, "error_estimate": False}})
-    for name, case in (("seed case", seed), ("1024^2 rough", rough)):
+    # nearly all plastic: the real area must grow to about the load over H (the way by the
+    # approach, after the load-controlled iteration stops)
+    plastic = pc.Case({"material": {"contact_modulus": 1.0},
+                       "lattice": {"kind": "square", "pitch": 1.0},
+                       "indenter": {"shape": "sphere", "radius": 1.0},
+                       "load": {"nominal_pressure": 0.01},
+                       "solver": {"method": "fft", "grid": [128, 128], "target_error": 0,
+                                  "error_estimate": False}})
+    for name, case, factor in (("seed case", seed, 0.75), ("1024^2 rough", rough, 0.75),
+                               ("all plastic", plastic, None)):
         t_e, e = median_seconds(lambda: pc.solve(case), r)
-        hard = case.with_({"material.hardness": 0.75 * e.max_pressure})
+        H = 0.75 * e.max_pressure if factor else 2.0 * 0.01
+        hard = case.with_({"material.hardness": H})
         t_h, h = median_seconds(lambda: pc.solve(hard), r)
-        print("  %-13s elastic %6.3f s (%d it), H = 0.75 p_max %6.3f s (%d it): ratio %.2f, "
+        print("  %-13s elastic %6.3f s (%d it), H = %s %6.3f s (%d it): ratio %.2f, "
               "plastic %.3g of the area" %
-              (name, t_e, e.summary()["solver"]["iterations"], t_h,
+              (name, t_e, e.summary()["solver"]["iterations"],
+               "0.75 p_max" if factor else "2 p_bar   ", t_h,
                h.summary()["solver"]["iterations"], t_h / t_e,
                h.summary()["plastic_area_fraction"]))
 

@@ -797,6 +797,47 @@ TEST(Hardness, AFlatPunchPressedFarEnoughCarriesTheHardnessOnItsWholeFace) {
               1e-12 * o.hardness);
 }
 
+TEST(Hardness, TheLoadAndTheApproachGiveOneBoundedSolution) {
+  // A dense sphere array half plastic: the load-controlled bounded solve, and the bounded solve
+  // at the approach it reports (the bound then acts point by point, no load to keep), must be
+  // one solution: the same load, pressure and plastic set. Both satisfy p <= H, with p = H
+  // only where the surfaces still overlap at the level.
+  const double E = 1.0, R = 1.0, L = 0.25, pbar = 0.05;
+  const PeriodicGrid grid{L, L, 128, 128};
+  const HeightMap map = sample(grid, [&](double x, double y) {
+    return (std::pow(x - 0.5 * L, 2) + std::pow(y - 0.5 * L, 2)) / (2.0 * R);
+  });
+  FftOptions o = options(FftKernel::spectral, 1e-10);
+  PeriodicContactSolver elastic(map, E, o);
+  const FftSolution e = elastic.solve_nominal_pressure(pbar);
+  o.hardness = 0.75 * e.max_pressure;
+  PeriodicContactSolver solver(map, E, o);
+  const FftSolution load = solver.solve_nominal_pressure(pbar);
+  ASSERT_TRUE(load.report.converged);
+  EXPECT_GT(load.plastic_area_fraction, 0.2);  // well inside the bounded regime
+  const FftSolution approach = solver.solve_approach(load.approach);
+  ASSERT_TRUE(approach.report.converged);
+  EXPECT_NEAR(approach.nominal_pressure / pbar, 1.0, 1e-7);
+  double worst = 0.0, p_max = 0.0;
+  for (std::size_t k = 0; k < load.pressure.size(); ++k) {
+    worst = std::max(worst, std::abs(load.pressure[k] - approach.pressure[k]));
+    p_max = std::max(p_max, load.pressure[k]);
+  }
+  record("bounded_load_vs_approach_pressure", worst / o.hardness);
+  record("bounded_load_vs_approach_load", approach.nominal_pressure / pbar - 1.0);
+  EXPECT_LT(worst, 1e-6 * o.hardness);
+  EXPECT_LE(p_max, o.hardness);
+  EXPECT_EQ(load.plastic_area_fraction, approach.plastic_area_fraction);
+  // Where the pressure is below H the gap is closed; where it is H, the surfaces overlap (the
+  // elastic displacement alone would not lift them apart): v = u + h <= delta.
+  for (std::size_t k = 0; k < load.pressure.size(); ++k)
+    if (load.pressure[k] == o.hardness)
+      EXPECT_LE(load.displacement[k] + map.height[k], load.approach + 1e-9 * L) << k;
+  // And it took about the elastic solve's iterations (measured 12 against 15 at 128 x 128 of
+  // the seed's l' = 0.25), not the search by the approach's several solves.
+  EXPECT_LT(load.report.iterations, 3 * e.report.iterations);
+}
+
 TEST(Hardness, TheRealAreaTendsToTheLoadOverTheHardness) {
   // Spheres on a square lattice at a nominal pressure near the hardness: p <= H everywhere, so
   // the area fraction A >= pbar / H, and A H / pbar -> 1 as H comes down to pbar (the contact

@@ -52,6 +52,12 @@ constexpr std::size_t kDirectPoints = 8;
 /// 20 on, and ran all 20000 iterations before). Healthy solves gain a factor of ten in 5 to 30
 /// iterations.
 constexpr int kStagnationWindow = 100;
+/// The load-controlled bounded iteration's budgets before the next way is tried: from the start
+/// (where it works it takes about the elastic solve's iterations, where it fails it stops within
+/// a few), and from the elastic pressure cut at the hardness (at least this, or four times the
+/// elastic solve's iterations).
+constexpr int kBoundedDirectIterations = 500;
+constexpr int kBoundedRestartIterations = 200;
 /// The conjugate directions restart when more than this fraction of the contact set joined in
 /// one step. (Restarting at every join, as Polonsky & Keer do, measured on a 1024 x 1024 rough
 /// surface at 10 % contact: 71 iterations; at 1 %: 35; never: 54. The seed case: 8, 9, 9.)
@@ -411,10 +417,16 @@ FftSolution PeriodicContactSolver::solve_nominal_pressure(double nominal_pressur
 }
 
 FftSolution PeriodicContactSolver::solve_bounded_load(double target, std::vector<double>&& start) {
-  // The bound-constrained problem is solved at prescribed approaches (where the bound acts
-  // point by point), the approach found by Brent's method on the nominal pressure, which grows
-  // with it. The elastic solve at the load gives the lower end: plasticity only lowers the
-  // pressure at a given approach.
+  // First the load-controlled bounded iteration itself, from the start given (or the uniform
+  // pressure): where it converges it takes about the elastic solve's iterations. It can lose its
+  // way: where every point in contact turns plastic with the load short (the set must grow, and
+  // under load control no free point is left to set the level), or where the plastic points alone
+  // come to carry more than the load (no scaling of the free points mends that). It then stops
+  // within an iteration or two, and the elastic solve at the load follows (plasticity only lowers
+  // the pressure at a given approach, so the elastic approach is a lower end), the bounded
+  // iteration again from the elastic pressure cut at H, and last the sure way: approaches found
+  // by Brent's method on the nominal pressure, each a bounded solve at a prescribed approach
+  // (where the bound acts point by point).
   const double H = options_.hardness;
   if (!(target < H))
     throw InputError("material.hardness", format_value(H),
@@ -431,6 +443,42 @@ FftSolution PeriodicContactSolver::solve_bounded_load(double target, std::vector
     total.refreshes += r.refreshes;
     total.iteration_seconds += r.iteration_seconds;
   };
+  // The solution with the reports of every solve taken on the way.
+  const auto finish = [&](FftSolution out, bool met) {
+    total.residual = out.report.residual;
+    total.best_residual = out.report.best_residual;
+    total.converged = out.report.converged && met;
+    total.stagnated = out.report.stagnated;
+    total.tolerance = out.report.tolerance;
+    total.max_iterations = out.report.max_iterations;
+    total.threads = out.report.threads;
+    total.setup_seconds = setup_seconds_;
+    total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+    out.report = total;
+    return out;
+  };
+  const auto meets = [&](const FftSolution& s) {
+    return std::abs(s.nominal_pressure - target) <= 1e-9 * target;
+  };
+  // The load-controlled bounded iteration within `budget` iterations.
+  const auto load_controlled = [&](std::vector<double>&& from, int budget) {
+    const int limit = options_.max_iterations;
+    options_.max_iterations = std::min(limit, budget);
+    FftSolution s;
+    try {
+      s = solve(true, target, std::move(from));
+    } catch (...) {
+      options_.max_iterations = limit;
+      throw;
+    }
+    options_.max_iterations = limit;
+    add(s.report);
+    return s;
+  };
+  {
+    FftSolution direct = load_controlled(std::vector<double>(start), kBoundedDirectIterations);
+    if (direct.report.converged && meets(direct)) return finish(std::move(direct), true);
+  }
   options_.hardness = std::numeric_limits<double>::infinity();
   FftSolution elastic;
   try {
@@ -440,8 +488,15 @@ FftSolution PeriodicContactSolver::solve_bounded_load(double target, std::vector
     throw;
   }
   options_.hardness = H;
-  if (elastic.max_pressure <= H) return elastic;  // the bound is not reached: the elastic answer
   add(elastic.report);
+  if (elastic.max_pressure <= H) return finish(std::move(elastic), true);  // the bound not reached
+  {
+    std::vector<double> cut = elastic.pressure;
+    for (double& p : cut) p = std::min(p, H);
+    FftSolution direct = load_controlled(
+        std::move(cut), std::max(kBoundedRestartIterations, 4 * elastic.report.iterations));
+    if (direct.report.converged && meets(direct)) return finish(std::move(direct), true);
+  }
   const double lo_delta = elastic.approach;
   std::vector<double> warm = elastic.pressure;
   std::optional<FftSolution> best;
@@ -474,18 +529,8 @@ FftSolution PeriodicContactSolver::solve_bounded_load(double target, std::vector
     brent_root(at, a, b, fa, fb, tolerance, 80);
   }
   FftSolution out = std::move(*best);
-  const double miss = std::abs(out.nominal_pressure - target) / target;
-  total.residual = out.report.residual;
-  total.best_residual = out.report.best_residual;
-  total.converged = out.report.converged && miss <= 1e-9;
-  total.stagnated = out.report.stagnated;
-  total.tolerance = out.report.tolerance;
-  total.max_iterations = out.report.max_iterations;
-  total.threads = out.report.threads;
-  total.setup_seconds = setup_seconds_;
-  total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
-  out.report = total;
-  return out;
+  const bool close = meets(out);
+  return finish(std::move(out), close);
 }
 
 FftSolution PeriodicContactSolver::solve_approach(double approach,
@@ -496,6 +541,9 @@ FftSolution PeriodicContactSolver::solve_approach(double approach,
 FftSolution PeriodicContactSolver::solve_approach(double approach, std::vector<double>&& start) {
   if (!std::isfinite(approach)) throw InputError("load.approach", format_value(approach), "finite");
   // The displacement has zero mean, so the mean gap is mean(h) - delta: it must stay positive.
+  // With a hardness the plastic points overlap (a negative gap), and any approach has its
+  // solution: the pressure stays below H.
+  if (std::isfinite(options_.hardness)) return solve(false, approach, std::move(start));
   double mean_height = 0.0;
   for (const double value : surface_->height) mean_height += value;
   mean_height /= static_cast<double>(surface_->height.size());
@@ -614,6 +662,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   // Recomputes v = K p + h after p moved off the search direction: one convolution and one
   // pass. Under load control p is rescaled to the load: the scale enters the convolution and
   // the pass applies it to p.
+  bool overloaded = false;  // bounded, load control: the plastic points carry the whole load
   const auto refresh = [&](double p_sum, double shift) {
     double c = load_controlled && p_sum > 0.0 ? total_load / p_sum : 1.0;
     if (bounded && load_controlled) {
@@ -627,6 +676,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
         else
           free_sum += p[i];
       }
+      if (plastic_sum >= total_load) overloaded = true;  // no scaling of free points mends it
       const double scale = free_sum > 0.0 ? (total_load - plastic_sum) / free_sum : 1.0;
       if (scale > 0.0 && scale != 1.0) {
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -661,6 +711,7 @@ FftSolution PeriodicContactSolver::solve(bool load_controlled, double target,
   std::vector<double> best_at;  ///< best residual after each iteration
 
   while (report.iterations < options_.max_iterations) {
+    if (overloaded) break;  // not converged (solve_bounded_load then searches by the approach)
     if (sums.count == 0.0 && bounded && !load_controlled) {
       // Every point in contact plastic: those whose surface lies above the level unload (a
       // start from a deeper approach), and the iteration goes on from there.

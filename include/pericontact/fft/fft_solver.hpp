@@ -98,11 +98,15 @@ class PeriodicContactSolver {
   /// `start`, if given (grid.size() values), is the first pressure iterate: its contact set is
   /// what matters (it is rescaled to the load), e.g. a solution on a coarser grid or of the
   /// localization method. By default the iteration starts from the uniform pressure.
+  /// With a hardness: the load-controlled bounded iteration; where it loses its way (the whole
+  /// contact plastic with the load short, or the plastic points carrying more than the load),
+  /// the approach at which the bounded solution carries the load, by Brent's method.
   FftSolution solve_nominal_pressure(double nominal_pressure,
                                      const std::vector<double>& start = {});
   /// The same with the start's array taken over as the solver's pressure (no copy).
   FftSolution solve_nominal_pressure(double nominal_pressure, std::vector<double>&& start);
-  /// Solves with the rigid approach delta prescribed (see FftSolution::approach).
+  /// Solves with the rigid approach delta prescribed (see FftSolution::approach). Without a
+  /// hardness it must stay below the surface's mean height (InputError load.approach).
   FftSolution solve_approach(double approach, const std::vector<double>& start = {});
   FftSolution solve_approach(double approach, std::vector<double>&& start);
 
