@@ -867,5 +867,11 @@ TEST(Hardness, TheRealAreaTendsToTheLoadOverTheHardness) {
     previous_plastic = s.plastic_area_fraction;
     if (factor <= 2.0) EXPECT_LT(ratio, 1.01) << factor;  // the contact nearly all plastic
     if (factor == 8.0) EXPECT_GT(ratio, 1.02);            // an elastic ring around the plastic core
+    // The spots' reported (sub-pixel) area obeys the same bound: where the plastic zone reaches
+    // the edge there is no square-root edge to move the pixel faces by (it fell to 0.985 of the
+    // bound at H = 2 pbar when it did), and where the edge is elastic the edge law holds.
+    double area = 0.0;
+    for (const Spot& spot : find_spots(s, E, true)) area += spot.area;
+    EXPECT_GE(area / (L * L) * o.hardness / pbar, 1.0 - 1e-12) << factor;
   }
 }

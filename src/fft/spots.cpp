@@ -239,7 +239,25 @@ std::vector<Spot> find_spots(const FftSolution& solution, double contact_modulus
           if (!(pressure(i + di[d], j + dj[d]) > 0.0)) return false;
         return true;
       });
-      subpixel = subpixel_wanted && spot.resolved;
+      // Where the plastic zone (p = H, the largest pressure of a solution with plastic pixels)
+      // comes within a pixel of the spot's edge, the pressure falls from H to nothing within a
+      // pixel or two: no square-root edge to follow (as at a punch's edge), and the spot keeps
+      // its pixels' area, which p <= H bounds from below by its load over H.
+      const bool plastic_edge = solution.plastic_area_fraction > 0.0 &&
+                                std::any_of(members.begin(), members.end(), [&](std::size_t k) {
+                                  const int i = static_cast<int>(k / ny),
+                                            j = static_cast<int>(k % ny);
+                                  bool edge = false;
+                                  for (int d = 0; d < 4; ++d)
+                                    edge = edge || !(pressure(i + di[d], j + dj[d]) > 0.0);
+                                  if (!edge) return false;
+                                  for (int u = -1; u <= 1; ++u)
+                                    for (int v = -1; v <= 1; ++v)
+                                      if (pressure(i + u, j + v) == solution.max_pressure)
+                                        return true;
+                                  return false;
+                                });
+      subpixel = subpixel_wanted && spot.resolved && !plastic_edge;
       spot.subpixel_area = subpixel ? subpixel_area(members) : kNaN;
       const auto report_area = [&spot] {
         spot.area = std::isfinite(spot.subpixel_area) ? spot.subpixel_area : spot.pixel_area;

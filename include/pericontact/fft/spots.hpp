@@ -38,7 +38,8 @@ struct Spot {
   /// wrap-around) takes (1/2) the integral of r^2 over the angle about the centroid through
   /// these edge points (trapezoidal rule); any other (merged, wrapping) the pixels' area with every
   /// boundary face moved to its edge point, the mean of the row and column sums. NaN where the edge
-  /// law does not hold (subpixel = false)  [length^2].
+  /// law does not hold (subpixel = false, an unresolved spot, or a plastic zone, p = H, within a
+  /// pixel of the spot's edge: the pressure steps down there)  [length^2].
   double subpixel_area = 0.0;
   double area = 0.0;  ///< the spot's area as reported: subpixel_area where known, else pixel_area
   /// sqrt(area / pi), the radius of the circle of the spot's area  [length]
