@@ -373,6 +373,15 @@ PeriodicContactSolver::PeriodicContactSolver(std::shared_ptr<const HeightMap> su
 
 PeriodicContactSolver::~PeriodicContactSolver() = default;
 
+void PeriodicContactSolver::set_surface(std::shared_ptr<const HeightMap> surface) {
+  const PeriodicGrid& g = surface_->grid;
+  if (!surface || surface->grid.nx != g.nx || surface->grid.ny != g.ny ||
+      surface->grid.lx != g.lx || surface->grid.ly != g.ly ||
+      surface->height.size() != surface_->height.size())
+    throw std::invalid_argument("PeriodicContactSolver::set_surface: not the solver's grid");
+  surface_ = std::move(surface);
+}
+
 double PeriodicContactSolver::kernel_multiplier(int i, int j) const {
   const int row = std::min(i, impl_->nx - i);
   return impl_->kernel[static_cast<std::size_t>(row) * impl_->nyh + j] * modulus_ *

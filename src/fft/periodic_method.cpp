@@ -437,11 +437,10 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
                                   options.friction_direction);
       HeightMap shifted = *surface;
       for (std::size_t k = 0; k < w.size(); ++k) shifted.height[k] += w[k];
-      PeriodicContactSolver coupled(std::make_shared<const HeightMap>(std::move(shifted)), modulus,
-                                    options.solver);
+      solver.set_surface(std::make_shared<const HeightMap>(std::move(shifted)));
       const std::vector<double> previous = field.pressure;
-      field = load.kind == LoadKind::approach ? coupled.solve_approach(load.value, previous)
-                                              : coupled.solve_nominal_pressure(nominal, previous);
+      field = load.kind == LoadKind::approach ? solver.solve_approach(load.value, previous)
+                                              : solver.solve_nominal_pressure(nominal, previous);
       total.iterations += field.report.iterations;
       total.convolutions += field.report.convolutions;
       total.seconds += field.report.seconds;

@@ -122,6 +122,10 @@ class PeriodicContactSolver {
   void set_monitor(Monitor monitor) { monitor_ = std::move(monitor); }
 
   const HeightMap& surface() const { return *surface_; }
+  /// Solves from now on against another height map on the same grid (plans, kernel and work
+  /// arrays kept): e.g. the gap shifted by the friction's normal displacement. Throws
+  /// std::invalid_argument for another grid.
+  void set_surface(std::shared_ptr<const HeightMap> surface);
   /// Bytes held by the solver's arrays (height map, work arrays, spectrum, kernel, plans
   /// excluded), during a solve (the pressure, displacement and search direction then go to the
   /// solution).
