@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <string>
@@ -746,6 +747,28 @@ TEST_F(HeightMapFile, MalformedCsvNamesTheLine) {
 // The hardness limit: 0 <= p <= H (an elastic-perfectly plastic surface). A bound far above
 // every pressure changes nothing; a flat punch pressed far enough carries p = H on its whole
 // face; a hard-pressed array's real area tends to the load over H.
+
+TEST(FftSolver, AnotherSurfaceOnTheSameGridSolvesAsAFreshSolver) {
+  // set_surface keeps the plans and the kernel: a solve against the new map is a fresh
+  // solver's, bit for bit; a map on another grid is refused.
+  const PeriodicGrid grid{1.0, 1.0, 64, 64};
+  const auto sphere = [&](double cx) {
+    return sample(grid, [&](double x, double y) {
+      return (std::pow(periodic_offset(x - cx, 1.0), 2) + std::pow(y - 0.5, 2)) / 2.0;
+    });
+  };
+  PeriodicContactSolver reused(sphere(0.5), 1.0, options(FftKernel::spectral, 1e-10));
+  (void)reused.solve_nominal_pressure(0.01);
+  reused.set_surface(std::make_shared<const HeightMap>(sphere(0.3)));
+  PeriodicContactSolver fresh(sphere(0.3), 1.0, options(FftKernel::spectral, 1e-10));
+  const FftSolution a = reused.solve_nominal_pressure(0.01), b = fresh.solve_nominal_pressure(0.01);
+  ASSERT_TRUE(a.report.converged);
+  EXPECT_EQ(a.pressure, b.pressure);
+  const PeriodicGrid other{1.0, 1.0, 32, 32};
+  EXPECT_THROW(reused.set_surface(std::make_shared<const HeightMap>(
+                   HeightMap{other, std::vector<double>(other.size(), 0.0)})),
+               std::invalid_argument);
+}
 
 TEST(Hardness, ABoundAboveEveryPressureChangesNothing) {
   const double E = 2.0, R = 1.0, a = 0.1, L = 8.0 * a;
