@@ -209,6 +209,25 @@ TEST(SlidingHertz, TheSurfaceStressesInsideTheSpotAreHamiltons) {
     // measured 0.1 % of mu p0 (localization) and 0.24 % (exact method)
     EXPECT_LT(worst, (s == &local ? 0.005 : 0.01) * mu * p0)
         << (s == &local ? "localization" : "fft") << " " << worst / (mu * p0);
+    // Below the centre the traction adds only its shear (the spot's mirror symmetries), and
+    // that is the isolated sliding contact's sigma_xz = -(3z/2) mu int_0^a p r^3 / (r^2 + z^2)^
+    // (5/2) dr for Hertz's p (Simpson's rule in r = a sin t here); the array's neighbours add
+    // 0.1-0.2 % of mu p0 above z = a/2 (measured 0.13 % to 0.24 %, both methods).
+    for (const double z : {0.1, 0.25, 0.5}) {
+      const int n = 4000;
+      double sum = 0.0;
+      for (int k = 0; k <= n; ++k) {
+        const double t = 0.5 * pi * k / n, r = a * std::sin(t), c = std::cos(t);
+        const double f = c * r * r * r / std::pow(r * r + z * z * a * a, 2.5) * a * c;
+        sum += (k == 0 || k == n ? 1.0 : k % 2 == 1 ? 4.0 : 2.0) * f;
+      }
+      const double isolated = -1.5 * z * a * mu * p0 * sum * (0.5 * pi / n) / 3.0;
+      const pc::StressTensor t = with.at(0.0, 0.0, z * a), n0 = without.at(0.0, 0.0, z * a);
+      EXPECT_NEAR(t.sxz, isolated, 0.005 * mu * p0) << z;
+      for (const double other :
+           {t.sxx - n0.sxx, t.syy - n0.syy, t.szz - n0.szz, t.sxy - n0.sxy, t.syz - n0.syz})
+        EXPECT_LT(std::abs(other), 1e-9 * p0) << z;
+    }
   }
   // The localization method's largest tensile stress at the surface: at the trailing edge, of
   // Hamilton's size (the array's neighbours and the spot's 0.06 % smaller radius leave it
