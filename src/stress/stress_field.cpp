@@ -353,6 +353,34 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
     samples.push_back({start->tensile.x, start->tensile.y, 0.0, -kInf, -kInf, m.s1});
   }
   out.tensile = refine(2);
+  // Each maximum as the image nearest the spot centre (the search may step into a neighbouring
+  // cell), and on the surface where the search ended a rounding step below it (within 1e-6 a)
+  // and the surface holds the same value to 1e-6.
+  const Vec2 c = field.spot_centre();
+  const double det = u[0] * v[1] - u[1] * v[0];
+  for (StressPoint* point : {&out.tau_max, &out.von_mises, &out.tensile}) {
+    const double rx = point->x - c[0], ry = point->y - c[1];
+    const double fu = std::round((rx * v[1] - ry * v[0]) / det);
+    const double fv = std::round((u[0] * ry - u[1] * rx) / det);
+    double best_x = point->x, best_y = point->y, best_d = kInf;
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j) {
+        const double x = point->x - (fu + i) * u[0] - (fv + j) * v[0];
+        const double y = point->y - (fu + i) * u[1] - (fv + j) * v[1];
+        const double d = std::hypot(x - c[0], y - c[1]);
+        if (d < best_d - 1e-12 * (std::hypot(u[0], u[1]) + std::hypot(v[0], v[1])))
+          best_x = x, best_y = y, best_d = d;
+      }
+    point->x = best_x, point->y = best_y;
+  }
+  for (const int which : {0, 1}) {
+    StressPoint& point = which == 0 ? out.tau_max : out.von_mises;
+    if (point.z <= 0.0 || point.z > 1e-6 * std::max(field.contact_scale(), field.layer_scale()))
+      continue;
+    const StressMeasures m = measures(field.at(point.x, point.y, 0.0));
+    const double at_surface = which == 0 ? m.tau_max : m.von_mises;
+    if (at_surface >= point.value * (1.0 - 1e-6)) point.z = 0.0, point.value = at_surface;
+  }
   return out;
 }
 

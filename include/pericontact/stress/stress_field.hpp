@@ -101,7 +101,9 @@ struct StressMaxima {
 /// grid over the primitive cell (16 x 16 points, or the FFT grid; depths graded toward the
 /// surface over 1.5 nearest-neighbour distances and over three contact radii, a few more down
 /// to max_depth), then a compass search from the best grid points. With `start`, only the compass
-/// search, from start's two locations (a field close to the one that gave them).
+/// search, from start's two locations (a field close to the one that gave them). Each maximum
+/// is reported as its periodic image nearest spot_centre(); one that the search left within
+/// 1e-6 of a length scale below the surface, with the surface's value the same to 1e-6, at z = 0.
 StressMaxima stress_maxima(const StressField& field, double max_depth,
                            const StressMaxima* start = nullptr);
 
