@@ -487,8 +487,14 @@ def _stress_profiles(plt, folder, written):
         a.set_ylabel(label("z"))
         a.legend(fontsize=7)
     pbar = stress.get("nominal_pressure")
+    friction = stress.get("friction") or {}
+    sliding = ""
+    if friction.get("coefficient"):
+        sliding = r", sliding with $\mu$ = %g along %g° from x" % (
+            friction["coefficient"], friction.get("direction", 0.0))
     fig.suptitle("Stresses under the surface" +
-                 (r" at $\bar p$ = %.4g [case units]" % pbar if pbar else ""), fontsize=10)
+                 (r" at $\bar p$ = %.4g [case units]" % pbar if pbar else "") + sliding,
+                 fontsize=10)
     _save(plt, fig, folder, "plot_stress_profiles.png", written)
 
 
