@@ -50,6 +50,7 @@ add_library(pericontact_lib
   src/geometry/lattice.cpp
   src/geometry/indenter.cpp
   src/geometry/material.cpp
+  src/geometry/coating.cpp
   src/geometry/friction.cpp
   src/geometry/independent_asperities.cpp
   src/geometry/load.cpp

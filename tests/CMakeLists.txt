@@ -31,6 +31,7 @@ set(PERICONTACT_TESTS
   test_map_reports_cli
   test_design
   test_friction
+  test_coating
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)

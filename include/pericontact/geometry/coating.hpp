@@ -1,0 +1,54 @@
+#pragma once
+/// Coated bodies: elastic layers perfectly bonded on the elastic half-space, and the surface's
+/// response to a periodic pressure.
+#include <vector>
+
+namespace pericontact {
+
+/// One elastic layer of a coating.
+struct Layer {
+  double thickness = 0.0;  ///< t  [length], > 0
+  double E = 1.0;          ///< Young's modulus  [pressure], > 0
+  double nu = 0.3;         ///< Poisson's ratio, (-1, 0.5)
+};
+
+/// A stack of layers on the half-space, the first at the surface, each bonded to the next and
+/// the last to the substrate. Empty: the bare half-space.
+struct Coating {
+  std::vector<Layer> layers;
+  bool empty() const { return layers.empty(); }
+  /// Throws InputError naming the key (coating.thickness, coating.E, coating.nu) for a value out
+  /// of its range.
+  void validate() const;
+};
+
+/// The normal surface response of a coated half-space (substrate E, nu below the coating) to a
+/// pressure wave p cos(q . x) with no shear on the surface: the normal displacement into the
+/// body is w = compliance(|q|) p cos(q . x). Each wave is a plane-strain problem along q: in
+/// each layer and in the substrate the Papkovich–Neuber potentials are sums of exp(+-|q| z)
+/// (the substrate's decaying only), and the surface's two conditions with four continuity
+/// conditions at each interface (u_x, u_z, sigma_zz, sigma_xz) fix them (docs/theory.md).
+class LayeredHalfSpace {
+ public:
+  /// Throws InputError for moduli <= 0 or Poisson ratios outside (-1, 0.5); an
+  /// incompressible layer (nu = 0.5) is allowed in the substrate only.
+  LayeredHalfSpace(Coating coating, double substrate_E, double substrate_nu);
+
+  /// w / p for the wave number q > 0  [length / pressure]. For no coating 2 (1 - nu^2) / (E q).
+  double compliance(double q) const;
+  /// compliance(q) relative to the bare substrate's, 2 (1 - nu^2) / (E q): 1 for q t -> 0, the
+  /// first layer's E*_substrate / E*_layer for q t -> infinity.
+  double relative_compliance(double q) const;
+
+  const Coating& coating() const { return coating_; }
+  double substrate_E() const { return E_; }
+  double substrate_nu() const { return nu_; }
+  /// The bare substrate's plane-strain modulus E / (1 - nu^2).
+  double substrate_modulus() const { return E_ / (1.0 - nu_ * nu_); }
+
+ private:
+  Coating coating_;
+  double E_, nu_;
+};
+
+}  // namespace pericontact

@@ -1,0 +1,108 @@
+/// The surface response of coated half-spaces (geometry/coating): the bare and the uniform
+/// limits to round-off, the classic closed form of one bonded layer, a thin layer on a rigid
+/// base, and a stack that is one layer cut in two.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "pericontact/error.hpp"
+#include "pericontact/geometry/coating.hpp"
+
+namespace {
+
+namespace pc = pericontact;
+
+double halfspace(double E, double nu, double q) { return 2.0 * (1.0 - nu * nu) / (E * q); }
+
+/// The closed form of one layer (shear modulus G1, nu1, thickness t) bonded to a half-space
+/// (G2, nu2) under a pressure wave of number k, from the classic layered-half-space solution
+/// (e.g. Perriot & Barthel, J. Mater. Res. 19, 2004): w / p = 2 (1 - nu1^2) / (E1 k) C(k t),
+/// C(x) = (1 + 4 m x e^-2x - l m e^-4x) / (1 - (l + m + 4 m x^2) e^-2x + l m e^-4x),
+/// l = 1 - 4 (1 - nu1) / (1 + a (3 - 4 nu2)), m = (a - 1) / (a + 3 - 4 nu1), a = G1 / G2.
+double one_layer(double E1, double nu1, double E2, double nu2, double t, double k) {
+  const double a = (E1 / (1.0 + nu1)) / (E2 / (1.0 + nu2));
+  const double l = 1.0 - 4.0 * (1.0 - nu1) / (1.0 + a * (3.0 - 4.0 * nu2));
+  const double m = (a - 1.0) / (a + 3.0 - 4.0 * nu1);
+  const double x = k * t, e2 = std::exp(-2.0 * x), e4 = e2 * e2;
+  const double c =
+      (1.0 + 4.0 * m * x * e2 - l * m * e4) / (1.0 - (l + m + 4.0 * m * x * x) * e2 + l * m * e4);
+  return halfspace(E1, nu1, k) * c;
+}
+
+TEST(LayeredHalfSpace, BareIsBoussinesqs) {
+  const pc::LayeredHalfSpace bare({}, 3.0, 0.27);
+  for (const double q : {1e-3, 1.0, 7.5, 1e4})
+    EXPECT_NEAR(bare.compliance(q) / halfspace(3.0, 0.27, q), 1.0, 1e-14) << q;
+}
+
+TEST(LayeredHalfSpace, ALayerOfTheSubstratesOwnMaterialChangesNothing) {
+  // one layer, and a stack of three, of the substrate's material: the half-space at any q t
+  const pc::LayeredHalfSpace one({{{0.2, 2.0, 0.3}}}, 2.0, 0.3);
+  const pc::LayeredHalfSpace three({{{0.2, 2.0, 0.3}, {0.05, 2.0, 0.3}, {1.0, 2.0, 0.3}}}, 2.0,
+                                   0.3);
+  for (const double q : {1e-3, 0.1, 1.0, 10.0, 1e3}) {
+    EXPECT_NEAR(one.relative_compliance(q), 1.0, 1e-13) << q;
+    EXPECT_NEAR(three.relative_compliance(q), 1.0, 1e-13) << q;
+  }
+}
+
+TEST(LayeredHalfSpace, OneLayerIsTheClosedForm) {
+  // hard and soft layers (G1 / G2 = 4 and 1/4, and 20), different Poisson ratios, k t from
+  // 0.01 to 20
+  struct Pair {
+    double E1, nu1, E2, nu2;
+  };
+  for (const Pair& p : {Pair{4.0, 0.25, 1.0, 0.25}, Pair{0.25, 0.2, 1.0, 0.35},
+                        Pair{21.0, 0.3, 1.0, 0.45}, Pair{1.0, 0.5, 3.0, 0.3}}) {
+    const double t = 0.3;
+    const pc::LayeredHalfSpace coated({{{t, p.E1, p.nu1}}}, p.E2, p.nu2);
+    for (const double x : {0.01, 0.1, 0.5, 1.0, 2.0, 5.0, 20.0}) {
+      const double k = x / t;
+      EXPECT_NEAR(coated.compliance(k) / one_layer(p.E1, p.nu1, p.E2, p.nu2, t, k), 1.0, 1e-11)
+          << p.E1 << " " << x;
+    }
+  }
+}
+
+TEST(LayeredHalfSpace, ThinAndThickLayersTendToTheSubstrateAndTheLayer) {
+  const double E1 = 4.0, nu1 = 0.22, E2 = 1.0, nu2 = 0.31, t = 0.5;
+  const pc::LayeredHalfSpace coated({{{t, E1, nu1}}}, E2, nu2);
+  // q t -> 0: the substrate (the layer's share is of order q t)
+  EXPECT_NEAR(coated.compliance(1e-7 / t) / halfspace(E2, nu2, 1e-7 / t), 1.0, 1e-6);
+  // q t -> infinity: the layer's own half-space (exponentially close)
+  EXPECT_NEAR(coated.compliance(40.0 / t) / halfspace(E1, nu1, 40.0 / t), 1.0, 1e-13);
+}
+
+TEST(LayeredHalfSpace, AThinLayerOnARigidBaseIsCompressedInUniaxialStrain) {
+  // A layer much thinner than the wave on a base 1e9 times stiffer: w = t (1 + nu)(1 - 2 nu)
+  // p / (E (1 - nu)), the confined compression, independent of q.
+  const double E = 2.0, nu = 0.3, t = 1e-3;
+  const pc::LayeredHalfSpace coated({{{t, E, nu}}}, 1e9 * E, 0.3);
+  const double confined = t * (1.0 + nu) * (1.0 - 2.0 * nu) / (E * (1.0 - nu));
+  for (const double q : {0.01, 0.1})  // q t = 1e-5, 1e-4
+    EXPECT_NEAR(coated.compliance(q) / confined, 1.0, 2e-3) << q;
+}
+
+TEST(LayeredHalfSpace, ALayerCutInTwoIsTheSameLayer) {
+  const pc::LayeredHalfSpace whole({{{0.6, 5.0, 0.2}, {0.3, 0.5, 0.4}}}, 1.0, 0.3);
+  const pc::LayeredHalfSpace cut({{{0.25, 5.0, 0.2}, {0.35, 5.0, 0.2}, {0.3, 0.5, 0.4}}}, 1.0, 0.3);
+  for (const double q : {0.01, 0.3, 1.0, 4.0, 30.0})
+    EXPECT_NEAR(cut.compliance(q) / whole.compliance(q), 1.0, 1e-12) << q;
+}
+
+TEST(LayeredHalfSpace, BadLayersAreRefusedByName) {
+  const auto key = [](const pc::Coating& c) {
+    try {
+      pc::LayeredHalfSpace(c, 1.0, 0.3);
+    } catch (const pc::InputError& e) {
+      return std::string(e.key());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(key({{{0.0, 1.0, 0.3}}}), "coating.thickness");
+  EXPECT_EQ(key({{{0.1, -1.0, 0.3}}}), "coating.E");
+  EXPECT_EQ(key({{{0.1, 1.0, 0.6}}}), "coating.nu");
+}
+
+}  // namespace
