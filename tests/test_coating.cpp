@@ -3,6 +3,7 @@
 /// base, and a stack that is one layer cut in two.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -89,6 +90,32 @@ TEST(LayeredHalfSpace, ALayerCutInTwoIsTheSameLayer) {
   const pc::LayeredHalfSpace cut({{{0.25, 5.0, 0.2}, {0.35, 5.0, 0.2}, {0.3, 0.5, 0.4}}}, 1.0, 0.3);
   for (const double q : {0.01, 0.3, 1.0, 4.0, 30.0})
     EXPECT_NEAR(cut.compliance(q) / whole.compliance(q), 1.0, 1e-12) << q;
+}
+
+TEST(SurfaceResponse, TheTableIsTheLayeredSolutionAndOneWithoutALayer) {
+  // A hard and a soft coating with elastic indenters: the table's cubic against the layered
+  // solution itself over q t from 1e-13 to 1e3; no coating or the substrate's own material: 1.
+  for (const double E1 : {5.0, 0.2}) {
+    const pc::SurfaceResponse response(pc::LayeredHalfSpace({{{0.1, E1, 0.25}}}, 1.0, 0.3),
+                                       0.5 * (1.0 - 0.09));
+    double worst = 0.0;
+    for (double qt = 1e-13; qt < 1e3; qt *= 1.37) {
+      const double q = qt / 0.1;
+      worst = std::max(worst, std::abs(response.relative(q) / response.exact(q) - 1.0));
+    }
+    EXPECT_LT(worst, 2e-11) << E1;  // measured 1.5e-11 and 1.6e-11
+    // the ends: the bare substrate with the indenters, and the layer with them
+    const double E_bare = 1.0 / (0.5 * 0.91 + 0.91), E_layer = 1.0 / (0.5 * 0.91 + (1 - 0.0625) / E1);
+    EXPECT_NEAR(response.relative(1e-14), 1.0, 1e-12);
+    EXPECT_NEAR(response.relative(1e4), E_bare / E_layer, 1e-12);
+    EXPECT_NEAR(response.contact_modulus(), E_bare, 1e-15);
+  }
+  const pc::SurfaceResponse same(pc::LayeredHalfSpace({{{0.1, 1.0, 0.3}}}, 1.0, 0.3), 0.0);
+  const pc::SurfaceResponse none(pc::LayeredHalfSpace({}, 1.0, 0.3), 0.0);
+  for (const double q : {1e-9, 0.3, 17.0, 1e6}) {
+    EXPECT_NEAR(same.relative(q), 1.0, 1e-14) << q;
+    EXPECT_EQ(none.relative(q), 1.0);
+  }
 }
 
 TEST(LayeredHalfSpace, BadLayersAreRefusedByName) {

@@ -16,6 +16,7 @@
 #include "pericontact/geometry/coating.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -120,6 +121,43 @@ double LayeredHalfSpace::compliance(double q) const {
 
 double LayeredHalfSpace::relative_compliance(double q) const {
   return compliance(q) * q * substrate_modulus() / 2.0;
+}
+
+namespace {
+constexpr double kTableLow = 1e-12, kTableHigh = 60.0;
+constexpr int kTableIntervals = 8192;
+}  // namespace
+
+SurfaceResponse::SurfaceResponse(const LayeredHalfSpace& body, double indenter_compliance)
+    : body_(body), indenter_(indenter_compliance) {
+  if (!(indenter_compliance >= 0.0) || !std::isfinite(indenter_compliance))
+    throw std::invalid_argument("SurfaceResponse: the indenters' compliance must be >= 0");
+  modulus_ = 1.0 / (indenter_ + 1.0 / body_.substrate_modulus());
+  scale_ = body_.coating().empty() ? 1.0 : body_.coating().layers.front().thickness;
+  low_ = std::log(kTableLow);
+  high_ = std::log(kTableHigh);
+  step_ = (high_ - low_) / kTableIntervals;
+  values_.resize(kTableIntervals + 1);
+  for (int k = 0; k <= kTableIntervals; ++k)
+    values_[k] = exact(std::exp(low_ + k * step_) / scale_);
+  deep_ = values_.back();
+}
+
+double SurfaceResponse::exact(double q) const {
+  return (2.0 * indenter_ / q + body_.compliance(q)) * q * modulus_ / 2.0;
+}
+
+double SurfaceResponse::relative(double q) const {
+  if (body_.coating().empty()) return 1.0;
+  const double u = (std::log(q * scale_) - low_) / step_;
+  if (!(u > 0.0)) return exact(q);  // q t1 below 1e-12: rare, from the solution itself
+  if (u >= kTableIntervals) return deep_;
+  // Lagrange's cubic through the nodes i - 1 ... i + 2 (the end intervals shifted inward)
+  const int i = std::clamp(static_cast<int>(u), 1, kTableIntervals - 2);
+  const double f = u - i;
+  const double w0 = -f * (f - 1.0) * (f - 2.0) / 6.0, w1 = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0,
+               w2 = -(f + 1.0) * f * (f - 2.0) / 2.0, w3 = (f + 1.0) * f * (f - 1.0) / 6.0;
+  return w0 * values_[i - 1] + w1 * values_[i] + w2 * values_[i + 1] + w3 * values_[i + 2];
 }
 
 }  // namespace pericontact

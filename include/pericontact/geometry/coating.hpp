@@ -51,4 +51,32 @@ class LayeredHalfSpace {
   double E_, nu_;
 };
 
+/// The surface's response in a contact of indenters with a coated half-space: the compliance
+/// of the indenters (their own half-space's, (1 - nu1^2) 2 / (E1 q)) and of the coated body in
+/// series, relative to 2 / (E* q) of the indenters and the bare substrate (E* =
+/// Material::contact_modulus), so that 1 stands for no coating. Tabulated once, in log(q t1)
+/// (t1 the first layer's thickness) from 1e-12 to 60 on 8193 nodes, Lagrange's cubic between
+/// them (within 2e-11); beyond 60 the first layer's half-space (to exp(-120)), below 1e-12 the
+/// layered solution itself.
+class SurfaceResponse {
+ public:
+  /// `indenter_compliance` = (1 - nu1^2) / E1 (0: rigid indenters).
+  SurfaceResponse(const LayeredHalfSpace& body, double indenter_compliance);
+  /// The total compliance at wave number q over 2 / (E* q).
+  double relative(double q) const;
+  /// The same from the layered solution itself (no table): the reference for relative().
+  double exact(double q) const;
+  const LayeredHalfSpace& body() const { return body_; }
+  double contact_modulus() const { return modulus_; }  ///< E* of indenters and bare substrate
+
+ private:
+  LayeredHalfSpace body_;
+  double indenter_;
+  double modulus_;
+  double scale_;                ///< t1
+  double low_, high_, step_;    ///< log(q t1) at the first and last nodes, and their spacing
+  std::vector<double> values_;  ///< relative() at the nodes
+  double deep_ = 1.0;           ///< relative() for q t1 beyond the table
+};
+
 }  // namespace pericontact

@@ -3,6 +3,8 @@
 
 #include <optional>
 
+#include "pericontact/geometry/coating.hpp"
+
 namespace pericontact {
 
 /// The moduli accepted (in any unit of pressure): beyond them pressures, their squares in the
@@ -18,6 +20,14 @@ struct Material {
   /// Dundurs' beta of the pair (geometry/friction.hpp), where the bodies' moduli are given
   /// (from_young); unknown from the contact modulus alone.
   std::optional<double> dundurs_beta;
+  /// The half-space's Young's modulus E2, where given (from_young)  [pressure].
+  std::optional<double> halfspace_E;
+  /// The indenters' own compliance (1 - nu1^2) / E1, 0 for rigid ones, where given
+  /// (from_young)  [1 / pressure].
+  std::optional<double> indenter_compliance;
+  /// Elastic layers bonded on the half-space (geometry/coating.hpp; empty: none). With a
+  /// coating, contact_modulus stays that of the indenters and the bare half-space.
+  Coating coating;
 
   /// E* from the Young moduli and Poisson ratios of indenter (1) and half-space (2).
   /// A rigid indenter is indenter_E = infinity. Throws InputError for E <= 0 or nu outside (-1,
