@@ -91,6 +91,16 @@ std::string percent(double relative) {
   return buffer;
 }
 
+/// The material line: E* (of the indenters and the bare half-space), and a coating's layers.
+void print_material(const pc::Material& material) {
+  std::printf("  material  E* = %s\n", show(material.contact_modulus).c_str());
+  for (const pc::Layer& layer : material.coating.layers)
+    std::printf("  coating   t = %s, E = %s, nu = %s on the half-space (E = %s, nu = %s)\n",
+                show(layer.thickness).c_str(), show(layer.E).c_str(), show(layer.nu).c_str(),
+                show(material.halfspace_E.value_or(0.0)).c_str(),
+                show(material.halfspace_nu).c_str());
+}
+
 void print_problem(const pc::Case& input) {
   const pc::Problem& problem = input.problem;
   std::printf("pericontact %s: %s\n", pc::version, input.source.c_str());
@@ -106,7 +116,7 @@ void print_problem(const pc::Case& input) {
       std::printf("  surface   height map %s, cell %s x %s\n", input.surface->path.c_str(),
                   show(input.surface->lx).c_str(), show(input.surface->ly).c_str());
     }
-    std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
+    print_material(problem.material);
     return;
   }
   std::printf("  indenter  %s\n", problem.indenter().describe().c_str());
@@ -131,7 +141,7 @@ void print_problem(const pc::Case& input) {
                   show(site.position[1]).c_str(), show(site.height).c_str());
     }
   }
-  std::printf("  material  E* = %s\n", show(problem.material.contact_modulus).c_str());
+  print_material(problem.material);
 }
 
 /// The dimensionless groups line (the sphere-only groups where they are defined). With several

@@ -32,6 +32,7 @@ set(PERICONTACT_TESTS
   test_design
   test_friction
   test_coating
+  test_coating_cli
 )
 foreach(name IN LISTS PERICONTACT_TESTS)
   add_executable(${name} ${name}.cpp)

@@ -5,10 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/coating.hpp"
+#include "pericontact/geometry/problem.hpp"
+#include "pericontact/study/solve.hpp"
 
 namespace {
 
@@ -105,7 +108,8 @@ TEST(SurfaceResponse, TheTableIsTheLayeredSolutionAndOneWithoutALayer) {
     }
     EXPECT_LT(worst, 2e-11) << E1;  // measured 1.5e-11 and 1.6e-11
     // the ends: the bare substrate with the indenters, and the layer with them
-    const double E_bare = 1.0 / (0.5 * 0.91 + 0.91), E_layer = 1.0 / (0.5 * 0.91 + (1 - 0.0625) / E1);
+    const double E_bare = 1.0 / (0.5 * 0.91 + 0.91),
+                 E_layer = 1.0 / (0.5 * 0.91 + (1 - 0.0625) / E1);
     EXPECT_NEAR(response.relative(1e-14), 1.0, 1e-12);
     EXPECT_NEAR(response.relative(1e4), E_bare / E_layer, 1e-12);
     EXPECT_NEAR(response.contact_modulus(), E_bare, 1e-15);
@@ -116,6 +120,62 @@ TEST(SurfaceResponse, TheTableIsTheLayeredSolutionAndOneWithoutALayer) {
     EXPECT_NEAR(same.relative(q), 1.0, 1e-14) << q;
     EXPECT_EQ(none.relative(q), 1.0);
   }
+}
+
+/// Rigid spheres R = 1 on a square lattice of pitch 1 pressed at pbar into a half-space of
+/// (E, nu) with the coating given, by the FFT method on 128^2.
+pc::Solution coated_solve(double E, double nu, const pc::Coating& coating, double pbar = 0.002) {
+  pc::Material material =
+      pc::Material::from_young(std::numeric_limits<double>::infinity(), 0.0, E, nu);
+  material.coating = coating;
+  const pc::Problem problem(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
+  pc::SolverOptions options;
+  options.method = pc::Method::fft;
+  options.fft.nx = options.fft.ny = 128;
+  options.fft.error_estimate = false;
+  options.fft.target_error = 0.0;
+  options.fft.solver.tolerance = 1e-11;
+  return pc::solve(problem, pc::LoadSpec{pc::LoadKind::nominal_pressure, pbar}, options);
+}
+
+double worst_difference(const pc::Solution& a, const pc::Solution& b) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.fft->field.pressure.size(); ++k)
+    worst = std::max(worst, std::abs(a.fft->field.pressure[k] - b.fft->field.pressure[k]));
+  return worst / a.max_pressure;
+}
+
+TEST(CoatedFft, ACoatingOfTheSubstratesMaterialIsTheBareHalfSpace) {
+  const pc::Solution bare = coated_solve(1.0, 0.3, {});
+  const pc::Solution same = coated_solve(1.0, 0.3, {{{0.05, 1.0, 0.3}}});
+  ASSERT_TRUE(bare.converged() && same.converged());
+  EXPECT_LT(worst_difference(bare, same), 1e-9);
+  EXPECT_FALSE(same.isolated.has_value());  // no Hertz beside a coated body
+}
+
+TEST(CoatedFft, AThickCoatingIsTheLayersHalfSpaceAndAThinOneTheSubstrates) {
+  // t = 5 cells: every wave of the cell decays within the layer (q t >= 31); t = 1e-7: none
+  // feels it (q t <= 4e-5 on 128 pixels).
+  const pc::Solution thick = coated_solve(1.0, 0.3, {{{5.0, 4.0, 0.2}}});
+  const pc::Solution layer = coated_solve(4.0, 0.2, {});
+  EXPECT_LT(worst_difference(thick, layer), 1e-9);
+  EXPECT_NEAR(*thick.approach / *layer.approach, 1.0, 1e-9);
+  const pc::Solution thin = coated_solve(1.0, 0.3, {{{1e-7, 4.0, 0.2}}});
+  const pc::Solution substrate = coated_solve(1.0, 0.3, {});
+  EXPECT_LT(worst_difference(thin, substrate), 1e-4);
+}
+
+TEST(CoatedFft, AHardCoatingOfTheSpotsSizeGivesASpotBetweenTheTwoHalfSpaces) {
+  // E_coat / E_sub = 4, t about a: the spot is smaller than on the substrate and larger than
+  // on the coating's own half-space, its peak between theirs; the load is the load.
+  const pc::Solution substrate = coated_solve(1.0, 0.3, {});
+  const pc::Solution layer = coated_solve(4.0, 0.3, {});
+  const pc::Solution coated = coated_solve(1.0, 0.3, {{{0.08, 4.0, 0.3}}});
+  EXPECT_LT(coated.contact_radius, 0.98 * substrate.contact_radius);
+  EXPECT_GT(coated.contact_radius, 1.02 * layer.contact_radius);
+  EXPECT_GT(coated.max_pressure, substrate.max_pressure);
+  EXPECT_LT(coated.max_pressure, layer.max_pressure);
+  EXPECT_NEAR(coated.nominal_pressure, 0.002, 1e-14);
 }
 
 TEST(LayeredHalfSpace, BadLayersAreRefusedByName) {

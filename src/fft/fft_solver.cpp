@@ -346,6 +346,17 @@ PeriodicContactSolver::PeriodicContactSolver(std::shared_ptr<const HeightMap> su
   // The multiplier depends on |qx| and |qy| only: it is kept for i <= nx / 2.
   const int half_x = g.nx / 2;
   double* quarter = m.kernel.data;
+  // A coated half-space: the response relative to the bare one, tabulated over this grid's
+  // wave numbers.
+  std::optional<SurfaceResponse> response;
+  if (options_.coating) {
+    if (options_.kernel != FftKernel::spectral)
+      throw InputError("solver.kernel", "\"" + to_string(options_.kernel) + "\"",
+                       "a coated half-space is solved with the spectral kernel (\"spectral\")");
+    const double q_min = 2.0 * kPi / std::max(g.lx, g.ly);
+    const double q_max = kPi * std::hypot(1.0 / g.dx(), 1.0 / g.dy()) * 1.0001;
+    response.emplace(*options_.coating, options_.indenter_compliance, q_min, q_max);
+  }
 #pragma omp parallel for num_threads(m.threads) schedule(dynamic, 4)
   for (int i = 0; i <= half_x; ++i) {
     for (int j = 0; j < m.nyh; ++j) {
@@ -355,6 +366,7 @@ PeriodicContactSolver::PeriodicContactSolver(std::shared_ptr<const HeightMap> su
       if (i != 0 || j != 0) {
         value = options_.kernel == FftKernel::spectral ? 2.0 / std::hypot(qx, qy)
                                                        : pixel_multiplier(qx, qy, g.dx(), g.dy());
+        if (response) value *= response->relative(std::hypot(qx, qy));
       }
       quarter[static_cast<std::size_t>(i) * m.nyh + j] = scale * value;
     }

@@ -410,8 +410,36 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
       throw InputError("load.contact_radius", format_value(load.value),
                        "a prescribed contact radius is a load of the localization method only");
   }
+  // A coated half-space: its layered response in the kernel (the spectral one).
+  FftOptions solver_options = options.solver;
+  if (!problem.material.coating.empty()) {
+    if (!problem.material.halfspace_E || !problem.material.indenter_compliance)
+      throw InputError("coating", "[coating]",
+                       "needs the substrate's and the indenters' own moduli: give "
+                       "material.halfspace_E, halfspace_nu, indenter_E and indenter_nu in place "
+                       "of contact_modulus");
+    solver_options.coating = std::make_shared<const LayeredHalfSpace>(
+        problem.material.coating, *problem.material.halfspace_E, problem.material.halfspace_nu);
+    solver_options.indenter_compliance = *problem.material.indenter_compliance;
+    if (options.friction_coupling != 0.0)
+      throw InputError("coating", "[coating]",
+                       "sliding friction between dissimilar bodies (mu beta = " +
+                           format_value(options.friction_coupling) +
+                           ") is coupled to the pressure on a bare half-space only");
+  }
+  // The sub-pixel edge law's modulus: the gap opens at a spot's edge on the scale of the pixel,
+  // where a coated body responds with its stiffness at the wave number pi / pixel (its first
+  // layer's where the pixel is much finer than the layer, the substrate's where much coarser).
+  const auto edge_modulus_of = [&](const PeriodicGrid& grid) {
+    if (!solver_options.coating) return modulus;
+    const double q = std::numbers::pi / std::max(grid.dx(), grid.dy());
+    const double relative =
+        (2.0 * solver_options.indenter_compliance / q + solver_options.coating->compliance(q)) * q *
+        modulus / 2.0;
+    return modulus / relative;
+  };
   const auto run = [&](std::shared_ptr<const HeightMap> surface, std::vector<double>&& first) {
-    PeriodicContactSolver solver(surface, modulus, options.solver);
+    PeriodicContactSolver solver(surface, modulus, solver_options);
     if (progress) {
       // Every 5th iteration (each costs about four FFT pairs): where the conjugate gradients
       // are, for runs of seconds.
@@ -482,9 +510,10 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
       const PeriodicGrid coarse_grid = coarse.grid;
       const auto coarse_surface = std::make_shared<const HeightMap>(std::move(coarse));
       const FftSolution field = run(coarse_surface, {});
-      result.coarse = figures_of(problem, *coarse_surface, field,
-                                 find_spots(field, modulus, subpixel, owners(*coarse_surface)),
-                                 result.indenters);
+      result.coarse = figures_of(
+          problem, *coarse_surface, field,
+          find_spots(field, edge_modulus_of(field.grid), subpixel, owners(*coarse_surface)),
+          result.indenters);
       result.coarse_grid = coarse_grid;
       result.grids.push_back(coarse_grid);
       first = resample(field, fine);  // the coarse contact set starts the fine solve
@@ -495,7 +524,8 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
   }
   result.field = run(result.surface, std::move(first));
   first = {};
-  result.spots = find_spots(result.field, modulus, subpixel, owners(*result.surface));
+  result.spots = find_spots(result.field, edge_modulus_of(result.field.grid), subpixel,
+                            owners(*result.surface));
   result.figures =
       figures_of(problem, *result.surface, result.field, result.spots, result.indenters);
   result.grids.push_back(fine);
@@ -570,7 +600,8 @@ PeriodicResult solve_periodic(const Problem& problem, const LoadSpec& load,
     if (progress) progress("grid " + size + " (refined toward target_error)");
     result.field = run(result.surface, std::move(first));
     first = {};
-    result.spots = find_spots(result.field, modulus, subpixel, owners(*result.surface));
+    result.spots = find_spots(result.field, edge_modulus_of(result.field.grid), subpixel,
+                              owners(*result.surface));
     result.figures =
         figures_of(problem, *result.surface, result.field, result.spots, result.indenters);
     result.grids.push_back(next);

@@ -124,23 +124,30 @@ double LayeredHalfSpace::relative_compliance(double q) const {
 }
 
 namespace {
-constexpr double kTableLow = 1e-12, kTableHigh = 60.0;
-constexpr int kTableIntervals = 8192;
+constexpr double kTableLow = 1e-12, kTableHigh = 60.0;  // q t1 (the default range, the deep end)
+constexpr double kNodesPerDecade = 600.0;
 }  // namespace
 
-SurfaceResponse::SurfaceResponse(const LayeredHalfSpace& body, double indenter_compliance)
+SurfaceResponse::SurfaceResponse(const LayeredHalfSpace& body, double indenter_compliance,
+                                 double q_min, double q_max)
     : body_(body), indenter_(indenter_compliance) {
   if (!(indenter_compliance >= 0.0) || !std::isfinite(indenter_compliance))
     throw std::invalid_argument("SurfaceResponse: the indenters' compliance must be >= 0");
   modulus_ = 1.0 / (indenter_ + 1.0 / body_.substrate_modulus());
-  scale_ = body_.coating().empty() ? 1.0 : body_.coating().layers.front().thickness;
-  low_ = std::log(kTableLow);
-  high_ = std::log(kTableHigh);
-  step_ = (high_ - low_) / kTableIntervals;
-  values_.resize(kTableIntervals + 1);
-  for (int k = 0; k <= kTableIntervals; ++k)
-    values_[k] = exact(std::exp(low_ + k * step_) / scale_);
-  deep_ = values_.back();
+  if (body_.coating().empty()) return;
+  scale_ = body_.coating().layers.front().thickness;
+  const double lo = q_min > 0.0 ? q_min * scale_ : kTableLow;
+  const double hi = q_max > 0.0 ? q_max * scale_ : kTableHigh;
+  low_ = std::log(std::min(lo, kTableHigh));
+  high_ = std::log(std::min(std::max(hi, lo), kTableHigh));
+  // at least four nodes, for the cubic
+  intervals_ =
+      std::max(3, static_cast<int>(std::ceil((high_ - low_) / std::log(10.0) * kNodesPerDecade)));
+  step_ = (high_ - low_) / intervals_;
+  if (!(step_ > 0.0)) step_ = 1e-3, high_ = low_ + 3 * step_, intervals_ = 3;
+  values_.resize(static_cast<std::size_t>(intervals_) + 1);
+  for (int k = 0; k <= intervals_; ++k) values_[k] = exact(std::exp(low_ + k * step_) / scale_);
+  deep_ = exact(kTableHigh / scale_);
 }
 
 double SurfaceResponse::exact(double q) const {
@@ -149,11 +156,11 @@ double SurfaceResponse::exact(double q) const {
 
 double SurfaceResponse::relative(double q) const {
   if (body_.coating().empty()) return 1.0;
+  if (q * scale_ >= kTableHigh) return deep_;
   const double u = (std::log(q * scale_) - low_) / step_;
-  if (!(u > 0.0)) return exact(q);  // q t1 below 1e-12: rare, from the solution itself
-  if (u >= kTableIntervals) return deep_;
+  if (!(u >= 0.0 && u <= intervals_)) return exact(q);  // outside the table: rare
   // Lagrange's cubic through the nodes i - 1 ... i + 2 (the end intervals shifted inward)
-  const int i = std::clamp(static_cast<int>(u), 1, kTableIntervals - 2);
+  const int i = std::clamp(static_cast<int>(u), 1, intervals_ - 2);
   const double f = u - i;
   const double w0 = -f * (f - 1.0) * (f - 2.0) / 6.0, w1 = (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0,
                w2 = -(f + 1.0) * f * (f - 2.0) / 2.0, w3 = (f + 1.0) * f * (f - 1.0) / 6.0;

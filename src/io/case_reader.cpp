@@ -38,8 +38,9 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kTables = {"material", "lattice", "indenter", "level",
                                           "surface",  "load",    "solver",   "sweep",
-                                          "stress",   "output",  "friction"};
+                                          "stress",   "output",  "friction", "coating"};
 const std::vector<std::string> kOutputKeys = {"fields", "formats"};
+const std::vector<std::string> kCoatingKeys = {"thickness", "E", "nu"};
 const std::vector<std::string> kFrictionKeys = {"coefficient", "direction"};
 const std::vector<std::string> kTopLevelKeys = {"title"};
 const std::vector<std::string> kMaterialKeys = {
@@ -1370,6 +1371,34 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
                          "solver.method = \"fft\" (the localization method's spots are elastic)");
     }
   }
+  Json coating_json = nullptr;
+  {
+    // [coating]: one elastic layer bonded on the half-space (the FFT method's)
+    const Section coating(sub_table(root, "coating"), "coating");
+    if (coating.present()) {
+      coating.check_keys(kCoatingKeys);
+      Layer layer;
+      layer.thickness = coating.positive("thickness", "the layer's thickness");
+      layer.E = coating.positive("E", "the layer's Young's modulus");
+      const std::optional<double> nu = coating.number("nu");
+      if (!nu)
+        throw InputError("coating.nu", "(missing)",
+                         "the layer's Poisson's ratio, in (-1, 0.5], is required");
+      layer.nu = *nu;
+      problem.material.coating.layers = {layer};
+      problem.material.coating.validate();
+      if (!problem.material.halfspace_E)
+        throw InputError("coating", "[coating]",
+                         "a coated half-space needs the substrate's own modulus: give "
+                         "material.halfspace_E and halfspace_nu (and indenter_E, indenter_nu; "
+                         "omitted: rigid indenters) in place of material.contact_modulus");
+      if (solver.method != Method::fft)
+        throw InputError("coating.thickness", coating.text("thickness"),
+                         "a coated half-space is solved by the FFT method: set solver.method = "
+                         "\"fft\" (the localization method takes the homogeneous half-space)");
+      coating_json = {{"thickness", layer.thickness}, {"E", layer.E}, {"nu", layer.nu}};
+    }
+  }
   const std::string method = to_string(solver.method);
   auto load = read_load(Section(sub_table(root, "load"), "load"), problem, load_json);
   if (load) {
@@ -1428,6 +1457,10 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
     solver.fft.friction_coupling = friction.coefficient * *problem.material.dundurs_beta;
     solver.fft.friction_direction = friction.direction;
   }
+  if (friction.active() && !problem.material.coating.empty())
+    throw InputError("friction.coefficient", format_value(friction.coefficient),
+                     "sliding friction is solved on a bare half-space only: with a [coating] "
+                     "neither its stresses nor its coupling to the pressure are computed");
 
   resolved["material"] = material_json;
   resolved["lattice"] = lattice_json;
@@ -1440,6 +1473,7 @@ Case read_case_table(const toml::table& root, const std::string& base_dir, std::
   if (sub_table(root, "stress") != nullptr) resolved["stress"] = stress_json;
   if (sub_table(root, "output") != nullptr) resolved["output"] = output_json;
   if (sub_table(root, "friction") != nullptr) resolved["friction"] = friction_json;
+  if (!coating_json.is_null()) resolved["coating"] = coating_json;
   resolved["source"] = source;
   Case result{std::move(problem),
               load,

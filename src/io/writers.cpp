@@ -332,6 +332,10 @@ Json summary_json(const Case& input, const Solution& solution) {
   Json differences = differences_json(solution.relative_difference);
   differences["convention"] =
       !problem.has_indenters() ? std::string("no isolated reference for a height map")
+      : !problem.material.coating.empty()
+          ? std::string(
+                "no isolated reference for a coated half-space (Hertz's and the "
+                "other closed forms are the bare half-space's)")
       : !solution.isolated
           ? std::string(
                 "no single isolated reference: the sites of the basis differ "

@@ -383,7 +383,9 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
       s.max_pressure_radius = std::hypot(dx, dy);
       s.max_pressure_angle = theta < 0.0 ? theta + 2.0 * kPi : theta;
     }
-    if (problem.uniform_indenters())
+    // (the isolated reference is that of the bare half-space: none for a coated one)
+    const bool bare = problem.material.coating.empty();
+    if (problem.uniform_indenters() && bare)
       s.isolated = isolated_reference(problem.indenter(), problem.material.contact_modulus,
                                       s.load_per_indenter);
     // Each site carries the pressure on its own indenters' surfaces (the method's figures);
@@ -410,7 +412,7 @@ Solution fft_solution(const Problem& problem, PeriodicResult result) {
             break;
           }
       }
-      if (site.in_contact)
+      if (site.in_contact && bare)
         site.isolated = isolated_reference(
             problem.basis[k].indenter, problem.material.contact_modulus, site.load_per_indenter);
     }

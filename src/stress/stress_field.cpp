@@ -68,6 +68,11 @@ void StressFieldOptions::validate() const {
 
 StressField::StressField(const Problem& problem, const Solution& solution,
                          const StressFieldOptions& options) {
+  if (!problem.material.coating.empty())
+    throw InputError("coating.thickness",
+                     format_value(problem.material.coating.layers.front().thickness),
+                     "the stresses are those of a homogeneous half-space: under a [coating] "
+                     "they are not computed (`pericontact solve` gives its contact)");
   const double nu = problem.material.halfspace_nu;
   const Lattice& lattice = problem.lattice;
   nominal_ = solution.nominal_pressure;

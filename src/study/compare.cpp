@@ -28,6 +28,11 @@ Comparison compare(const Problem& problem, const LoadSpec& load, const SolverOpt
                      "`compare` runs the localization method too, whose spots are elastic: solve "
                      "a hardness limit by the FFT method (`pericontact solve`, solver.method = "
                      "\"fft\")");
+  if (!problem.material.coating.empty())
+    throw InputError("coating.thickness",
+                     format_value(problem.material.coating.layers.front().thickness),
+                     "`compare` runs the localization method too, which takes the homogeneous "
+                     "half-space: solve a coated one by the FFT method (`pericontact solve`)");
   if (!problem.has_indenters())
     throw InputError("surface", "(given)",
                      "`compare` needs a lattice of axisymmetric indenters ([lattice] and "

@@ -90,6 +90,11 @@ Solution solve(const Problem& problem, const LoadSpec& load, const SolverOptions
     throw InputError("material.hardness", format_value(options.fft.solver.hardness),
                      "a hardness limit (p <= H) is solved by the FFT method only: set "
                      "solver.method = \"fft\"");
+  if (options.method == Method::localization && !problem.material.coating.empty())
+    throw InputError("coating.thickness",
+                     format_value(problem.material.coating.layers.front().thickness),
+                     "a coated half-space is solved by the FFT method: set solver.method = "
+                     "\"fft\" (the localization method takes the homogeneous half-space)");
   if (options.method == Method::localization) {
     const LocalizationMethod method(problem, options.localization);
     try {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pericontact/geometry/coating.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/surface.hpp"
 
@@ -39,6 +40,13 @@ struct FftOptions {
   /// plastic surface; where p = H the surfaces may overlap, the plastic deformation). Infinity:
   /// none (the elastic problem, unchanged).
   double hardness = std::numeric_limits<double>::infinity();
+  /// A coated half-space (geometry/coating.hpp), and the indenters' own compliance
+  /// (1 - nu1^2) / E1 beside it: the kernel is then 2 / (E* |q|) times the surface's relative
+  /// response (SurfaceResponse, tabulated for the solver's grid), E* the contact modulus given
+  /// to the solver (the indenters' and the bare substrate's). The spectral kernel only. None:
+  /// the homogeneous half-space.
+  std::shared_ptr<const LayeredHalfSpace> coating;
+  double indenter_compliance = 0.0;
   /// Throws InputError naming the field ("tolerance", "max_iterations", "threads") where a value
   /// is outside its range.
   void validate() const;

@@ -55,13 +55,15 @@ class LayeredHalfSpace {
 /// of the indenters (their own half-space's, (1 - nu1^2) 2 / (E1 q)) and of the coated body in
 /// series, relative to 2 / (E* q) of the indenters and the bare substrate (E* =
 /// Material::contact_modulus), so that 1 stands for no coating. Tabulated once, in log(q t1)
-/// (t1 the first layer's thickness) from 1e-12 to 60 on 8193 nodes, Lagrange's cubic between
-/// them (within 2e-11); beyond 60 the first layer's half-space (to exp(-120)), below 1e-12 the
-/// layered solution itself.
+/// (t1 the first layer's thickness) over the wave numbers asked for, 600 nodes a decade,
+/// Lagrange's cubic between them (within 2e-11); beyond q t1 = 60 the first layer's half-space
+/// (to exp(-120)), elsewhere outside the table the layered solution itself.
 class SurfaceResponse {
  public:
-  /// `indenter_compliance` = (1 - nu1^2) / E1 (0: rigid indenters).
-  SurfaceResponse(const LayeredHalfSpace& body, double indenter_compliance);
+  /// `indenter_compliance` = (1 - nu1^2) / E1 (0: rigid indenters); the table spans the wave
+  /// numbers q_min ... q_max (> 0; by default q t1 from 1e-12 to 60).
+  SurfaceResponse(const LayeredHalfSpace& body, double indenter_compliance, double q_min = 0.0,
+                  double q_max = 0.0);
   /// The total compliance at wave number q over 2 / (E* q).
   double relative(double q) const;
   /// The same from the layered solution itself (no table): the reference for relative().
@@ -73,10 +75,11 @@ class SurfaceResponse {
   LayeredHalfSpace body_;
   double indenter_;
   double modulus_;
-  double scale_;                ///< t1
-  double low_, high_, step_;    ///< log(q t1) at the first and last nodes, and their spacing
+  double scale_;              ///< t1
+  double low_, high_, step_;  ///< log(q t1) at the first and last nodes, and their spacing
+  int intervals_ = 0;
   std::vector<double> values_;  ///< relative() at the nodes
-  double deep_ = 1.0;           ///< relative() for q t1 beyond the table
+  double deep_ = 1.0;           ///< relative() for q t1 beyond 60
 };
 
 }  // namespace pericontact
