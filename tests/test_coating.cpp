@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -138,6 +139,13 @@ pc::Solution coated_solve(double E, double nu, const pc::Coating& coating, doubl
   return pc::solve(problem, pc::LoadSpec{pc::LoadKind::nominal_pressure, pbar}, options);
 }
 
+/// A measured value for the test's record (XML output).
+std::string sci(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", value);
+  return text;
+}
+
 double worst_difference(const pc::Solution& a, const pc::Solution& b) {
   double worst = 0.0;
   for (std::size_t k = 0; k < a.fft->field.pressure.size(); ++k)
@@ -149,6 +157,7 @@ TEST(CoatedFft, ACoatingOfTheSubstratesMaterialIsTheBareHalfSpace) {
   const pc::Solution bare = coated_solve(1.0, 0.3, {});
   const pc::Solution same = coated_solve(1.0, 0.3, {{{0.05, 1.0, 0.3}}});
   ASSERT_TRUE(bare.converged() && same.converged());
+  ::testing::Test::RecordProperty("same_material", sci(worst_difference(bare, same)));
   EXPECT_LT(worst_difference(bare, same), 1e-9);
   EXPECT_FALSE(same.isolated.has_value());  // no Hertz beside a coated body
 }
@@ -158,10 +167,12 @@ TEST(CoatedFft, AThickCoatingIsTheLayersHalfSpaceAndAThinOneTheSubstrates) {
   // feels it (q t <= 4e-5 on 128 pixels).
   const pc::Solution thick = coated_solve(1.0, 0.3, {{{5.0, 4.0, 0.2}}});
   const pc::Solution layer = coated_solve(4.0, 0.2, {});
+  ::testing::Test::RecordProperty("thick", sci(worst_difference(thick, layer)));
   EXPECT_LT(worst_difference(thick, layer), 1e-9);
   EXPECT_NEAR(*thick.approach / *layer.approach, 1.0, 1e-9);
   const pc::Solution thin = coated_solve(1.0, 0.3, {{{1e-7, 4.0, 0.2}}});
   const pc::Solution substrate = coated_solve(1.0, 0.3, {});
+  ::testing::Test::RecordProperty("thin", sci(worst_difference(thin, substrate)));
   EXPECT_LT(worst_difference(thin, substrate), 1e-4);
 }
 
@@ -176,6 +187,9 @@ TEST(CoatedFft, AHardCoatingOfTheSpotsSizeGivesASpotBetweenTheTwoHalfSpaces) {
   EXPECT_GT(coated.max_pressure, substrate.max_pressure);
   EXPECT_LT(coated.max_pressure, layer.max_pressure);
   EXPECT_NEAR(coated.nominal_pressure, 0.002, 1e-14);
+  ::testing::Test::RecordProperty("radii", std::to_string(substrate.contact_radius) + " " +
+                                               std::to_string(coated.contact_radius) + " " +
+                                               std::to_string(layer.contact_radius));
 }
 
 TEST(LayeredHalfSpace, BadLayersAreRefusedByName) {
