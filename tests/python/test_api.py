@@ -500,3 +500,25 @@ def test_hardness_and_friction_are_keys_of_the_case(tmp_path):
     assert st.stress["friction"] == {"coefficient": 0.3, "direction": 0.0, "dundurs_beta": 0.0}
     assert st.maxima["tensile"]["max"] > 1.5 * st0.maxima["tensile"]["max"]
     assert st.maxima["tensile"]["z"] == 0.0
+
+
+def test_a_coating_is_a_table_of_the_case():
+    tables = {"material": {"indenter_E": "rigid", "halfspace_E": 1.0, "halfspace_nu": 0.3},
+              "lattice": {"kind": "square", "pitch": 1.0},
+              "indenter": {"shape": "sphere", "radius": 1.0},
+              "load": {"nominal_pressure": 0.002},
+              "solver": {"method": "fft", "grid": [128, 128], "target_error": 0}}
+    bare = pc.solve(pc.Case(tables))
+    hard = pc.solve(pc.Case(dict(tables, coating={"thickness": 0.08, "E": 4.0, "nu": 0.3})))
+    soft = pc.solve(pc.Case(dict(tables, coating={"thickness": 0.08, "E": 0.25, "nu": 0.3})))
+    # a stiffer layer makes a smaller spot, a softer one a larger: the load is the same
+    assert hard.contact_radius < bare.contact_radius < soft.contact_radius
+    assert hard.nominal_pressure == pytest.approx(0.002, rel=1e-12)
+    case = pc.Case(dict(tables, coating={"thickness": 0.08, "E": 4.0, "nu": 0.3}))
+    assert case.with_({"coating.thickness": 0.04}).resolved["coating"]["thickness"] == 0.04
+    with pytest.raises(pc.InputError) as error:
+        pc.solve(case, method="localization")
+    assert error.value.key == "coating.thickness" and "FFT" in str(error.value)
+    with pytest.raises(pc.InputError) as error:
+        pc.stress(case)
+    assert error.value.key == "coating.thickness"
