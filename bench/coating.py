@@ -6,19 +6,10 @@ The coated kernel is the bare one times the layered response, tabulated once per
     PYTHONPATH=build/python /usr/bin/python3 bench/coating.py [--repeats N]
 """
 import argparse
-import statistics
-import time
 
 import pericontact as pc
+from timing import median_seconds
 
-
-def median_seconds(f, repeats):
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        out = f()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times), out
 
 
 def main():

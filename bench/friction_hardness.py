@@ -11,19 +11,10 @@
     PYTHONPATH=build/python /usr/bin/python3 bench/friction_hardness.py [--repeats N]
 """
 import argparse
-import statistics
-import time
 
 import pericontact as pc
+from timing import median_seconds
 
-
-def median_seconds(f, repeats):
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        out = f()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times), out
 
 
 def main():

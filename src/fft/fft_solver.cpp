@@ -77,6 +77,20 @@ struct FftwBuffer {
   const T& operator[](std::size_t i) const { return data[i]; }
 };
 
+/// Puts a value back as it was when the scope ends (an option changed for one solve).
+template <class T>
+class Restore {
+ public:
+  explicit Restore(T& value) : value_(value), saved_(value) {}
+  ~Restore() { value_ = saved_; }
+  Restore(const Restore&) = delete;
+  Restore& operator=(const Restore&) = delete;
+
+ private:
+  T& value_;
+  T saved_;
+};
+
 /// sin(x)/x.
 double sinc(double x) { return std::abs(x) < 1e-8 ? 1.0 - x * x / 6.0 : std::sin(x) / x; }
 
@@ -483,16 +497,9 @@ FftSolution PeriodicContactSolver::solve_bounded_load(double target, std::vector
   };
   // The load-controlled bounded iteration within `budget` iterations.
   const auto load_controlled = [&](std::vector<double>&& from, int budget) {
-    const int limit = options_.max_iterations;
-    options_.max_iterations = std::min(limit, budget);
-    FftSolution s;
-    try {
-      s = solve(true, target, std::move(from));
-    } catch (...) {
-      options_.max_iterations = limit;
-      throw;
-    }
-    options_.max_iterations = limit;
+    const Restore limit(options_.max_iterations);
+    options_.max_iterations = std::min(options_.max_iterations, budget);
+    FftSolution s = solve(true, target, std::move(from));
     add(s.report);
     return s;
   };
@@ -500,15 +507,12 @@ FftSolution PeriodicContactSolver::solve_bounded_load(double target, std::vector
     FftSolution direct = load_controlled(std::vector<double>(start), kBoundedDirectIterations);
     if (direct.report.converged && meets(direct)) return finish(std::move(direct), true);
   }
-  options_.hardness = std::numeric_limits<double>::infinity();
   FftSolution elastic;
-  try {
+  {
+    const Restore bound(options_.hardness);
+    options_.hardness = std::numeric_limits<double>::infinity();
     elastic = solve(true, target, std::move(start));
-  } catch (...) {
-    options_.hardness = H;
-    throw;
   }
-  options_.hardness = H;
   add(elastic.report);
   if (elastic.max_pressure <= H) return finish(std::move(elastic), true);  // the bound not reached
   {
