@@ -11,7 +11,6 @@ import pericontact as pc
 from timing import median_seconds
 
 
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
