@@ -248,7 +248,7 @@ TEST(SlidingHertz, TheMaximaAreReportedAtTheSpotTheyBelongTo) {
   // A dense hexagonal steel texture (examples/sliding_steel_texture.toml): the compass search
   // may end in a neighbouring cell (it did, at x = 10.81 for a spot at the origin and a pitch
   // of 7.47); each maximum is reported as its image nearest the spot centre, within the
-  // primitive cell's reach of it, and a maximum on the surface at z = 0 exactly.
+  // Wigner-Seitz cell's reach of it (l / sqrt 3), and a maximum on the surface at z = 0 exactly.
   const pc::Problem problem(pc::Material::from_young(210000.0, kNu, 210000.0, kNu),
                             pc::Lattice::hexagonal(7.47), pc::Indenter::sphere(50.0));
   const pc::Solution s =
@@ -256,7 +256,8 @@ TEST(SlidingHertz, TheMaximaAreReportedAtTheSpotTheyBelongTo) {
   const pc::StressField field(problem, s, sliding(0.3));
   const pc::StressMaxima m = pc::stress_maxima(field, 5.0 * s.contact_radius);
   for (const pc::StressPoint& p : {m.tau_max, m.von_mises, m.tensile})
-    EXPECT_LE(std::hypot(p.x, p.y), 0.5 * 7.47 * 1.0001) << p.x << " " << p.y;
+    EXPECT_LE(std::hypot(p.x, p.y), 7.47 / std::sqrt(3.0) * 1.0001)  // the hexagonal cell's reach
+        << p.x << " " << p.y;
   EXPECT_NEAR(m.tensile.x, -s.contact_radius, 0.02 * s.contact_radius);  // trailing edge
   EXPECT_EQ(m.tau_max.z, 0.0);  // Tresca's at the surface for mu = 0.3 (docs/validation.md)
 }

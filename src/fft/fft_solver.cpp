@@ -370,6 +370,11 @@ PeriodicContactSolver::PeriodicContactSolver(std::shared_ptr<const HeightMap> su
     const double q_min = 2.0 * kPi / std::max(g.lx, g.ly);
     const double q_max = kPi * std::hypot(1.0 / g.dx(), 1.0 / g.dy()) * 1.0001;
     response.emplace(*options_.coating, options_.indenter_compliance, q_min, q_max);
+    if (std::abs(response->contact_modulus() - modulus_) > 1e-12 * modulus_)
+      throw std::invalid_argument("PeriodicContactSolver: the contact modulus " +
+                                  format_value(modulus_) +
+                                  " is not that of the indenters and the coating's substrate, " +
+                                  format_value(response->contact_modulus()));
   }
 #pragma omp parallel for num_threads(m.threads) schedule(dynamic, 4)
   for (int i = 0; i <= half_x; ++i) {
@@ -485,7 +490,7 @@ FftSolution PeriodicContactSolver::solve_bounded_load(double target, std::vector
     total.converged = out.report.converged && met;
     total.stagnated = out.report.stagnated;
     total.tolerance = out.report.tolerance;
-    total.max_iterations = out.report.max_iterations;
+    total.max_iterations = options_.max_iterations;  // the limit asked for, not a stage's
     total.threads = out.report.threads;
     total.setup_seconds = setup_seconds_;
     total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();

@@ -136,7 +136,8 @@ void derive(const Problem& problem, Solution& s) {
   if (problem.has_indenters()) s.load_per_cell = s.nominal_pressure * problem.lattice.cell_area();
   s.dimensionless = groups(problem, s);
   std::optional<IndependentAsperities> independent;
-  if (problem.basis.size() > 1 && s.nominal_pressure > 0.0) {
+  // (Hertz's independent asperities are the bare half-space's: none beside a coated body)
+  if (problem.basis.size() > 1 && s.nominal_pressure > 0.0 && problem.material.coating.empty()) {
     try {
       independent = independent_asperities(problem, s.nominal_pressure);
       s.independent_approach = independent->approach;

@@ -361,20 +361,30 @@ StressMaxima stress_maxima(const StressField& field, double max_depth, const Str
   // Each maximum as the image nearest the spot centre (the search may step into a neighbouring
   // cell), and on the surface where the search ended a rounding step below it (within 1e-6 a)
   // and the surface holds the same value to 1e-6.
+  // (in a reduced basis of the cell's vectors, whose 3 x 3 images about the rounded one hold the
+  // nearest; Lagrange-Gauss reduction)
+  Vec2 a = u, b = v;
+  const auto dot = [](const Vec2& p, const Vec2& q) { return p[0] * q[0] + p[1] * q[1]; };
+  for (int pass = 0; pass < 64; ++pass) {
+    if (dot(a, a) > dot(b, b)) std::swap(a, b);
+    const double m = std::round(dot(a, b) / dot(a, a));
+    if (m == 0.0) break;
+    b = {b[0] - m * a[0], b[1] - m * a[1]};
+  }
   const Vec2 c = field.spot_centre();
-  const double det = u[0] * v[1] - u[1] * v[0];
+  const double det = a[0] * b[1] - a[1] * b[0];
+  const double tie = 1e-12 * (std::hypot(a[0], a[1]) + std::hypot(b[0], b[1]));
   for (StressPoint* point : {&out.tau_max, &out.von_mises, &out.tensile}) {
     const double rx = point->x - c[0], ry = point->y - c[1];
-    const double fu = std::round((rx * v[1] - ry * v[0]) / det);
-    const double fv = std::round((u[0] * ry - u[1] * rx) / det);
+    const double fa = std::round((rx * b[1] - ry * b[0]) / det);
+    const double fb = std::round((a[0] * ry - a[1] * rx) / det);
     double best_x = point->x, best_y = point->y, best_d = kInf;
     for (int i = -1; i <= 1; ++i)
       for (int j = -1; j <= 1; ++j) {
-        const double x = point->x - (fu + i) * u[0] - (fv + j) * v[0];
-        const double y = point->y - (fu + i) * u[1] - (fv + j) * v[1];
+        const double x = point->x - (fa + i) * a[0] - (fb + j) * b[0];
+        const double y = point->y - (fa + i) * a[1] - (fb + j) * b[1];
         const double d = std::hypot(x - c[0], y - c[1]);
-        if (d < best_d - 1e-12 * (std::hypot(u[0], u[1]) + std::hypot(v[0], v[1])))
-          best_x = x, best_y = y, best_d = d;
+        if (d < best_d - tie) best_x = x, best_y = y, best_d = d;
       }
     point->x = best_x, point->y = best_y;
   }

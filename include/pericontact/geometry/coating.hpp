@@ -9,7 +9,7 @@ namespace pericontact {
 struct Layer {
   double thickness = 0.0;  ///< t  [length], > 0
   double E = 1.0;          ///< Young's modulus  [pressure], > 0
-  double nu = 0.3;         ///< Poisson's ratio, (-1, 0.5)
+  double nu = 0.3;         ///< Poisson's ratio, (-1, 0.5]
 };
 
 /// A stack of layers on the half-space, the first at the surface, each bonded to the next and
@@ -30,8 +30,8 @@ struct Coating {
 /// conditions at each interface (u_x, u_z, sigma_zz, sigma_xz) fix them (docs/theory.md).
 class LayeredHalfSpace {
  public:
-  /// Throws InputError for moduli <= 0 or Poisson ratios outside (-1, 0.5); an
-  /// incompressible layer (nu = 0.5) is allowed in the substrate only.
+  /// Throws InputError for moduli <= 0 or Poisson ratios outside (-1, 0.5] (an incompressible
+  /// material, nu = 0.5, is allowed: the Papkovich-Neuber form holds there).
   LayeredHalfSpace(Coating coating, double substrate_E, double substrate_nu);
 
   /// w / p for the wave number q > 0  [length / pressure]. For no coating 2 (1 - nu^2) / (E q).
