@@ -65,7 +65,10 @@ void print_levels(const pc::Problem& problem, const pc::Solution& s) {
   for (const pc::SiteSolution& site : s.sites) {
     const pc::IsolatedReference iso =
         site.isolated.value_or(pc::IsolatedReference{"none", NAN, NAN, NAN, NAN});
-    const pc::IndependentLevel ind = site.independent.value_or(pc::IndependentLevel{});
+    // (no reference, e.g. a coated body: n/a throughout)
+    pc::IndependentLevel none;
+    none.contact_radius = none.load_per_indenter = none.entry_nominal_pressure = NAN;
+    const pc::IndependentLevel ind = site.independent.value_or(none);
     std::printf("  %-5d %-11s %-10s %-11s %-10s | %-11s %-11s %s\n", site.site + 1,
                 show(iso.contact_radius, "n/a", 5).c_str(),
                 percent(site.relative_difference.contact_radius).c_str(),

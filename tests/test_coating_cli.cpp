@@ -36,6 +36,27 @@ TEST_F(CliTest, ACoatedHalfSpaceIsSolvedByTheFftMethod) {
   EXPECT_NEAR(s["nominal_pressure"].get<double>(), 0.002, 1e-12);
 }
 
+TEST_F(CliTest, TwoLevelsOnACoatingCarryNoBareReferences) {
+  // Hertz's and the independent asperities' figures are the bare half-space's: with a coating
+  // the levels carry neither (n/a on the console), while their loads still sum to the cell's.
+  std::string text = kCoated;
+  text +=
+      "[[level]]\noffset = [0.0, 0.0]\nheight = 0.0\n"
+      "[[level]]\noffset = [0.5, 0.5]\nheight = -0.002\n"
+      "[solver]\nmethod = \"fft\"\ngrid = [128, 128]\n";
+  write("levels.toml", text);
+  const Outcome r = run("solve levels.toml -o out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(read_text(folder() / "out" / "summary.json"));
+  double load = 0.0;
+  for (const nlohmann::json& site : s["sites"]) {
+    EXPECT_TRUE(!site.contains("independent") || site["independent"].is_null());
+    load += site["load_per_indenter"].get<double>();
+  }
+  EXPECT_NEAR(load, s["nominal_pressure"].get<double>(), 1e-12);  // one indenter per level
+  EXPECT_FALSE(has(r.out, "| 0           0"));
+}
+
 TEST_F(CliTest, WhereTheHomogeneousHalfSpaceIsAssumedACoatingIsRefusedByName) {
   struct Refusal {
     std::string command, extra, key;
