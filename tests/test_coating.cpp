@@ -12,6 +12,7 @@
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/coating.hpp"
 #include "pericontact/geometry/problem.hpp"
+#include "pericontact/stress/stress_field.hpp"
 #include "pericontact/study/solve.hpp"
 
 namespace {
@@ -123,6 +124,42 @@ TEST(SurfaceResponse, TheTableIsTheLayeredSolutionAndOneWithoutALayer) {
   }
 }
 
+TEST(LayeredWave, TheBareWaveIsTheHalfSpacesAndACoatedOneMeetsItsConditions) {
+  const double k = 3.0;
+  const pc::LayeredHalfSpace bare({}, 2.0, 0.27);
+  const pc::LayeredWave b = bare.wave(k);
+  for (const double z : {0.0, 0.1, 0.5, 2.0}) {
+    const double kz = k * z, e = std::exp(-kz);
+    const pc::WaveStress w = b.stress(z);
+    EXPECT_NEAR(w.along, -(1.0 - kz) * e, 1e-14) << z;
+    EXPECT_NEAR(w.across, -2.0 * 0.27 * e, 1e-14) << z;
+    EXPECT_NEAR(w.zz, -(1.0 + kz) * e, 1e-14) << z;
+    EXPECT_NEAR(w.shear, kz * e, 1e-14) << z;
+  }
+  // two layers on a substrate: the surface is loaded by the wave alone, and sigma_zz, sigma_xz
+  // are continuous through each interface (sigma_xx is not: the materials differ); layers of
+  // the substrate's own material give its field
+  const pc::LayeredHalfSpace coated({{{0.2, 5.0, 0.22}, {0.1, 0.4, 0.45}}}, 1.0, 0.3);
+  const pc::LayeredWave c = coated.wave(k);
+  EXPECT_NEAR(c.stress(0.0).zz, -1.0, 1e-13);
+  EXPECT_NEAR(c.stress(0.0).shear, 0.0, 1e-13);
+  for (const double t : {0.2, 0.3}) {
+    // (either side of the interface by 1e-12 t: its depth is a sum of thicknesses, rounded)
+    const pc::WaveStress above = c.stress(t * (1.0 - 1e-12)), below = c.stress(t * (1.0 + 1e-12));
+    EXPECT_NEAR(above.zz, below.zz, 1e-10) << t;
+    EXPECT_NEAR(above.shear, below.shear, 1e-10) << t;
+    EXPECT_GT(std::abs(above.along - below.along), 1e-3) << t;
+  }
+  const pc::LayeredHalfSpace same({{{0.2, 2.0, 0.27}}}, 2.0, 0.27);
+  for (const double z : {0.0, 0.15, 0.2, 0.7}) {
+    const pc::WaveStress w = same.wave(k).stress(z), h = b.stress(z);
+    EXPECT_NEAR(w.along, h.along, 1e-13);
+    EXPECT_NEAR(w.across, h.across, 1e-13);
+    EXPECT_NEAR(w.zz, h.zz, 1e-13);
+    EXPECT_NEAR(w.shear, h.shear, 1e-13);
+  }
+}
+
 /// Rigid spheres R = 1 on a square lattice of pitch 1 pressed at pbar into a half-space of
 /// (E, nu) with the coating given, by the FFT method on 128^2.
 pc::Solution coated_solve(double E, double nu, const pc::Coating& coating, double pbar = 0.002) {
@@ -190,6 +227,49 @@ TEST(CoatedFft, AHardCoatingOfTheSpotsSizeGivesASpotBetweenTheTwoHalfSpaces) {
   ::testing::Test::RecordProperty("radii", std::to_string(substrate.contact_radius) + " " +
                                                std::to_string(coated.contact_radius) + " " +
                                                std::to_string(layer.contact_radius));
+}
+
+TEST(CoatedFft, TheStressesUnderACoatingOfTheSubstratesMaterialAreTheHalfSpaces) {
+  // the same pressure, the stresses of a coated body of one material and of the bare one
+  const pc::Solution bare = coated_solve(1.0, 0.3, {});
+  pc::Material material =
+      pc::Material::from_young(std::numeric_limits<double>::infinity(), 0.0, 1.0, 0.3);
+  const pc::Problem plain(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
+  material.coating = {{{0.05, 1.0, 0.3}}};
+  const pc::Problem coated(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
+  const pc::StressField a(plain, bare), b(coated, bare);
+  double worst = 0.0;
+  for (const double z : {0.0, 0.02, 0.05, 0.08, 0.3})
+    for (const double x : {0.0, 0.05, 0.12}) {
+      const pc::StressTensor s = a.at(x, 0.03, z), t = b.at(x, 0.03, z);
+      worst = std::max({worst, std::abs(s.sxx - t.sxx), std::abs(s.syy - t.syy),
+                        std::abs(s.szz - t.szz), std::abs(s.sxy - t.sxy), std::abs(s.sxz - t.sxz),
+                        std::abs(s.syz - t.syz)});
+    }
+  EXPECT_LT(worst, 1e-12 * bare.max_pressure);
+}
+
+TEST(CoatedFft, UnderAHardLayerTheStressesAreTheLayeredOnesWithTheirInterface) {
+  // A hard layer (E ratio 4, t = 0.08 about a): at the surface sigma_zz = -p; sigma_zz and the
+  // shears continuous through the interface, sigma_xx jumping; deep below, the nominal pressure
+  const pc::Solution s = coated_solve(1.0, 0.3, {{{0.08, 4.0, 0.3}}});
+  pc::Material material =
+      pc::Material::from_young(std::numeric_limits<double>::infinity(), 0.0, 1.0, 0.3);
+  material.coating = {{{0.08, 4.0, 0.3}}};
+  const pc::Problem problem(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
+  const pc::StressField field(problem, s);
+  const pc::StressTensor top = field.at(0.0, 0.0, 0.0);
+  EXPECT_NEAR(top.szz / s.max_pressure, -1.0, 0.01);  // the peak, between pixel centres
+  const double t = 0.08;
+  for (const double x : {0.0, 0.04, 0.1}) {
+    const pc::StressTensor above = field.at(x, 0.0, t * (1.0 - 1e-12)),
+                           below = field.at(x, 0.0, t * (1.0 + 1e-12));
+    EXPECT_NEAR(above.szz, below.szz, 1e-9 * s.max_pressure) << x;
+    EXPECT_NEAR(above.sxz, below.sxz, 1e-9 * s.max_pressure) << x;
+    if (x < 0.05) EXPECT_GT(std::abs(above.sxx - below.sxx), 0.01 * s.max_pressure) << x;
+  }
+  const pc::StressTensor deep = field.at(0.3, 0.2, 1.5);
+  EXPECT_NEAR(deep.szz, -0.002, 1e-6);
 }
 
 TEST(LayeredHalfSpace, BadLayersAreRefusedByName) {

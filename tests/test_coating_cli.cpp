@@ -1,7 +1,8 @@
 /// A coated half-space from the command line: solved by the FFT method with the layer in
 /// summary.json, and refused by name (exit 2, nothing written) wherever the homogeneous
-/// half-space is assumed: the localization method, `compare`, `stress`, sliding friction, the
-/// pixel kernel, and a material given by its contact modulus alone.
+/// half-space is assumed: the localization method, `compare`, one yield stress for the layer and
+/// the substrate, sliding friction, the pixel kernel, and a material given by its contact
+/// modulus alone; `stress` by the FFT method gives the layered stresses.
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -36,6 +37,19 @@ TEST_F(CliTest, ACoatedHalfSpaceIsSolvedByTheFftMethod) {
   EXPECT_NEAR(s["nominal_pressure"].get<double>(), 0.002, 1e-12);
 }
 
+TEST_F(CliTest, TheStressesUnderACoatingAreReported) {
+  // `stress` on a coated body by the FFT method: profiles and maxima; sigma_zz = -p at the top
+  // of the spot's profile
+  write("coated.toml", std::string(kCoated) + "[solver]\nmethod = \"fft\"\ngrid = [128, 128]\n");
+  const Outcome r = run("stress coated.toml -o out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(read_text(folder() / "out" / "summary.json"));
+  EXPECT_GT(s["stress"]["von_mises"]["max"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(folder() / "out" / "profile_spot_centre.csv"));
+  // a hard layer bends over the softer substrate: von Mises is largest at the interface
+  EXPECT_NEAR(s["stress"]["von_mises"]["z"].get<double>(), 0.08, 0.004);
+}
+
 TEST_F(CliTest, TwoLevelsOnACoatingCarryNoBareReferences) {
   // Hertz's and the independent asperities' figures are the bare half-space's: with a coating
   // the levels carry neither (n/a on the console), while their loads still sum to the cell's.
@@ -64,7 +78,8 @@ TEST_F(CliTest, WhereTheHomogeneousHalfSpaceIsAssumedACoatingIsRefusedByName) {
   for (const Refusal& c :
        {Refusal{"solve", "", "coating.thickness"},  // the localization method by default
         Refusal{"compare", "", "coating.thickness"},
-        Refusal{"stress", "[solver]\nmethod = \"fft\"\n", "coating.thickness"},
+        Refusal{"stress", "[solver]\nmethod = \"fft\"\n[stress]\nyield_stress = 0.3\n",
+                "yield_stress"},
         Refusal{"solve", "[solver]\nmethod = \"fft\"\nkernel = \"pixel\"\n", "solver.kernel"},
         Refusal{"solve", "[solver]\nmethod = \"fft\"\n[friction]\ncoefficient = 0.3\n",
                 "friction.coefficient"}}) {

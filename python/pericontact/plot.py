@@ -460,8 +460,15 @@ def _stress_profiles(plt, folder, written):
                    n.endswith(".csv") and n != "profile_comparison.csv")
     if not names:
         return
-    stress = _json(folder, "summary.json").get("stress") or {}
+    summary = _json(folder, "summary.json")
+    stress = summary.get("stress") or {}
+    coating = (summary.get("input") or {}).get("coating")
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.6))
+    if coating:
+        # the coating's interface with the substrate, where sigma_xx and sigma_yy jump
+        for a in ax:
+            a.axhline(coating["thickness"], color="0.4", ls="--", lw=0.8,
+                      label="coating/substrate: z = %.4g" % coating["thickness"])
     for k, name in enumerate(names):
         p = _read_csv(os.path.join(folder, name))
         tag = name[len("profile_"):-4].replace("_", " ")

@@ -59,36 +59,71 @@ LayeredHalfSpace::LayeredHalfSpace(Coating coating, double substrate_E, double s
   check_material("material.halfspace_E", "material.halfspace_nu", E_, nu_);
 }
 
-double LayeredHalfSpace::compliance(double q) const {
+namespace {
+
+/// The material m of a coated body (the substrate for m = layers): G, nu and the thickness
+/// (0 for the substrate).
+struct Part {
+  double G, nu, thickness;
+};
+
+/// The coefficient c's mode of material `part` (layers: phi-, phi+, psi-, psi+; the substrate:
+/// phi-, psi-): which potential, its sign and its exponential at zeta (lengths scaled by q).
+struct Mode {
+  bool psi;
+  double s, e;
+};
+Mode mode_of(bool substrate, int c, double zeta, double tau) {
+  const bool psi = substrate ? c == 1 : c >= 2;
+  const double s = substrate ? -1.0 : (c % 2 == 0 ? -1.0 : 1.0);
+  return {psi, s, s < 0.0 ? std::exp(-zeta) : std::exp(zeta - tau)};
+}
+
+}  // namespace
+
+double LayeredHalfSpace::top(int m) const {
+  double depth = 0.0;
+  for (int j = 0; j < m && j < static_cast<int>(coating_.layers.size()); ++j)
+    depth += coating_.layers[j].thickness;
+  return depth;
+}
+
+double LayeredHalfSpace::poisson_at(double z) const {
+  double depth = 0.0;
+  for (const Layer& layer : coating_.layers) {
+    depth += layer.thickness;
+    if (z < depth) return layer.nu;
+  }
+  return nu_;
+}
+
+LayeredWave LayeredHalfSpace::wave(double q) const {
   if (!(q > 0.0) || !std::isfinite(q))
-    throw std::invalid_argument("LayeredHalfSpace::compliance: the wave number must be > 0");
-  const auto shear = [](double E, double nu) { return E / (2.0 * (1.0 + nu)); };
+    throw std::invalid_argument("LayeredHalfSpace::wave: the wave number must be > 0");
   const int layers = static_cast<int>(coating_.layers.size());
-  const int n = 4 * layers + 2;
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-  // The columns of material m (0 .. layers - 1 the layers, `layers` the substrate) at depth
-  // zeta below its top, into rows [row, row + 4) with the factor `sign`; for the surface rows
-  // only sigma_zz and sigma_xz (entries 2, 3).
-  const auto put = [&](int m, double zeta, int row, double sign, bool surface) {
+  const auto part = [&](int m) {
     const bool substrate = m == layers;
     const double E = substrate ? E_ : coating_.layers[m].E;
     const double nu = substrate ? nu_ : coating_.layers[m].nu;
-    const double G = shear(E, nu);
-    const double tau = substrate ? 0.0 : q * coating_.layers[m].thickness;
-    const int first = 4 * m;
-    const int count = substrate ? 2 : 4;
-    for (int c = 0; c < count; ++c) {
-      // layers: phi-, phi+, psi-, psi+; the substrate: phi-, psi-
-      const bool psi = substrate ? c == 1 : c >= 2;
-      const double s = substrate ? -1.0 : (c % 2 == 0 ? -1.0 : 1.0);
-      const double e = s < 0.0 ? std::exp(-zeta) : std::exp(zeta - tau);
-      const std::array<double, 4> v = mode_column(psi, s, zeta, e, G, nu);
+    return Part{E / (2.0 * (1.0 + nu)), nu, substrate ? 0.0 : coating_.layers[m].thickness};
+  };
+  const int n = 4 * layers + 2;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+  // The columns of material m at depth zeta below its top, into rows [row, row + 4) with the
+  // factor `sign`; for the surface rows only sigma_zz and sigma_xz (entries 2, 3).
+  const auto put = [&](int m, double zeta, int row, double sign, bool surface) {
+    const bool substrate = m == layers;
+    const Part p = part(m);
+    const double tau = q * p.thickness;
+    for (int c = 0; c < (substrate ? 2 : 4); ++c) {
+      const Mode mode = mode_of(substrate, c, zeta, tau);
+      const std::array<double, 4> v = mode_column(mode.psi, mode.s, zeta, mode.e, p.G, p.nu);
       if (surface) {
-        M(row, first + c) += sign * v[2];
-        M(row + 1, first + c) += sign * v[3];
+        M(row, 4 * m + c) += sign * v[2];
+        M(row + 1, 4 * m + c) += sign * v[3];
       } else {
-        for (int r = 0; r < 4; ++r) M(row + r, first + c) += sign * v[r];
+        for (int r = 0; r < 4; ++r) M(row + r, 4 * m + c) += sign * v[r];
       }
     }
   };
@@ -100,23 +135,53 @@ double LayeredHalfSpace::compliance(double q) const {
     put(j + 1, 0.0, row, -1.0, false);                          // the next material's top
   }
   const Eigen::VectorXd x = M.partialPivLu().solve(rhs);
+  LayeredWave out;
+  out.body_ = this;
+  out.q_ = q;
+  out.x_.assign(x.data(), x.data() + x.size());
   // u_z at the surface (k = 1), then scaled back: w = u_z / k for the wave k
   double uz = 0.0;
   {
     const bool substrate = layers == 0;
-    const double E = substrate ? E_ : coating_.layers[0].E;
-    const double nu = substrate ? nu_ : coating_.layers[0].nu;
-    const double G = shear(E, nu);
-    const double tau = substrate ? 0.0 : q * coating_.layers[0].thickness;
-    const int count = substrate ? 2 : 4;
-    for (int c = 0; c < count; ++c) {
-      const bool psi = substrate ? c == 1 : c >= 2;
-      const double s = substrate ? -1.0 : (c % 2 == 0 ? -1.0 : 1.0);
-      const double e = s < 0.0 ? 1.0 : std::exp(-tau);
-      uz += x[c] * mode_column(psi, s, 0.0, e, G, nu)[1];
+    const Part p = part(0);
+    for (int c = 0; c < (substrate ? 2 : 4); ++c) {
+      const Mode mode = mode_of(substrate, c, 0.0, q * p.thickness);
+      uz += x[c] * mode_column(mode.psi, mode.s, 0.0, mode.e, p.G, p.nu)[1];
     }
   }
-  return uz / q;
+  out.surface_ = uz / q;
+  return out;
+}
+
+WaveStress LayeredWave::stress(double z) const {
+  const Coating& coating = body_->coating();
+  const int layers = static_cast<int>(coating.layers.size());
+  int m = 0;
+  double top = 0.0;
+  while (m < layers && z >= top + coating.layers[m].thickness) top += coating.layers[m++].thickness;
+  const bool substrate = m == layers;
+  const double nu = substrate ? body_->substrate_nu() : coating.layers[m].nu;
+  const double tau = substrate ? 0.0 : q_ * coating.layers[m].thickness;
+  const double zeta = q_ * (z - top);
+  WaveStress out;
+  for (int c = 0; c < (substrate ? 2 : 4); ++c) {
+    const Mode mode = mode_of(substrate, c, zeta, tau);
+    const double a = x_[4 * m + c] * mode.e;
+    if (!mode.psi) {
+      // phi: sigma_xx = -phi, sigma_yy = 0, sigma_zz = phi, sigma_xz = s phi (k = 1)
+      out.along -= a;
+      out.zz += a;
+      out.shear += mode.s * a;
+    } else {
+      // psi: sigma_xx = -zeta psi - 2 nu s psi, sigma_yy = -2 nu s psi, sigma_zz = (zeta - 2 (1 -
+      // nu) s) psi, sigma_xz = (zeta s - (1 - 2 nu)) psi
+      out.along += (-zeta - 2.0 * nu * mode.s) * a;
+      out.across += -2.0 * nu * mode.s * a;
+      out.zz += (zeta - 2.0 * (1.0 - nu) * mode.s) * a;
+      out.shear += (zeta * mode.s - (1.0 - 2.0 * nu)) * a;
+    }
+  }
+  return out;
 }
 
 double LayeredHalfSpace::relative_compliance(double q) const {

@@ -34,6 +34,7 @@
 
 #include "../numerics/fftw_planner.hpp"
 #include "pericontact/error.hpp"
+#include "pericontact/resources.hpp"
 #include "pericontact/stress/localization_stress.hpp"
 
 namespace pericontact {
@@ -51,19 +52,21 @@ struct ModeStress {
 };
 
 ModeStress mode_stress(double kz, double e, double c, double s, double nu, bool normal, double mu,
-                       double fx, double fy) {
+                       double fx, double fy, const LayeredWave* layered = nullptr, double z = 0.0) {
   using C = std::complex<double>;
   const C i(0.0, 1.0);
   ModeStress m{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (normal) {
-    const double along = -(1.0 - kz) * e;  // sigma_x'x'
-    const double across = -2.0 * nu * e;   // sigma_y'y'
-    m.sxx = along * c * c + across * s * s;
-    m.syy = along * s * s + across * c * c;
-    m.szz = -(1.0 + kz) * e;
-    m.sxy = (along - across) * c * s;
-    m.sxz = i * (kz * e * c);
-    m.syz = i * (kz * e * s);
+    // the wave's plane-strain stresses (a coated body's from its layered solution), rotated
+    const WaveStress w = layered
+                             ? layered->stress(z)
+                             : WaveStress{-(1.0 - kz) * e, -2.0 * nu * e, -(1.0 + kz) * e, kz * e};
+    m.sxx = w.along * c * c + w.across * s * s;
+    m.syy = w.along * s * s + w.across * c * c;
+    m.szz = w.zz;
+    m.sxy = (w.along - w.across) * c * s;
+    m.sxz = i * (w.shear * c);
+    m.syz = i * (w.shear * s);
   }
   if (mu > 0.0) {
     // The traction mu P along (fx, fy): Q along the wave (plane strain in x'z), S across it
@@ -85,9 +88,16 @@ ModeStress mode_stress(double kz, double e, double c, double s, double nu, bool 
 
 PeriodicStress::PeriodicStress(const PeriodicGrid& grid, const std::vector<double>& pressure,
                                double poisson, MeanStress convention, const Friction& friction,
-                               bool normal)
-    : grid_(grid), poisson_(poisson), friction_(friction), normal_(normal) {
+                               bool normal, std::shared_ptr<const LayeredHalfSpace> coated)
+    : grid_(grid),
+      poisson_(poisson),
+      friction_(friction),
+      normal_(normal),
+      convention_(convention),
+      coated_(std::move(coated)) {
   friction.validate();
+  if (coated_ && friction.active())
+    throw std::invalid_argument("PeriodicStress: friction on a coated body is not solved");
   if (pressure.size() != grid.size()) {
     throw std::invalid_argument("PeriodicStress: pressure field size does not match the grid");
   }
@@ -137,6 +147,26 @@ PeriodicStress::PeriodicStress(const PeriodicGrid& grid, const std::vector<doubl
   }
   // Sorted by |q|: deep below, the loop over a profile stops at the first negligible mode.
   std::sort(modes_.begin(), modes_.end(), [](const Mode& a, const Mode& b) { return a.k < b.k; });
+  if (coated_) {
+    // each wave number's layered solution once (the modes of one |q| share it)
+    waves_.resize(modes_.size());
+    wave_of_.resize(modes_.size());
+    std::size_t distinct = 0;
+    for (std::size_t k = 0; k < modes_.size(); ++k) {
+      if (k == 0 || modes_[k].k != modes_[k - 1].k) ++distinct;
+      wave_of_[k] = distinct - 1;
+    }
+    waves_.resize(distinct);
+    std::vector<double> numbers(distinct);
+    for (std::size_t k = 0; k < modes_.size(); ++k) numbers[wave_of_[k]] = modes_[k].k;
+#pragma omp parallel for schedule(static) num_threads(default_threads())
+    for (long w = 0; w < static_cast<long>(distinct); ++w) waves_[w] = coated_->wave(numbers[w]);
+  }
+}
+
+double PeriodicStress::mean_in_plane(double z) const {
+  if (!coated_ || !normal_) return mean_in_plane_;
+  return mean_in_plane_stress(convention_, nominal_, coated_->poisson_at(z));
 }
 
 std::vector<StressTensor> PeriodicStress::profile(double x, double y,
@@ -146,7 +176,7 @@ std::vector<StressTensor> PeriodicStress::profile(double x, double y,
     if (!(depths[d] >= 0.0)) {
       throw InputError("z", format_value(depths[d]), "depths must be >= 0");
     }
-    out[d].sxx = out[d].syy = mean_in_plane_;
+    out[d].sxx = out[d].syy = mean_in_plane(depths[d]);
     out[d].szz = normal_ ? -nominal_ : 0.0;
     // the mean friction traction: a uniform shear
     out[d].sxz = -friction_.coefficient * nominal_ * friction_.cx();
@@ -163,7 +193,9 @@ std::vector<StressTensor> PeriodicStress::profile(double x, double y,
   const bool ascending = std::is_sorted(depths.begin(), depths.end());
   // The grid's first sample is at (dx/2, dy/2): phases are taken from there.
   const double x0 = x - 0.5 * grid_.dx(), y0 = y - 0.5 * grid_.dy();
-  for (const Mode& m : modes_) {
+  for (std::size_t index = 0; index < modes_.size(); ++index) {
+    const Mode& m = modes_[index];
+    const LayeredWave* wave = coated_ ? &waves_[wave_of_[index]] : nullptr;
     const std::complex<double> a =
         m.weight * m.coefficient * std::polar(1.0, m.qx * x0 + m.qy * y0);
     const double c = m.qx / m.k, s = m.qy / m.k;
@@ -175,8 +207,8 @@ std::vector<StressTensor> PeriodicStress::profile(double x, double y,
         if (ascending) break;
         continue;
       }
-      const ModeStress f =
-          mode_stress(kz, uniform ? e : std::exp(-kz), c, s, nu, normal_, mu, fx, fy);
+      const ModeStress f = mode_stress(kz, uniform ? e : std::exp(-kz), c, s, nu, normal_, mu, fx,
+                                       fy, wave, depths[d]);
       StressTensor& t = out[d];
       t.sxx += (a * f.sxx).real();
       t.syy += (a * f.syy).real();
@@ -195,14 +227,17 @@ std::array<std::vector<double>, 6> PeriodicStress::plane(double z) const {
   std::array<std::vector<std::complex<double>>, 6> spectra;
   for (auto& s : spectra) s.assign(static_cast<std::size_t>(nx) * nyh, 0.0);
   const double mu = friction_.coefficient, fx = friction_.cx(), fy = friction_.cy();
-  const double values[6] = {mean_in_plane_,      mean_in_plane_,     normal_ ? -nominal_ : 0.0, 0.0,
-                            -mu * nominal_ * fx, -mu * nominal_ * fy};
+  const double mean = mean_in_plane(z);
+  const double values[6] = {
+      mean, mean, normal_ ? -nominal_ : 0.0, 0.0, -mu * nominal_ * fx, -mu * nominal_ * fy};
   for (int c = 0; c < 6; ++c) spectra[c][0] = values[c];
-  for (const Mode& m : modes_) {
+  for (std::size_t index = 0; index < modes_.size(); ++index) {
+    const Mode& m = modes_[index];
     const double kz = m.k * z;
     if (kz > kCutoff) break;  // sorted by |q|
     const double c = m.qx / m.k, s = m.qy / m.k;
-    const ModeStress f = mode_stress(kz, std::exp(-kz), c, s, poisson_, normal_, mu, fx, fy);
+    const ModeStress f = mode_stress(kz, std::exp(-kz), c, s, poisson_, normal_, mu, fx, fy,
+                                     coated_ ? &waves_[wave_of_[index]] : nullptr, z);
     const std::complex<double> a = m.coefficient;
     const std::size_t at = m.at;
     spectra[0][at] += a * f.sxx;

@@ -68,11 +68,15 @@ void StressFieldOptions::validate() const {
 
 StressField::StressField(const Problem& problem, const Solution& solution,
                          const StressFieldOptions& options) {
-  if (!problem.material.coating.empty())
+  const bool coated = !problem.material.coating.empty();
+  if (coated && !solution.fft)
     throw InputError("coating.thickness",
                      format_value(problem.material.coating.layers.front().thickness),
-                     "the stresses are those of a homogeneous half-space: under a [coating] "
-                     "they are not computed (`pericontact solve` gives its contact)");
+                     "the stresses under a [coating] come from the FFT method's solution "
+                     "(solver.method = \"fft\")");
+  if (coated && !problem.material.halfspace_E)
+    throw InputError("coating", "[coating]",
+                     "needs the substrate's own modulus, material.halfspace_E");
   const double nu = problem.material.halfspace_nu;
   const Lattice& lattice = problem.lattice;
   nominal_ = solution.nominal_pressure;
@@ -134,8 +138,13 @@ StressField::StressField(const Problem& problem, const Solution& solution,
   if (!solution.fft)
     throw std::invalid_argument("StressField: the solution holds neither method's result");
   const FftSolution& field = solution.fft->field;
+  // a coated body: the layered solution's stresses, in the layer and the substrate
+  std::shared_ptr<const LayeredHalfSpace> body;
+  if (coated)
+    body = std::make_shared<const LayeredHalfSpace>(problem.material.coating,
+                                                    *problem.material.halfspace_E, nu);
   periodic_ = std::make_unique<PeriodicStress>(field.grid, field.pressure, nu, options.mean_stress,
-                                               options.friction);
+                                               options.friction, true, body);
   grid_ = field.grid;
   nominal_ = periodic_->nominal_pressure();
   const auto at = [&](std::size_t k) {

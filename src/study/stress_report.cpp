@@ -110,6 +110,11 @@ StressPoint profile_peak(const StressField& field, const StressProfile& profile,
 void check_yield_onset(const Problem& problem, const StressReportOptions& options) {
   if (!options.yield_stress)
     throw InputError("yield_stress", "(missing)", "required for the yield onset");
+  if (!problem.material.coating.empty())
+    throw InputError("yield_stress", format_value(*options.yield_stress),
+                     "one yield stress does not fit a coated body (its layer and substrate "
+                     "yield apart): the yield onset of a coated half-space is not computed; "
+                     "remove yield_stress (the stresses and their maxima are)");
   if (!pressure_bounded(problem))
     throw InputError("yield_stress", format_value(*options.yield_stress),
                      "the indenter (" + problem.indenter().describe() +

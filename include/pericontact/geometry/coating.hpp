@@ -28,6 +28,32 @@ struct Coating {
 /// each layer and in the substrate the Papkovich–Neuber potentials are sums of exp(+-|q| z)
 /// (the substrate's decaying only), and the surface's two conditions with four continuity
 /// conditions at each interface (u_x, u_z, sigma_zz, sigma_xz) fix them (docs/theory.md).
+/// The plane-strain stresses of one pressure wave of unit amplitude, cos(k x') along the wave,
+/// at a depth: sigma_x'x' = along cos, sigma_y'y' = across cos, sigma_zz = zz cos, sigma_x'z =
+/// -shear sin (the homogeneous half-space: along = -(1 - kz) e, across = -2 nu e, zz = -(1 + kz)
+/// e, shear = kz e, e = exp(-kz)).
+struct WaveStress {
+  double along = 0.0, across = 0.0, zz = 0.0, shear = 0.0;
+};
+
+class LayeredHalfSpace;
+
+/// One wave's solution in a coated half-space: its coefficients, for the stresses at any depth.
+class LayeredWave {
+ public:
+  /// The stresses at depth z >= 0 (at an interface, those of the material below).
+  WaveStress stress(double z) const;
+  /// The normal displacement of the surface into the body per unit pressure  [length / pressure].
+  double surface_displacement() const { return surface_; }
+
+ private:
+  friend class LayeredHalfSpace;
+  const LayeredHalfSpace* body_ = nullptr;
+  double q_ = 0.0;
+  std::vector<double> x_;  ///< 4 per layer, 2 for the substrate
+  double surface_ = 0.0;
+};
+
 class LayeredHalfSpace {
  public:
   /// Throws InputError for moduli <= 0 or Poisson ratios outside (-1, 0.5] (an incompressible
@@ -35,7 +61,13 @@ class LayeredHalfSpace {
   LayeredHalfSpace(Coating coating, double substrate_E, double substrate_nu);
 
   /// w / p for the wave number q > 0  [length / pressure]. For no coating 2 (1 - nu^2) / (E q).
-  double compliance(double q) const;
+  double compliance(double q) const { return wave(q).surface_displacement(); }
+  /// The wave of number q > 0 solved (the stresses at any depth). The object must outlive it.
+  LayeredWave wave(double q) const;
+  /// The depth of the top of material m (0 ... layers; `layers` = the substrate)  [length].
+  double top(int m) const;
+  /// Poisson's ratio of the material at depth z (the layer's, or the substrate's below them).
+  double poisson_at(double z) const;
   /// compliance(q) relative to the bare substrate's, 2 (1 - nu^2) / (E q): 1 for q t -> 0, the
   /// first layer's E*_substrate / E*_layer for q t -> infinity.
   double relative_compliance(double q) const;

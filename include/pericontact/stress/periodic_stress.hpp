@@ -2,8 +2,10 @@
 /// Stresses inside the elastic half-space under a periodic surface pressure given on a grid.
 #include <array>
 #include <complex>
+#include <memory>
 #include <vector>
 
+#include "pericontact/geometry/coating.hpp"
 #include "pericontact/geometry/friction.hpp"
 #include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/stress/stress_tensor.hpp"
@@ -19,9 +21,12 @@ class PeriodicStress {
   /// With `friction` active, the surface also carries the traction mu p along its direction
   /// (Cerruti's problem, mode by mode); `normal` = false leaves the pressure's own field out
   /// (the friction's field alone, to add to another method's normal field).
+  /// With `coated`, the body is that coated half-space: each wave's stresses come from its
+  /// layered solution (in the layer or the substrate at the depth asked for), the mean in-plane
+  /// stress by the convention with the Poisson ratio there; no friction then.
   PeriodicStress(const PeriodicGrid& grid, const std::vector<double>& pressure, double poisson,
                  MeanStress convention = MeanStress::seed, const Friction& friction = {},
-                 bool normal = true);
+                 bool normal = true, std::shared_ptr<const LayeredHalfSpace> coated = nullptr);
 
   /// The stress at (x, y) and depths z (>= 0), by direct summation over the modes.
   std::vector<StressTensor> profile(double x, double y, const std::vector<double>& depths) const;
@@ -40,10 +45,15 @@ class PeriodicStress {
     std::complex<double> coefficient;  ///< its share of P(q) / N (a split Nyquist mode: part)
     double weight;  ///< 2 where the conjugate mode -q is implied (not in the half spectrum), else 1
   };
+  double mean_in_plane(double z) const;  ///< the mean in-plane stress at depth z
   PeriodicGrid grid_;
   double poisson_;
   Friction friction_;
   bool normal_ = true;
+  MeanStress convention_ = MeanStress::seed;
+  std::shared_ptr<const LayeredHalfSpace> coated_;
+  std::vector<LayeredWave> waves_;    ///< a coated body: one per distinct |q|
+  std::vector<std::size_t> wave_of_;  ///< each mode's wave
   double nominal_;
   double mean_in_plane_;
   std::vector<Mode> modes_;  ///< every non-zero mode of the half spectrum
