@@ -519,6 +519,9 @@ def test_a_coating_is_a_table_of_the_case():
     with pytest.raises(pc.InputError) as error:
         pc.solve(case, method="localization")
     assert error.value.key == "coating.thickness" and "FFT" in str(error.value)
+    # the stresses are the layered ones: under the hard layer von Mises peaks at its bottom
+    st = pc.stress(case)
+    assert st.stress["von_mises"]["z"] == pytest.approx(0.08, abs=0.004)
     with pytest.raises(pc.InputError) as error:
-        pc.stress(case)
-    assert error.value.key == "coating.thickness"
+        pc.stress(case, yield_stress=0.3)
+    assert error.value.key == "stress.yield_stress"
