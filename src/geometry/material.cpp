@@ -42,8 +42,10 @@ Material Material::from_young(double indenter_E, double indenter_nu, double half
                      "the contact modulus E* it gives with the other moduli and Poisson ratios, " +
                          format_value(contact_modulus) + ", must lie in [" +
                          format_value(kMinModulus) + ", " + format_value(kMaxModulus) + "]");
-  Material out{contact_modulus, halfspace_nu,
-               pericontact::dundurs_beta(indenter_E, indenter_nu, halfspace_E, halfspace_nu)};
+  Material out;
+  out.contact_modulus = contact_modulus;
+  out.halfspace_nu = halfspace_nu;
+  out.dundurs_beta = pericontact::dundurs_beta(indenter_E, indenter_nu, halfspace_E, halfspace_nu);
   out.halfspace_E = halfspace_E;
   out.indenter_compliance =
       std::isinf(indenter_E) ? 0.0 : (1.0 - indenter_nu * indenter_nu) / indenter_E;
@@ -56,7 +58,10 @@ Material Material::from_contact_modulus(double contact_modulus, double halfspace
                      "must be finite and > 0");
   check_modulus("material.contact_modulus", contact_modulus);
   check_poisson("material.halfspace_nu", halfspace_nu);
-  return Material{contact_modulus, halfspace_nu, std::nullopt};
+  Material out;
+  out.contact_modulus = contact_modulus;
+  out.halfspace_nu = halfspace_nu;
+  return out;
 }
 
 }  // namespace pericontact
