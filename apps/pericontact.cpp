@@ -402,6 +402,11 @@ int run_stress(const Arguments& args, const Run& run, const pc::Case& input) {
   line("max tau_max", report->maxima.tau_max);
   line("max von Mises", report->maxima.von_mises);
   line("max tensile (surface)", report->maxima.tensile);
+  if (report->interface) {
+    line("interface sigma_zz max", report->interface->normal_max);
+    line("interface sigma_zz min", report->interface->normal_min);
+    line("interface shear max", report->interface->shear_max);
+  }
   if (!report->maxima_bounded)
     std::printf(
         "  (the indenter, %s, has an unbounded pressure, and the stresses at the\n"

@@ -11,9 +11,11 @@
 
 #include "pericontact/error.hpp"
 #include "pericontact/geometry/coating.hpp"
+#include "pericontact/geometry/periodic_grid.hpp"
 #include "pericontact/geometry/problem.hpp"
 #include "pericontact/stress/stress_field.hpp"
 #include "pericontact/study/solve.hpp"
+#include "pericontact/study/stress_report.hpp"
 
 namespace {
 
@@ -270,6 +272,46 @@ TEST(CoatedFft, UnderAHardLayerTheStressesAreTheLayeredOnesWithTheirInterface) {
   }
   const pc::StressTensor deep = field.at(0.3, 0.2, 1.5);
   EXPECT_NEAR(deep.szz, -0.002, 1e-6);
+}
+
+TEST(CoatedFft, TheInterfacesTractionIsReportedAndCarriesTheLoad) {
+  // The stress report of a hard layer: across the interface sigma_zz averages to -pbar over
+  // the cell (the layer's equilibrium), its extremes and the largest shear are the field's own
+  // values there (the plane's transform against the direct sum over the modes), the shear is
+  // off the spot's axis (zero on it by symmetry) and the compression largest under the spot.
+  pc::Material material =
+      pc::Material::from_young(std::numeric_limits<double>::infinity(), 0.0, 1.0, 0.3);
+  material.coating = {{{0.08, 4.0, 0.3}}};
+  const pc::Problem problem(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
+  pc::SolverOptions options;
+  options.method = pc::Method::fft;
+  options.fft.nx = options.fft.ny = 128;
+  options.fft.error_estimate = false;
+  options.fft.target_error = 0.0;
+  pc::StressReportOptions stress;
+  stress.points = 11;
+  const pc::StressReport report = pc::stress_report(
+      problem, pc::LoadSpec{pc::LoadKind::nominal_pressure, 0.002}, options, stress);
+  ASSERT_TRUE(report.interface.has_value());
+  const pc::InterfaceStress& i = *report.interface;
+  EXPECT_EQ(i.depth, 0.08);
+  EXPECT_NEAR(i.mean_normal, -0.002, 1e-12);
+  const pc::StressField field(problem, report.solution);
+  const pc::StressTensor at_min = field.at(i.normal_min.x, i.normal_min.y, 0.08 * (1 + 1e-12));
+  const pc::StressTensor at_shear = field.at(i.shear_max.x, i.shear_max.y, 0.08 * (1 + 1e-12));
+  EXPECT_NEAR(at_min.szz, i.normal_min.value, 1e-10 * report.solution.max_pressure);
+  EXPECT_NEAR(std::hypot(at_shear.sxz, at_shear.syz), i.shear_max.value,
+              1e-10 * report.solution.max_pressure);
+  EXPECT_LT(std::hypot(pc::periodic_offset(i.normal_min.x, 1.0),
+                       pc::periodic_offset(i.normal_min.y, 1.0)),
+            0.01);  // under the spot's centre, to a pixel
+  const double r =
+      std::hypot(pc::periodic_offset(i.shear_max.x, 1.0), pc::periodic_offset(i.shear_max.y, 1.0));
+  EXPECT_GT(r, 0.02);
+  EXPECT_LT(r, 0.2);
+  EXPECT_LT(std::hypot(field.at(0.0, 0.0, 0.08).sxz, field.at(0.0, 0.0, 0.08).syz),
+            1e-10 * report.solution.max_pressure);
+  EXPECT_GT(i.shear_max.value, 0.05 * report.solution.max_pressure);
 }
 
 TEST(LayeredHalfSpace, BadLayersAreRefusedByName) {

@@ -48,6 +48,9 @@ TEST_F(CliTest, TheStressesUnderACoatingAreReported) {
   EXPECT_TRUE(fs::exists(folder() / "out" / "profile_spot_centre.csv"));
   // a hard layer bends over the softer substrate: von Mises is largest at the interface
   EXPECT_NEAR(s["stress"]["von_mises"]["z"].get<double>(), 0.08, 0.004);
+  // the interface's traction: the load passes through it
+  EXPECT_NEAR(s["stress"]["interface"]["mean_normal"].get<double>(), -0.002, 1e-12);
+  EXPECT_TRUE(has(r.out, "interface shear max"));
 }
 
 TEST_F(CliTest, TwoLevelsOnACoatingCarryNoBareReferences) {

@@ -656,6 +656,15 @@ Json stress_json(const Case& input, const StressReport& report) {
                         {"direction", friction.direction * 180.0 / std::numbers::pi},
                         {"dundurs_beta", beta ? Json(*beta) : Json(nullptr)}};
   stress["yield_stress"] = settings.yield_stress ? Json(*settings.yield_stress) : Json(nullptr);
+  if (report.interface) {
+    const InterfaceStress& i = *report.interface;
+    stress["interface"] = {{"depth", i.depth},
+                           {"normal_max", point_json(i.normal_max)},
+                           {"normal_min", point_json(i.normal_min)},
+                           {"shear_max", point_json(i.shear_max)},
+                           {"mean_normal", i.mean_normal},
+                           {"note", "on the map grid's points, at the first layer's bottom"}};
+  }
   if (report.yield_onset) {
     const YieldOnset& onset = *report.yield_onset;
     if (onset.reached) {

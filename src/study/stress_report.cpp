@@ -440,6 +440,28 @@ StressReport stress_report(const Problem& problem, const LoadSpec& load,
   }
   if (progress) progress("searching the cell for the maxima");
   report.maxima = stress_maxima(field, report.max_depth);
+  if (!problem.material.coating.empty()) {
+    // the traction across the first interface, on the map grid (continuous through it: the
+    // plane just below it, to stay clear of the depth's rounding)
+    InterfaceStress across;
+    across.depth = problem.material.coating.layers.front().thickness;
+    const std::vector<StressTensor> plane = field.plane(across.depth * (1.0 + 1e-12));
+    across.normal_max.value = -std::numeric_limits<double>::infinity();
+    across.normal_min.value = std::numeric_limits<double>::infinity();
+    across.shear_max.value = -1.0;
+    double sum = 0.0;
+    for (std::size_t k = 0; k < plane.size(); ++k) {
+      const StressTensor& s = plane[k];
+      const double x = grid.x(static_cast<int>(k / ny)), y = grid.y(static_cast<int>(k % ny));
+      const double shear = std::hypot(s.sxz, s.syz);
+      sum += s.szz;
+      if (s.szz > across.normal_max.value) across.normal_max = {s.szz, x, y, across.depth};
+      if (s.szz < across.normal_min.value) across.normal_min = {s.szz, x, y, across.depth};
+      if (shear > across.shear_max.value) across.shear_max = {shear, x, y, across.depth};
+    }
+    across.mean_normal = sum / static_cast<double>(plane.size());
+    report.interface = across;
+  }
   if (!problem.has_indenters())
     add_profile("tau_max_peak", {report.maxima.tau_max.x, report.maxima.tau_max.y});
   report.maxima_bounded = pressure_bounded(problem);

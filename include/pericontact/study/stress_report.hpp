@@ -93,6 +93,16 @@ struct StressVolume {
   std::vector<std::vector<double>> fields;
 };
 
+/// The stresses across a coating's interface with the substrate (z = the layer's thickness; the
+/// traction there, sigma_zz and the shear, is continuous through it): what drives delamination.
+struct InterfaceStress {
+  double depth = 0.0;        ///< [length]
+  StressPoint normal_max;    ///< the largest sigma_zz (> 0: tension pulling the layer off)
+  StressPoint normal_min;    ///< the smallest (the largest compression)
+  StressPoint shear_max;     ///< the largest sqrt(sigma_xz^2 + sigma_yz^2)
+  double mean_normal = 0.0;  ///< sigma_zz's mean over the cell: -p-bar (the layer's equilibrium)
+};
+
 struct StressReport {
   Solution solution;          ///< the solve at the load
   double halfspace_nu = 0.0;  ///< the half-space's Poisson ratio
@@ -109,6 +119,9 @@ struct StressReport {
   /// the stresses are unbounded there too, and the maxima are where the search stopped.
   bool maxima_bounded = true;
   std::optional<YieldOnset> yield_onset;  ///< with options.yield_stress
+  /// A coated body (the FFT method): the stresses across the first layer's interface, on the
+  /// map grid's points.
+  std::optional<InterfaceStress> interface;
   double seconds = 0.0;
 };
 
