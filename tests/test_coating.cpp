@@ -162,20 +162,31 @@ TEST(LayeredWave, TheBareWaveIsTheHalfSpacesAndACoatedOneMeetsItsConditions) {
   }
 }
 
-/// Rigid spheres R = 1 on a square lattice of pitch 1 pressed at pbar into a half-space of
-/// (E, nu) with the coating given, by the FFT method on 128^2.
-pc::Solution coated_solve(double E, double nu, const pc::Coating& coating, double pbar = 0.002) {
+/// Rigid spheres R = 1 on a square lattice of pitch 1 on a half-space of (E, nu) with the
+/// coating given.
+pc::Problem coated_problem(double E, double nu, const pc::Coating& coating) {
   pc::Material material =
       pc::Material::from_young(std::numeric_limits<double>::infinity(), 0.0, E, nu);
   material.coating = coating;
-  const pc::Problem problem(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
+  return pc::Problem(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
+}
+
+/// The FFT method on 128^2, on one grid.
+pc::SolverOptions fft_128() {
   pc::SolverOptions options;
   options.method = pc::Method::fft;
   options.fft.nx = options.fft.ny = 128;
   options.fft.error_estimate = false;
   options.fft.target_error = 0.0;
+  return options;
+}
+
+/// coated_problem() pressed at pbar, solved to a tolerance of 1e-11.
+pc::Solution coated_solve(double E, double nu, const pc::Coating& coating, double pbar = 0.002) {
+  pc::SolverOptions options = fft_128();
   options.fft.solver.tolerance = 1e-11;
-  return pc::solve(problem, pc::LoadSpec{pc::LoadKind::nominal_pressure, pbar}, options);
+  return pc::solve(coated_problem(E, nu, coating),
+                   pc::LoadSpec{pc::LoadKind::nominal_pressure, pbar}, options);
 }
 
 /// A measured value for the test's record (XML output).
@@ -234,11 +245,8 @@ TEST(CoatedFft, AHardCoatingOfTheSpotsSizeGivesASpotBetweenTheTwoHalfSpaces) {
 TEST(CoatedFft, TheStressesUnderACoatingOfTheSubstratesMaterialAreTheHalfSpaces) {
   // the same pressure, the stresses of a coated body of one material and of the bare one
   const pc::Solution bare = coated_solve(1.0, 0.3, {});
-  pc::Material material =
-      pc::Material::from_young(std::numeric_limits<double>::infinity(), 0.0, 1.0, 0.3);
-  const pc::Problem plain(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
-  material.coating = {{{0.05, 1.0, 0.3}}};
-  const pc::Problem coated(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
+  const pc::Problem plain = coated_problem(1.0, 0.3, {});
+  const pc::Problem coated = coated_problem(1.0, 0.3, {{{0.05, 1.0, 0.3}}});
   const pc::StressField a(plain, bare), b(coated, bare);
   double worst = 0.0;
   for (const double z : {0.0, 0.02, 0.05, 0.08, 0.3})
@@ -255,10 +263,7 @@ TEST(CoatedFft, UnderAHardLayerTheStressesAreTheLayeredOnesWithTheirInterface) {
   // A hard layer (E ratio 4, t = 0.08 about a): at the surface sigma_zz = -p; sigma_zz and the
   // shears continuous through the interface, sigma_xx jumping; deep below, the nominal pressure
   const pc::Solution s = coated_solve(1.0, 0.3, {{{0.08, 4.0, 0.3}}});
-  pc::Material material =
-      pc::Material::from_young(std::numeric_limits<double>::infinity(), 0.0, 1.0, 0.3);
-  material.coating = {{{0.08, 4.0, 0.3}}};
-  const pc::Problem problem(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
+  const pc::Problem problem = coated_problem(1.0, 0.3, {{{0.08, 4.0, 0.3}}});
   const pc::StressField field(problem, s);
   const pc::StressTensor top = field.at(0.0, 0.0, 0.0);
   EXPECT_NEAR(top.szz / s.max_pressure, -1.0, 0.01);  // the peak, between pixel centres
@@ -279,15 +284,8 @@ TEST(CoatedFft, TheInterfacesTractionIsReportedAndCarriesTheLoad) {
   // the cell (the layer's equilibrium), its extremes and the largest shear are the field's own
   // values there (the plane's transform against the direct sum over the modes), the shear is
   // off the spot's axis (zero on it by symmetry) and the compression largest under the spot.
-  pc::Material material =
-      pc::Material::from_young(std::numeric_limits<double>::infinity(), 0.0, 1.0, 0.3);
-  material.coating = {{{0.08, 4.0, 0.3}}};
-  const pc::Problem problem(material, pc::Lattice::square(1.0), pc::Indenter::sphere(1.0));
-  pc::SolverOptions options;
-  options.method = pc::Method::fft;
-  options.fft.nx = options.fft.ny = 128;
-  options.fft.error_estimate = false;
-  options.fft.target_error = 0.0;
+  const pc::Problem problem = coated_problem(1.0, 0.3, {{{0.08, 4.0, 0.3}}});
+  const pc::SolverOptions options = fft_128();
   pc::StressReportOptions stress;
   stress.points = 11;
   const pc::StressReport report = pc::stress_report(
