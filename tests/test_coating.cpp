@@ -208,6 +208,8 @@ TEST(CoatedFft, ACoatingOfTheSubstratesMaterialIsTheBareHalfSpace) {
   const pc::Solution same = coated_solve(1.0, 0.3, {{{0.05, 1.0, 0.3}}});
   ASSERT_TRUE(bare.converged() && same.converged());
   ::testing::Test::RecordProperty("same_material", sci(worst_difference(bare, same)));
+  // the kernel differs from the bare one by the table's rounding only; the bound is that of the
+  // solver's tolerance 1e-11 with room (measured 1.5e-14)
   EXPECT_LT(worst_difference(bare, same), 1e-9);
   EXPECT_FALSE(same.isolated.has_value());  // no Hertz beside a coated body
 }
@@ -218,11 +220,15 @@ TEST(CoatedFft, AThickCoatingIsTheLayersHalfSpaceAndAThinOneTheSubstrates) {
   const pc::Solution thick = coated_solve(1.0, 0.3, {{{5.0, 4.0, 0.2}}});
   const pc::Solution layer = coated_solve(4.0, 0.2, {});
   ::testing::Test::RecordProperty("thick", sci(worst_difference(thick, layer)));
+  // (the waves' part left at q t >= 31 is exp(-62); the bound is the solver's tolerance with
+  // room, measured 1.3e-14)
   EXPECT_LT(worst_difference(thick, layer), 1e-9);
   EXPECT_NEAR(*thick.approach / *layer.approach, 1.0, 1e-9);
   const pc::Solution thin = coated_solve(1.0, 0.3, {{{1e-7, 4.0, 0.2}}});
   const pc::Solution substrate = coated_solve(1.0, 0.3, {});
   ::testing::Test::RecordProperty("thin", sci(worst_difference(thin, substrate)));
+  // the layer's share is of order q t (4e-5 at the Nyquist wave) times the moduli's contrast:
+  // measured 6.1e-6
   EXPECT_LT(worst_difference(thin, substrate), 1e-4);
 }
 
@@ -232,6 +238,8 @@ TEST(CoatedFft, AHardCoatingOfTheSpotsSizeGivesASpotBetweenTheTwoHalfSpaces) {
   const pc::Solution substrate = coated_solve(1.0, 0.3, {});
   const pc::Solution layer = coated_solve(4.0, 0.3, {});
   const pc::Solution coated = coated_solve(1.0, 0.3, {{{0.08, 4.0, 0.3}}});
+  // 2 % apart at least, far above the grid's error (measured a = 0.1109, 0.0764, 0.0696: 31 %
+  // and 10 % apart)
   EXPECT_LT(coated.contact_radius, 0.98 * substrate.contact_radius);
   EXPECT_GT(coated.contact_radius, 1.02 * layer.contact_radius);
   EXPECT_GT(coated.max_pressure, substrate.max_pressure);
@@ -256,8 +264,8 @@ TEST(CoatedFft, TheStressesUnderACoatingOfTheSubstratesMaterialAreTheHalfSpaces)
                         std::abs(s.szz - t.szz), std::abs(s.sxy - t.sxy), std::abs(s.sxz - t.sxz),
                         std::abs(s.syz - t.syz)});
     }
-  EXPECT_LT(worst, 1e-12 * bare.max_pressure);
-}
+  EXPECT_LT(worst, 1e-12 * bare.max_pressure);  // one material: the waves' coefficients agree
+}  // with the homogeneous ones to round-off
 
 TEST(CoatedFft, UnderAHardLayerTheStressesAreTheLayeredOnesWithTheirInterface) {
   // A hard layer (E ratio 4, t = 0.08 about a): at the surface sigma_zz = -p; sigma_zz and the
@@ -273,8 +281,12 @@ TEST(CoatedFft, UnderAHardLayerTheStressesAreTheLayeredOnesWithTheirInterface) {
                            below = field.at(x, 0.0, t * (1.0 + 1e-12));
     EXPECT_NEAR(above.szz, below.szz, 1e-9 * s.max_pressure) << x;
     EXPECT_NEAR(above.sxz, below.sxz, 1e-9 * s.max_pressure) << x;
+    // (sigma_xx jumps by 0.44 and 0.33 of the peak at x = 0 and 0.04, where the layer bends;
+    // 1 % is far above rounding)
     if (x < 0.05) EXPECT_GT(std::abs(above.sxx - below.sxx), 0.01 * s.max_pressure) << x;
   }
+  // 1.5 cells down the longest wave is left at exp(-2 pi 1.5) = 8e-5 of its amplitude (below
+  // pbar): 1e-6 absolute = 5e-4 pbar
   const pc::StressTensor deep = field.at(0.3, 0.2, 1.5);
   EXPECT_NEAR(deep.szz, -0.002, 1e-6);
 }
@@ -305,10 +317,12 @@ TEST(CoatedFft, TheInterfacesTractionIsReportedAndCarriesTheLoad) {
             0.01);  // under the spot's centre, to a pixel
   const double r =
       std::hypot(pc::periodic_offset(i.shear_max.x, 1.0), pc::periodic_offset(i.shear_max.y, 1.0));
+  // near the spot's edge (a = 0.076 here; measured r = 0.072), not on its axis nor far off
   EXPECT_GT(r, 0.02);
   EXPECT_LT(r, 0.2);
   EXPECT_LT(std::hypot(field.at(0.0, 0.0, 0.08).sxz, field.at(0.0, 0.0, 0.08).syz),
             1e-10 * report.solution.max_pressure);
+  // a real shear (measured 0.0148 = 9 % of the peak pressure), not rounding
   EXPECT_GT(i.shear_max.value, 0.05 * report.solution.max_pressure);
 }
 

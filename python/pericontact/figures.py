@@ -242,8 +242,7 @@ def fig7(out, plt):
                             label="%d%s: l' = %g, a' = %.2f" % (curve, mark, pitch,
                                                                st.solution.contact_radius))
                 else:
-                    ax.plot(prof["z"][::5], (prof["tau_max"] / pbar)[::5], "o", ms=3,
-                            mfc="none", color=color)
+                    _exact_points(ax, prof["z"], prof["tau_max"] / pbar, color)
             data["a_prime_%s_%d" % (method, curve)] = [st.solution.contact_radius]
     ax.set_xlabel("z/R")
     ax.set_ylabel(r"$\tau_{max} / \bar p$")
@@ -251,6 +250,11 @@ def fig7(out, plt):
                  "\no exact (FFT)", fontsize=9)
     ax.legend(fontsize=8)
     return fig, data
+
+
+def _exact_points(ax, z, values, color):
+    """The exact (FFT) method's profile as open circles, every fifth depth, beside a curve."""
+    ax.plot(z[::5], values[::5], "o", ms=3, mfc="none", color=color)
 
 
 def fig7_friction(out, plt):
@@ -274,8 +278,7 @@ def fig7_friction(out, plt):
                 ax.plot(prof["z"], prof["tau_max"] / pbar, style, color=color,
                         label=r"$\mu$ = %g" % mu)
             else:
-                ax.plot(prof["z"][::5], (prof["tau_max"] / pbar)[::5], "o", ms=3, mfc="none",
-                        color=color)
+                _exact_points(ax, prof["z"], prof["tau_max"] / pbar, color)
     ax.set_xlabel("z/R")
     ax.set_ylabel(r"$\tau_{max} / \bar p$ on the spot's axis Oz")
     ax.set_title("Fig. 7, curve 1 (pbar' = 0.12, l' = 1) under sliding friction\n"

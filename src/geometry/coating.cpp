@@ -81,13 +81,6 @@ Mode mode_of(bool substrate, int c, double zeta, double tau) {
 
 }  // namespace
 
-double LayeredHalfSpace::top(int m) const {
-  double depth = 0.0;
-  for (int j = 0; j < m && j < static_cast<int>(coating_.layers.size()); ++j)
-    depth += coating_.layers[j].thickness;
-  return depth;
-}
-
 double LayeredHalfSpace::poisson_at(double z) const {
   double depth = 0.0;
   for (const Layer& layer : coating_.layers) {

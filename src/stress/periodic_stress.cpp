@@ -149,7 +149,6 @@ PeriodicStress::PeriodicStress(const PeriodicGrid& grid, const std::vector<doubl
   std::sort(modes_.begin(), modes_.end(), [](const Mode& a, const Mode& b) { return a.k < b.k; });
   if (coated_) {
     // each wave number's layered solution once (the modes of one |q| share it)
-    waves_.resize(modes_.size());
     wave_of_.resize(modes_.size());
     std::size_t distinct = 0;
     for (std::size_t k = 0; k < modes_.size(); ++k) {

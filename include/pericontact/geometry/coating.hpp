@@ -64,8 +64,6 @@ class LayeredHalfSpace {
   double compliance(double q) const { return wave(q).surface_displacement(); }
   /// The wave of number q > 0 solved (the stresses at any depth). The object must outlive it.
   LayeredWave wave(double q) const;
-  /// The depth of the top of material m (0 ... layers; `layers` = the substrate)  [length].
-  double top(int m) const;
   /// Poisson's ratio of the material at depth z (the layer's, or the substrate's below them).
   double poisson_at(double z) const;
   /// compliance(q) relative to the bare substrate's, 2 (1 - nu^2) / (E q): 1 for q t -> 0, the
@@ -100,7 +98,6 @@ class SurfaceResponse {
   double relative(double q) const;
   /// The same from the layered solution itself (no table): the reference for relative().
   double exact(double q) const;
-  const LayeredHalfSpace& body() const { return body_; }
   double contact_modulus() const { return modulus_; }  ///< E* of indenters and bare substrate
 
  private:
